@@ -1,0 +1,3 @@
+//! Dynamics: integrators, waves, the roll model and its damping.
+
+pub mod integrate;
