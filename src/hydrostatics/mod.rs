@@ -1,5 +1,15 @@
 //! Hydrostatics: exact integrals of the clipped hull, equilibrium, GZ curves.
 
 pub mod curve;
+pub mod equilibrium;
+pub mod gz;
+pub mod integrals;
+pub mod model;
+pub mod pose;
+#[cfg(test)]
+pub(crate) mod testing;
+pub mod upright;
 
 pub use curve::GzCurve;
+pub use integrals::{PreparedHull, WettedIntegrals};
+pub use pose::{FloatingPosition, Placement};

@@ -48,9 +48,7 @@ impl ShapePreservingCubic {
                 _ => {}
             }
             for s in [left, right].into_iter().flatten() {
-                if s == 0.0 {
-                    m[i] = 0.0;
-                } else if m[i] * s < 0.0 {
+                if s == 0.0 || m[i] * s < 0.0 {
                     m[i] = 0.0;
                 } else if m[i] / s > 3.0 {
                     m[i] = 3.0 * s;

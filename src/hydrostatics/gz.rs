@@ -1,0 +1,558 @@
+//! Free-trim (or fixed-trim) GZ curve by equilibrium at every heel (physics.md §3).
+//!
+//! Each heel is solved from the previous solution (continuation, with sub-steps of at most
+//! `max_step_deg` and a linear predictor), so the solution cannot jump to another
+//! equilibrium. Heels ≥ 0 and < 0 are two independent chains from the upright solution, run
+//! in parallel; each is deterministic, so results are bit-identical from run to run. The
+//! angles that end the curve (maximum, vanishing, deck-edge immersion, down-flooding) are
+//! refined on the engine itself, not read off the grid.
+
+use super::curve::GzCurve;
+use super::equilibrium::{
+    solve_at_heel, solve_upright, Equilibrium, EquilibriumError, SolverSettings, Target, TrimMode,
+};
+use super::model::HullModel;
+use super::pose::FloatingPosition;
+use super::upright::{hydrostatics_at, Hydrostatics};
+use crate::numeric::brent;
+use nalgebra::Point3;
+use serde::Serialize;
+use thiserror::Error;
+
+/// A loading condition as the engine needs it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loading {
+    pub displacement_t: f64,
+    pub water_density_t_m3: f64,
+    /// Centre of gravity with the free-surface-corrected height (KG fluid).
+    pub gravity: Point3<f64>,
+}
+
+/// A named point that floods the hull when it reaches the water (IS Code 2.3 φf).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FloodPoint {
+    pub name: String,
+    pub point: [f64; 3],
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct GzOptions {
+    pub heels_deg: Vec<f64>,
+    pub free_trim: bool,
+    /// Largest continuation step between solved heels.
+    pub max_step_deg: f64,
+    /// Deck-at-side points (both sides) for deck-edge immersion.
+    pub deck_points: Vec<Point3<f64>>,
+    pub openings: Vec<FloodPoint>,
+}
+
+/// One solved heel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SolvedHeel {
+    pub heel_deg: f64,
+    pub gz_m: f64,
+    pub draft_m: f64,
+    pub trim_m: f64,
+    pub iterations: usize,
+    pub residual_volume_m3: f64,
+    pub residual_lever_m: f64,
+}
+
+/// The curve, the upright state it starts from, and the solver's record.
+#[derive(Debug, Clone)]
+pub struct GzResult {
+    pub curve: GzCurve,
+    pub upright: Hydrostatics,
+    pub points: Vec<SolvedHeel>,
+    pub max_iterations_used: usize,
+}
+
+#[derive(Debug, Clone, Error, PartialEq)]
+pub enum GzError {
+    #[error("no heel angles requested")]
+    NoHeels,
+    #[error("heel angles must lie in [-180°, 180°] and be finite (got {heel_deg})")]
+    BadHeel { heel_deg: f64 },
+    #[error("upright equilibrium: {0}")]
+    Upright(EquilibriumError),
+    #[error("{0}")]
+    Heel(EquilibriumError),
+}
+
+/// Everything needed to re-solve a heel near a known solution.
+struct Solver<'a> {
+    hull: &'a HullModel,
+    target: Target,
+    mode_trim: Option<f64>,
+    settings: SolverSettings,
+}
+
+impl Solver<'_> {
+    fn solve(
+        &self,
+        heel_deg: f64,
+        guess: FloatingPosition,
+    ) -> Result<Equilibrium, EquilibriumError> {
+        let mode = match self.mode_trim {
+            Some(trim_rad) => TrimMode::Fixed { trim_rad },
+            None => TrimMode::Free,
+        };
+        solve_at_heel(
+            &self.hull.prepared,
+            &self.target,
+            heel_deg.to_radians(),
+            mode,
+            guess,
+            &self.settings,
+            self.hull.lpp_m,
+        )
+    }
+
+    fn gz(&self, e: &Equilibrium) -> f64 {
+        let pl = e.position.placement(self.hull.reference());
+        let g = pl.to_earth(&self.target.gravity);
+        g.y - e.integrals.centroid().y
+    }
+
+    /// Lowest earth height of the given body points.
+    fn lowest(&self, e: &Equilibrium, pts: impl Iterator<Item = Point3<f64>>) -> f64 {
+        let pl = e.position.placement(self.hull.reference());
+        pts.map(|p| pl.to_earth(&p).z).fold(f64::INFINITY, f64::min)
+    }
+
+    /// Solves a chain of heels in the given order from `start`, with sub-steps.
+    fn chain(
+        &self,
+        heels: &[f64],
+        start: &Equilibrium,
+        max_step: f64,
+    ) -> Result<Vec<Equilibrium>, EquilibriumError> {
+        let mut out = Vec::with_capacity(heels.len());
+        let mut prev = *start;
+        let mut prev2: Option<Equilibrium> = None;
+        let mut h_prev = start.position.heel_rad.to_degrees();
+        for &h in heels {
+            let n = ((h - h_prev).abs() / max_step).ceil().max(1.0) as usize;
+            for k in 1..=n {
+                let hk = if k == n {
+                    h
+                } else {
+                    h_prev + (h - h_prev) * k as f64 / n as f64
+                };
+                let guess = predict(&prev, prev2.as_ref(), hk);
+                let e = self.solve(hk, guess)?;
+                prev2 = Some(prev);
+                prev = e;
+            }
+            h_prev = h;
+            out.push(prev);
+        }
+        Ok(out)
+    }
+}
+
+/// Linear extrapolation of sinkage and trim in heel from the last two solutions.
+fn predict(prev: &Equilibrium, prev2: Option<&Equilibrium>, heel_deg: f64) -> FloatingPosition {
+    let p = prev.position;
+    let mut guess = FloatingPosition {
+        heel_rad: heel_deg.to_radians(),
+        ..p
+    };
+    if let Some(q) = prev2 {
+        let dh = p.heel_rad - q.position.heel_rad;
+        if dh.abs() > 1e-12 {
+            let s = (heel_deg.to_radians() - p.heel_rad) / dh;
+            guess.depth_m = p.depth_m + s * (p.depth_m - q.position.depth_m);
+            guess.trim_rad = p.trim_rad + s * (p.trim_rad - q.position.trim_rad);
+        }
+    }
+    guess
+}
+
+/// Upright equilibrium (free trim) of a loading condition.
+pub fn upright_equilibrium(
+    hull: &HullModel,
+    loading: &Loading,
+) -> Result<Equilibrium, EquilibriumError> {
+    let target = Target {
+        volume_m3: loading.displacement_t / loading.water_density_t_m3,
+        gravity: loading.gravity,
+    };
+    if target.volume_m3 >= hull.capacity_m3 {
+        return Err(EquilibriumError::CannotCarry {
+            needed_m3: target.volume_m3,
+            capacity_m3: hull.capacity_m3,
+        });
+    }
+    let settings = SolverSettings::for_length(hull.lpp_m);
+    solve_upright(
+        &hull.prepared,
+        &target,
+        TrimMode::Free,
+        hull.z_range_m,
+        &settings,
+        hull.lpp_m,
+    )
+}
+
+/// Computes the GZ curve of `loading` at `opts.heels_deg`.
+pub fn gz_curve(
+    hull: &HullModel,
+    loading: &Loading,
+    opts: &GzOptions,
+) -> Result<GzResult, GzError> {
+    if opts.heels_deg.is_empty() {
+        return Err(GzError::NoHeels);
+    }
+    if let Some(&h) = opts
+        .heels_deg
+        .iter()
+        .find(|h| !h.is_finite() || h.abs() > 180.0)
+    {
+        return Err(GzError::BadHeel { heel_deg: h });
+    }
+    let mut heels = opts.heels_deg.clone();
+    heels.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    heels.dedup();
+    let up = upright_equilibrium(hull, loading).map_err(GzError::Upright)?;
+    let target = Target {
+        volume_m3: loading.displacement_t / loading.water_density_t_m3,
+        gravity: loading.gravity,
+    };
+    let solver = Solver {
+        hull,
+        target,
+        mode_trim: if opts.free_trim {
+            None
+        } else {
+            Some(up.position.trim_rad)
+        },
+        settings: SolverSettings::for_length(hull.lpp_m),
+    };
+    let pos: Vec<f64> = heels.iter().copied().filter(|h| *h >= 0.0).collect();
+    let neg: Vec<f64> = heels.iter().rev().copied().filter(|h| *h < 0.0).collect();
+    let step = opts.max_step_deg.max(0.1);
+    let (rp, rn) = rayon::join(
+        || solver.chain(&pos, &up, step),
+        || solver.chain(&neg, &up, step),
+    );
+    let (sp, sn) = (rp.map_err(GzError::Heel)?, rn.map_err(GzError::Heel)?);
+    let solved: Vec<Equilibrium> = sn.into_iter().rev().chain(sp).collect();
+
+    let upright = hydrostatics_at(
+        hull,
+        &up.position,
+        &up.integrals,
+        loading.water_density_t_m3,
+        Some(loading.gravity.z),
+    );
+    // Draft and trim of a heeled state: keel depth at Lpp/2 below the surface (vertical)
+    // over cos θ, and Lpp·tan θ; both equal the moulded draft and T_fwd − T_aft upright and
+    // stay finite at 90°.
+    let pl_draft = |e: &Equilibrium| {
+        let p = e.position;
+        (p.depth_m / p.trim_rad.cos(), hull.lpp_m * p.trim_rad.tan())
+    };
+    let points: Vec<SolvedHeel> = solved
+        .iter()
+        .map(|e| {
+            let (draft, trim) = pl_draft(e);
+            SolvedHeel {
+                heel_deg: e.position.heel_rad.to_degrees(),
+                gz_m: solver.gz(e),
+                draft_m: draft,
+                trim_m: trim,
+                iterations: e.iterations,
+                residual_volume_m3: e.residual_volume_m3,
+                residual_lever_m: e.residual_lever_m,
+            }
+        })
+        .collect();
+    let kg = loading.gravity.z;
+    let gm = upright.gmt_m.unwrap_or(f64::NAN);
+    let mut curve = GzCurve::from_samples(
+        heels.clone(),
+        points.iter().map(|p| p.gz_m).collect(),
+        gm,
+        kg,
+        loading.displacement_t,
+    )
+    .map_err(|_| GzError::NoHeels)?;
+    curve.draft_m = points.iter().map(|p| p.draft_m).collect();
+    curve.trim_m = points.iter().map(|p| p.trim_m).collect();
+    curve.free_trim = opts.free_trim;
+
+    refine_angles(&solver, &solved, &mut curve, opts);
+    let max_iterations_used = points.iter().map(|p| p.iterations).max().unwrap_or(0);
+    Ok(GzResult {
+        curve,
+        upright,
+        points,
+        max_iterations_used,
+    })
+}
+
+/// Refines the characteristic angles on the engine between the bracketing solved heels.
+fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, opts: &GzOptions) {
+    let heels: Vec<f64> = solved
+        .iter()
+        .map(|e| e.position.heel_rad.to_degrees())
+        .collect();
+    let nearest = |h: f64| -> &Equilibrium {
+        let i = heels
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1 - h).abs().partial_cmp(&(b.1 - h).abs()).unwrap())
+            .unwrap()
+            .0;
+        &solved[i]
+    };
+    let at = |h: f64| {
+        solver.solve(
+            h,
+            FloatingPosition {
+                heel_rad: h.to_radians(),
+                ..nearest(h).position
+            },
+        )
+    };
+    let first_pos = heels.iter().position(|h| *h >= 0.0);
+
+    // Maximum GZ: golden-section search on the engine around the largest computed point.
+    if let Some(i0) = first_pos {
+        let imax = (i0..heels.len())
+            .max_by(|a, b| curve.gz_m[*a].partial_cmp(&curve.gz_m[*b]).unwrap())
+            .unwrap();
+        let (lo, hi) = (
+            heels[imax.saturating_sub(1).max(i0)],
+            heels[(imax + 1).min(heels.len() - 1)],
+        );
+        if hi > lo {
+            let f = |h: f64| at(h).map(|e| solver.gz(&e)).unwrap_or(f64::NEG_INFINITY);
+            let (mut a, mut b) = (lo, hi);
+            let r = 0.5 * (5f64.sqrt() - 1.0);
+            let (mut c, mut d) = (b - r * (b - a), a + r * (b - a));
+            let (mut fc, mut fd) = (f(c), f(d));
+            while b - a > 1e-5 {
+                if fc > fd {
+                    b = d;
+                    d = c;
+                    fd = fc;
+                    c = b - r * (b - a);
+                    fc = f(c);
+                } else {
+                    a = c;
+                    c = d;
+                    fc = fd;
+                    d = a + r * (b - a);
+                    fd = f(d);
+                }
+            }
+            let (hm, gm) = if fc > fd { (c, fc) } else { (d, fd) };
+            if gm >= curve.gz_m[imax] {
+                curve.angle_max_gz_deg = hm;
+                curve.max_gz_m = gm;
+            } else {
+                curve.angle_max_gz_deg = heels[imax];
+                curve.max_gz_m = curve.gz_m[imax];
+            }
+        }
+    }
+
+    // First sign change of `f` at heels ≥ `from`, refined by Brent's method on the engine.
+    let refine_root = |from: f64, values: &[f64], f: &dyn Fn(&Equilibrium) -> f64| -> Option<f64> {
+        let start = heels.iter().position(|h| *h >= from)?;
+        for i in start + 1..heels.len() {
+            if values[i - 1] < 0.0 && values[i] >= 0.0 || values[i - 1] > 0.0 && values[i] <= 0.0 {
+                let g = |h: f64| at(h).map(|e| f(&e)).unwrap_or(f64::NAN);
+                return brent(g, heels[i - 1], heels[i], 1e-7)
+                    .ok()
+                    .map(|r| r.x)
+                    .or(Some(heels[i]));
+            }
+        }
+        None
+    };
+    // Heel at which points first reach the water (0 when already immersed upright).
+    let immersion = |pts: &[Point3<f64>]| -> Option<f64> {
+        let f = |e: &Equilibrium| -solver.lowest(e, pts.iter().copied());
+        let values: Vec<f64> = solved.iter().map(f).collect();
+        let i0 = heels.iter().position(|h| *h >= 0.0)?;
+        if heels[i0] == 0.0 && values[i0] >= 0.0 {
+            return Some(0.0);
+        }
+        refine_root(0.0, &values, &f)
+    };
+
+    // Vanishing stability: first GZ root beyond the maximum.
+    let gz = curve.gz_m.clone();
+    curve.angle_vanishing_deg = refine_root(curve.angle_max_gz_deg, &gz, &|e| solver.gz(e));
+
+    // Deck edge: lowest deck point reaches the water.
+    if !opts.deck_points.is_empty() {
+        curve.deck_edge_immersion_deg = immersion(&opts.deck_points);
+    }
+
+    // Down-flooding: the first opening to reach the water at a positive heel.
+    let mut best: Option<(f64, String)> = None;
+    for o in &opts.openings {
+        if let Some(a) = immersion(&[Point3::from(o.point)]) {
+            if best.as_ref().is_none_or(|b| a < b.0) {
+                best = Some((a, o.name.clone()));
+            }
+        }
+    }
+    if let Some((a, n)) = best {
+        curve.downflooding_deg = Some(a);
+        curve.downflooding_opening = Some(n);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hydrostatics::testing::simple_box;
+
+    const L: f64 = 100.0;
+    const B: f64 = 20.0;
+    const D: f64 = 10.0;
+    const T: f64 = 5.0;
+    const KG: f64 = 6.0;
+
+    fn box_loading(tcg: f64) -> Loading {
+        Loading {
+            displacement_t: L * B * T,
+            water_density_t_m3: 1.0,
+            gravity: Point3::new(50.0, tcg, KG),
+        }
+    }
+
+    fn box_options(heels: Vec<f64>) -> GzOptions {
+        let h = 0.5 * B;
+        let deck_points = vec![
+            Point3::new(0.0, h, D),
+            Point3::new(L, h, D),
+            Point3::new(0.0, -h, D),
+            Point3::new(L, -h, D),
+        ];
+        GzOptions {
+            heels_deg: heels,
+            free_trim: true,
+            max_step_deg: 2.0,
+            deck_points,
+            openings: vec![],
+        }
+    }
+
+    /// Independent 2-D reference: rectangle section heeled by φ, waterline found by bisection
+    /// on the clipped area, GZ from the clipped polygon's centroid.
+    fn section_gz(phi: f64) -> f64 {
+        let h = 0.5 * B;
+        let rect = [(-h, 0.0), (h, 0.0), (h, D), (-h, D)];
+        let (s, c) = phi.sin_cos();
+        // Earth coordinates (y to port, z up) of the heeled section: starboard down for φ > 0.
+        let rot: Vec<(f64, f64)> = rect
+            .iter()
+            .map(|&(y, z)| (c * y - s * z, s * y + c * z))
+            .collect();
+        let clip = |level: f64| -> (f64, f64) {
+            let mut out = Vec::new();
+            for k in 0..rot.len() {
+                let a = rot[k];
+                let b = rot[(k + 1) % rot.len()];
+                let (ia, ib) = (a.1 < level, b.1 < level);
+                if ia {
+                    out.push(a);
+                }
+                if ia != ib {
+                    let t = (level - a.1) / (b.1 - a.1);
+                    out.push((a.0 + t * (b.0 - a.0), level));
+                }
+            }
+            let (mut area, mut my) = (0.0, 0.0);
+            for k in 0..out.len() {
+                let (p, q) = (out[k], out[(k + 1) % out.len()]);
+                let cr = p.0 * q.1 - q.0 * p.1;
+                area += 0.5 * cr;
+                my += cr * (p.0 + q.0) / 6.0;
+            }
+            (area, my / area)
+        };
+        let (mut lo, mut hi) = (-2.0 * D, 2.0 * D);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if clip(mid).0 < B * T {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let yb = clip(0.5 * (lo + hi)).1;
+        let yg = c * 0.0 - s * KG;
+        yg - yb
+    }
+
+    #[test]
+    fn box_barge_matches_wall_sided_formula_then_exact_section() {
+        let hull = HullModel::new(&simple_box(L, B, D), L, B, D);
+        let heels: Vec<f64> = (0..=90).map(|i| i as f64).collect();
+        let r = gz_curve(&hull, &box_loading(0.0), &box_options(heels)).unwrap();
+        let bm = B * B / (12.0 * T);
+        let gm = T / 2.0 + bm - KG;
+        assert!((r.curve.gm_m - gm).abs() < 1e-9 * gm);
+        let deck_edge = (2.0 * (D - T) / B).atan().to_degrees();
+        for (h, gz) in r.curve.heel_deg.iter().zip(&r.curve.gz_m) {
+            let phi = h.to_radians();
+            if *h <= deck_edge {
+                let wall = phi.sin() * (gm + 0.5 * bm * phi.tan().powi(2));
+                assert!(
+                    (gz - wall).abs() < 1e-6,
+                    "heel {h}: {gz} vs wall-sided {wall}"
+                );
+            }
+            let exact = section_gz(phi);
+            assert!(
+                (gz - exact).abs() < 1e-6,
+                "heel {h}: {gz} vs section {exact}"
+            );
+        }
+        assert!((r.curve.deck_edge_immersion_deg.unwrap() - deck_edge).abs() < 1e-5);
+        // Free trim stays level for a box loaded at mid-length.
+        assert!(r.curve.trim_m.iter().all(|t| t.abs() < 1e-7));
+    }
+
+    #[test]
+    fn both_sides_symmetric_and_tcg_breaks_symmetry() {
+        let hull = HullModel::new(&simple_box(L, B, D), L, B, D);
+        let heels: Vec<f64> = (-60..=60).step_by(5).map(|i| i as f64).collect();
+        let sym = gz_curve(&hull, &box_loading(0.0), &box_options(heels.clone())).unwrap();
+        for (h, gz) in sym.curve.heel_deg.iter().zip(&sym.curve.gz_m) {
+            let mirror = sym.curve.gz_at_deg(-h).unwrap();
+            assert!((gz + mirror).abs() < 1e-9, "heel {h}");
+        }
+        // G 0.5 m to port: GZ(φ) = GZ_sym(φ) + tcg·cos φ exactly for this prismatic box.
+        let asym = gz_curve(&hull, &box_loading(0.5), &box_options(heels)).unwrap();
+        for ((h, a), s) in asym
+            .curve
+            .heel_deg
+            .iter()
+            .zip(&asym.curve.gz_m)
+            .zip(&sym.curve.gz_m)
+        {
+            let expect = s + 0.5 * h.to_radians().cos();
+            assert!((a - expect).abs() < 1e-9, "heel {h}: {a} vs {expect}");
+        }
+    }
+
+    #[test]
+    fn cannot_carry_more_than_the_hull_holds() {
+        let hull = HullModel::new(&simple_box(L, B, D), L, B, D);
+        let mut l = box_loading(0.0);
+        l.displacement_t = 1.01 * L * B * D;
+        let e = gz_curve(&hull, &l, &box_options(vec![0.0])).unwrap_err();
+        assert!(
+            matches!(e, GzError::Upright(EquilibriumError::CannotCarry { .. })),
+            "{e}"
+        );
+    }
+}

@@ -1,0 +1,243 @@
+//! Exact integrals of the hull below a plane water surface (physics.md §2).
+//!
+//! Each triangle is moved to the earth frame and clipped exactly at Z = 0 (vertices on the
+//! plane, fully wet and fully dry triangles included). The submerged volume and its moments,
+//! and the waterplane's area and moments, all follow from surface integrals over the wetted
+//! triangles alone, by the divergence theorem with fields that vanish on (or are divergence
+//! free across) the plane Z = 0:
+//!
+//! * V = ∫ Z n_Z dS, ∫X dV = ∫ X Z n_Z dS, ∫Y dV = ∫ Y Z n_Z dS, ∫Z dV = ∫ ½Z² n_Z dS;
+//! * A_W = −∫ n_Z dS, ∫_W X dA = −∫ X n_Z dS, and so on for the second moments.
+//!
+//! The integrands are polynomials of degree ≤ 2 on flat triangles, integrated in closed
+//! form, so the results are exact for the mesh. This equals the pressure integration
+//! F = −∫ p n dS of textbook [7.27] with p = −ρ g Z. Coordinates are taken relative to the
+//! reference point, never the far origin, and summed in f64.
+
+use super::pose::FloatingPosition;
+use crate::geometry::Mesh;
+use nalgebra::{Point3, Vector3};
+
+/// A mesh prepared for repeated clipping: a flat triangle soup, relative to a reference point.
+#[derive(Debug, Clone)]
+pub struct PreparedHull {
+    /// Corner coordinates relative to `reference`, 9 per triangle.
+    corners: Vec<[f64; 9]>,
+    pub reference: Point3<f64>,
+}
+
+/// Integrals of the wetted hull in the earth frame of one floating position. Earth X, Y are
+/// measured from the point of the surface above the reference point.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WettedIntegrals {
+    pub volume_m3: f64,
+    /// ∫X dV, ∫Y dV, ∫Z dV.
+    pub volume_moment: [f64; 3],
+    pub waterplane_area_m2: f64,
+    /// ∫X dA, ∫Y dA over the waterplane.
+    pub waterplane_moment: [f64; 2],
+    /// ∫X² dA, ∫Y² dA, ∫XY dA over the waterplane.
+    pub waterplane_second: [f64; 3],
+    pub wetted_surface_m2: f64,
+    /// Extents of the waterline: min X, max X, min Y, max Y (NaN when there is none).
+    pub waterline_extent: [f64; 4],
+}
+
+impl WettedIntegrals {
+    /// Centre of buoyancy in the earth frame.
+    pub fn centroid(&self) -> Point3<f64> {
+        let v = self.volume_m3;
+        Point3::new(
+            self.volume_moment[0] / v,
+            self.volume_moment[1] / v,
+            self.volume_moment[2] / v,
+        )
+    }
+
+    /// Centre of flotation (earth X, Y).
+    pub fn flotation(&self) -> [f64; 2] {
+        let a = self.waterplane_area_m2;
+        [self.waterplane_moment[0] / a, self.waterplane_moment[1] / a]
+    }
+
+    /// Second moment of the waterplane about the earth-longitudinal axis through F (m⁴).
+    pub fn transverse_inertia_m4(&self) -> f64 {
+        let f = self.flotation();
+        self.waterplane_second[1] - self.waterplane_area_m2 * f[1] * f[1]
+    }
+
+    /// Second moment of the waterplane about the earth-transverse axis through F (m⁴).
+    pub fn longitudinal_inertia_m4(&self) -> f64 {
+        let f = self.flotation();
+        self.waterplane_second[0] - self.waterplane_area_m2 * f[0] * f[0]
+    }
+}
+
+impl PreparedHull {
+    pub fn new(mesh: &Mesh, reference: Point3<f64>) -> Self {
+        let corners = (0..mesh.triangles.len())
+            .map(|i| {
+                let [a, b, c] = mesh.corners(i);
+                let (a, b, c) = (a - reference, b - reference, c - reference);
+                [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
+            })
+            .collect();
+        Self { corners, reference }
+    }
+
+    pub(crate) fn corners_slice(&self) -> &[[f64; 9]] {
+        &self.corners
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.corners.len()
+    }
+
+    /// Exact integrals of the part of the hull below the still-water plane.
+    pub fn integrate(&self, pos: &FloatingPosition) -> WettedIntegrals {
+        let r = pos.rotation();
+        let d = pos.depth_m;
+        let m = [
+            r[(0, 0)],
+            r[(0, 1)],
+            r[(0, 2)],
+            r[(1, 0)],
+            r[(1, 1)],
+            r[(1, 2)],
+            r[(2, 0)],
+            r[(2, 1)],
+            r[(2, 2)],
+        ];
+        let mut acc = Accumulator::default();
+        for c in &self.corners {
+            let mut p = [[0.0f64; 3]; 3];
+            for (k, q) in p.iter_mut().enumerate() {
+                let (x, y, z) = (c[3 * k], c[3 * k + 1], c[3 * k + 2]);
+                q[0] = m[0] * x + m[1] * y + m[2] * z;
+                q[1] = m[3] * x + m[4] * y + m[5] * z;
+                q[2] = m[6] * x + m[7] * y + m[8] * z - d;
+            }
+            let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
+            match wet.iter().filter(|w| **w).count() {
+                0 => {
+                    for q in &p {
+                        if q[2] == 0.0 {
+                            acc.waterline_point(q);
+                        }
+                    }
+                }
+                3 => acc.add(&p[0], &p[1], &p[2]),
+                _ => {
+                    let mut poly = [[0.0f64; 3]; 4];
+                    let mut n = 0;
+                    for k in 0..3 {
+                        let a = &p[k];
+                        let b = &p[(k + 1) % 3];
+                        let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
+                        if wa {
+                            poly[n] = *a;
+                            n += 1;
+                        }
+                        if wa != wb {
+                            let t = a[2] / (a[2] - b[2]);
+                            let q = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.0];
+                            acc.waterline_point(&q);
+                            poly[n] = q;
+                            n += 1;
+                        }
+                    }
+                    acc.add(&poly[0], &poly[1], &poly[2]);
+                    if n == 4 {
+                        acc.add(&poly[0], &poly[2], &poly[3]);
+                    }
+                }
+            }
+        }
+        acc.finish()
+    }
+}
+
+/// Running sums; every term is accumulated as 2·N_Z × (polynomial average) and scaled once.
+#[derive(Default)]
+struct Accumulator {
+    vol: f64,
+    mx: f64,
+    my: f64,
+    mz: f64,
+    aw: f64,
+    ax: f64,
+    ay: f64,
+    axx: f64,
+    ayy: f64,
+    axy: f64,
+    wetted: f64,
+    ext: Option<[f64; 4]>,
+}
+
+impl Accumulator {
+    #[inline]
+    fn add(&mut self, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let nx = u[1] * v[2] - u[2] * v[1];
+        let ny = u[2] * v[0] - u[0] * v[2];
+        let nz = u[0] * v[1] - u[1] * v[0];
+        self.wetted += (nx * nx + ny * ny + nz * nz).sqrt();
+        let sx = a[0] + b[0] + c[0];
+        let sy = a[1] + b[1] + c[1];
+        let sz = a[2] + b[2] + c[2];
+        // ∫ uv dA = A/12 (Σ uᵢvᵢ + Σu Σv) for linear u, v on a triangle.
+        let xz = a[0] * a[2] + b[0] * b[2] + c[0] * c[2] + sx * sz;
+        let yz = a[1] * a[2] + b[1] * b[2] + c[1] * c[2] + sy * sz;
+        let zz = a[2] * a[2] + b[2] * b[2] + c[2] * c[2] + sz * sz;
+        let xx = a[0] * a[0] + b[0] * b[0] + c[0] * c[0] + sx * sx;
+        let yy = a[1] * a[1] + b[1] * b[1] + c[1] * c[1] + sy * sy;
+        let xy = a[0] * a[1] + b[0] * b[1] + c[0] * c[1] + sx * sy;
+        self.vol += nz * sz;
+        self.mx += nz * xz;
+        self.my += nz * yz;
+        self.mz += nz * zz;
+        self.aw += nz;
+        self.ax += nz * sx;
+        self.ay += nz * sy;
+        self.axx += nz * xx;
+        self.ayy += nz * yy;
+        self.axy += nz * xy;
+    }
+
+    #[inline]
+    fn waterline_point(&mut self, q: &[f64; 3]) {
+        let e = self.ext.get_or_insert([q[0], q[0], q[1], q[1]]);
+        e[0] = e[0].min(q[0]);
+        e[1] = e[1].max(q[0]);
+        e[2] = e[2].min(q[1]);
+        e[3] = e[3].max(q[1]);
+    }
+
+    fn finish(self) -> WettedIntegrals {
+        // Area vector = n/2; averages: Σ/3 for linear, (…)/12 for quadratic terms.
+        WettedIntegrals {
+            volume_m3: self.vol / 6.0,
+            volume_moment: [self.mx / 24.0, self.my / 24.0, self.mz / 48.0],
+            waterplane_area_m2: -self.aw / 2.0,
+            waterplane_moment: [-self.ax / 6.0, -self.ay / 6.0],
+            waterplane_second: [-self.axx / 24.0, -self.ayy / 24.0, -self.axy / 24.0],
+            wetted_surface_m2: self.wetted / 2.0,
+            waterline_extent: self.ext.unwrap_or([f64::NAN; 4]),
+        }
+    }
+}
+
+/// Earth-frame position of a body point for a floating position about `reference`.
+pub fn body_to_earth(
+    pos: &FloatingPosition,
+    reference: &Point3<f64>,
+    p: &Point3<f64>,
+) -> Point3<f64> {
+    pos.placement(*reference).to_earth(p)
+}
+
+/// Unit earth axis `k` in the body frame for a floating position.
+pub fn earth_axis(pos: &FloatingPosition, k: usize) -> Vector3<f64> {
+    pos.rotation().row(k).transpose()
+}
