@@ -6,6 +6,7 @@ pub mod gz;
 pub mod integrals;
 pub mod model;
 pub mod pose;
+pub mod table;
 #[cfg(test)]
 pub(crate) mod testing;
 pub mod upright;

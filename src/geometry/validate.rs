@@ -1,0 +1,430 @@
+//! Mesh checks before any hydrostatics (physics.md §2): closed, edge-manifold,
+//! consistently and outwardly oriented, positive volume, no degenerate triangles,
+//! and a size that matches the ship's particulars (millimetres given as metres).
+
+use std::collections::HashMap;
+use std::fmt;
+
+use serde::{Serialize, Serializer};
+
+use super::error::{MeshDefect, Xyz};
+use super::mesh::{Bounds, Mesh};
+
+/// Relative area below which a triangle counts as degenerate: area < 1e-12·(bbox diagonal)².
+const DEGENERATE_REL_AREA: f64 = 1e-12;
+/// A bounding box larger than this factor times the expected particular (or smaller than
+/// its inverse) is taken as a unit mistake (mm ↔ m is a factor 1000).
+const SCALE_FACTOR_LIMIT: f64 = 50.0;
+/// Without particulars, a hull longer than this is taken as millimetres given as metres.
+const MAX_PLAUSIBLE_SIZE_M: f64 = 2000.0;
+/// Without particulars, a hull whose largest extent is below this is taken as too small.
+const MIN_PLAUSIBLE_SIZE_M: f64 = 0.002;
+
+/// Particulars from the ship file, used only for the unit-mistake check.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ValidationHints {
+    pub expected_length_m: Option<f64>,
+    pub expected_breadth_m: Option<f64>,
+    pub expected_depth_m: Option<f64>,
+}
+
+/// One edge used for a message: end-point indices and coordinates, and the triangles using it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EdgeSample {
+    pub vertex_indices: [u32; 2],
+    pub a: Xyz,
+    pub b: Xyz,
+    pub triangles: Vec<usize>,
+}
+
+/// Everything the checks found; [`inspect`] always produces one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MeshReport {
+    pub vertices: usize,
+    pub triangles: usize,
+    pub edges: usize,
+    pub open_edges: usize,
+    pub non_manifold_edges: usize,
+    pub inconsistent_edges: usize,
+    /// Indices of triangles with near-zero area or a repeated vertex index.
+    pub degenerate_triangles: Vec<usize>,
+    /// Triangles referring to a vertex that does not exist.
+    pub bad_index_triangles: Vec<usize>,
+    /// Vertices with a NaN or infinite coordinate.
+    pub non_finite_vertices: Vec<usize>,
+    pub volume_m3: f64,
+    pub surface_area_m2: f64,
+    #[serde(serialize_with = "serialize_bounds")]
+    pub bounds: Bounds,
+    pub size_warning: Option<String>,
+    pub sample_open_edge: Option<EdgeSample>,
+    pub sample_non_manifold_edge: Option<EdgeSample>,
+    pub sample_inconsistent_edge: Option<EdgeSample>,
+    /// Euler characteristic V − E + F (2 for one closed shell of genus 0).
+    pub euler_characteristic: i64,
+}
+
+fn serialize_bounds<S: Serializer>(b: &Bounds, s: S) -> Result<S::Ok, S::Error> {
+    #[derive(Serialize)]
+    struct B {
+        min: [f64; 3],
+        max: [f64; 3],
+        size: [f64; 3],
+    }
+    let size = b.size();
+    B {
+        min: [b.min.x, b.min.y, b.min.z],
+        max: [b.max.x, b.max.y, b.max.z],
+        size: [size.x, size.y, size.z],
+    }
+    .serialize(s)
+}
+
+#[derive(Default)]
+struct EdgeUse {
+    /// Triangles traversing the edge from the lower to the higher vertex index.
+    forward: Vec<usize>,
+    /// Triangles traversing it from the higher to the lower index.
+    backward: Vec<usize>,
+}
+
+impl EdgeUse {
+    fn count(&self) -> usize {
+        self.forward.len() + self.backward.len()
+    }
+    fn all(&self) -> Vec<usize> {
+        self.forward.iter().chain(&self.backward).copied().collect()
+    }
+}
+
+/// Runs every check and reports the findings; never fails.
+pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
+    let nv = mesh.vertices.len();
+    let bounds = mesh.bounds().unwrap_or(Bounds {
+        min: nalgebra::Point3::origin(),
+        max: nalgebra::Point3::origin(),
+    });
+    let non_finite_vertices: Vec<usize> = (0..nv)
+        .filter(|&i| !mesh.vertices[i].coords.iter().all(|c| c.is_finite()))
+        .collect();
+    let bad_index_triangles: Vec<usize> = (0..mesh.triangles.len())
+        .filter(|&t| mesh.triangles[t].iter().any(|&i| i as usize >= nv))
+        .collect();
+    let diag2 = bounds.size().norm_squared();
+    let min_area = DEGENERATE_REL_AREA * diag2;
+
+    let mut degenerate_triangles = Vec::new();
+    let mut edges: HashMap<(u32, u32), EdgeUse> = HashMap::with_capacity(mesh.triangles.len() * 2);
+    let mut volume6 = 0.0;
+    let mut area = 0.0;
+    let o = nalgebra::center(&bounds.min, &bounds.max);
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        if tri.iter().any(|&i| i as usize >= nv) {
+            continue;
+        }
+        let [a, b, c] = mesh.corners(t);
+        let cross = (b - a).cross(&(c - a));
+        let tri_area = 0.5 * cross.norm();
+        area += tri_area;
+        volume6 += (a - o).dot(&(b - o).cross(&(c - o)));
+        let repeated = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
+        if repeated || !(tri_area >= min_area) {
+            degenerate_triangles.push(t);
+        }
+        for k in 0..3 {
+            let (u, v) = (tri[k], tri[(k + 1) % 3]);
+            if u == v {
+                continue;
+            }
+            let e = edges.entry((u.min(v), u.max(v))).or_default();
+            if u < v {
+                e.forward.push(t);
+            } else {
+                e.backward.push(t);
+            }
+        }
+    }
+
+    let sample = |key: &(u32, u32), e: &EdgeUse| EdgeSample {
+        vertex_indices: [key.0, key.1],
+        a: mesh.vertices[key.0 as usize].into(),
+        b: mesh.vertices[key.1 as usize].into(),
+        triangles: e.all(),
+    };
+    // Edges sorted by key so that the sample edge is reproducible.
+    let mut keys: Vec<&(u32, u32)> = edges.keys().collect();
+    keys.sort_unstable();
+    let (mut open, mut nonman, mut incons) = (0, 0, 0);
+    let (mut s_open, mut s_nonman, mut s_incons) = (None, None, None);
+    for key in keys {
+        let e = &edges[key];
+        match e.count() {
+            1 => {
+                open += 1;
+                s_open.get_or_insert_with(|| sample(key, e));
+            }
+            2 if e.forward.len() != 1 => {
+                incons += 1;
+                s_incons.get_or_insert_with(|| sample(key, e));
+            }
+            2 => {}
+            _ => {
+                nonman += 1;
+                s_nonman.get_or_insert_with(|| sample(key, e));
+            }
+        }
+    }
+
+    let size_warning = if mesh.triangles.is_empty() {
+        None
+    } else {
+        size_check(&bounds, hints)
+    };
+    MeshReport {
+        vertices: nv,
+        triangles: mesh.triangles.len(),
+        edges: edges.len(),
+        open_edges: open,
+        non_manifold_edges: nonman,
+        inconsistent_edges: incons,
+        degenerate_triangles,
+        bad_index_triangles,
+        non_finite_vertices,
+        volume_m3: volume6 / 6.0,
+        surface_area_m2: area,
+        bounds,
+        size_warning,
+        sample_open_edge: s_open,
+        sample_non_manifold_edge: s_nonman,
+        sample_inconsistent_edge: s_incons,
+        euler_characteristic: nv as i64 - edges.len() as i64 + mesh.triangles.len() as i64,
+    }
+}
+
+/// The unit-mistake check: a bounding box ≳50× the particulars (millimetres read as metres)
+/// or ≲1/50 of them (metres scaled as millimetres); without particulars, > 2000 m or < 2 mm.
+fn size_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
+    let size = bounds.size();
+    let checks = [
+        ("length (x extent)", size.x, hints.expected_length_m),
+        ("breadth (y extent)", size.y, hints.expected_breadth_m),
+        ("depth (z extent)", size.z, hints.expected_depth_m),
+    ];
+    let mut any_hint = false;
+    for (name, got, expected) in checks {
+        let Some(exp) = expected.filter(|e| e.is_finite() && *e > 0.0) else {
+            continue;
+        };
+        any_hint = true;
+        let ratio = got / exp;
+        if ratio > SCALE_FACTOR_LIMIT {
+            return Some(format!(
+                "mesh {name} is {got:.3} m but the ship's is {exp:.3} m ({ratio:.0}× larger): \
+                 the mesh looks like millimetres given as metres (scale it by 0.001)"
+            ));
+        }
+        if ratio < 1.0 / SCALE_FACTOR_LIMIT {
+            return Some(format!(
+                "mesh {name} is {got:.6} m but the ship's is {exp:.3} m ({:.0}× smaller): \
+                 the mesh looks scaled down by 1000 (metres read as millimetres?)",
+                1.0 / ratio
+            ));
+        }
+    }
+    let largest = size.x.max(size.y).max(size.z);
+    if !any_hint && largest > MAX_PLAUSIBLE_SIZE_M {
+        return Some(format!(
+            "the mesh is {largest:.1} m across, more than {MAX_PLAUSIBLE_SIZE_M} m: it looks like \
+             millimetres given as metres (scale it by 0.001)"
+        ));
+    }
+    if !any_hint && largest < MIN_PLAUSIBLE_SIZE_M {
+        return Some(format!(
+            "the mesh is only {largest:.3e} m across: it looks scaled down by 1000"
+        ));
+    }
+    None
+}
+
+/// Checks `mesh` and returns its report, or the first defect in this order: empty, bad index,
+/// non-finite vertex, degenerate triangles, open edges, non-manifold edges, inconsistent
+/// orientation, non-positive volume (inward normals), wrong scale.
+pub fn validate(mesh: &Mesh, hints: &ValidationHints) -> Result<MeshReport, MeshDefect> {
+    let r = inspect(mesh, hints);
+    if r.triangles == 0 {
+        return Err(MeshDefect::Empty);
+    }
+    if let Some(&t) = r.bad_index_triangles.first() {
+        let index = *mesh.triangles[t]
+            .iter()
+            .find(|&&i| i as usize >= r.vertices)
+            .expect("bad triangle has a bad index");
+        return Err(MeshDefect::IndexOutOfRange {
+            triangle: t,
+            index,
+            vertices: r.vertices,
+        });
+    }
+    if let Some(&v) = r.non_finite_vertices.first() {
+        let p = mesh.vertices[v];
+        return Err(MeshDefect::NonFiniteVertex {
+            vertex: v,
+            coords: [p.x, p.y, p.z],
+        });
+    }
+    if let Some(&t) = r.degenerate_triangles.first() {
+        let [a, b, c] = mesh.corners(t);
+        return Err(MeshDefect::DegenerateTriangles {
+            count: r.degenerate_triangles.len(),
+            triangle: t,
+            a: a.into(),
+            b: b.into(),
+            c: c.into(),
+            area_m2: mesh.area_vector(t).norm(),
+        });
+    }
+    if let Some(e) = &r.sample_open_edge {
+        return Err(MeshDefect::OpenEdges {
+            count: r.open_edges,
+            triangle: e.triangles[0],
+            a: e.a,
+            b: e.b,
+        });
+    }
+    if let Some(e) = &r.sample_non_manifold_edge {
+        return Err(MeshDefect::NonManifoldEdges {
+            count: r.non_manifold_edges,
+            a: e.a,
+            b: e.b,
+            uses: e.triangles.len(),
+        });
+    }
+    if let Some(e) = &r.sample_inconsistent_edge {
+        return Err(MeshDefect::InconsistentOrientation {
+            count: r.inconsistent_edges,
+            a: e.a,
+            b: e.b,
+            triangles: [e.triangles[0], e.triangles[1]],
+        });
+    }
+    let diag = r.bounds.size().norm();
+    if r.volume_m3 < 0.0 && r.volume_m3.abs() > 1e-12 * diag.powi(3) {
+        return Err(MeshDefect::InwardNormals {
+            volume_m3: r.volume_m3,
+        });
+    }
+    if r.volume_m3 <= 1e-12 * diag.powi(3) {
+        return Err(MeshDefect::ZeroVolume {
+            volume_m3: r.volume_m3,
+        });
+    }
+    if let Some(message) = &r.size_warning {
+        return Err(MeshDefect::WrongScale {
+            message: message.clone(),
+        });
+    }
+    Ok(r)
+}
+
+impl fmt::Display for MeshReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = self.bounds.size();
+        writeln!(f, "Hull mesh check")?;
+        writeln!(
+            f,
+            "  vertices {}, triangles {}, edges {}, Euler characteristic {}",
+            self.vertices, self.triangles, self.edges, self.euler_characteristic
+        )?;
+        writeln!(
+            f,
+            "  bounds x {:.3} … {:.3} m, y {:.3} … {:.3} m, z {:.3} … {:.3} m (size {:.3} × {:.3} × {:.3} m)",
+            self.bounds.min.x, self.bounds.max.x, self.bounds.min.y, self.bounds.max.y,
+            self.bounds.min.z, self.bounds.max.z, s.x, s.y, s.z
+        )?;
+        writeln!(
+            f,
+            "  enclosed volume {:.4} m³, surface area {:.4} m²",
+            self.volume_m3, self.surface_area_m2
+        )?;
+        let mut ok = true;
+        let mut line = |f: &mut fmt::Formatter<'_>, text: String| {
+            ok = false;
+            writeln!(f, "  DEFECT: {text}")
+        };
+        if !self.bad_index_triangles.is_empty() {
+            line(
+                f,
+                format!(
+                    "{} triangle(s) with a vertex index out of range (first: triangle {})",
+                    self.bad_index_triangles.len(),
+                    self.bad_index_triangles[0]
+                ),
+            )?;
+        }
+        if !self.non_finite_vertices.is_empty() {
+            line(
+                f,
+                format!(
+                    "{} vertex/vertices with NaN or infinite coordinates (first: vertex {})",
+                    self.non_finite_vertices.len(),
+                    self.non_finite_vertices[0]
+                ),
+            )?;
+        }
+        if !self.degenerate_triangles.is_empty() {
+            line(
+                f,
+                format!(
+                    "{} degenerate triangle(s) (first: triangle {})",
+                    self.degenerate_triangles.len(),
+                    self.degenerate_triangles[0]
+                ),
+            )?;
+        }
+        let edge_text = |e: &Option<EdgeSample>| {
+            e.as_ref().map_or(String::new(), |e| {
+                format!("; e.g. {} – {} (triangles {:?})", e.a, e.b, e.triangles)
+            })
+        };
+        if self.open_edges > 0 {
+            line(
+                f,
+                format!(
+                    "{} open edge(s){}",
+                    self.open_edges,
+                    edge_text(&self.sample_open_edge)
+                ),
+            )?;
+        }
+        if self.non_manifold_edges > 0 {
+            line(
+                f,
+                format!(
+                    "{} non-manifold edge(s){}",
+                    self.non_manifold_edges,
+                    edge_text(&self.sample_non_manifold_edge)
+                ),
+            )?;
+        }
+        if self.inconsistent_edges > 0 {
+            line(
+                f,
+                format!(
+                    "{} inconsistently oriented edge(s){}",
+                    self.inconsistent_edges,
+                    edge_text(&self.sample_inconsistent_edge)
+                ),
+            )?;
+        }
+        if self.triangles > 0 && self.volume_m3 < 0.0 {
+            line(f, "negative volume: the normals point inward".to_string())?;
+        }
+        if let Some(w) = &self.size_warning {
+            line(f, w.clone())?;
+        }
+        if ok && self.triangles > 0 {
+            writeln!(f, "  closed, manifold, outward-oriented: OK")?;
+        }
+        Ok(())
+    }
+}
