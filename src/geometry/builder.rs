@@ -1,10 +1,9 @@
 //! Incremental mesh construction with exact vertex welding, and the port-to-starboard
 //! mirroring used by every symmetric hull (offsets tables, Wigley hull).
 
-use std::collections::HashMap;
-
 use nalgebra::{Point3, Vector3};
 
+use super::fasthash::{fast_map, FastMap};
 use super::mesh::Mesh;
 
 /// Bit pattern of a point, with −0.0 taken as +0.0, for exact welding.
@@ -14,11 +13,11 @@ fn key(p: &Point3<f64>) -> [u64; 3] {
 }
 
 /// Builds a mesh, sharing vertices whose coordinates are bitwise equal.
-#[derive(Debug, Default)]
+#[derive(Default)]
 pub struct MeshBuilder {
     vertices: Vec<Point3<f64>>,
     triangles: Vec<[u32; 3]>,
-    index: HashMap<[u64; 3], u32>,
+    index: FastMap<[u64; 3], u32>,
 }
 
 impl MeshBuilder {
@@ -26,7 +25,7 @@ impl MeshBuilder {
         Self {
             vertices: Vec::with_capacity(vertices),
             triangles: Vec::with_capacity(triangles),
-            index: HashMap::with_capacity(vertices),
+            index: fast_map(vertices),
         }
     }
 

@@ -56,7 +56,10 @@ pub enum GeometryError {
     #[error("hull sections: {message}")]
     Sections { message: String },
     #[error("{}: {defect}", path.display())]
-    MeshInFile { path: PathBuf, defect: MeshDefect },
+    MeshInFile {
+        path: PathBuf,
+        defect: Box<MeshDefect>,
+    },
     #[error(transparent)]
     Mesh(#[from] MeshDefect),
 }

@@ -2,13 +2,18 @@
 //! (STL, offsets tables) and its validation.
 
 pub mod builder;
+mod earcut;
 pub mod error;
+mod fasthash;
 pub mod mesh;
+pub mod offsets;
+mod offsets_parse;
 pub mod primitives;
 pub mod stl;
 pub mod validate;
 
 pub use error::{GeometryError, MeshDefect, Xyz};
 pub use mesh::Mesh;
-pub use stl::{parse_stl_bytes, read_stl, write_stl_ascii};
+pub use offsets::{hull_from_stations, read_offsets, OffsetsHull, OffsetsOptions, Station};
+pub use stl::{parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
 pub use validate::{inspect, validate, MeshReport, ValidationHints};

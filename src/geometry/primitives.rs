@@ -228,6 +228,7 @@ mod tests {
             assert_eq!(r.euler_characteristic, 2);
             errs.push((exact - r.volume_m3) / exact);
         }
+        eprintln!("wigley relative volume errors {errs:?}");
         for w in errs.windows(2) {
             let ratio = w[0] / w[1];
             assert!((3.5..4.5).contains(&ratio), "errors {errs:?}");

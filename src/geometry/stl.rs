@@ -385,6 +385,25 @@ mod tests {
     }
 
     #[test]
+    fn degenerate_facet_is_named_by_its_index() {
+        let mut m = box_mesh(10.0, 4.0, 2.0, 2, 2, 2);
+        let t = m.triangles[5];
+        m.triangles[5] = [t[0], t[1], t[1]];
+        let mut buf = Vec::new();
+        write_stl_ascii(&m, "bad", &mut buf).unwrap();
+        let back = parse_stl_bytes(&buf, p()).unwrap();
+        assert_eq!(back.triangles.len(), m.triangles.len());
+        match validate(&back, &ValidationHints::default()) {
+            Err(crate::geometry::MeshDefect::DegenerateTriangles {
+                count: 1,
+                triangle: 5,
+                ..
+            }) => {}
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
     fn gz_file_is_read_transparently() {
         let m = box_mesh(10.0, 4.0, 2.0, 2, 2, 2);
         let dir = std::env::temp_dir().join(format!("intact-stl-{}", std::process::id()));
@@ -416,12 +435,78 @@ mod tests {
             let t0 = std::time::Instant::now();
             let m = read_stl(path).unwrap();
             let read_s = t0.elapsed().as_secs_f64();
+            let raw = std::fs::read(path).unwrap();
+            let t2 = std::time::Instant::now();
+            let mut text = Vec::new();
+            if path.extension().is_some_and(|e| e == "gz") {
+                flate2::read::MultiGzDecoder::new(raw.as_slice())
+                    .read_to_end(&mut text)
+                    .unwrap();
+            } else {
+                text = raw;
+            }
+            let gunzip_s = t2.elapsed().as_secs_f64();
+            let t3 = std::time::Instant::now();
+            assert_eq!(parse_stl_bytes(&text, path).unwrap(), m);
+            let parse_s = t3.elapsed().as_secs_f64();
+            eprintln!("gunzip {gunzip_s:.3} s, parse {parse_s:.3} s");
+            let t1 = std::time::Instant::now();
             let report = crate::geometry::validate::inspect(&m, &ValidationHints::default());
-            eprintln!("{}: read in {read_s:.3} s\n{report}", path.display());
+            let check_s = t1.elapsed().as_secs_f64();
+            eprintln!(
+                "{}: read in {read_s:.3} s, checked in {check_s:.3} s\n{report}",
+                path.display()
+            );
             eprintln!(
                 "validate: {:?}",
                 validate(&m, &ValidationHints::default()).err()
             );
         }
+    }
+
+    fn ship_file(rel: &str) -> std::path::PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
+    }
+
+    /// Regenerates the sample hulls: `cargo test --lib write_sample_ship_files -- --ignored`.
+    #[test]
+    #[ignore]
+    fn write_sample_ship_files() {
+        let boxm = box_mesh(100.0, 20.0, 10.0, 20, 4, 4);
+        let mut f = std::io::BufWriter::new(
+            std::fs::File::create(ship_file("ships/box-barge/box.stl")).unwrap(),
+        );
+        write_stl_ascii(&boxm, "box-barge 100 x 20 x 10 m", &mut f).unwrap();
+        drop(f);
+        let w = wigley(100.0, 10.0, 6.25, 10.0, 40, 10);
+        let mut f = std::io::BufWriter::new(
+            std::fs::File::create(ship_file("ships/wigley/wigley.stl")).unwrap(),
+        );
+        write_stl_binary(
+            &w,
+            "wigley L 100 B 10 T 6.25 D 10 m, nx 40 nz 10 (intact primitives::wigley)",
+            &mut f,
+        )
+        .unwrap();
+    }
+
+    #[test]
+    fn sample_ship_files_are_valid_with_known_volumes() {
+        let hints = |l, b, d| ValidationHints {
+            expected_length_m: Some(l),
+            expected_breadth_m: Some(b),
+            expected_depth_m: Some(d),
+        };
+        let m = read_stl(&ship_file("ships/box-barge/box.stl")).unwrap();
+        let r = validate(&m, &hints(100.0, 20.0, 10.0)).unwrap();
+        assert!((r.volume_m3 - 20_000.0).abs() < 1e-12 * 20_000.0);
+        let m = read_stl(&ship_file("ships/wigley/wigley.stl")).unwrap();
+        let r = validate(&m, &hints(100.0, 10.0, 10.0)).unwrap();
+        let exact = 4.0 / 9.0 * 100.0 * 10.0 * 6.25 + 2.0 / 3.0 * 100.0 * 10.0 * 3.75;
+        assert!(
+            ((r.volume_m3 - exact) / exact).abs() < 2e-3,
+            "{}",
+            r.volume_m3
+        );
     }
 }

@@ -2,12 +2,12 @@
 //! consistently and outwardly oriented, positive volume, no degenerate triangles,
 //! and a size that matches the ship's particulars (millimetres given as metres).
 
-use std::collections::HashMap;
 use std::fmt;
 
 use serde::{Serialize, Serializer};
 
 use super::error::{MeshDefect, Xyz};
+use super::fasthash::{fast_map, FastMap};
 use super::mesh::{Bounds, Mesh};
 
 /// Relative area below which a triangle counts as degenerate: area < 1e-12·(bbox diagonal)².
@@ -34,6 +34,9 @@ pub struct EdgeSample {
     pub vertex_indices: [u32; 2],
     pub a: Xyz,
     pub b: Xyz,
+    /// How many triangles use the edge.
+    pub uses: usize,
+    /// The first (up to two) of them.
     pub triangles: Vec<usize>,
 }
 
@@ -80,20 +83,37 @@ fn serialize_bounds<S: Serializer>(b: &Bounds, s: S) -> Result<S::Ok, S::Error> 
     .serialize(s)
 }
 
-#[derive(Default)]
+/// Uses of one undirected edge (no allocation per edge: the hot path for 10⁵ triangles).
+#[derive(Default, Clone, Copy)]
 struct EdgeUse {
     /// Triangles traversing the edge from the lower to the higher vertex index.
-    forward: Vec<usize>,
+    forward: u32,
     /// Triangles traversing it from the higher to the lower index.
-    backward: Vec<usize>,
+    backward: u32,
+    /// The first two triangles using it (for messages).
+    first: [u32; 2],
 }
 
 impl EdgeUse {
     fn count(&self) -> usize {
-        self.forward.len() + self.backward.len()
+        (self.forward + self.backward) as usize
     }
-    fn all(&self) -> Vec<usize> {
-        self.forward.iter().chain(&self.backward).copied().collect()
+    fn add(&mut self, t: usize, forward: bool) {
+        let n = self.count();
+        if n < 2 {
+            self.first[n] = t as u32;
+        }
+        if forward {
+            self.forward += 1;
+        } else {
+            self.backward += 1;
+        }
+    }
+    fn triangles(&self) -> Vec<usize> {
+        self.first[..self.count().min(2)]
+            .iter()
+            .map(|&t| t as usize)
+            .collect()
     }
 }
 
@@ -114,7 +134,7 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
     let min_area = DEGENERATE_REL_AREA * diag2;
 
     let mut degenerate_triangles = Vec::new();
-    let mut edges: HashMap<(u32, u32), EdgeUse> = HashMap::with_capacity(mesh.triangles.len() * 2);
+    let mut edges: FastMap<(u32, u32), EdgeUse> = fast_map(mesh.triangles.len() * 3 / 2 + 16);
     let mut volume6 = 0.0;
     let mut area = 0.0;
     let o = nalgebra::center(&bounds.min, &bounds.max);
@@ -128,7 +148,7 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
         area += tri_area;
         volume6 += (a - o).dot(&(b - o).cross(&(c - o)));
         let repeated = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
-        if repeated || !(tri_area >= min_area) {
+        if repeated || tri_area.is_nan() || tri_area < min_area {
             degenerate_triangles.push(t);
         }
         for k in 0..3 {
@@ -136,12 +156,7 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
             if u == v {
                 continue;
             }
-            let e = edges.entry((u.min(v), u.max(v))).or_default();
-            if u < v {
-                e.forward.push(t);
-            } else {
-                e.backward.push(t);
-            }
+            edges.entry((u.min(v), u.max(v))).or_default().add(t, u < v);
         }
     }
 
@@ -149,10 +164,15 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
         vertex_indices: [key.0, key.1],
         a: mesh.vertices[key.0 as usize].into(),
         b: mesh.vertices[key.1 as usize].into(),
-        triangles: e.all(),
+        uses: e.count(),
+        triangles: e.triangles(),
     };
     // Edges sorted by key so that the sample edge is reproducible.
-    let mut keys: Vec<&(u32, u32)> = edges.keys().collect();
+    let mut keys: Vec<&(u32, u32)> = edges
+        .iter()
+        .filter(|(_, e)| e.count() != 2 || e.forward != 1)
+        .map(|(k, _)| k)
+        .collect();
     keys.sort_unstable();
     let (mut open, mut nonman, mut incons) = (0, 0, 0);
     let (mut s_open, mut s_nonman, mut s_incons) = (None, None, None);
@@ -163,7 +183,7 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
                 open += 1;
                 s_open.get_or_insert_with(|| sample(key, e));
             }
-            2 if e.forward.len() != 1 => {
+            2 if e.forward != 1 => {
                 incons += 1;
                 s_incons.get_or_insert_with(|| sample(key, e));
             }
@@ -296,7 +316,7 @@ pub fn validate(mesh: &Mesh, hints: &ValidationHints) -> Result<MeshReport, Mesh
             count: r.non_manifold_edges,
             a: e.a,
             b: e.b,
-            uses: e.triangles.len(),
+            uses: e.uses,
         });
     }
     if let Some(e) = &r.sample_inconsistent_edge {
@@ -383,7 +403,10 @@ impl fmt::Display for MeshReport {
         }
         let edge_text = |e: &Option<EdgeSample>| {
             e.as_ref().map_or(String::new(), |e| {
-                format!("; e.g. {} – {} (triangles {:?})", e.a, e.b, e.triangles)
+                format!(
+                    "; e.g. {} – {} (used by {} triangle(s), first {:?})",
+                    e.a, e.b, e.uses, e.triangles
+                )
             })
         };
         if self.open_edges > 0 {
@@ -418,6 +441,8 @@ impl fmt::Display for MeshReport {
         }
         if self.triangles > 0 && self.volume_m3 < 0.0 {
             line(f, "negative volume: the normals point inward".to_string())?;
+        } else if self.triangles > 0 && self.volume_m3 == 0.0 {
+            line(f, "zero volume: the surface encloses nothing".to_string())?;
         }
         if let Some(w) = &self.size_warning {
             line(f, w.clone())?;
@@ -426,5 +451,141 @@ impl fmt::Display for MeshReport {
             writeln!(f, "  closed, manifold, outward-oriented: OK")?;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::primitives::box_mesh;
+
+    fn boxm() -> Mesh {
+        box_mesh(100.0, 20.0, 10.0, 10, 2, 2)
+    }
+    fn none() -> ValidationHints {
+        ValidationHints::default()
+    }
+
+    #[test]
+    fn removed_triangle_gives_open_edges_with_a_sample() {
+        let mut m = boxm();
+        let removed = m.triangles.remove(7);
+        let r = inspect(&m, &none());
+        assert_eq!(r.open_edges, 3);
+        let e = r.sample_open_edge.clone().unwrap();
+        assert!(removed.contains(&e.vertex_indices[0]) && removed.contains(&e.vertex_indices[1]));
+        match validate(&m, &none()) {
+            Err(d @ MeshDefect::OpenEdges { count: 3, .. }) => {
+                let msg = d.to_string();
+                assert!(
+                    msg.contains("3 open edge") && msg.contains(&e.a.to_string()),
+                    "{msg}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(r.to_string().contains("3 open edge"));
+    }
+
+    #[test]
+    fn one_flipped_triangle_is_inconsistent_orientation() {
+        let mut m = boxm();
+        m.triangles[5].swap(1, 2);
+        let r = inspect(&m, &none());
+        assert_eq!(r.inconsistent_edges, 3);
+        assert_eq!((r.open_edges, r.non_manifold_edges), (0, 0));
+        let err = validate(&m, &none()).unwrap_err();
+        match &err {
+            MeshDefect::InconsistentOrientation {
+                count: 3,
+                triangles,
+                ..
+            } => {
+                assert!(triangles.contains(&5))
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn all_flipped_is_inward_normals() {
+        let mut m = boxm();
+        for t in &mut m.triangles {
+            t.swap(1, 2);
+        }
+        let err = validate(&m, &none()).unwrap_err();
+        assert!(
+            matches!(err, MeshDefect::InwardNormals { volume_m3 } if (volume_m3 + 20_000.0).abs() < 1e-6)
+        );
+        assert!(err.to_string().contains("normals point inward"));
+    }
+
+    #[test]
+    fn millimetres_given_as_metres_are_refused() {
+        let m = boxm().scaled(1000.0);
+        let hints = ValidationHints {
+            expected_length_m: Some(100.0),
+            expected_breadth_m: Some(20.0),
+            expected_depth_m: None,
+        };
+        let err = validate(&m, &hints).unwrap_err();
+        assert!(err.to_string().contains("millimetres"), "{err}");
+        // No particulars: 100 km long is still implausible.
+        assert!(validate(&m, &none())
+            .unwrap_err()
+            .to_string()
+            .contains("millimetres"));
+        // The other way round: metres scaled by 0.001 twice.
+        let small = boxm().scaled(0.001);
+        let err = validate(&small, &hints).unwrap_err();
+        assert!(err.to_string().contains("scaled down by 1000"), "{err}");
+        // Right size with hints: fine.
+        validate(&boxm(), &hints).unwrap();
+    }
+
+    #[test]
+    fn degenerate_and_non_manifold_and_empty() {
+        assert_eq!(
+            validate(&Mesh::default(), &none()).unwrap_err(),
+            MeshDefect::Empty
+        );
+        let mut m = boxm();
+        let t = m.triangles[0];
+        m.triangles.push([t[0], t[0], t[1]]);
+        assert!(matches!(
+            validate(&m, &none()),
+            Err(MeshDefect::DegenerateTriangles { count: 1, triangle, .. }) if triangle == m.triangles.len() - 1
+        ));
+        // A duplicated triangle plus a flipped copy: its edges are used 4 times.
+        let mut m = boxm();
+        m.triangles.push(t);
+        m.triangles.push([t[0], t[2], t[1]]);
+        assert!(matches!(
+            validate(&m, &none()),
+            Err(MeshDefect::NonManifoldEdges {
+                count: 3,
+                uses: 4,
+                ..
+            })
+        ));
+        let mut m = boxm();
+        m.triangles[0][1] = 10_000;
+        assert!(matches!(
+            validate(&m, &none()),
+            Err(MeshDefect::IndexOutOfRange {
+                triangle: 0,
+                index: 10_000,
+                ..
+            })
+        ));
+    }
+
+    #[test]
+    fn report_serializes_to_json() {
+        let r = validate(&boxm(), &none()).unwrap();
+        let j = serde_json::to_value(&r).unwrap();
+        assert_eq!(j["bounds"]["size"][0], 100.0);
+        assert_eq!(j["open_edges"], 0);
+        assert!(r.to_string().contains("OK"));
     }
 }

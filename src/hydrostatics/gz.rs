@@ -69,8 +69,8 @@ pub struct GzResult {
 
 #[derive(Debug, Clone, Error, PartialEq)]
 pub enum GzError {
-    #[error("no heel angles requested")]
-    NoHeels,
+    #[error("a GZ curve needs at least two distinct heel angles")]
+    TooFewHeels,
     #[error("heel angles must lie in [-180°, 180°] and be finite (got {heel_deg})")]
     BadHeel { heel_deg: f64 },
     #[error("upright equilibrium: {0}")]
@@ -201,8 +201,8 @@ pub fn gz_curve(
     loading: &Loading,
     opts: &GzOptions,
 ) -> Result<GzResult, GzError> {
-    if opts.heels_deg.is_empty() {
-        return Err(GzError::NoHeels);
+    if opts.heels_deg.len() < 2 {
+        return Err(GzError::TooFewHeels);
     }
     if let Some(&h) = opts
         .heels_deg
@@ -214,6 +214,9 @@ pub fn gz_curve(
     let mut heels = opts.heels_deg.clone();
     heels.sort_by(|a, b| a.partial_cmp(b).unwrap());
     heels.dedup();
+    if heels.len() < 2 {
+        return Err(GzError::TooFewHeels);
+    }
     let up = upright_equilibrium(hull, loading).map_err(GzError::Upright)?;
     let target = Target {
         volume_m3: loading.displacement_t / loading.water_density_t_m3,
@@ -277,7 +280,7 @@ pub fn gz_curve(
         kg,
         loading.displacement_t,
     )
-    .map_err(|_| GzError::NoHeels)?;
+    .map_err(|_| GzError::TooFewHeels)?;
     curve.draft_m = points.iter().map(|p| p.draft_m).collect();
     curve.trim_m = points.iter().map(|p| p.trim_m).collect();
     curve.free_trim = opts.free_trim;
@@ -549,7 +552,7 @@ mod tests {
         let hull = HullModel::new(&simple_box(L, B, D), L, B, D);
         let mut l = box_loading(0.0);
         l.displacement_t = 1.01 * L * B * D;
-        let e = gz_curve(&hull, &l, &box_options(vec![0.0])).unwrap_err();
+        let e = gz_curve(&hull, &l, &box_options(vec![0.0, 10.0])).unwrap_err();
         assert!(
             matches!(e, GzError::Upright(EquilibriumError::CannotCarry { .. })),
             "{e}"

@@ -1,5 +1,6 @@
 //! Hydrostatics: exact integrals of the clipped hull, equilibrium, GZ curves.
 
+pub mod condition;
 pub mod curve;
 pub mod equilibrium;
 pub mod gz;

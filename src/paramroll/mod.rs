@@ -1,1 +1,16 @@
-//! (stage under construction)
+//! Parametric roll: SGISC Level 1 and Level 2 (sgisc.md §1–2), the Mathieu equation and its
+//! Ince–Strutt chart (§6), the averaging method (§2.5) and a time-domain onset map.
+//!
+//! The rule numbers are data (`rules/sgisc-parametric-roll.toml`, [`rules`]). Hull quantities
+//! come through the traits in [`level1`] ([`level1::WaterplaneSource`],
+//! [`level1::WaveStability`]), which the hydrostatics engine implements.
+
+pub mod averaging;
+pub mod grim;
+pub mod gzfit;
+pub mod level1;
+pub mod level2;
+pub mod mathieu;
+pub mod onset;
+pub mod rules;
+pub mod spectrum;

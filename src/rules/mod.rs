@@ -1,1 +1,26 @@
-//! (stage under construction)
+//! Rule sets as data and the criterion kinds that evaluate them (IS Code 2008 Part A 2.2,
+//! 2.3, 3.1; spec is-code-2008.md). Kinds are code (`kinds/`, `weather.rs`); numbers, angle
+//! limits and tables live in TOML rule files (`rules/*.toml`).
+
+pub mod angle;
+mod crossing;
+pub mod error;
+pub mod evaluate;
+pub mod input;
+pub mod kinds;
+pub mod result;
+pub mod ruleset;
+mod source;
+pub mod tables;
+pub mod weather;
+pub mod windage;
+
+pub use angle::{AngleContext, AngleExpr};
+pub use error::RuleError;
+pub use evaluate::assess;
+pub use input::AssessmentInput;
+pub use kinds::{CriterionKind, KINDS};
+pub use result::{ConditionAssessment, CriterionResult, Outcome, Verdict};
+pub use ruleset::{load_rule_set, parse_rule_set_str, Criterion, RuleSet};
+pub use weather::{WeatherDetails, WeatherEvaluation, WeatherRule};
+pub use windage::{LeverReference, WindageInput};

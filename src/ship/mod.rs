@@ -1,1 +1,52 @@
-//! (stage under construction)
+//! The ship file (TOML): schema, checked loading with precise errors, and the hull read
+//! through the geometry readers.
+//!
+//! Schema, all lengths in metres in the ship frame (x from AP, y to port, z from baseline);
+//! every table refuses keys it does not know:
+//!
+//! * `name` — text.
+//! * `[hull]` — `mesh = "hull.stl"` (STL, ASCII or binary, may be `.gz`) **or**
+//!   `offsets = "offsets.csv"` (sections table x, y, z); path relative to the ship file;
+//!   `units = "m" | "mm"` (required).
+//! * `[particulars]` — `lpp`, `breadth`, `depth`, `bilge_keel_area_m2` (Ak, both sides, IS Code
+//!   2.3.4), `sharp_bilge` (required); optional `bar_keel_area_m2` (0 if absent),
+//!   `bilge_keel_length_m`, `bilge_keel_breadth_m`, `service_speed_kn`, `roll_gyradius_m`.
+//! * `[[condition]]` (at least one, unique names) — `name`; `displacement` (t) **or** `draft`
+//!   (m at Lpp/2) with optional `trim` (m, T_fwd − T_aft, 0 if absent); `kg`, `lcg` (required);
+//!   `tcg` (0 if absent, + to port), `water_density` (1.025 t/m³ if absent, 0.9 … 1.1),
+//!   `free_surface_moment` (t·m, 0 if absent); `windage_area_m2` with
+//!   `windage_centroid_above_wl_m` (both or neither, never defaulted); optional `roll_period_s`,
+//!   `roll_damping_ratio`, `service_speed_kn`, `passenger_crowding_moment_tm`.
+//! * `[[opening]]` — `name`, `x`, `y`, `z`, `both_sides` (default true: the mirror point
+//!   (x, −y, z) is an opening too).
+//! * `[deck_edge] points = [[x, y, z], …]` — port deck-at-side line, x increasing, y ≥ 0;
+//!   starboard is its mirror image.
+//! * `[windage] profile = [[x, z], …]` — lateral windage polygon, closed implicitly; the area and
+//!   centroid above any waterline come from [`windage_above_waterline`].
+
+mod check;
+mod check_condition;
+mod check_features;
+pub mod condition;
+mod ctx;
+pub mod error;
+pub mod load;
+pub mod opening;
+pub mod parse;
+pub mod particulars;
+mod raw;
+pub mod span;
+pub mod windage;
+
+pub use condition::{Condition, Loading};
+pub use error::ShipError;
+pub use load::{load_ship, read_hull, Hull, RawHull, Ship};
+pub use opening::{deck_edge_both_sides, Opening};
+pub use parse::{parse_ship_str, HullSource, HullSpec, LengthUnit, ShipFile};
+pub use particulars::Particulars;
+pub use windage::{condition_windage, windage_above_waterline, Windage};
+
+#[cfg(test)]
+mod tests_load;
+#[cfg(test)]
+mod tests_parse;

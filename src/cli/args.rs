@@ -1,0 +1,71 @@
+//! Command-line argument types. Checked into a [`super::config::Command`] in one place.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Debug, Parser)]
+#[command(name = "intact", version, about = "Ship intact-stability assessment", long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: CommandArgs,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum CommandArgs {
+    /// Hydrostatic particulars of a condition, a draft, or a table over drafts.
+    Hydrostatics {
+        ship: PathBuf,
+        #[arg(long, conflicts_with_all = ["draft", "drafts"])]
+        condition: Option<String>,
+        /// Draft at Lpp/2, m.
+        #[arg(long, conflicts_with = "drafts")]
+        draft: Option<f64>,
+        /// Trim in metres (T_fwd − T_aft), with --draft or --drafts.
+        #[arg(long, allow_hyphen_values = true)]
+        trim: Option<f64>,
+        /// Table over drafts, FROM:TO:STEP in metres.
+        #[arg(long)]
+        drafts: Option<String>,
+        /// Water density, t/m³ (with --draft/--drafts; a condition gives its own).
+        #[arg(long)]
+        density: Option<f64>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Righting-lever (GZ) curve of a loading condition.
+    Gz {
+        ship: PathBuf,
+        #[arg(long)]
+        condition: String,
+        /// Heel angles FROM:TO:STEP in degrees (negative = port down).
+        #[arg(long, default_value = "0:90:1", allow_hyphen_values = true)]
+        heels: String,
+        /// Hold the upright trim instead of solving it at each heel.
+        #[arg(long)]
+        fixed_trim: bool,
+        #[arg(long)]
+        json: bool,
+    },
+    /// KN cross curves (G at the keel, free trim) over a range of displacements.
+    Kn {
+        ship: PathBuf,
+        /// Displacements FROM:TO:STEP in tonnes.
+        #[arg(long)]
+        displacements: String,
+        #[arg(long, default_value = "0:90:5", allow_hyphen_values = true)]
+        heels: String,
+        /// LCG from AP, m (default: the even-keel LCB at each displacement).
+        #[arg(long)]
+        lcg: Option<f64>,
+        #[arg(long)]
+        density: Option<f64>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Check the hull mesh: closed, manifold, oriented, sized; report its defects.
+    CheckHull {
+        ship: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
+}

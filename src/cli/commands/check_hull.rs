@@ -1,0 +1,49 @@
+//! `intact check-hull`: the mesh report (closed, manifold, oriented, sized). Exit code 2 when
+//! the mesh has a defect that the engine would refuse.
+
+use crate::cli::{Outcome, Status};
+use crate::geometry::validate::{inspect, validate};
+use crate::ship::read_hull;
+use serde::Serialize;
+use std::path::Path;
+
+#[derive(Serialize)]
+struct CheckJson<'a> {
+    hull: String,
+    valid: bool,
+    defect: Option<String>,
+    report: &'a crate::geometry::validate::MeshReport,
+    warnings: &'a [String],
+}
+
+pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
+    let raw = read_hull(ship_path)?;
+    let hints = raw.hints();
+    let report = inspect(&raw.mesh, &hints);
+    let defect = validate(&raw.mesh, &hints).err().map(|d| d.to_string());
+    let stdout = if json {
+        serde_json::to_string_pretty(&CheckJson {
+            hull: raw.hull_path.display().to_string(),
+            valid: defect.is_none(),
+            defect: defect.clone(),
+            report: &report,
+            warnings: &raw.warnings,
+        })? + "\n"
+    } else {
+        let verdict = match &defect {
+            None => "VALID: closed, manifold, consistently outward, plausible size".to_string(),
+            Some(d) => format!("REFUSED: {d}"),
+        };
+        format!("{}\n{report}{verdict}\n", raw.hull_path.display())
+    };
+    let status = if defect.is_some() {
+        Status::BadInput
+    } else {
+        Status::Success
+    };
+    Ok(Outcome {
+        stdout,
+        warnings: if json { vec![] } else { raw.warnings },
+        status,
+    })
+}

@@ -1,0 +1,186 @@
+//! `intact hydrostatics`: particulars of a condition, a draft, or a table over drafts.
+
+use crate::cli::config::HydroMode;
+use crate::cli::Outcome;
+use crate::hydrostatics::condition::{condition_upright, hull_model, resolve};
+use crate::hydrostatics::table::hydrostatic_table;
+use crate::hydrostatics::upright::Hydrostatics;
+use crate::ship::load_ship;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+/// The JSON record, with exactly the documented keys.
+#[derive(Serialize)]
+struct HydroJson {
+    draft_m: f64,
+    trim_m: f64,
+    displacement_t: f64,
+    volume_m3: f64,
+    lcb_m: f64,
+    tcb_m: f64,
+    kb_m: f64,
+    waterplane_area_m2: f64,
+    lcf_m: f64,
+    bmt_m: f64,
+    bml_m: f64,
+    kmt_m: f64,
+    gmt_m: Option<f64>,
+    wetted_surface_m2: f64,
+    cb: f64,
+    cw: f64,
+    cm: f64,
+    lwl_m: f64,
+    bwl_m: f64,
+    tpc_t_per_cm: f64,
+    mct_tm_per_cm: f64,
+}
+
+impl From<&Hydrostatics> for HydroJson {
+    fn from(h: &Hydrostatics) -> Self {
+        Self {
+            draft_m: h.draft_m,
+            trim_m: h.trim_m,
+            displacement_t: h.displacement_t,
+            volume_m3: h.volume_m3,
+            lcb_m: h.lcb_m,
+            tcb_m: h.tcb_m,
+            kb_m: h.kb_m,
+            waterplane_area_m2: h.waterplane_area_m2,
+            lcf_m: h.lcf_m,
+            bmt_m: h.bmt_m,
+            bml_m: h.bml_m,
+            kmt_m: h.kmt_m,
+            gmt_m: h.gmt_m,
+            wetted_surface_m2: h.wetted_surface_m2,
+            cb: h.cb,
+            cw: h.cw,
+            cm: h.cm,
+            lwl_m: h.lwl_m,
+            bwl_m: h.bwl_m,
+            tpc_t_per_cm: h.tpc_t_per_cm,
+            mct_tm_per_cm: h.mct_tm_per_cm,
+        }
+    }
+}
+
+pub fn run(ship_path: &Path, mode: &HydroMode, json: bool) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let hull = hull_model(&ship);
+    let mut warnings = ship.warnings.clone();
+    let (rows, title) = match mode {
+        HydroMode::Condition(name) => {
+            let cond = ship.condition(name)?;
+            let rc = resolve(&ship, &hull, cond)?;
+            let (h, w) = condition_upright(&hull, cond, &rc)?;
+            warnings.extend(w);
+            (
+                vec![h],
+                format!("condition {:?}, free-trim upright equilibrium", cond.name),
+            )
+        }
+        HydroMode::Draft {
+            draft_m,
+            trim_m,
+            density_t_m3,
+        } => (
+            hydrostatic_table(&hull, &[*draft_m], *trim_m, *density_t_m3, None)?,
+            format!("draft {draft_m} m, trim {trim_m} m, water {density_t_m3} t/m³"),
+        ),
+        HydroMode::Table {
+            drafts_m,
+            trim_m,
+            density_t_m3,
+        } => (
+            hydrostatic_table(&hull, drafts_m, *trim_m, *density_t_m3, None)?,
+            format!("table, trim {trim_m} m, water {density_t_m3} t/m³"),
+        ),
+    };
+    let stdout = if json {
+        let recs: Vec<HydroJson> = rows.iter().map(HydroJson::from).collect();
+        if let (HydroMode::Table { .. }, _) = (mode, ()) {
+            serde_json::to_string_pretty(&recs)?
+        } else {
+            serde_json::to_string_pretty(&recs[0])?
+        }
+    } else if rows.len() == 1 {
+        single(&ship.name, &title, &rows[0])
+    } else {
+        table(&ship.name, &title, &rows)
+    };
+    Ok(Outcome::success(stdout + "\n", warnings))
+}
+
+fn single(ship: &str, title: &str, h: &Hydrostatics) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{ship} — hydrostatics, {title}");
+    let gm = h
+        .gmt_m
+        .map(|g| format!("{g:.4} m"))
+        .unwrap_or_else(|| "— (no KG)".into());
+    let lines: [(&str, String); 21] = [
+        ("draft at Lpp/2", format!("{:.4} m", h.draft_m)),
+        ("trim (T_fwd − T_aft)", format!("{:.4} m", h.trim_m)),
+        ("displacement", format!("{:.2} t", h.displacement_t)),
+        ("volume", format!("{:.3} m³", h.volume_m3)),
+        ("LCB from AP", format!("{:.4} m", h.lcb_m)),
+        ("TCB (+ port)", format!("{:.4} m", h.tcb_m)),
+        ("KB", format!("{:.4} m", h.kb_m)),
+        ("waterplane area", format!("{:.3} m²", h.waterplane_area_m2)),
+        ("LCF from AP", format!("{:.4} m", h.lcf_m)),
+        ("BMt", format!("{:.4} m", h.bmt_m)),
+        ("BMl", format!("{:.3} m", h.bml_m)),
+        ("KMt", format!("{:.4} m", h.kmt_m)),
+        ("GMt (fluid)", gm),
+        ("wetted surface", format!("{:.2} m²", h.wetted_surface_m2)),
+        (
+            "Cb / Cw / Cm",
+            format!("{:.4} / {:.4} / {:.4}", h.cb, h.cw, h.cm),
+        ),
+        ("Lwl", format!("{:.3} m", h.lwl_m)),
+        ("Bwl", format!("{:.3} m", h.bwl_m)),
+        ("TPC", format!("{:.3} t/cm", h.tpc_t_per_cm)),
+        ("MCT 1 cm", format!("{:.2} t·m/cm", h.mct_tm_per_cm)),
+        ("MCT basis", h.mct_basis.to_string()),
+        (
+            "drafts aft / fwd",
+            format!("{:.4} / {:.4} m", h.draft_aft_m, h.draft_fwd_m),
+        ),
+    ];
+    for (k, v) in lines {
+        let _ = writeln!(s, "  {k:<22} {v}");
+    }
+    s
+}
+
+fn table(ship: &str, title: &str, rows: &[Hydrostatics]) -> String {
+    let mut s = String::new();
+    let _ = writeln!(s, "{ship} — hydrostatic {title}");
+    let _ = writeln!(
+        s,
+        "{:>8} {:>11} {:>10} {:>9} {:>8} {:>9} {:>9} {:>9} {:>8} {:>9} {:>7} {:>7} {:>8} {:>9}",
+        "T [m]",
+        "Δ [t]",
+        "∇ [m³]",
+        "LCB [m]",
+        "KB [m]",
+        "Aw [m²]",
+        "LCF [m]",
+        "BMt [m]",
+        "KMt [m]",
+        "BMl [m]",
+        "Cb",
+        "Cw",
+        "TPC",
+        "MCT"
+    );
+    for h in rows {
+        let _ = writeln!(
+            s,
+            "{:>8.3} {:>11.1} {:>10.1} {:>9.3} {:>8.3} {:>9.1} {:>9.3} {:>9.3} {:>8.3} {:>9.2} {:>7.4} {:>7.4} {:>8.2} {:>9.1}",
+            h.draft_m, h.displacement_t, h.volume_m3, h.lcb_m, h.kb_m, h.waterplane_area_m2, h.lcf_m, h.bmt_m, h.kmt_m, h.bml_m, h.cb, h.cw,
+            h.tpc_t_per_cm, h.mct_tm_per_cm
+        );
+    }
+    s
+}

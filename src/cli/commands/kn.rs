@@ -1,0 +1,45 @@
+//! `intact kn`: KN cross curves.
+
+use crate::cli::Outcome;
+use crate::hydrostatics::condition::hull_model;
+use crate::hydrostatics::table::kn_cross_curves;
+use crate::ship::load_ship;
+use std::fmt::Write;
+use std::path::Path;
+
+pub fn run(
+    ship_path: &Path,
+    displacements_t: &[f64],
+    heels_deg: &[f64],
+    lcg_m: Option<f64>,
+    density: f64,
+    json: bool,
+) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let hull = hull_model(&ship);
+    let t = kn_cross_curves(&hull, displacements_t, heels_deg, density, lcg_m)?;
+    let stdout = if json {
+        serde_json::to_string_pretty(&t)?
+    } else {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{} — KN cross curves [m], G at the keel, free trim, {}, water {density} t/m³",
+            ship.name, t.lcg_basis
+        );
+        let _ = write!(s, "{:>10} {:>8}", "Δ [t]", "LCG [m]");
+        for h in &t.heel_deg {
+            let _ = write!(s, " {:>7}", format!("{h}°"));
+        }
+        let _ = writeln!(s);
+        for r in &t.rows {
+            let _ = write!(s, "{:>10.1} {:>8.3}", r.displacement_t, r.lcg_m);
+            for k in &r.kn_m {
+                let _ = write!(s, " {k:>7.3}");
+            }
+            let _ = writeln!(s);
+        }
+        s
+    };
+    Ok(Outcome::success(stdout + "\n", ship.warnings.clone()))
+}

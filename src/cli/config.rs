@@ -1,0 +1,250 @@
+//! Checked configuration: every command-line value is validated here, once.
+
+use super::args::CommandArgs;
+use std::path::PathBuf;
+use thiserror::Error;
+
+#[derive(Debug, Error, PartialEq)]
+pub enum ConfigError {
+    #[error("--{flag} {value:?}: expected FROM:TO:STEP (numbers, STEP > 0, TO ≥ FROM)")]
+    BadRange { flag: &'static str, value: String },
+    #[error("--{flag} {value:?}: the range has {count} values, more than the {max} allowed")]
+    TooMany {
+        flag: &'static str,
+        value: String,
+        count: usize,
+        max: usize,
+    },
+    #[error("--{flag} must be a finite number{extra} (got {value})")]
+    BadNumber {
+        flag: &'static str,
+        value: f64,
+        extra: &'static str,
+    },
+    #[error("give one of --condition NAME, --draft T or --drafts FROM:TO:STEP")]
+    HydrostaticsMode,
+}
+
+/// How `hydrostatics` chooses its floating position(s).
+#[derive(Debug, Clone, PartialEq)]
+pub enum HydroMode {
+    Condition(String),
+    Draft {
+        draft_m: f64,
+        trim_m: f64,
+        density_t_m3: f64,
+    },
+    Table {
+        drafts_m: Vec<f64>,
+        trim_m: f64,
+        density_t_m3: f64,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    Hydrostatics {
+        ship: PathBuf,
+        mode: HydroMode,
+        json: bool,
+    },
+    Gz {
+        ship: PathBuf,
+        condition: String,
+        heels_deg: Vec<f64>,
+        free_trim: bool,
+        json: bool,
+    },
+    Kn {
+        ship: PathBuf,
+        displacements_t: Vec<f64>,
+        heels_deg: Vec<f64>,
+        lcg_m: Option<f64>,
+        density_t_m3: f64,
+        json: bool,
+    },
+    CheckHull {
+        ship: PathBuf,
+        json: bool,
+    },
+}
+
+const DEFAULT_DENSITY: f64 = 1.025;
+
+impl Command {
+    pub fn from_args(a: CommandArgs) -> Result<Self, ConfigError> {
+        Ok(match a {
+            CommandArgs::Hydrostatics {
+                ship,
+                condition,
+                draft,
+                trim,
+                drafts,
+                density,
+                json,
+            } => {
+                let trim_m = finite("trim", trim.unwrap_or(0.0), false)?;
+                let density_t_m3 = density_or_default(density)?;
+                let mode = match (condition, draft, drafts) {
+                    (Some(c), None, None) => HydroMode::Condition(c),
+                    (None, Some(d), None) => HydroMode::Draft {
+                        draft_m: finite("draft", d, true)?,
+                        trim_m,
+                        density_t_m3,
+                    },
+                    (None, None, Some(r)) => HydroMode::Table {
+                        drafts_m: range("drafts", &r, 10_000)?,
+                        trim_m,
+                        density_t_m3,
+                    },
+                    _ => return Err(ConfigError::HydrostaticsMode),
+                };
+                Command::Hydrostatics { ship, mode, json }
+            }
+            CommandArgs::Gz {
+                ship,
+                condition,
+                heels,
+                fixed_trim,
+                json,
+            } => {
+                let heels_deg = heel_range(&heels)?;
+                Command::Gz {
+                    ship,
+                    condition,
+                    heels_deg,
+                    free_trim: !fixed_trim,
+                    json,
+                }
+            }
+            CommandArgs::Kn {
+                ship,
+                displacements,
+                heels,
+                lcg,
+                density,
+                json,
+            } => Command::Kn {
+                ship,
+                displacements_t: positive_range("displacements", &displacements)?,
+                heels_deg: heel_range(&heels)?,
+                lcg_m: lcg.map(|v| finite("lcg", v, false)).transpose()?,
+                density_t_m3: density_or_default(density)?,
+                json,
+            },
+            CommandArgs::CheckHull { ship, json } => Command::CheckHull { ship, json },
+        })
+    }
+}
+
+fn density_or_default(d: Option<f64>) -> Result<f64, ConfigError> {
+    match d {
+        None => Ok(DEFAULT_DENSITY),
+        Some(v) if v.is_finite() && (0.9..=1.1).contains(&v) => Ok(v),
+        Some(v) => Err(ConfigError::BadNumber {
+            flag: "density",
+            value: v,
+            extra: " between 0.9 and 1.1 t/m³",
+        }),
+    }
+}
+
+fn finite(flag: &'static str, v: f64, positive: bool) -> Result<f64, ConfigError> {
+    if !v.is_finite() || (positive && v <= 0.0) {
+        return Err(ConfigError::BadNumber {
+            flag,
+            value: v,
+            extra: if positive { " above zero" } else { "" },
+        });
+    }
+    Ok(v)
+}
+
+fn heel_range(s: &str) -> Result<Vec<f64>, ConfigError> {
+    let v = range("heels", s, 3601)?;
+    if v.iter().any(|h| h.abs() > 180.0) {
+        return Err(ConfigError::BadRange {
+            flag: "heels",
+            value: s.to_string(),
+        });
+    }
+    Ok(v)
+}
+
+fn positive_range(flag: &'static str, s: &str) -> Result<Vec<f64>, ConfigError> {
+    let v = range(flag, s, 10_000)?;
+    if v.iter().any(|x| *x <= 0.0) {
+        return Err(ConfigError::BadRange {
+            flag,
+            value: s.to_string(),
+        });
+    }
+    Ok(v)
+}
+
+/// Parses `FROM:TO:STEP` (or a single number) into the values FROM, FROM+STEP, …, TO.
+pub fn range(flag: &'static str, s: &str, max: usize) -> Result<Vec<f64>, ConfigError> {
+    let bad = || ConfigError::BadRange {
+        flag,
+        value: s.to_string(),
+    };
+    let parts: Vec<f64> = s
+        .split(':')
+        .map(|p| p.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    let (a, b, st) = match parts.as_slice() {
+        [a] => (*a, *a, 1.0),
+        [a, b, st] => (*a, *b, *st),
+        _ => return Err(bad()),
+    };
+    if !(a.is_finite() && b.is_finite() && st.is_finite()) || st <= 0.0 || b < a {
+        return Err(bad());
+    }
+    let n = ((b - a) / st + 1e-9).floor() as usize + 1;
+    if n > max {
+        return Err(ConfigError::TooMany {
+            flag,
+            value: s.to_string(),
+            count: n,
+            max,
+        });
+    }
+    let mut v: Vec<f64> = (0..n).map(|i| a + st * i as f64).collect();
+    if (b - v[n - 1]).abs() > 1e-9 * st.max(1.0) {
+        v.push(b);
+    } else {
+        v[n - 1] = b;
+    }
+    Ok(v)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_include_both_ends() {
+        assert_eq!(
+            range("heels", "0:90:30", 100).unwrap(),
+            vec![0.0, 30.0, 60.0, 90.0]
+        );
+        assert_eq!(
+            range("heels", "0:10:4", 100).unwrap(),
+            vec![0.0, 4.0, 8.0, 10.0]
+        );
+        assert_eq!(range("heels", "-5:5:5", 100).unwrap(), vec![-5.0, 0.0, 5.0]);
+        assert_eq!(range("heels", "7", 100).unwrap(), vec![7.0]);
+    }
+
+    #[test]
+    fn bad_ranges_are_refused() {
+        for s in ["", "1:2", "a:b:c", "0:10:0", "10:0:1", "0:1:-1", "0:inf:1"] {
+            assert!(range("heels", s, 100).is_err(), "{s:?}");
+        }
+        assert!(matches!(
+            range("heels", "0:1000:0.001", 100),
+            Err(ConfigError::TooMany { .. })
+        ));
+    }
+}

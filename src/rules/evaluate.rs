@@ -1,0 +1,97 @@
+//! Assessing one loading condition against a rule set: every criterion is evaluated and
+//! reported; the condition passes only when every criterion passes.
+
+use super::input::AssessmentInput;
+use super::result::{ConditionAssessment, CriterionResult};
+use super::ruleset::RuleSet;
+
+/// Evaluates every criterion of `rules` on `input`.
+pub fn assess(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
+    let criteria: Vec<CriterionResult> = rules
+        .criteria
+        .iter()
+        .map(|c| {
+            let o = c.kind.evaluate(input);
+            CriterionResult {
+                id: c.id.clone(),
+                title: c.title.clone(),
+                kind: c.kind.name(),
+                reference: c.reference.clone(),
+                value: o.value,
+                required: o.required,
+                unit: o.unit,
+                pass: o.pass,
+                margin: o.margin,
+                details: o.details,
+                warnings: o.warnings,
+            }
+        })
+        .collect();
+    ConditionAssessment {
+        name: input.name.to_string(),
+        rule_set: rules.name.clone(),
+        pass: !criteria.is_empty() && criteria.iter().all(|c| c.pass.passed()),
+        criteria,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rules::kinds::testing::{input_for, sin2_curve};
+    use crate::rules::result::Verdict;
+    use crate::rules::ruleset::load_rule_set;
+    use crate::rules::windage::{LeverReference, WindageInput};
+    use std::path::Path;
+
+    #[test]
+    fn default_set_on_sine_curve() {
+        let rules =
+            load_rule_set(&Path::new(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml"))
+                .unwrap();
+        // GZ = 0.5 sin 2φ: ∫₀^φ = 0.25 (1 − cos 2φ)
+        let c = sin2_curve(0.5);
+        let mut inp = input_for(&c);
+        inp.windage = Some(WindageInput {
+            area_m2: 500.0,
+            centroid_above_wl_m: 2.5,
+            lever_reference: LeverReference::HalfDraft,
+        });
+        let a = assess(&rules, &inp);
+        let area =
+            |f: f64, t: f64| 0.25 * ((2.0 * f.to_radians()).cos() - (2.0 * t.to_radians()).cos());
+        let expect = [
+            ("IS2008-A2.2.1-a", area(0.0, 30.0)),
+            ("IS2008-A2.2.1-b", area(0.0, 40.0)),
+            ("IS2008-A2.2.1-c", area(30.0, 40.0)),
+            ("IS2008-A2.2.2", 0.5),
+            ("IS2008-A2.2.3", 45.0),
+            ("IS2008-A2.2.4", 1.0),
+        ];
+        for (id, v) in expect {
+            let r = a.criteria.iter().find(|c| c.id == id).unwrap();
+            assert!(
+                (r.value.unwrap() - v).abs() < 1e-2 * v.abs().max(1e-3),
+                "{id}: {:?} vs {v}",
+                r.value
+            );
+            assert_eq!(r.pass, Verdict::Pass, "{id}");
+        }
+        // the box barge has B/d = 4: the weather criterion cannot count as a pass
+        let w = a.criteria.iter().find(|c| c.id == "IS2008-A2.3").unwrap();
+        assert!(
+            matches!(w.pass, Verdict::NeedsAlternativeAssessment { .. }),
+            "{:?}",
+            w.pass
+        );
+        assert!(!a.pass);
+        let json = serde_json::to_value(&a).unwrap();
+        let first = &json["criteria"][0];
+        for key in [
+            "id", "title", "kind", "value", "required", "unit", "pass", "margin", "details",
+        ] {
+            assert!(first.get(key).is_some(), "{key}");
+        }
+        assert_eq!(first["pass"]["status"], "pass");
+    }
+}

@@ -1,0 +1,148 @@
+//! What an assessment returns: one result per criterion and the condition's verdict.
+//! Serialised as JSON `{id, title, kind, reference, value, required, unit, pass, margin,
+//! details, warnings}`.
+
+use serde::Serialize;
+
+/// Outcome of one criterion. Only `Pass` counts as passing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum Verdict {
+    Pass,
+    /// Failed; `reason` when the failure is not just `value` against `required`.
+    Fail {
+        #[serde(skip_serializing_if = "Option::is_none")]
+        reason: Option<String>,
+    },
+    /// The criterion is met by the prescriptive formula but the ship lies outside the range
+    /// the formula was fitted to (e.g. IS Code 2.3.5): the alternative assessment is required.
+    NeedsAlternativeAssessment {
+        reason: String,
+    },
+    /// Could not be evaluated (missing input, curve too short, …).
+    NotEvaluable {
+        reason: String,
+    },
+}
+
+impl Verdict {
+    pub fn passed(&self) -> bool {
+        matches!(self, Verdict::Pass)
+    }
+
+    pub fn fail(reason: impl Into<String>) -> Self {
+        Verdict::Fail {
+            reason: Some(reason.into()),
+        }
+    }
+
+    pub fn not_evaluable(reason: impl Into<String>) -> Self {
+        Verdict::NotEvaluable {
+            reason: reason.into(),
+        }
+    }
+
+    /// Pass when `value ≥ required`, otherwise a plain fail.
+    pub fn at_least(value: f64, required: f64) -> Self {
+        if value >= required {
+            Verdict::Pass
+        } else {
+            Verdict::Fail { reason: None }
+        }
+    }
+
+    /// Pass when `value ≤ limit`, otherwise a plain fail.
+    pub fn at_most(value: f64, limit: f64) -> Self {
+        if value <= limit {
+            Verdict::Pass
+        } else {
+            Verdict::Fail { reason: None }
+        }
+    }
+}
+
+/// What a criterion kind computes, before the rule's id and title are attached.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Outcome {
+    pub value: Option<f64>,
+    pub required: Option<f64>,
+    pub unit: &'static str,
+    pub pass: Verdict,
+    /// `value − required` for minimum limits, `required − value` for maximum limits: positive
+    /// means met with room to spare.
+    pub margin: Option<f64>,
+    pub details: serde_json::Value,
+    pub warnings: Vec<String>,
+}
+
+impl Outcome {
+    /// A criterion that could not be evaluated.
+    pub fn not_evaluable(unit: &'static str, reason: impl Into<String>) -> Self {
+        Self {
+            value: None,
+            required: None,
+            unit,
+            pass: Verdict::not_evaluable(reason),
+            margin: None,
+            details: serde_json::Value::Null,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// `value ≥ required`.
+    pub fn minimum(
+        value: f64,
+        required: f64,
+        unit: &'static str,
+        details: serde_json::Value,
+    ) -> Self {
+        Self {
+            value: Some(value),
+            required: Some(required),
+            unit,
+            pass: Verdict::at_least(value, required),
+            margin: Some(value - required),
+            details,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// `value ≤ limit`.
+    pub fn maximum(value: f64, limit: f64, unit: &'static str, details: serde_json::Value) -> Self {
+        Self {
+            value: Some(value),
+            required: Some(limit),
+            unit,
+            pass: Verdict::at_most(value, limit),
+            margin: Some(limit - value),
+            details,
+            warnings: Vec::new(),
+        }
+    }
+}
+
+/// One criterion of the rule set, evaluated.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CriterionResult {
+    pub id: String,
+    pub title: String,
+    pub kind: &'static str,
+    pub reference: String,
+    pub value: Option<f64>,
+    pub required: Option<f64>,
+    pub unit: &'static str,
+    pub pass: Verdict,
+    pub margin: Option<f64>,
+    pub details: serde_json::Value,
+    pub warnings: Vec<String>,
+}
+
+/// A loading condition assessed against a rule set.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ConditionAssessment {
+    pub name: String,
+    pub rule_set: String,
+    /// True only when every criterion passed.
+    pub pass: bool,
+    pub criteria: Vec<CriterionResult>,
+}

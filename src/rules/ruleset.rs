@@ -1,0 +1,235 @@
+//! A rule set file (TOML): its name, the instrument and paragraphs it implements, optional
+//! `include = [...]` of other rule files (paths relative to the including file), and
+//! `[[criterion]]` tables `{ id, title, kind, reference, <the kind's keys> }`. Unknown keys or
+//! kinds, missing or ill-typed values are refused with the file and line; a rule set is
+//! either read whole or not at all.
+//!
+//! ```toml
+//! name = "My class rules"
+//! instrument = "Class rules Pt 3 Ch 4"
+//! paragraphs = ["3.4.1"]
+//! include = ["is2008-general.toml"]      # optional
+//!
+//! [[criterion]]
+//! id = "CLASS-3.4.1"
+//! title = "Area 0° to 40° or φf"
+//! kind = "area"
+//! reference = "Class rules Pt 3 Ch 4 3.4.1"
+//! from_deg = 0
+//! to_deg = "min(40, flooding)"
+//! min_mrad = 0.1
+//! ```
+//!
+//! Angles (`*_deg`) are numbers of degrees or expressions (see `angle.rs`). Keys per kind:
+//! * `area`: `from_deg`, `to_deg`, and `min_mrad` or (`min_mrad_table` rows
+//!   `[[angle, m·rad], ...]` read at `min_mrad_against_deg`);
+//! * `gz_at_or_beyond`: `from_deg`, optional `to_deg` (default: end of the curve), `min_m`;
+//! * `angle_of_max_gz`: `min_deg`; `initial_gm`: `min_m`; `max_steady_heel`: `max_deg`;
+//! * `heel_under_moment`: `moment` = `passenger_crowding` | `turning` (with
+//!   `turning_coefficient`, `turning_moment_unit` = `kN*m` | `t*m`) | `constant` (with
+//!   `moment_tm`), `lever_variation` = `constant` | `cos`, `max_heel_deg`;
+//! * `weather`: see `weather.rs` (`KEYS`) and `rules/is2008-weather.toml`.
+
+use super::error::RuleError;
+use super::kinds::{CriterionKind, KINDS};
+use super::source::{read_source, Params, RawTable, Source};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+use toml::Spanned;
+
+/// Where a criterion is written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SourceLocation {
+    pub file: PathBuf,
+    pub line: usize,
+}
+
+/// One criterion of a rule set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Criterion {
+    /// e.g. `IS2008-A2.2.1-a`.
+    pub id: String,
+    pub title: String,
+    /// Paragraph implemented, e.g. `IS Code 2008 Part A 2.2.1.1`.
+    pub reference: String,
+    pub kind: CriterionKind,
+    pub location: SourceLocation,
+}
+
+/// A rule set read from one file and the files it includes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RuleSet {
+    pub name: String,
+    pub instrument: String,
+    /// Paragraphs of this file followed by those of included files (no repeats).
+    pub paragraphs: Vec<String>,
+    /// Criteria of included files first (in `include` order), then this file's.
+    pub criteria: Vec<Criterion>,
+    /// Every file read, the top file first (for hashing into reports).
+    pub source_files: Vec<PathBuf>,
+}
+
+impl RuleSet {
+    /// The criterion with this id.
+    pub fn criterion(&self, id: &str) -> Option<&Criterion> {
+        self.criteria.iter().find(|c| c.id == id)
+    }
+
+    /// The first weather criterion's numbers (for the dynamics stage), if the set has one.
+    pub fn weather_rule(&self) -> Option<&super::weather::WeatherRule> {
+        self.criteria.iter().find_map(|c| match &c.kind {
+            CriterionKind::Weather(w) => Some(w.as_ref()),
+            _ => None,
+        })
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    name: String,
+    instrument: String,
+    #[serde(default)]
+    paragraphs: Vec<String>,
+    #[serde(default)]
+    include: Vec<Spanned<String>>,
+    #[serde(default)]
+    criterion: Vec<Spanned<RawTable>>,
+}
+
+/// Reads a rule set file and everything it includes.
+pub fn load_rule_set(path: &Path) -> Result<RuleSet, RuleError> {
+    let src = read_source(path)?;
+    let mut stack = Vec::new();
+    let set = read(src, &mut stack)?;
+    check_not_empty(set, path)
+}
+
+/// Parses rule-set text; `path_for_errors` names it in errors and anchors relative includes.
+pub fn parse_rule_set_str(text: &str, path_for_errors: &Path) -> Result<RuleSet, RuleError> {
+    let src = Source {
+        path: path_for_errors.to_path_buf(),
+        text: text.to_string(),
+    };
+    let mut stack = Vec::new();
+    let set = read(src, &mut stack)?;
+    check_not_empty(set, path_for_errors)
+}
+
+fn check_not_empty(set: RuleSet, path: &Path) -> Result<RuleSet, RuleError> {
+    if set.criteria.is_empty() {
+        return Err(RuleError::NoCriteria {
+            path: path.to_path_buf(),
+        });
+    }
+    Ok(set)
+}
+
+fn canonical(path: &Path) -> PathBuf {
+    std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
+fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
+    let raw: RawFile = toml::from_str(&src.text).map_err(|e| {
+        let (line, column) = e.span().map(|s| src.line_col(s.start)).unwrap_or((1, 1));
+        RuleError::Syntax {
+            path: src.path.clone(),
+            line,
+            column,
+            message: e.message().to_string(),
+        }
+    })?;
+    stack.push(canonical(&src.path));
+    let mut set = RuleSet {
+        name: raw.name,
+        instrument: raw.instrument,
+        paragraphs: raw.paragraphs,
+        criteria: Vec::new(),
+        source_files: vec![src.path.clone()],
+    };
+    let base = src.path.parent().unwrap_or(Path::new("")).to_path_buf();
+    for inc in &raw.include {
+        let line = src.line(inc.span().start);
+        let inc_path = base.join(inc.get_ref());
+        if stack.contains(&canonical(&inc_path)) {
+            return Err(RuleError::IncludeCycle {
+                path: src.path.clone(),
+                line,
+                included: inc_path,
+            });
+        }
+        let inc_src = read_source(&inc_path).map_err(|e| match e {
+            RuleError::Io { source, .. } => RuleError::BadValue {
+                path: src.path.clone(),
+                line,
+                key: "include".into(),
+                context: "rule set".into(),
+                message: format!("cannot read `{}`: {source}", inc_path.display()),
+            },
+            other => other,
+        })?;
+        let sub = read(inc_src, stack)?;
+        for p in sub.paragraphs {
+            if !set.paragraphs.contains(&p) {
+                set.paragraphs.push(p);
+            }
+        }
+        for c in sub.criteria {
+            push_unique(&mut set.criteria, c)?;
+        }
+        set.source_files.extend(sub.source_files);
+    }
+    for table in &raw.criterion {
+        push_unique(&mut set.criteria, criterion(&src, table)?)?;
+    }
+    stack.pop();
+    Ok(set)
+}
+
+fn push_unique(list: &mut Vec<Criterion>, c: Criterion) -> Result<(), RuleError> {
+    if let Some(first) = list.iter().find(|x| x.id == c.id) {
+        return Err(RuleError::DuplicateId {
+            path: c.location.file.clone(),
+            line: c.location.line,
+            id: c.id,
+            first_path: first.location.file.clone(),
+            first_line: first.location.line,
+        });
+    }
+    list.push(c);
+    Ok(())
+}
+
+fn criterion(src: &Source, table: &Spanned<RawTable>) -> Result<Criterion, RuleError> {
+    let line = src.line(table.span().start);
+    let mut p = Params {
+        src,
+        table: table.get_ref(),
+        line,
+        context: format!("criterion at line {line}"),
+    };
+    let id = p.string("id")?;
+    p.context = format!("criterion `{id}`");
+    let kind_name = p.string("kind")?;
+    p.context = format!("criterion `{id}` (kind `{kind_name}`)");
+    let kind = CriterionKind::parse(&kind_name, &p)?.ok_or_else(|| RuleError::UnknownKind {
+        path: src.path.clone(),
+        line: p.line_of("kind"),
+        kind: kind_name.clone(),
+        known: KINDS.to_vec(),
+    })?;
+    Ok(Criterion {
+        title: p.string("title")?,
+        reference: p.string("reference")?,
+        id,
+        kind,
+        location: SourceLocation {
+            file: src.path.clone(),
+            line,
+        },
+    })
+}
+
+#[cfg(test)]
+#[path = "ruleset_tests.rs"]
+mod tests;

@@ -1,0 +1,220 @@
+//! Semantic checks of a parsed ship file: every number finite and in range, every choice
+//! consistent. The first problem found is returned as [`ShipError::Invalid`] with key, condition
+//! and line; allowed-but-odd values become warnings.
+
+use super::check_condition::check_condition;
+use super::check_features::{check_deck_edge, check_openings, check_profile};
+use super::ctx::{Ctx, Rule};
+use super::error::ShipError;
+use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
+use super::particulars::Particulars;
+use super::raw::{RawHull, RawParticulars, RawShip, S};
+use std::collections::HashSet;
+use std::path::Path;
+
+pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, ShipError> {
+    let cx = Ctx { path, text };
+    let mut warnings = Vec::new();
+    let name = raw.name.get_ref().trim().to_string();
+    if name.is_empty() {
+        return Err(cx.err("name", None, Some(raw.name.span()), "must not be empty"));
+    }
+    let hull = check_hull(&cx, &raw.hull)?;
+    let particulars = check_particulars(&cx, &raw.particulars, &mut warnings)?;
+    if raw.condition.is_empty() {
+        return Err(cx.err(
+            "condition",
+            None,
+            None,
+            "no [[condition]] table: give at least one loading condition",
+        ));
+    }
+    let mut seen = HashSet::new();
+    let mut conditions = Vec::with_capacity(raw.condition.len());
+    for rc in &raw.condition {
+        let c = check_condition(&cx, rc, &particulars, &mut warnings)?;
+        if !seen.insert(c.name.clone()) {
+            return Err(cx.err(
+                "condition.name",
+                Some(&c.name),
+                Some(rc.name.span()),
+                "the same condition name is used twice",
+            ));
+        }
+        conditions.push(c);
+    }
+    let openings = check_openings(&cx, &raw.opening, &particulars)?;
+    for o in &openings {
+        for c in &conditions {
+            if let super::condition::Loading::Draft { draft_m, trim_m } = c.loading {
+                let wl = draft_m + trim_m * (o.x_m / particulars.lpp_m - 0.5);
+                if o.z_m <= wl {
+                    warnings.push(format!(
+                        "opening '{}' (z = {} m) is below the waterline ({wl:.3} m) of condition '{}' upright",
+                        o.name, o.z_m, c.name
+                    ));
+                }
+            }
+        }
+    }
+    let deck_edge = raw
+        .deck_edge
+        .as_ref()
+        .map(|d| check_deck_edge(&cx, d))
+        .transpose()?;
+    let windage_profile = raw
+        .windage
+        .as_ref()
+        .map(|w| check_profile(&cx, w))
+        .transpose()?;
+    if windage_profile.is_some() {
+        for c in conditions.iter().filter(|c| c.windage.is_some()) {
+            warnings.push(format!(
+                "condition '{}' gives windage_area_m2 and windage_centroid_above_wl_m; they are used instead of [windage] profile",
+                c.name
+            ));
+        }
+    }
+    Ok(ShipFile {
+        name,
+        path: path.to_path_buf(),
+        hull,
+        particulars,
+        conditions,
+        openings,
+        deck_edge,
+        windage_profile,
+        warnings,
+    })
+}
+
+fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
+    let units = match h.units.get_ref().as_str() {
+        "m" => LengthUnit::Metre,
+        "mm" => LengthUnit::Millimetre,
+        other => {
+            return Err(cx.err(
+                "hull.units",
+                None,
+                Some(h.units.span()),
+                format!("unit \"{other}\" is not supported; use \"m\" or \"mm\""),
+            ))
+        }
+    };
+    let source = match (&h.mesh, &h.offsets) {
+        (Some(m), None) => HullSource::Stl {
+            path: non_empty_path(cx, "hull.mesh", m)?.into(),
+        },
+        (None, Some(o)) => HullSource::Offsets {
+            path: non_empty_path(cx, "hull.offsets", o)?.into(),
+        },
+        (Some(_), Some(o)) => {
+            return Err(cx.err(
+                "hull.offsets",
+                None,
+                Some(o.span()),
+                "give either `mesh` or `offsets`, not both",
+            ))
+        }
+        (None, None) => {
+            return Err(cx.err(
+                "hull",
+                None,
+                Some(h.units.span()),
+                "give the hull as `mesh = \"….stl\"` or `offsets = \"….csv\"`",
+            ))
+        }
+    };
+    Ok(HullSpec { source, units })
+}
+
+fn non_empty_path<'a>(cx: &Ctx, key: &str, v: &'a S<String>) -> Result<&'a str, ShipError> {
+    let s = v.get_ref().trim();
+    if s.is_empty() {
+        return Err(cx.err(key, None, Some(v.span()), "file name must not be empty"));
+    }
+    Ok(s)
+}
+
+fn check_particulars(
+    cx: &Ctx,
+    p: &RawParticulars,
+    warnings: &mut Vec<String>,
+) -> Result<Particulars, ShipError> {
+    use Rule::*;
+    let k = |name: &str| format!("particulars.{name}");
+    let out = Particulars {
+        lpp_m: cx.num(&k("lpp"), None, &p.lpp, Positive)?,
+        breadth_m: cx.num(&k("breadth"), None, &p.breadth, Positive)?,
+        depth_m: cx.num(&k("depth"), None, &p.depth, Positive)?,
+        bilge_keel_area_m2: cx.num(
+            &k("bilge_keel_area_m2"),
+            None,
+            &p.bilge_keel_area_m2,
+            NonNegative,
+        )?,
+        sharp_bilge: p.sharp_bilge,
+        bar_keel_area_m2: cx
+            .opt(
+                &k("bar_keel_area_m2"),
+                None,
+                &p.bar_keel_area_m2,
+                NonNegative,
+            )?
+            .unwrap_or(0.0),
+        bilge_keel_length_m: cx.opt(
+            &k("bilge_keel_length_m"),
+            None,
+            &p.bilge_keel_length_m,
+            Positive,
+        )?,
+        bilge_keel_breadth_m: cx.opt(
+            &k("bilge_keel_breadth_m"),
+            None,
+            &p.bilge_keel_breadth_m,
+            Positive,
+        )?,
+        service_speed_kn: cx.opt(
+            &k("service_speed_kn"),
+            None,
+            &p.service_speed_kn,
+            NonNegative,
+        )?,
+        roll_gyradius_m: cx.opt(&k("roll_gyradius_m"), None, &p.roll_gyradius_m, Positive)?,
+    };
+    let bk_dims = p
+        .bilge_keel_length_m
+        .as_ref()
+        .or(p.bilge_keel_breadth_m.as_ref());
+    if out.bilge_keel_area_m2 == 0.0 {
+        if let Some(s) = bk_dims {
+            return Err(cx.err(
+                &k("bilge_keel_area_m2"),
+                None,
+                Some(s.span()),
+                "bilge keel dimensions are given but bilge_keel_area_m2 = 0",
+            ));
+        }
+    }
+    if let (Some(l), Some(b)) = (out.bilge_keel_length_m, out.bilge_keel_breadth_m) {
+        let est = 2.0 * l * b;
+        if (est - out.bilge_keel_area_m2).abs() > 0.25 * est {
+            warnings.push(format!(
+                "bilge_keel_area_m2 = {} differs by more than 25 % from 2 × length × breadth = {est:.2} m²",
+                out.bilge_keel_area_m2
+            ));
+        }
+    }
+    if let Some(r) = out.roll_gyradius_m {
+        if !(0.25..=0.5).contains(&(r / out.breadth_m)) {
+            warnings.push(format!(
+                "roll_gyradius_m = {r} m is {:.3} B; 0.3–0.45 B is usual",
+                r / out.breadth_m
+            ));
+        }
+    }
+    if out.breadth_m > out.lpp_m || out.depth_m > out.lpp_m {
+        warnings.push("breadth or depth exceeds lpp; check the particulars".into());
+    }
+    Ok(out)
+}

@@ -1,0 +1,233 @@
+//! Loading a ship: parse and check the file, read the hull through the geometry readers,
+//! validate the mesh against the particulars.
+
+use super::condition::{Condition, Loading};
+use super::error::ShipError;
+use super::opening::Opening;
+use super::parse::{parse_ship_str, HullSource, LengthUnit, ShipFile};
+use super::particulars::Particulars;
+use super::windage::{condition_windage, Windage};
+use crate::geometry::offsets::{read_offsets, OffsetsOptions};
+use crate::geometry::stl::read_stl;
+use crate::geometry::validate::{validate, MeshReport, ValidationHints};
+use crate::geometry::Mesh;
+use nalgebra::Point3;
+use std::path::{Path, PathBuf};
+
+/// The hull: a validated closed mesh in metres, ship frame.
+#[derive(Debug, Clone)]
+pub struct Hull {
+    pub mesh: Mesh,
+    /// Where it was read from (path resolved against the ship file's folder).
+    pub source: HullSource,
+    pub report: MeshReport,
+}
+
+/// A loaded ship: checked inputs plus its hull.
+#[derive(Debug, Clone)]
+pub struct Ship {
+    pub name: String,
+    pub path: PathBuf,
+    pub hull: Hull,
+    pub particulars: Particulars,
+    pub conditions: Vec<Condition>,
+    pub openings: Vec<Opening>,
+    /// Port deck-at-side line: from `[deck_edge]`, else from the offsets reader, else empty.
+    /// The starboard line is its mirror image (see `opening::deck_edge_both_sides`).
+    pub deck_edge: Vec<Point3<f64>>,
+    pub windage_profile: Option<Vec<(f64, f64)>>,
+    pub warnings: Vec<String>,
+}
+
+impl Ship {
+    /// The condition called `name`; the error lists the names that exist.
+    pub fn condition(&self, name: &str) -> Result<&Condition, ShipError> {
+        find_condition(&self.conditions, name, &self.path)
+    }
+
+    /// Windage of `condition` floating at these end drafts (see
+    /// [`condition_windage`]); `None` means the weather criterion is not evaluable.
+    pub fn windage_at(
+        &self,
+        condition: &Condition,
+        draft_aft_m: f64,
+        draft_fwd_m: f64,
+    ) -> Option<Windage> {
+        condition_windage(
+            condition.windage,
+            self.windage_profile.as_deref(),
+            self.particulars.lpp_m,
+            draft_aft_m,
+            draft_fwd_m,
+        )
+    }
+}
+
+impl ShipFile {
+    /// The condition called `name`; the error lists the names that exist.
+    pub fn condition(&self, name: &str) -> Result<&Condition, ShipError> {
+        find_condition(&self.conditions, name, &self.path)
+    }
+}
+
+fn find_condition<'a>(
+    conditions: &'a [Condition],
+    name: &str,
+    path: &Path,
+) -> Result<&'a Condition, ShipError> {
+    conditions
+        .iter()
+        .find(|c| c.name == name)
+        .ok_or_else(|| ShipError::UnknownCondition {
+            path: path.to_path_buf(),
+            name: name.to_string(),
+            available: conditions.iter().map(|c| c.name.clone()).collect(),
+        })
+}
+
+/// A ship file and its hull mesh as read, before the mesh is validated (for `check-hull`).
+#[derive(Debug, Clone)]
+pub struct RawHull {
+    pub file: ShipFile,
+    pub hull_path: PathBuf,
+    pub mesh: Mesh,
+    /// Deck-at-side points the offsets reader produced (empty for an STL).
+    pub reader_deck_edge: Vec<Point3<f64>>,
+    pub warnings: Vec<String>,
+}
+
+impl RawHull {
+    /// Size hints for validation from the file's particulars.
+    pub fn hints(&self) -> ValidationHints {
+        let p = &self.file.particulars;
+        ValidationHints {
+            expected_length_m: Some(p.lpp_m),
+            expected_breadth_m: Some(p.breadth_m),
+            expected_depth_m: Some(p.depth_m),
+        }
+    }
+}
+
+/// Reads the ship file at `path` and its hull geometry, without validating the mesh.
+pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
+    let text = std::fs::read_to_string(path).map_err(|source| ShipError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let file = parse_ship_str(&text, path)?;
+    let source = file.hull.source.resolved(path);
+    let hull_path = source.path().to_path_buf();
+    if !hull_path.is_file() {
+        return Err(ShipError::HullNotFound {
+            path: path.to_path_buf(),
+            hull_path,
+        });
+    }
+    let geometry_err = |source| ShipError::Geometry {
+        path: path.to_path_buf(),
+        hull_path: hull_path.clone(),
+        source: Box::new(source),
+    };
+    let mut warnings = file.warnings.clone();
+    let (mesh, reader_deck_edge) = match &source {
+        HullSource::Stl { .. } => {
+            let mesh = read_stl(&hull_path).map_err(geometry_err)?;
+            let mesh = match file.hull.units {
+                LengthUnit::Metre => mesh,
+                LengthUnit::Millimetre => mesh.scaled(LengthUnit::Millimetre.to_metres()),
+            };
+            (mesh, Vec::new())
+        }
+        HullSource::Offsets { .. } => {
+            let options = OffsetsOptions {
+                depth_m: file.particulars.depth_m,
+                unit_scale: file.hull.units.to_metres(),
+            };
+            let h = read_offsets(&hull_path, &options).map_err(geometry_err)?;
+            warnings.extend(h.warnings.iter().map(|w| format!("offsets: {w}")));
+            (h.mesh, h.deck_edge)
+        }
+    };
+    Ok(RawHull {
+        file,
+        hull_path,
+        mesh,
+        reader_deck_edge,
+        warnings,
+    })
+}
+
+/// Read, check and assemble the ship described by the TOML file at `path`.
+pub fn load_ship(path: &Path) -> Result<Ship, ShipError> {
+    let raw = read_hull(path)?;
+    let hints = raw.hints();
+    let RawHull {
+        file,
+        hull_path,
+        mesh,
+        reader_deck_edge,
+        mut warnings,
+    } = raw;
+    let source = file.hull.source.resolved(path);
+    let report = validate(&mesh, &hints).map_err(|source| ShipError::Mesh {
+        path: path.to_path_buf(),
+        hull_path: hull_path.clone(),
+        source: Box::new(source),
+    })?;
+    check_against_mesh(&file, &mesh, &mut warnings)?;
+    Ok(Ship {
+        deck_edge: file.deck_edge.unwrap_or(reader_deck_edge),
+        name: file.name,
+        path: path.to_path_buf(),
+        hull: Hull {
+            mesh,
+            source,
+            report,
+        },
+        particulars: file.particulars,
+        conditions: file.conditions,
+        openings: file.openings,
+        windage_profile: file.windage_profile,
+        warnings,
+    })
+}
+
+/// Checks that need the hull: a displacement the whole hull cannot carry is an error
+/// (no equilibrium exists); openings far outside the hull are warned about.
+fn check_against_mesh(
+    file: &ShipFile,
+    mesh: &Mesh,
+    warnings: &mut Vec<String>,
+) -> Result<(), ShipError> {
+    let volume_m3 = mesh.signed_volume();
+    for c in &file.conditions {
+        if let Loading::Displacement { displacement_t } = c.loading {
+            let max_t = c.water_density_t_m3 * volume_m3;
+            if displacement_t > max_t {
+                return Err(ShipError::Invalid {
+                    path: file.path.clone(),
+                    key: "condition.displacement".into(),
+                    condition: Some(c.name.clone()),
+                    at: None,
+                    reason: format!(
+                        "{displacement_t} t exceeds the {max_t:.1} t the whole hull (volume {volume_m3:.1} m³) displaces fully immersed"
+                    ),
+                });
+            }
+        }
+    }
+    if let Some(b) = mesh.bounds() {
+        let margin = 0.1 * b.size().norm();
+        for o in &file.openings {
+            let q = o.position();
+            let outside = (0..3).any(|k| q[k] < b.min[k] - margin || q[k] > b.max[k] + margin);
+            if outside {
+                warnings.push(format!(
+                    "opening '{}' at ({}, {}, {}) lies well outside the hull's bounds",
+                    o.name, o.x_m, o.y_m, o.z_m
+                ));
+            }
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,104 @@
+//! Parsing a ship file's text into a checked [`ShipFile`] (no hull reading).
+
+use super::check::check;
+use super::condition::Condition;
+use super::error::ShipError;
+use super::opening::Opening;
+use super::particulars::Particulars;
+use super::raw::RawShip;
+use super::span::{key_path_at, line_col};
+use nalgebra::Point3;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+/// Length unit of the hull file (`[hull] units`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum LengthUnit {
+    #[serde(rename = "m")]
+    Metre,
+    #[serde(rename = "mm")]
+    Millimetre,
+}
+
+impl LengthUnit {
+    /// Factor taking the file's coordinates to metres.
+    pub fn to_metres(self) -> f64 {
+        match self {
+            LengthUnit::Metre => 1.0,
+            LengthUnit::Millimetre => 0.001,
+        }
+    }
+}
+
+/// Where the hull geometry comes from. In a [`ShipFile`] the path is as written; in a loaded
+/// `Ship` it is resolved against the ship file's folder.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum HullSource {
+    /// Closed triangle mesh, STL (ASCII or binary, optionally gzip-compressed).
+    Stl { path: PathBuf },
+    /// Sections table, one point per row: x, y (half-breadth), z.
+    Offsets { path: PathBuf },
+}
+
+impl HullSource {
+    pub fn path(&self) -> &Path {
+        match self {
+            HullSource::Stl { path } | HullSource::Offsets { path } => path,
+        }
+    }
+
+    /// The same source with its path resolved relative to the folder of `ship_path`
+    /// (absolute paths are kept).
+    pub fn resolved(&self, ship_path: &Path) -> HullSource {
+        let base = ship_path.parent().unwrap_or_else(|| Path::new(""));
+        let p = base.join(self.path());
+        match self {
+            HullSource::Stl { .. } => HullSource::Stl { path: p },
+            HullSource::Offsets { .. } => HullSource::Offsets { path: p },
+        }
+    }
+}
+
+/// The `[hull]` table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HullSpec {
+    pub source: HullSource,
+    pub units: LengthUnit,
+}
+
+/// A parsed and checked ship file, hull not yet read.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ShipFile {
+    pub name: String,
+    /// The path the text was read from (used in errors and to resolve the hull path).
+    pub path: PathBuf,
+    pub hull: HullSpec,
+    pub particulars: Particulars,
+    pub conditions: Vec<Condition>,
+    pub openings: Vec<Opening>,
+    /// Port deck-at-side line `[deck_edge] points` (x, y ≥ 0, z), if given.
+    #[serde(skip)]
+    pub deck_edge: Option<Vec<Point3<f64>>>,
+    /// Lateral windage profile `[windage] profile` (x, z), closed implicitly, if given.
+    pub windage_profile: Option<Vec<(f64, f64)>>,
+    /// Things that are allowed but look wrong.
+    pub warnings: Vec<String>,
+}
+
+/// Parse `text` as a ship file and check every value; `path_for_errors` names the file in
+/// errors and anchors the (relative) hull path.
+pub fn parse_ship_str(text: &str, path_for_errors: &Path) -> Result<ShipFile, ShipError> {
+    let raw: RawShip = toml::from_str(text).map_err(|e| toml_error(text, path_for_errors, &e))?;
+    check(raw, text, path_for_errors)
+}
+
+fn toml_error(text: &str, path: &Path, e: &toml::de::Error) -> ShipError {
+    let at = e.span().map(|s| (line_col(text, s.start), s.start));
+    ShipError::Toml {
+        path: path.to_path_buf(),
+        at: at.map(|(lc, _)| lc),
+        key: at.and_then(|(_, off)| key_path_at(text, off)),
+        message: e.message().trim_end().to_string(),
+    }
+}

@@ -1,0 +1,88 @@
+//! The ship file exactly as written (serde side). Every table refuses unknown keys; values
+//! keep their byte span so semantic errors can point at a line. Checked in `check.rs`.
+
+use serde::Deserialize;
+use toml::Spanned;
+
+pub(super) type S<T> = Spanned<T>;
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawShip {
+    pub name: S<String>,
+    pub hull: RawHull,
+    pub particulars: RawParticulars,
+    #[serde(default)]
+    pub condition: Vec<RawCondition>,
+    #[serde(default)]
+    pub opening: Vec<RawOpening>,
+    pub deck_edge: Option<RawDeckEdge>,
+    pub windage: Option<RawWindage>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawHull {
+    pub mesh: Option<S<String>>,
+    pub offsets: Option<S<String>>,
+    pub units: S<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawParticulars {
+    pub lpp: S<f64>,
+    pub breadth: S<f64>,
+    pub depth: S<f64>,
+    pub bilge_keel_area_m2: S<f64>,
+    pub sharp_bilge: bool,
+    pub bar_keel_area_m2: Option<S<f64>>,
+    pub bilge_keel_length_m: Option<S<f64>>,
+    pub bilge_keel_breadth_m: Option<S<f64>>,
+    pub service_speed_kn: Option<S<f64>>,
+    pub roll_gyradius_m: Option<S<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawCondition {
+    pub name: S<String>,
+    pub displacement: Option<S<f64>>,
+    pub draft: Option<S<f64>>,
+    pub trim: Option<S<f64>>,
+    pub kg: S<f64>,
+    pub lcg: S<f64>,
+    pub tcg: Option<S<f64>>,
+    pub water_density: Option<S<f64>>,
+    pub free_surface_moment: Option<S<f64>>,
+    pub windage_area_m2: Option<S<f64>>,
+    pub windage_centroid_above_wl_m: Option<S<f64>>,
+    pub roll_period_s: Option<S<f64>>,
+    pub roll_damping_ratio: Option<S<f64>>,
+    pub service_speed_kn: Option<S<f64>>,
+    pub passenger_crowding_moment_tm: Option<S<f64>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawOpening {
+    pub name: S<String>,
+    pub x: S<f64>,
+    pub y: S<f64>,
+    pub z: S<f64>,
+    pub both_sides: Option<bool>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawDeckEdge {
+    /// Checked for 3 numbers per point in `check.rs` (serde arrays drop extra elements).
+    pub points: S<Vec<Vec<f64>>>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawWindage {
+    /// Checked for 2 numbers per point in `check.rs`.
+    pub profile: S<Vec<Vec<f64>>>,
+}
