@@ -1,3 +1,24 @@
-//! Dynamics: integrators, waves, the roll model and its damping.
+//! Dynamics: integrators, waves, wind, the roll models, their damping and the scenarios
+//! the weather-criterion simulator runs (physics.md §4–6, is-code-2008.md §2–3, sgisc.md §4–5).
+//!
+//! * [`integrate`] — fixed-step RK4 on nalgebra vectors.
+//! * [`restoring`] — GZ(φ) from a `GzCurve` (never extrapolated) or a closure.
+//! * [`damping`] — damping models reduced to b1·φ̇ + b2·φ̇|φ̇| (Bertin's N, ζ, Ikeda).
+//! * [`ikeda`] — simplified Ikeda roll damping with its validity report.
+//! * [`roll`] — the 1-DOF roll model, capsize detection.
+//! * [`decay`] — free-decay records: peaks, ζ(φ), Bertin N(φ), b1/b2.
+//! * [`waves`] — Airy relations, spectra, seeded irregular realisations, ramp.
+//! * [`wind`] — Davenport gust spectrum and realisations.
+//! * [`sway_roll`] — the 2-DOF sway–roll cross-flow model.
+//! * [`scenarios`] — gust after roll-back, beam-sea response, irregular beam seas.
 
+pub mod damping;
+pub mod decay;
+pub mod ikeda;
 pub mod integrate;
+pub mod restoring;
+pub mod roll;
+pub mod scenarios;
+pub mod sway_roll;
+pub mod waves;
+pub mod wind;

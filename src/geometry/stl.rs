@@ -468,10 +468,10 @@ mod tests {
         Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
     }
 
-    /// Regenerates the sample hulls: `cargo test --lib write_sample_ship_files -- --ignored`.
+    /// Regenerates the sample hulls: `cargo test --lib regenerate_sample_hull_files -- --ignored`.
     #[test]
     #[ignore]
-    fn write_sample_ship_files() {
+    fn regenerate_sample_hull_files() {
         let boxm = box_mesh(100.0, 20.0, 10.0, 20, 4, 4);
         let mut f = std::io::BufWriter::new(
             std::fs::File::create(ship_file("ships/box-barge/box.stl")).unwrap(),

@@ -137,10 +137,8 @@ fn displacement_beyond_whole_hull_is_refused() {
     );
 }
 
-/// Needs the hull files made by the geometry helper (box.stl, wigley.stl, s175 offsets.csv)
-/// and the real readers; run with `cargo test -- --ignored` after the merge.
+/// Every sample ship in `ships/` loads with its real hull file and validates.
 #[test]
-#[ignore = "needs the sample hull files and the real geometry readers"]
 fn every_sample_ship_loads() {
     for name in ["box-barge", "s175", "wigley"] {
         let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("ships/{name}/ship.toml"));

@@ -1,0 +1,540 @@
+//! Free roll-decay records: reading, peak detection and damping identification
+//! (sgisc.md §5.2 "roll-decay identification"; is-code-2008.md §3.3 step 1, Bertin's N).
+//!
+//! Definitions used by [`fit_decay`]:
+//! * extremes e_n (alternating sign) after release, each refined by a least-squares parabola
+//!   through the samples within ±5 % of the period around it;
+//! * amplitude h_n = |e_n − e_{n+1}|/2 (half peak-to-peak: free of a constant offset) at
+//!   t = (t_n + t_{n+1})/2; consecutive h_n are half a period apart;
+//! * decrement per half cycle δ = ln(h_n/h_{n+1}) and ζ = δ/√(π² + δ²) (exact for linear
+//!   damping), at the mean amplitude φ_m = (h_n + h_{n+1})/2;
+//! * Bertin: Δφ per half cycle = N·φ_m², φ in degrees, N in 1/deg;
+//! * linear + quadratic model by equivalent linearisation (damping.rs):
+//!   ζ(φ_m) = ζ1 + (4/(3π))·(b2/I)·φ_m (φ_m in rad), fitted by least squares; then
+//!   b1/I = 2 ζ1 ω0 (1/s) and b2/I (1/rad, scale-free), I the total roll inertia;
+//! * periods: damped period from a least-squares line through the extreme times
+//!   (slope T_d/2); natural period T0 = T_d·√(1 − ζ̄²); full scale = model × √scale.
+
+use serde::Serialize;
+use std::f64::consts::PI;
+use std::path::Path;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum DecayError {
+    #[error("{file}: cannot read: {source}")]
+    Io {
+        file: String,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{file}: no header line")]
+    NoHeader { file: String },
+    #[error("{file}: column '{column}' not in the header ({header})")]
+    MissingColumn {
+        file: String,
+        column: String,
+        header: String,
+    },
+    #[error("{file}:{line}: column '{column}': '{text}' is not a finite number")]
+    BadNumber {
+        file: String,
+        line: usize,
+        column: String,
+        text: String,
+    },
+    #[error("{file}:{line}: time {time} does not increase")]
+    TimeNotIncreasing {
+        file: String,
+        line: usize,
+        time: f64,
+    },
+    #[error(
+        "record has {found} extremes above {min_amplitude_deg}° after release; need at least 4"
+    )]
+    TooFewPeaks {
+        found: usize,
+        min_amplitude_deg: f64,
+    },
+    #[error("record needs at least 10 samples, has {0}")]
+    TooShort(usize),
+    #[error("scale factor {0} must be finite and ≥ 1 (1 = full scale)")]
+    BadScale(f64),
+}
+
+/// Angle unit of the heel column.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AngleUnit {
+    Rad,
+    Deg,
+}
+
+/// A free-decay record (model or full scale as recorded).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DecayRecord {
+    pub time_s: Vec<f64>,
+    pub phi_rad: Vec<f64>,
+}
+
+/// Reads a CSV with a header line, taking the columns named `time_col` and `phi_col`.
+pub fn read_decay_csv(
+    path: &Path,
+    time_col: &str,
+    phi_col: &str,
+    unit: AngleUnit,
+) -> Result<DecayRecord, DecayError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| DecayError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    parse_decay_csv(&text, &file, time_col, phi_col, unit)
+}
+
+/// As [`read_decay_csv`] on text; `file` names it in errors.
+pub fn parse_decay_csv(
+    text: &str,
+    file: &str,
+    time_col: &str,
+    phi_col: &str,
+    unit: AngleUnit,
+) -> Result<DecayRecord, DecayError> {
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty());
+    let (_, header) = lines
+        .next()
+        .ok_or(DecayError::NoHeader { file: file.into() })?;
+    let names: Vec<&str> = header
+        .split(',')
+        .map(|s| s.trim().trim_matches('"'))
+        .collect();
+    let col = |c: &str| {
+        names
+            .iter()
+            .position(|n| *n == c)
+            .ok_or(DecayError::MissingColumn {
+                file: file.into(),
+                column: c.into(),
+                header: header.into(),
+            })
+    };
+    let (it, ip) = (col(time_col)?, col(phi_col)?);
+    let mut rec = DecayRecord {
+        time_s: Vec::new(),
+        phi_rad: Vec::new(),
+    };
+    for (i, line) in lines {
+        let fields: Vec<&str> = line.split(',').collect();
+        let get = |k: usize, name: &str| -> Result<f64, DecayError> {
+            let t = fields.get(k).map(|s| s.trim()).unwrap_or("");
+            t.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or(DecayError::BadNumber {
+                    file: file.into(),
+                    line: i + 1,
+                    column: name.into(),
+                    text: t.into(),
+                })
+        };
+        let t = get(it, time_col)?;
+        let p = get(ip, phi_col)?;
+        if let Some(&last) = rec.time_s.last() {
+            if t <= last {
+                return Err(DecayError::TimeNotIncreasing {
+                    file: file.into(),
+                    line: i + 1,
+                    time: t,
+                });
+            }
+        }
+        rec.time_s.push(t);
+        rec.phi_rad.push(match unit {
+            AngleUnit::Rad => p,
+            AngleUnit::Deg => p.to_radians(),
+        });
+    }
+    Ok(rec)
+}
+
+/// Options of [`fit_decay_with`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DecayOptions {
+    /// Extremes smaller than this (from the offset) end the record, deg.
+    pub min_amplitude_deg: f64,
+    /// Extremes skipped after the largest one (the release is not a free extreme).
+    pub skip_after_release: usize,
+}
+
+impl Default for DecayOptions {
+    fn default() -> Self {
+        Self {
+            min_amplitude_deg: 0.5,
+            skip_after_release: 1,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Peak {
+    /// Record time (model scale when the record is), s.
+    pub time_s: f64,
+    pub heel_deg: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ZetaPoint {
+    pub amplitude_deg: f64,
+    pub zeta: f64,
+}
+
+/// Result of [`fit_decay`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DecayFit {
+    pub scale_factor: f64,
+    /// Damped period in the record's scale and at full scale, s.
+    pub period_model_s: f64,
+    pub period_s: f64,
+    /// Natural (undamped) period at full scale, T_d √(1 − ζ̄²).
+    pub natural_period_s: f64,
+    pub zeta_vs_amplitude: Vec<ZetaPoint>,
+    pub bertin_n_vs_amplitude: Vec<super::damping::BertinPoint>,
+    /// Linear part ζ1 of ζ(φ) = ζ1 + (4/(3π))(b2/I) φ.
+    pub zeta1: f64,
+    /// b1/I at full scale (1/s); the record-scale value is this × √scale.
+    pub b1_per_inertia_1_s: f64,
+    /// b2/I (1/rad), the same at every scale.
+    pub b2_per_inertia: f64,
+    /// Extremes used (record time), offset of the record, deg.
+    pub peaks: Vec<Peak>,
+    pub offset_deg: f64,
+}
+
+impl DecayFit {
+    /// Dimensional (b1 N·m·s, b2 N·m·s²) for a full-scale total inertia in kg·m².
+    pub fn dimensional(&self, inertia_kgm2: f64) -> super::damping::LinQuad {
+        super::damping::LinQuad {
+            b1: self.b1_per_inertia_1_s * inertia_kgm2,
+            b2: self.b2_per_inertia * inertia_kgm2,
+        }
+    }
+}
+
+/// [`fit_decay_with`] and default options.
+pub fn fit_decay(record: &DecayRecord, scale_factor: f64) -> Result<DecayFit, DecayError> {
+    fit_decay_with(record, scale_factor, &DecayOptions::default())
+}
+
+/// Identifies period and damping from a free decay; see the module doc for the definitions.
+pub fn fit_decay_with(
+    record: &DecayRecord,
+    scale_factor: f64,
+    opt: &DecayOptions,
+) -> Result<DecayFit, DecayError> {
+    if !(scale_factor.is_finite() && scale_factor >= 1.0) {
+        return Err(DecayError::BadScale(scale_factor));
+    }
+    let (t, p) = (&record.time_s, &record.phi_rad);
+    if t.len() < 10 {
+        return Err(DecayError::TooShort(t.len()));
+    }
+    let release = (0..p.len())
+        .max_by(|&a, &b| p[a].abs().total_cmp(&p[b].abs()))
+        .unwrap_or(0);
+    let tail = &p[release..];
+    let offset = tail.iter().sum::<f64>() / tail.len() as f64;
+    let min_amp = opt.min_amplitude_deg.to_radians();
+    let hyst = 0.5 * min_amp;
+    // Segment by sign of (φ − offset) with hysteresis; the extreme of each segment.
+    let mut idx: Vec<usize> = Vec::new();
+    let mut sign = (p[release] - offset).signum();
+    let mut best = release;
+    for i in release..p.len() {
+        let v = p[i] - offset;
+        if v * sign < -hyst {
+            idx.push(best);
+            sign = -sign;
+            best = i;
+        } else if v * sign > (p[best] - offset) * sign {
+            best = i;
+        }
+    }
+    // The last segment is kept only if the record crossed back (complete half cycle).
+    let idx: Vec<usize> = idx
+        .into_iter()
+        .skip(opt.skip_after_release)
+        .take_while(|&i| (p[i] - offset).abs() >= min_amp)
+        .collect();
+    let too_few = |found| DecayError::TooFewPeaks {
+        found,
+        min_amplitude_deg: opt.min_amplitude_deg,
+    };
+    if idx.len() < 4 {
+        return Err(too_few(idx.len()));
+    }
+    // Rough half period in samples → parabola window ±5 % of the period.
+    let half_samples = (idx[idx.len() - 1] - idx[0]) as f64 / (idx.len() - 1) as f64;
+    let w = ((0.1 * half_samples).round() as usize).max(2);
+    let peaks: Vec<Peak> = idx
+        .iter()
+        .map(|&i| {
+            let (tp, vp) = parabola_vertex(t, p, i, w);
+            Peak {
+                time_s: tp,
+                heel_deg: vp.to_degrees(),
+            }
+        })
+        .collect();
+    // Damped period: least squares t_n = t0 + n T_d/2.
+    let n = peaks.len() as f64;
+    let (sx, sy) = (
+        (0..peaks.len()).map(|k| k as f64).sum::<f64>(),
+        peaks.iter().map(|q| q.time_s).sum::<f64>(),
+    );
+    let sxx = (0..peaks.len()).map(|k| (k * k) as f64).sum::<f64>();
+    let sxy = peaks
+        .iter()
+        .enumerate()
+        .map(|(k, q)| k as f64 * q.time_s)
+        .sum::<f64>();
+    let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    let period_model = 2.0 * slope;
+    // Amplitudes, decrements.
+    let h: Vec<f64> = peaks
+        .windows(2)
+        .map(|w| 0.5 * (w[0].heel_deg - w[1].heel_deg).abs())
+        .collect();
+    let mut zeta_pts = Vec::with_capacity(h.len());
+    let mut bertin = Vec::with_capacity(h.len());
+    for w in h.windows(2) {
+        let d = (w[0] / w[1]).ln();
+        let m = 0.5 * (w[0] + w[1]);
+        zeta_pts.push(ZetaPoint {
+            amplitude_deg: m,
+            zeta: d / (PI * PI + d * d).sqrt(),
+        });
+        bertin.push(super::damping::BertinPoint {
+            amplitude_deg: m,
+            n_per_deg: (w[0] - w[1]) / (m * m),
+        });
+    }
+    // ζ = ζ1 + c φ (φ in rad).
+    let k = zeta_pts.len() as f64;
+    let (sx, sy) = zeta_pts.iter().fold((0.0, 0.0), |a, z| {
+        (a.0 + z.amplitude_deg.to_radians(), a.1 + z.zeta)
+    });
+    let (sxx, sxy) = zeta_pts.iter().fold((0.0, 0.0), |a, z| {
+        let x = z.amplitude_deg.to_radians();
+        (a.0 + x * x, a.1 + x * z.zeta)
+    });
+    let det = k * sxx - sx * sx;
+    let (zeta1, c) = if det.abs() > 1e-300 {
+        ((sy * sxx - sx * sxy) / det, (k * sxy - sx * sy) / det)
+    } else {
+        (sy / k, 0.0)
+    };
+    let zeta_mean = sy / k;
+    let natural_model = period_model * (1.0 - zeta_mean * zeta_mean).sqrt();
+    let omega0_model = 2.0 * PI / natural_model;
+    let root = scale_factor.sqrt();
+    Ok(DecayFit {
+        scale_factor,
+        period_model_s: period_model,
+        period_s: period_model * root,
+        natural_period_s: natural_model * root,
+        zeta_vs_amplitude: zeta_pts,
+        bertin_n_vs_amplitude: bertin,
+        zeta1,
+        b1_per_inertia_1_s: 2.0 * zeta1 * omega0_model / root,
+        b2_per_inertia: 3.0 * PI / 4.0 * c,
+        peaks,
+        offset_deg: offset.to_degrees(),
+    })
+}
+
+/// Vertex of the least-squares parabola through samples i−w..=i+w (in range); the sample
+/// itself when the fit is degenerate or its vertex falls outside the window.
+fn parabola_vertex(t: &[f64], p: &[f64], i: usize, w: usize) -> (f64, f64) {
+    let lo = i.saturating_sub(w);
+    let hi = (i + w).min(t.len() - 1);
+    if hi - lo < 2 {
+        return (t[i], p[i]);
+    }
+    let t0 = t[i];
+    // Normal equations for p = a + b x + c x², x = t − t0.
+    let mut s = [0.0f64; 5];
+    let mut r = [0.0f64; 3];
+    for k in lo..=hi {
+        let x = t[k] - t0;
+        let mut xp = 1.0;
+        for (j, sj) in s.iter_mut().enumerate() {
+            *sj += xp;
+            if j < 3 {
+                r[j] += xp * p[k];
+            }
+            xp *= x;
+        }
+    }
+    let m = nalgebra::Matrix3::new(s[0], s[1], s[2], s[1], s[2], s[3], s[2], s[3], s[4]);
+    let Some(sol) = m.lu().solve(&nalgebra::Vector3::new(r[0], r[1], r[2])) else {
+        return (t[i], p[i]);
+    };
+    let (a, b, c) = (sol[0], sol[1], sol[2]);
+    if c == 0.0 {
+        return (t[i], p[i]);
+    }
+    let x = -b / (2.0 * c);
+    if x < t[lo] - t0 || x > t[hi] - t0 {
+        return (t[i], p[i]);
+    }
+    (t0 + x, a + b * x + c * x * x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::integrate::rk4_step;
+    use nalgebra::Vector2;
+
+    fn sampled<F: Fn(f64) -> f64>(f: F, dt: f64, n: usize) -> DecayRecord {
+        DecayRecord {
+            time_s: (0..n).map(|k| k as f64 * dt).collect(),
+            phi_rad: (0..n).map(|k| f(k as f64 * dt)).collect(),
+        }
+    }
+
+    #[test]
+    fn exact_damped_cosine_recovers_zeta_and_period() {
+        let (zeta, t0): (f64, f64) = (0.03, 2.5);
+        let w0 = 2.0 * PI / t0;
+        let wd = w0 * (1.0 - zeta * zeta).sqrt();
+        let a = 10f64.to_radians();
+        let off = 0.2f64.to_radians();
+        // 1 s of rest, then the analytic decay (extremes exactly T_d/2 apart, ratio e^{−ζω0 T_d/2}).
+        let rec = sampled(
+            |t| {
+                if t < 1.0 {
+                    off
+                } else {
+                    off + a * (-zeta * w0 * (t - 1.0)).exp() * (wd * (t - 1.0)).cos()
+                }
+            },
+            0.01,
+            6000,
+        );
+        let fit = fit_decay(&rec, 1.0).unwrap();
+        let td = 2.0 * PI / wd;
+        assert!(
+            (fit.period_model_s / td - 1.0).abs() < 0.005,
+            "{}",
+            fit.period_model_s
+        );
+        assert!((fit.natural_period_s / t0 - 1.0).abs() < 0.005);
+        for z in &fit.zeta_vs_amplitude {
+            assert!((z.zeta / zeta - 1.0).abs() < 0.005, "{z:?}");
+        }
+        assert!(fit.zeta_vs_amplitude.len() > 20);
+        // Linear damping: the quadratic part vanishes, ζ1 = ζ.
+        assert!((fit.zeta1 / zeta - 1.0).abs() < 0.005);
+        assert!(fit.b2_per_inertia.abs() < 1e-3);
+        assert!((fit.offset_deg - 0.2).abs() < 0.2);
+    }
+
+    #[test]
+    fn rk4_linear_quadratic_decay_recovers_b1_b2() {
+        // Per unit inertia: φ̈ + b1 φ̇ + b2 φ̇|φ̇| + ω0² φ = 0.
+        let w0 = 2.0 * PI / 2.5;
+        let (b1, b2) = (2.0 * 0.01 * w0, 0.08);
+        let mut f = |_t: f64, y: &Vector2<f64>| {
+            Vector2::new(y[1], -b1 * y[1] - b2 * y[1] * y[1].abs() - w0 * w0 * y[0])
+        };
+        let dt = 0.005;
+        let mut y = Vector2::new(20f64.to_radians(), 0.0);
+        let mut rec = DecayRecord {
+            time_s: vec![],
+            phi_rad: vec![],
+        };
+        for k in 0..16_000 {
+            rec.time_s.push(k as f64 * dt);
+            rec.phi_rad.push(y[0]);
+            y = rk4_step(&mut f, k as f64 * dt, &y, dt);
+        }
+        let fit = fit_decay(&rec, 1.0).unwrap();
+        eprintln!(
+            "b1 {} vs {b1}, b2 {} vs {b2}",
+            fit.b1_per_inertia_1_s, fit.b2_per_inertia
+        );
+        assert!((fit.b1_per_inertia_1_s / b1 - 1.0).abs() < 0.05);
+        assert!((fit.b2_per_inertia / b2 - 1.0).abs() < 0.05);
+    }
+
+    #[test]
+    fn kvlcc2_record() {
+        let path =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/kvlcc2/model_test_21337.csv");
+        let rec = read_decay_csv(&path, "time", "phi", AngleUnit::Rad).unwrap();
+        let fit = fit_decay(&rec, 68.0).unwrap();
+        let z0 = fit.zeta_vs_amplitude[0];
+        eprintln!(
+            "KVLCC2: T_d model {:.4} s, full {:.3} s, T0 full {:.3} s, ζ at {:.2}° = {:.5}, last {:?}, ζ1 {:.5}, b1/I {:.5} 1/s, b2/I {:.5}, peaks {}",
+            fit.period_model_s, fit.period_s, fit.natural_period_s, z0.amplitude_deg, z0.zeta,
+            fit.zeta_vs_amplitude.last().unwrap(), fit.zeta1, fit.b1_per_inertia_1_s, fit.b2_per_inertia, fit.peaks.len()
+        );
+        // From the record's own raw extremes (sample maxima, read independently of this code):
+        // −9.56° at 24.92 s, +9.235° at 26.18 s, −8.975° at 27.44 s, … , −3.765° at 91.05 s:
+        // 52 half periods in 66.13 s → T_d = 2.543 s model, 2.543·√68 = 20.97 s full scale.
+        assert!((fit.period_model_s - 2.543).abs() < 0.01);
+        assert!((fit.period_s - 20.97).abs() < 0.1);
+        // Largest amplitudes: h = (9.235+8.975)/2 = 9.105, (8.975+8.75)/2 = 8.8625 →
+        // δ = ln(9.105/8.8625) = 0.0270, ζ = δ/π ≈ 0.0086 at about 9.0°.
+        assert!((z0.amplitude_deg - 9.0).abs() < 0.1);
+        assert!((z0.zeta - 0.0086).abs() < 0.001);
+        // Smallest amplitudes used (≈ 3.9°): h = (4.095+4.055)/2 = 4.075, (4.055+3.985)/2 = 4.02
+        // → δ = 0.0136, ζ ≈ 0.0043: the damping is clearly amplitude dependent (quadratic part).
+        let zl = fit.zeta_vs_amplitude.last().unwrap();
+        assert!(zl.amplitude_deg < 4.2 && (zl.zeta - 0.0045).abs() < 0.001);
+        assert!(fit.b2_per_inertia > 0.0);
+        // Consistency with the run's particulars (full scale, run_21337_parameters.csv):
+        // dry inertia alone, T = 2π kxx/√(g GM) = 2π·23.2/√(9.81·5.73) = 19.44 s; the measured
+        // T0 ≈ 20.99 s implies added inertia a44/I_xx = (20.99/19.44)² − 1 ≈ 0.17, inside the
+        // 0.10–0.25 range documented in roll.rs.
+        let dry = 2.0 * PI * 23.2 / (9.81f64 * 5.73).sqrt();
+        let added = (fit.natural_period_s / dry).powi(2) - 1.0;
+        assert!((0.10..0.25).contains(&added), "{added}");
+    }
+
+    #[test]
+    fn bad_files_are_reported_with_line_and_column() {
+        let e = parse_decay_csv(
+            "time,phi\n0,0.1\n0.1,abc\n",
+            "x.csv",
+            "time",
+            "phi",
+            AngleUnit::Rad,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("x.csv:3") && e.to_string().contains("abc"),
+            "{e}"
+        );
+        let e =
+            parse_decay_csv("t,phi\n0,0.1\n", "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
+        assert!(matches!(e, DecayError::MissingColumn { .. }));
+        let e = parse_decay_csv(
+            "time,phi\n0,0.1\n0,0.2\n",
+            "x.csv",
+            "time",
+            "phi",
+            AngleUnit::Rad,
+        )
+        .unwrap_err();
+        assert!(matches!(e, DecayError::TimeNotIncreasing { line: 3, .. }));
+        let flat = sampled(|_| 0.0, 0.1, 100);
+        assert!(matches!(
+            fit_decay(&flat, 1.0),
+            Err(DecayError::TooFewPeaks { .. })
+        ));
+    }
+}
