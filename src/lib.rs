@@ -28,6 +28,7 @@
 //! * **TCG / TCB** are positive to port; LCG, LCB, LCF are measured from the AP.
 //! * Free-surface correction: solid-equivalent method, KG_fluid = KG + ΣFSM/Δ.
 
+pub mod assessment;
 pub mod cli;
 pub mod dynamics;
 pub mod geometry;

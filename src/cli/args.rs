@@ -62,6 +62,35 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
+    /// Assess loading conditions against a rule set (exit 1 when a criterion fails).
+    Assess {
+        ship: PathBuf,
+        /// Rule-set file (default: the combined IS Code 2008 set, rules/default.toml).
+        #[arg(long)]
+        rules: Option<PathBuf>,
+        /// Condition to assess (default: all).
+        #[arg(long)]
+        condition: Option<String>,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Limiting KG (free-surface corrected) against draft, with the governing criterion.
+    KgLimit {
+        ship: PathBuf,
+        #[arg(long)]
+        rules: Option<PathBuf>,
+        /// Drafts FROM:TO:STEP at Lpp/2, m.
+        #[arg(long)]
+        drafts: String,
+        /// Trim in metres (T_fwd − T_aft); even keel by default.
+        #[arg(long, allow_hyphen_values = true)]
+        trim: Option<f64>,
+        /// Condition giving density, free-surface moment, TCG and windage (default: the first).
+        #[arg(long)]
+        condition: Option<String>,
+        #[arg(long)]
+        json: bool,
+    },
     /// Check the hull mesh: closed, manifold, oriented, sized; report its defects.
     CheckHull {
         ship: PathBuf,

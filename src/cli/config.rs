@@ -67,6 +67,25 @@ pub enum Command {
         ship: PathBuf,
         json: bool,
     },
+    Assess {
+        ship: PathBuf,
+        rules: PathBuf,
+        condition: Option<String>,
+        json: bool,
+    },
+    KgLimit {
+        ship: PathBuf,
+        rules: PathBuf,
+        drafts_m: Vec<f64>,
+        trim_m: f64,
+        condition: Option<String>,
+        json: bool,
+    },
+}
+
+/// The rule set used when none is named: the combined IS Code 2008 set shipped in `rules/`.
+pub fn default_rules_path() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml")
 }
 
 const DEFAULT_DENSITY: f64 = 1.025;
@@ -133,6 +152,32 @@ impl Command {
                 json,
             },
             CommandArgs::CheckHull { ship, json } => Command::CheckHull { ship, json },
+            CommandArgs::Assess {
+                ship,
+                rules,
+                condition,
+                json,
+            } => Command::Assess {
+                ship,
+                rules: rules.unwrap_or_else(default_rules_path),
+                condition,
+                json,
+            },
+            CommandArgs::KgLimit {
+                ship,
+                rules,
+                drafts,
+                trim,
+                condition,
+                json,
+            } => Command::KgLimit {
+                ship,
+                rules: rules.unwrap_or_else(default_rules_path),
+                drafts_m: positive_range("drafts", &drafts)?,
+                trim_m: finite("trim", trim.unwrap_or(0.0), false)?,
+                condition,
+                json,
+            },
         })
     }
 }

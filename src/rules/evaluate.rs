@@ -20,7 +20,8 @@ pub fn assess(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
                 value: o.value,
                 required: o.required,
                 unit: o.unit,
-                pass: o.pass,
+                pass: o.pass.passed(),
+                verdict: o.pass,
                 margin: o.margin,
                 details: o.details,
                 warnings: o.warnings,
@@ -30,7 +31,7 @@ pub fn assess(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
     ConditionAssessment {
         name: input.name.to_string(),
         rule_set: rules.name.clone(),
-        pass: !criteria.is_empty() && criteria.iter().all(|c| c.pass.passed()),
+        pass: !criteria.is_empty() && criteria.iter().all(|c| c.pass),
         criteria,
     }
 }
@@ -75,12 +76,12 @@ mod tests {
                 "{id}: {:?} vs {v}",
                 r.value
             );
-            assert_eq!(r.pass, Verdict::Pass, "{id}");
+            assert_eq!(r.verdict, Verdict::Pass, "{id}");
         }
         // the box barge has B/d = 4: the weather criterion cannot count as a pass
         let w = a.criteria.iter().find(|c| c.id == "IS2008-A2.3").unwrap();
         assert!(
-            matches!(w.pass, Verdict::NeedsAlternativeAssessment { .. }),
+            matches!(w.verdict, Verdict::NeedsAlternativeAssessment { .. }),
             "{:?}",
             w.pass
         );
@@ -92,6 +93,7 @@ mod tests {
         ] {
             assert!(first.get(key).is_some(), "{key}");
         }
-        assert_eq!(first["pass"]["status"], "pass");
+        assert_eq!(first["pass"], true);
+        assert_eq!(first["verdict"]["status"], "pass");
     }
 }

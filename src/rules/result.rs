@@ -131,7 +131,9 @@ pub struct CriterionResult {
     pub value: Option<f64>,
     pub required: Option<f64>,
     pub unit: &'static str,
-    pub pass: Verdict,
+    /// True only for [`Verdict::Pass`]; the full verdict and its reason are in `verdict`.
+    pub pass: bool,
+    pub verdict: Verdict,
     pub margin: Option<f64>,
     pub details: serde_json::Value,
     pub warnings: Vec<String>,

@@ -1,8 +1,10 @@
 //! One module per command; each returns an [`Outcome`](super::Outcome).
 
+mod assess;
 mod check_hull;
 mod gz;
 mod hydrostatics;
+mod kg_limit;
 mod kn;
 
 use super::config::Command;
@@ -34,6 +36,20 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             json,
         ),
         Command::CheckHull { ship, json } => check_hull::run(&ship, json),
+        Command::Assess {
+            ship,
+            rules,
+            condition,
+            json,
+        } => assess::run(&ship, &rules, condition.as_deref(), json),
+        Command::KgLimit {
+            ship,
+            rules,
+            drafts_m,
+            trim_m,
+            condition,
+            json,
+        } => kg_limit::run(&ship, &rules, &drafts_m, trim_m, condition.as_deref(), json),
     }
 }
 

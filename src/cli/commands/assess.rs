@@ -1,0 +1,109 @@
+//! `intact assess`: criteria tables per condition; exit 1 when any criterion fails.
+
+use super::opt;
+use crate::assessment::{assess_ship, Assessment};
+use crate::cli::{Outcome, Status};
+use crate::rules::{load_rule_set, Verdict};
+use crate::ship::load_ship;
+use std::fmt::Write;
+use std::path::Path;
+
+pub fn run(
+    ship_path: &Path,
+    rules_path: &Path,
+    condition: Option<&str>,
+    json: bool,
+) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let rules = load_rule_set(rules_path)?;
+    let names: Vec<String> = match condition {
+        Some(n) => vec![ship.condition(n)?.name.clone()],
+        None => vec![],
+    };
+    let a = assess_ship(&ship, &rules, &names)?;
+    let stdout = if json {
+        serde_json::to_string_pretty(&a)? + "\n"
+    } else {
+        text(&a)
+    };
+    let status = if a.pass {
+        Status::Success
+    } else {
+        Status::CriterionFailed
+    };
+    Ok(Outcome {
+        stdout,
+        warnings: a.warnings.clone(),
+        status,
+    })
+}
+
+/// Result word and symbol, readable without colour.
+pub(crate) fn verdict_word(v: &Verdict) -> &'static str {
+    match v {
+        Verdict::Pass => "✓ PASS",
+        Verdict::Fail { .. } => "✗ FAIL",
+        Verdict::NeedsAlternativeAssessment { .. } => "? ALTERNATIVE ASSESSMENT NEEDED",
+        Verdict::NotEvaluable { .. } => "? NOT EVALUABLE",
+    }
+}
+
+/// The text table of an assessment (rounded; the JSON carries full precision).
+pub fn text(a: &Assessment) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "{} — {} ({})",
+        a.ship.name, a.rule_set.name, a.rule_set.instrument
+    );
+    for c in &a.conditions {
+        let _ = writeln!(
+            s,
+            "\ncondition {:?}: Δ {:.1} t, draft {:.3} m, trim {:.3} m, KG fluid {:.3} m, GM {:.3} m — {}",
+            c.name,
+            c.displacement_t,
+            c.hydrostatics.draft_m,
+            c.hydrostatics.trim_m,
+            c.kg_fluid_m,
+            c.gz.gm_m,
+            if c.pass { "✓ PASS" } else { "✗ FAIL" }
+        );
+        let _ = writeln!(
+            s,
+            "  {:<22} {:<46} {:>10} {:>10} {:>10} {:<7} {}",
+            "criterion", "title", "value", "required", "margin", "unit", "result"
+        );
+        for r in &c.criteria {
+            let title: String = r.title.chars().take(46).collect();
+            let _ = writeln!(
+                s,
+                "  {:<22} {:<46} {:>10} {:>10} {:>10} {:<7} {}",
+                r.id,
+                title,
+                opt(r.value, 4),
+                opt(r.required, 4),
+                opt(r.margin, 4),
+                r.unit,
+                verdict_word(&r.verdict)
+            );
+            match &r.verdict {
+                Verdict::Fail { reason: Some(why) }
+                | Verdict::NeedsAlternativeAssessment { reason: why }
+                | Verdict::NotEvaluable { reason: why } => {
+                    let _ = writeln!(s, "  {:<22} reason: {why}", "");
+                }
+                _ => {}
+            }
+        }
+    }
+    let _ = writeln!(
+        s,
+        "\noverall: {}",
+        if a.pass {
+            "✓ PASS — every criterion of every condition"
+        } else {
+            "✗ FAIL"
+        }
+    );
+    s
+}

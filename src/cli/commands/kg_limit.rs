@@ -1,0 +1,63 @@
+//! `intact kg-limit`: the limiting-KG curve.
+
+use super::opt;
+use crate::assessment::kg_limit::kg_limits;
+use crate::cli::Outcome;
+use crate::rules::load_rule_set;
+use crate::ship::load_ship;
+use std::fmt::Write;
+use std::path::Path;
+
+pub fn run(
+    ship_path: &Path,
+    rules_path: &Path,
+    drafts_m: &[f64],
+    trim_m: f64,
+    condition: Option<&str>,
+    json: bool,
+) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let rules = load_rule_set(rules_path)?;
+    let base = match condition {
+        Some(n) => ship.condition(n)?,
+        None => &ship.conditions[0],
+    };
+    let k = kg_limits(&ship, &rules, drafts_m, trim_m, base)?;
+    let stdout = if json {
+        serde_json::to_string_pretty(&k)? + "\n"
+    } else {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{} — limiting KG (free-surface corrected), {}, trim {trim_m} m",
+            ship.name, k.rule_set
+        );
+        let _ = writeln!(
+            s,
+            "{:>8} {:>11} {:>9} {:>10} {:>9} {:>5}  governing",
+            "T [m]", "Δ [t]", "LCG [m]", "KGmax [m]", "GM [m]", "eval"
+        );
+        for r in &k.limits {
+            let _ = writeln!(
+                s,
+                "{:>8.3} {:>11.1} {:>9.3} {:>10} {:>9} {:>5}  {}{}",
+                r.draft_m,
+                r.displacement_t,
+                r.lcg_m,
+                opt(r.kg_max_m, 3),
+                opt(r.gm_at_limit_m, 3),
+                r.evaluations,
+                r.governing.as_deref().unwrap_or("—"),
+                r.note
+                    .as_ref()
+                    .map(|n| format!(" ({n})"))
+                    .unwrap_or_default()
+            );
+        }
+        let _ = writeln!(s, "  method: {}", k.method);
+        s
+    };
+    let mut warnings = ship.warnings.clone();
+    warnings.extend(k.warnings);
+    Ok(Outcome::success(stdout, warnings))
+}
