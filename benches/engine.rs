@@ -24,6 +24,7 @@ fn curve(hull: &HullModel, loading: &Loading) -> f64 {
         max_step_deg: 2.0,
         deck_points: vec![],
         openings: vec![],
+        water: Default::default(),
     };
     gz_curve(hull, loading, &opts).unwrap().curve.max_gz_m
 }

@@ -17,6 +17,7 @@ fn options(heels: Vec<f64>) -> GzOptions {
         max_step_deg: 2.0,
         deck_points: vec![],
         openings: vec![],
+        water: Default::default(),
     }
 }
 

@@ -178,6 +178,7 @@ pub fn condition_gz(
         max_step_deg: 2.0,
         deck_points: rc.deck_points.clone(),
         openings: rc.openings.clone(),
+        water: Default::default(),
     };
     let r = gz_curve(hull, &rc.loading, &opts).map_err(|source| ConditionError::Gz {
         condition: rc.name.clone(),

@@ -9,6 +9,7 @@
 
 use super::integrals::{PreparedHull, WettedIntegrals};
 use super::pose::FloatingPosition;
+use super::water::Water;
 use crate::numeric::brent;
 use nalgebra::Point3;
 use thiserror::Error;
@@ -107,16 +108,26 @@ fn residual(
     Residual { f1, f2, norm }
 }
 
+/// What is being floated, in what water, to what tolerance.
+#[derive(Debug, Clone, Copy)]
+pub struct Problem<'a> {
+    pub hull: &'a PreparedHull,
+    pub target: &'a Target,
+    pub settings: &'a SolverSettings,
+    /// Length scale of the lever residual (Lpp), m.
+    pub length_m: f64,
+    pub water: &'a Water,
+}
+
 /// Solves sinkage (and trim, when free) at `heel_rad`, starting from `guess`.
 pub fn solve_at_heel(
-    hull: &PreparedHull,
-    target: &Target,
+    p: &Problem,
     heel_rad: f64,
     mode: TrimMode,
     guess: FloatingPosition,
-    settings: &SolverSettings,
-    length_m: f64,
 ) -> Result<Equilibrium, EquilibriumError> {
+    let (hull, target, settings, length_m, water) =
+        (p.hull, p.target, p.settings, p.length_m, p.water);
     if target.volume_m3.is_nan() || target.volume_m3 <= 0.0 {
         return Err(EquilibriumError::NonPositive {
             volume_m3: target.volume_m3,
@@ -126,7 +137,7 @@ pub fn solve_at_heel(
     if let TrimMode::Fixed { trim_rad } = mode {
         pos.trim_rad = trim_rad;
     }
-    let mut ints = hull.integrate(&pos);
+    let mut ints = hull.integrate_in(&pos, water);
     let mut res = residual(hull, &pos, target, &ints, length_m);
     let mut lost = 0;
     for it in 0..=settings.max_iterations {
@@ -163,7 +174,7 @@ pub fn solve_at_heel(
             }
             let s = if res.f1 < 0.0 { 1.0 } else { -1.0 };
             pos.depth_m += s * settings.max_depth_step_m * 0.5;
-            ints = hull.integrate(&pos);
+            ints = hull.integrate_in(&pos, water);
             res = residual(hull, &pos, target, &ints, length_m);
             continue;
         }
@@ -203,7 +214,7 @@ pub fn solve_at_heel(
                 trim_rad: pos.trim_rad + dt,
                 ..pos
             };
-            let ti = hull.integrate(&trial);
+            let ti = hull.integrate_in(&trial, water);
             let tr = residual(hull, &trial, target, &ti, length_m);
             if tr.norm <= res.norm {
                 pos = trial;
@@ -230,13 +241,11 @@ pub fn solve_at_heel(
 /// Upright (zero heel) equilibrium from rest: first the even-keel sinkage by Brent's method
 /// on the volume, then Newton in sinkage and trim.
 pub fn solve_upright(
-    hull: &PreparedHull,
-    target: &Target,
+    p: &Problem,
     mode: TrimMode,
     z_range: (f64, f64),
-    settings: &SolverSettings,
-    length_m: f64,
 ) -> Result<Equilibrium, EquilibriumError> {
+    let (hull, target, water) = (p.hull, p.target, p.water);
     if target.volume_m3.is_nan() || target.volume_m3 <= 0.0 {
         return Err(EquilibriumError::NonPositive {
             volume_m3: target.volume_m3,
@@ -249,11 +258,14 @@ pub fn solve_upright(
     let (zlo, zhi) = z_range;
     let span = zhi - zlo;
     let vol_at = |d: f64| {
-        hull.integrate(&FloatingPosition {
-            heel_rad: 0.0,
-            trim_rad: start_trim,
-            depth_m: d,
-        })
+        hull.integrate_in(
+            &FloatingPosition {
+                heel_rad: 0.0,
+                trim_rad: start_trim,
+                depth_m: d,
+            },
+            water,
+        )
         .volume_m3
     };
     // The depth range that takes the hull from dry to fully immersed (with margin for trim).
@@ -278,5 +290,5 @@ pub fn solve_upright(
         trim_rad: start_trim,
         depth_m: d0,
     };
-    solve_at_heel(hull, target, 0.0, mode, guess, settings, length_m)
+    solve_at_heel(p, 0.0, mode, guess)
 }

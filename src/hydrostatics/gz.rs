@@ -9,11 +9,13 @@
 
 use super::curve::GzCurve;
 use super::equilibrium::{
-    solve_at_heel, solve_upright, Equilibrium, EquilibriumError, SolverSettings, Target, TrimMode,
+    solve_at_heel, solve_upright, Equilibrium, EquilibriumError, Problem, SolverSettings, Target,
+    TrimMode,
 };
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::upright::{hydrostatics_at, Hydrostatics};
+use super::water::Water;
 use crate::numeric::brent;
 use nalgebra::Point3;
 use serde::Serialize;
@@ -44,6 +46,8 @@ pub struct GzOptions {
     /// Deck-at-side points (both sides) for deck-edge immersion.
     pub deck_points: Vec<Point3<f64>>,
     pub openings: Vec<FloodPoint>,
+    /// Calm water, or a wave for GZ in waves.
+    pub water: Water,
 }
 
 /// One solved heel.
@@ -85,6 +89,7 @@ struct Solver<'a> {
     target: Target,
     mode_trim: Option<f64>,
     settings: SolverSettings,
+    water: Water,
 }
 
 impl Solver<'_> {
@@ -97,15 +102,14 @@ impl Solver<'_> {
             Some(trim_rad) => TrimMode::Fixed { trim_rad },
             None => TrimMode::Free,
         };
-        solve_at_heel(
-            &self.hull.prepared,
-            &self.target,
-            heel_deg.to_radians(),
-            mode,
-            guess,
-            &self.settings,
-            self.hull.lpp_m,
-        )
+        let p = Problem {
+            hull: &self.hull.prepared,
+            target: &self.target,
+            settings: &self.settings,
+            length_m: self.hull.lpp_m,
+            water: &self.water,
+        };
+        solve_at_heel(&p, heel_deg.to_radians(), mode, guess)
     }
 
     fn gz(&self, e: &Equilibrium) -> f64 {
@@ -169,10 +173,19 @@ fn predict(prev: &Equilibrium, prev2: Option<&Equilibrium>, heel_deg: f64) -> Fl
     guess
 }
 
-/// Upright equilibrium (free trim) of a loading condition.
+/// Upright equilibrium (free trim) of a loading condition in calm water.
 pub fn upright_equilibrium(
     hull: &HullModel,
     loading: &Loading,
+) -> Result<Equilibrium, EquilibriumError> {
+    upright_equilibrium_in(hull, loading, &Water::Calm)
+}
+
+/// Upright equilibrium (free trim) of a loading condition in `water`.
+pub fn upright_equilibrium_in(
+    hull: &HullModel,
+    loading: &Loading,
+    water: &Water,
 ) -> Result<Equilibrium, EquilibriumError> {
     let target = Target {
         volume_m3: loading.displacement_t / loading.water_density_t_m3,
@@ -185,14 +198,14 @@ pub fn upright_equilibrium(
         });
     }
     let settings = SolverSettings::for_length(hull.lpp_m);
-    solve_upright(
-        &hull.prepared,
-        &target,
-        TrimMode::Free,
-        hull.z_range_m,
-        &settings,
-        hull.lpp_m,
-    )
+    let p = Problem {
+        hull: &hull.prepared,
+        target: &target,
+        settings: &settings,
+        length_m: hull.lpp_m,
+        water,
+    };
+    solve_upright(&p, TrimMode::Free, hull.z_range_m)
 }
 
 /// Computes the GZ curve of `loading` at `opts.heels_deg`.
@@ -217,7 +230,7 @@ pub fn gz_curve(
     if heels.len() < 2 {
         return Err(GzError::TooFewHeels);
     }
-    let up = upright_equilibrium(hull, loading).map_err(GzError::Upright)?;
+    let up = upright_equilibrium_in(hull, loading, &opts.water).map_err(GzError::Upright)?;
     let target = Target {
         volume_m3: loading.displacement_t / loading.water_density_t_m3,
         gravity: loading.gravity,
@@ -231,6 +244,7 @@ pub fn gz_curve(
             Some(up.position.trim_rad)
         },
         settings: SolverSettings::for_length(hull.lpp_m),
+        water: opts.water,
     };
     let pos: Vec<f64> = heels.iter().copied().filter(|h| *h >= 0.0).collect();
     let neg: Vec<f64> = heels.iter().rev().copied().filter(|h| *h < 0.0).collect();
@@ -444,6 +458,7 @@ mod tests {
             max_step_deg: 2.0,
             deck_points,
             openings: vec![],
+            water: Default::default(),
         }
     }
 

@@ -11,6 +11,7 @@ pub mod table;
 #[cfg(test)]
 pub(crate) mod testing;
 pub mod upright;
+pub mod water;
 
 pub use curve::GzCurve;
 pub use integrals::{PreparedHull, WettedIntegrals};

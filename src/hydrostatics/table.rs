@@ -1,11 +1,12 @@
 //! Tables of a stability booklet: hydrostatics over a range of drafts, and KN cross curves
 //! over a range of displacements. Rows are computed in parallel and collected in order.
 
-use super::equilibrium::{solve_upright, SolverSettings, Target, TrimMode};
+use super::equilibrium::{solve_upright, Problem, SolverSettings, Target, TrimMode};
 use super::gz::{gz_curve, GzError, GzOptions, Loading};
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::upright::{hydrostatics_at, Hydrostatics};
+use super::water::Water;
 use nalgebra::Point3;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -92,18 +93,18 @@ pub fn kn_cross_curves(
                         volume_m3: disp / density_t_m3,
                         gravity: Point3::new(0.5 * hull.lpp_m, 0.0, 0.0),
                     };
-                    let e = solve_upright(
-                        &hull.prepared,
-                        &t,
-                        TrimMode::Fixed { trim_rad: 0.0 },
-                        hull.z_range_m,
-                        &settings,
-                        hull.lpp_m,
-                    )
-                    .map_err(|e| TableError::Lcb {
-                        displacement_t: disp,
-                        message: e.to_string(),
-                    })?;
+                    let p = Problem {
+                        hull: &hull.prepared,
+                        target: &t,
+                        settings: &settings,
+                        length_m: hull.lpp_m,
+                        water: &Water::Calm,
+                    };
+                    let e = solve_upright(&p, TrimMode::Fixed { trim_rad: 0.0 }, hull.z_range_m)
+                        .map_err(|e| TableError::Lcb {
+                            displacement_t: disp,
+                            message: e.to_string(),
+                        })?;
                     e.position
                         .placement(hull.reference())
                         .to_body(&e.integrals.centroid())
@@ -121,6 +122,7 @@ pub fn kn_cross_curves(
                 max_step_deg: 2.0,
                 deck_points: vec![],
                 openings: vec![],
+                water: Default::default(),
             };
             let r = gz_curve(hull, &loading, &opts).map_err(|source| TableError::Kn {
                 displacement_t: disp,
