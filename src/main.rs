@@ -23,7 +23,8 @@ fn main() -> ExitCode {
             ExitCode::from(out.status.code())
         }
         Err(e) => {
-            eprintln!("error: {e:#}");
+            // Every error type of the library writes its causes into its own message.
+            eprintln!("error: {e}");
             ExitCode::from(2)
         }
     }

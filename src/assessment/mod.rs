@@ -230,7 +230,7 @@ fn assess_condition(
         &r.curve,
         &r.upright,
         rc.kg_fluid_m,
-        windage.clone(),
+        windage,
     );
     let a = assess(rules, &input);
     let limit =

@@ -129,6 +129,32 @@ impl Completed {
     }
 }
 
+/// One warning for all stations carried vertically to the deck (rule 3) instead of one per
+/// station; other warnings are kept as they are.
+fn summarise_extensions(warnings: Vec<String>, stations: &[Station], depth: f64) -> Vec<String> {
+    let (ext, mut rest): (Vec<String>, Vec<String>) = warnings.into_iter().partition(|w| w.contains("sides carried vertically"));
+    if ext.len() < 2 {
+        rest.extend(ext);
+        return rest;
+    }
+    let extended: Vec<&Station> = stations.iter().filter(|st| st.points.last().is_some_and(|p| p.1 < depth - 1e-9)).collect();
+    let xs: Vec<String> = extended.iter().map(|st| format!("{:.3}", st.x_m)).collect();
+    let tops: Vec<f64> = extended.iter().filter_map(|st| st.points.last().map(|p| p.1)).collect();
+    let (lo, hi) = tops.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| (a.min(*z), b.max(*z)));
+    let from = if (hi - lo).abs() < 1e-9 { format!("z = {lo:.3} m") } else { format!("z = {lo:.3} … {hi:.3} m") };
+    rest.insert(
+        0,
+        format!(
+            "{} of {} stations stop below the deck (at {from}): their sides are carried vertically to the deck at {depth:.3} m, \
+             half-breadth held at each station's last point (x = {} m)",
+            ext.len(),
+            stations.len(),
+            xs.join(", ")
+        ),
+    );
+    rest
+}
+
 fn complete(
     st: &Station,
     depth: f64,
@@ -276,6 +302,7 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
         .enumerate()
         .map(|(i, st)| complete(st, depth, i == 0 || i == last, &mut warnings))
         .collect::<Result<_, _>>()?;
+    let warnings = summarise_extensions(warnings, &stations, depth);
 
     let mut b = MeshBuilder::default();
     let ids: Vec<Vec<u32>> = completed
@@ -400,9 +427,9 @@ mod tests {
             r.volume_m3
         );
         assert_eq!(r.euler_characteristic, 2);
-        assert_eq!(hull.warnings.len(), 7);
-        assert!(hull.warnings[0]
-            .contains("sides carried vertically from z = 5.000 to the deck at 8.000 m"));
+        assert_eq!(hull.warnings.len(), 1, "{:?}", hull.warnings);
+        assert!(hull.warnings[0].contains("7 of 7 stations stop below the deck (at z = 5.000 m)"));
+        assert!(hull.warnings[0].contains("carried vertically to the deck at 8.000 m"));
         assert_eq!(hull.deck_edge.len(), 7);
         assert_eq!(hull.deck_edge[3], Point3::new(30.0, 6.0, 8.0));
         let bb = hull.mesh.bounds().unwrap();
@@ -446,7 +473,7 @@ mod tests {
             .all(|t| t.iter().any(|&i| hull.mesh.vertices[i as usize].x == 10.0)));
         // The forward end stopped below the deck and was carried up, on the centreline.
         assert!(
-            hull.warnings.iter().any(|w| w.contains("x = 20.000")),
+            hull.warnings.iter().any(|w| w.contains("20.000")),
             "{:?}",
             hull.warnings
         );
@@ -532,7 +559,8 @@ mod tests {
         )
         .unwrap();
         assert_eq!(hull.stations.len(), 24);
-        assert_eq!(hull.warnings.len(), 24, "every station stops at 11 m");
+        assert_eq!(hull.warnings.len(), 1);
+        assert!(hull.warnings[0].contains("24 of 24 stations stop below the deck (at z = 11.000 m)"));
         let box_v = 175.0 * 25.4 * 15.4;
         let ratio = r.volume_m3 / box_v;
         assert!(

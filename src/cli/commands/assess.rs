@@ -70,8 +70,8 @@ pub fn text(a: &Assessment) -> String {
         );
         let _ = writeln!(
             s,
-            "  {:<22} {:<46} {:>10} {:>10} {:>10} {:<7} {}",
-            "criterion", "title", "value", "required", "margin", "unit", "result"
+            "  {:<22} {:<46} {:>10} {:>10} {:>10} {:<7} result",
+            "criterion", "title", "value", "required", "margin", "unit"
         );
         for r in &c.criteria {
             let title: String = r.title.chars().take(46).collect();
