@@ -1,25 +1,30 @@
-//! Benchmarks of the hydrostatic engine: one free-trim GZ curve 0–90° in 1° steps.
+//! Benchmarks of the hydrostatic engine and the assessment.
 //!
-//! `cargo bench --bench engine`. The DTMB 5415 and DTC meshes are read from
-//! `../shared/data/` (checking data, not part of the project) and skipped when absent.
+//! `cargo bench --bench engine`. One free-trim GZ curve 0–90° in 1° steps on: Wigley hulls of
+//! growing resolution (linear scaling), the S175 sample, and the DTMB 5415 and DTC meshes,
+//! which are read from `../shared/data/` (checking data, not part of the project) and skipped
+//! when absent. Also `assess` (default IS Code set) and `kg-limit` (13 drafts) on the S175.
 
+use intact::assessment::assess_ship;
+use intact::assessment::kg_limit::kg_limits;
 use intact::geometry::primitives::wigley;
+use intact::geometry::stl::read_stl;
 use intact::geometry::Mesh;
 use intact::hydrostatics::gz::{gz_curve, GzOptions, Loading};
 use intact::hydrostatics::model::HullModel;
+use intact::hydrostatics::pose::FloatingPosition;
+use intact::rules::load_rule_set;
+use intact::ship::load_ship;
 use nalgebra::Point3;
+use std::path::Path;
 
 fn main() {
     divan::main();
 }
 
-fn heels() -> Vec<f64> {
-    (0..=90).map(|h| h as f64).collect()
-}
-
 fn curve(hull: &HullModel, loading: &Loading) -> f64 {
     let opts = GzOptions {
-        heels_deg: heels(),
+        heels_deg: (0..=90).map(f64::from).collect(),
         free_trim: true,
         max_step_deg: 2.0,
         deck_points: vec![],
@@ -29,22 +34,73 @@ fn curve(hull: &HullModel, loading: &Loading) -> f64 {
     gz_curve(hull, loading, &opts).unwrap().curve.max_gz_m
 }
 
-fn wigley_case(nx: usize, nz: usize) -> (HullModel, Loading, usize) {
-    let mesh: Mesh = wigley(100.0, 10.0, 6.25, 10.0, nx, nz);
-    let n = mesh.triangle_count();
-    let hull = HullModel::new(&mesh, 100.0, 10.0, 10.0);
-    let loading = Loading {
-        displacement_t: 1.025 * 4.0 / 9.0 * 100.0 * 10.0 * 6.25,
-        water_density_t_m3: 1.025,
-        gravity: Point3::new(50.0, 0.0, 4.0),
-    };
-    (hull, loading, n)
+/// Loading that floats `mesh` at `draft` even keel (LCG = LCB there) with the given KG.
+fn case(mesh: &Mesh, lpp: f64, breadth: f64, depth: f64, draft: f64, kg: f64, rho: f64) -> (HullModel, Loading) {
+    let hull = HullModel::new(mesh, lpp, breadth, depth);
+    let pos = FloatingPosition::upright(draft);
+    let i = hull.prepared.integrate(&pos);
+    let b = pos.placement(hull.reference()).to_body(&i.centroid());
+    let loading = Loading { displacement_t: rho * i.volume_m3, water_density_t_m3: rho, gravity: Point3::new(b.x, 0.0, kg) };
+    (hull, loading)
 }
 
 /// Wigley hulls of increasing resolution: the cost should grow linearly with triangles.
 #[divan::bench(args = [(25, 8), (50, 16), (100, 32), (200, 64)])]
 fn gz_wigley(bencher: divan::Bencher, (nx, nz): (usize, usize)) {
-    let (hull, loading, n) = wigley_case(nx, nz);
-    eprintln!("wigley {nx}x{nz}: {n} triangles");
+    let mesh = wigley(100.0, 10.0, 6.25, 10.0, nx, nz);
+    eprintln!("wigley {nx}x{nz}: {} triangles", mesh.triangle_count());
+    let (hull, loading) = case(&mesh, 100.0, 10.0, 10.0, 6.25, 4.0, 1.025);
     bencher.bench(|| curve(&hull, &loading));
+}
+
+#[divan::bench]
+fn gz_s175(bencher: divan::Bencher) {
+    let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
+    eprintln!("s175: {} triangles", ship.hull.mesh.triangle_count());
+    let (hull, loading) = case(&ship.hull.mesh, 175.0, 25.4, 15.4, 9.5, 9.55, 1.025);
+    bencher.bench(|| curve(&hull, &loading));
+}
+
+#[divan::bench]
+fn gz_dtmb5415(bencher: divan::Bencher) {
+    let p = Path::new("../shared/data/dtmb5415/dtmb5415.stl");
+    if !p.exists() {
+        eprintln!("skipped: {} not found", p.display());
+        return;
+    }
+    let mesh = read_stl(p).unwrap();
+    eprintln!("dtmb5415: {} triangles", mesh.triangle_count());
+    // Full scale: Lpp 142 m, B 19.06 m, design draft 6.15 m; KG assumed 7.5 m.
+    let (hull, loading) = case(&mesh, 142.0, 19.06, 12.47, 6.15, 7.5, 1.025);
+    bencher.bench(|| curve(&hull, &loading));
+}
+
+#[divan::bench]
+fn gz_dtc(bencher: divan::Bencher) {
+    let p = Path::new("../shared/data/dtc/DTC-scaled.stl.gz");
+    if !p.exists() {
+        eprintln!("skipped: {} not found", p.display());
+        return;
+    }
+    let mesh = read_stl(p).unwrap();
+    eprintln!("dtc: {} triangles", mesh.triangle_count());
+    // Model scale 1:59.407: Lpp 355/59.407 m, B 51/59.407 m, draft 14.5/59.407 m, fresh water.
+    let s = 59.407;
+    let (hull, loading) = case(&mesh, 355.0 / s, 51.0 / s, 0.572, 14.5 / s, 19.0 / s, 1.0);
+    bencher.bench(|| curve(&hull, &loading));
+}
+
+#[divan::bench(sample_count = 20)]
+fn assess_s175(bencher: divan::Bencher) {
+    let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
+    let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
+    bencher.bench(|| assess_ship(&ship, &rules, &[]).unwrap().pass);
+}
+
+#[divan::bench(sample_count = 3)]
+fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
+    let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
+    let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
+    let drafts: Vec<f64> = (0..13).map(|i| 7.0 + 0.25 * i as f64).collect();
+    bencher.bench(|| kg_limits(&ship, &rules, &drafts, 0.0, &ship.conditions[0]).unwrap().limits.len());
 }

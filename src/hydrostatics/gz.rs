@@ -133,7 +133,8 @@ impl Solver<'_> {
     ) -> Result<Vec<Equilibrium>, EquilibriumError> {
         let mut out = Vec::with_capacity(heels.len());
         let mut prev = *start;
-        let mut prev2: Option<Equilibrium> = None;
+        // The last solved positions, newest first, for the predictor.
+        let mut history: Vec<FloatingPosition> = vec![start.position];
         let mut h_prev = start.position.heel_rad.to_degrees();
         for &h in heels {
             let n = ((h - h_prev).abs() / max_step).ceil().max(1.0) as usize;
@@ -143,9 +144,10 @@ impl Solver<'_> {
                 } else {
                     h_prev + (h - h_prev) * k as f64 / n as f64
                 };
-                let guess = predict(&prev, prev2.as_ref(), hk);
+                let guess = predict(&history, hk);
                 let e = self.solve(hk, guess)?;
-                prev2 = Some(prev);
+                history.insert(0, e.position);
+                history.truncate(3);
                 prev = e;
             }
             h_prev = h;
@@ -155,21 +157,28 @@ impl Solver<'_> {
     }
 }
 
-/// Linear extrapolation of sinkage and trim in heel from the last two solutions.
-fn predict(prev: &Equilibrium, prev2: Option<&Equilibrium>, heel_deg: f64) -> FloatingPosition {
-    let p = prev.position;
-    let mut guess = FloatingPosition {
-        heel_rad: heel_deg.to_radians(),
-        ..p
-    };
-    if let Some(q) = prev2 {
-        let dh = p.heel_rad - q.position.heel_rad;
-        if dh.abs() > 1e-12 {
-            let s = (heel_deg.to_radians() - p.heel_rad) / dh;
-            guess.depth_m = p.depth_m + s * (p.depth_m - q.position.depth_m);
-            guess.trim_rad = p.trim_rad + s * (p.trim_rad - q.position.trim_rad);
-        }
+/// Sinkage and trim at `heel_deg` extrapolated from the last solutions (newest first) by the
+/// Lagrange polynomial through up to three of them.
+fn predict(history: &[FloatingPosition], heel_deg: f64) -> FloatingPosition {
+    let x = heel_deg.to_radians();
+    let mut guess = FloatingPosition { heel_rad: x, ..history[0] };
+    let pts = &history[..history.len().min(3)];
+    if pts.len() < 2 || pts.windows(2).any(|w| (w[0].heel_rad - w[1].heel_rad).abs() < 1e-12) {
+        return guess;
     }
+    let (mut d, mut t) = (0.0, 0.0);
+    for (i, pi) in pts.iter().enumerate() {
+        let mut w = 1.0;
+        for (j, pj) in pts.iter().enumerate() {
+            if i != j {
+                w *= (x - pj.heel_rad) / (pi.heel_rad - pj.heel_rad);
+            }
+        }
+        d += w * pi.depth_m;
+        t += w * pi.trim_rad;
+    }
+    guess.depth_m = d;
+    guess.trim_rad = t;
     guess
 }
 
@@ -335,44 +344,40 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
     };
     let first_pos = heels.iter().position(|h| *h >= 0.0);
 
-    // Maximum GZ: golden-section search on the engine around the largest computed point.
+    // Maximum GZ: successive parabolic interpolation on the engine through the largest
+    // computed point and its neighbours, kept inside their bracket.
     if let Some(i0) = first_pos {
         let imax = (i0..heels.len())
             .max_by(|a, b| curve.gz_m[*a].partial_cmp(&curve.gz_m[*b]).unwrap())
             .unwrap();
-        let (lo, hi) = (
-            heels[imax.saturating_sub(1).max(i0)],
-            heels[(imax + 1).min(heels.len() - 1)],
-        );
-        if hi > lo {
+        if imax > i0 && imax + 1 < heels.len() {
             let f = |h: f64| at(h).map(|e| solver.gz(&e)).unwrap_or(f64::NEG_INFINITY);
-            let (mut a, mut b) = (lo, hi);
-            let r = 0.5 * (5f64.sqrt() - 1.0);
-            let (mut c, mut d) = (b - r * (b - a), a + r * (b - a));
-            let (mut fc, mut fd) = (f(c), f(d));
-            while b - a > 1e-5 {
-                if fc > fd {
-                    b = d;
-                    d = c;
-                    fd = fc;
-                    c = b - r * (b - a);
-                    fc = f(c);
-                } else {
-                    a = c;
-                    c = d;
-                    fc = fd;
-                    d = a + r * (b - a);
-                    fd = f(d);
+            let (lo, hi) = (heels[imax - 1], heels[imax + 1]);
+            let mut pts = [(lo, curve.gz_m[imax - 1]), (heels[imax], curve.gz_m[imax]), (hi, curve.gz_m[imax + 1])];
+            for _ in 0..12 {
+                pts.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+                let [(x0, y0), (x1, y1), (x2, y2)] = pts;
+                let num = (x1 - x0).powi(2) * (y1 - y2) - (x1 - x2).powi(2) * (y1 - y0);
+                let den = (x1 - x0) * (y1 - y2) - (x1 - x2) * (y1 - y0);
+                if den == 0.0 {
+                    break;
                 }
+                let x = (x1 - 0.5 * num / den).clamp(lo, hi);
+                let best = pts.iter().copied().fold((f64::NAN, f64::NEG_INFINITY), |b, p| if p.1 > b.1 { p } else { b });
+                if (x - best.0).abs() < 1e-6 || pts.iter().any(|p| p.0 == x) {
+                    break;
+                }
+                let y = f(x);
+                // Replace the lowest of the three points.
+                let k = (0..3).min_by(|a, b| pts[*a].1.partial_cmp(&pts[*b].1).unwrap()).unwrap();
+                pts[k] = (x, y);
             }
-            let (hm, gm) = if fc > fd { (c, fc) } else { (d, fd) };
-            if gm >= curve.gz_m[imax] {
-                curve.angle_max_gz_deg = hm;
-                curve.max_gz_m = gm;
-            } else {
-                curve.angle_max_gz_deg = heels[imax];
-                curve.max_gz_m = curve.gz_m[imax];
-            }
+            let best = pts.iter().copied().fold((f64::NAN, f64::NEG_INFINITY), |b, p| if p.1 > b.1 { p } else { b });
+            curve.angle_max_gz_deg = best.0;
+            curve.max_gz_m = best.1;
+        } else {
+            curve.angle_max_gz_deg = heels[imax];
+            curve.max_gz_m = curve.gz_m[imax];
         }
     }
 
@@ -382,7 +387,7 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
         for i in start + 1..heels.len() {
             if values[i - 1] < 0.0 && values[i] >= 0.0 || values[i - 1] > 0.0 && values[i] <= 0.0 {
                 let g = |h: f64| at(h).map(|e| f(&e)).unwrap_or(f64::NAN);
-                return brent(g, heels[i - 1], heels[i], 1e-7)
+                return brent(g, heels[i - 1], heels[i], 1e-6)
                     .ok()
                     .map(|r| r.x)
                     .or(Some(heels[i]));
@@ -535,6 +540,26 @@ mod tests {
             );
         }
         assert!((r.curve.deck_edge_immersion_deg.unwrap() - deck_edge).abs() < 1e-5);
+        // Maximum and vanishing angle, refined on the engine, against the 2-D section.
+        let (mut a, mut b) = (30.0f64, 60.0f64);
+        for _ in 0..100 {
+            let (c, d) = (a + (b - a) / 3.0, b - (b - a) / 3.0);
+            if section_gz(c.to_radians()) > section_gz(d.to_radians()) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        assert!((r.curve.angle_max_gz_deg - a).abs() < 2e-3, "max at {} vs {a}", r.curve.angle_max_gz_deg);
+        assert!((r.curve.max_gz_m - section_gz(a.to_radians())).abs() < 1e-7);
+        let (mut lo, mut hi) = (60.0f64, 90.0f64);
+        if section_gz(hi.to_radians()) < 0.0 {
+            for _ in 0..100 {
+                let m = 0.5 * (lo + hi);
+                if section_gz(m.to_radians()) > 0.0 { lo = m } else { hi = m }
+            }
+            assert!((r.curve.angle_vanishing_deg.unwrap() - lo).abs() < 1e-4);
+        }
         // Free trim stays level for a box loaded at mid-length.
         assert!(r.curve.trim_m.iter().all(|t| t.abs() < 1e-7));
     }

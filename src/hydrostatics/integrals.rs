@@ -23,6 +23,9 @@ use nalgebra::{Point3, Vector3};
 pub struct PreparedHull {
     /// Corner coordinates relative to `reference`, 9 per triangle.
     corners: Vec<[f64; 9]>,
+    /// Vertices relative to `reference`, and the triangles indexing them.
+    vertices: Vec<[f64; 3]>,
+    triangles: Vec<[u32; 3]>,
     pub reference: Point3<f64>,
 }
 
@@ -73,6 +76,15 @@ impl WettedIntegrals {
     }
 }
 
+/// Meshes larger than this are integrated in fixed chunks in parallel; the chunk sums are
+/// added in chunk order, so the result does not depend on thread scheduling.
+const PARALLEL_CHUNK: usize = 16_384;
+
+thread_local! {
+    /// Earth coordinates of the vertices, reused between calls on the serial path.
+    static SCRATCH: std::cell::RefCell<Vec<[f64; 3]>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 impl PreparedHull {
     pub fn new(mesh: &Mesh, reference: Point3<f64>) -> Self {
         let corners = (0..mesh.triangles.len())
@@ -82,7 +94,8 @@ impl PreparedHull {
                 [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
             })
             .collect();
-        Self { corners, reference }
+        let vertices = mesh.vertices.iter().map(|p| [p.x - reference.x, p.y - reference.y, p.z - reference.z]).collect();
+        Self { corners, vertices, triangles: mesh.triangles.clone(), reference }
     }
 
     pub(crate) fn corners_slice(&self) -> &[[f64; 9]] {
@@ -90,71 +103,85 @@ impl PreparedHull {
     }
 
     pub fn triangle_count(&self) -> usize {
-        self.corners.len()
+        self.triangles.len()
     }
 
     /// Exact integrals of the part of the hull below the still-water plane.
     pub fn integrate(&self, pos: &FloatingPosition) -> WettedIntegrals {
         let r = pos.rotation();
         let d = pos.depth_m;
-        let m = [
-            r[(0, 0)],
-            r[(0, 1)],
-            r[(0, 2)],
-            r[(1, 0)],
-            r[(1, 1)],
-            r[(1, 2)],
-            r[(2, 0)],
-            r[(2, 1)],
-            r[(2, 2)],
-        ];
-        let mut acc = Accumulator::default();
-        for c in &self.corners {
-            let mut p = [[0.0f64; 3]; 3];
-            for (k, q) in p.iter_mut().enumerate() {
-                let (x, y, z) = (c[3 * k], c[3 * k + 1], c[3 * k + 2]);
-                q[0] = m[0] * x + m[1] * y + m[2] * z;
-                q[1] = m[3] * x + m[4] * y + m[5] * z;
-                q[2] = m[6] * x + m[7] * y + m[8] * z - d;
+        let transform = |out: &mut Vec<[f64; 3]>| {
+            out.clear();
+            out.extend(self.vertices.iter().map(|v| {
+                [
+                    r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2],
+                    r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2],
+                    r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d,
+                ]
+            }));
+        };
+        if self.triangles.len() > 2 * PARALLEL_CHUNK {
+            use rayon::prelude::*;
+            let mut earth = Vec::with_capacity(self.vertices.len());
+            transform(&mut earth);
+            let parts: Vec<Accumulator> =
+                self.triangles.par_chunks(PARALLEL_CHUNK).map(|tris| accumulate(tris, &earth)).collect();
+            let mut acc = Accumulator::default();
+            for p in &parts {
+                acc.merge(p);
             }
-            let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
-            match wet.iter().filter(|w| **w).count() {
-                0 => {
-                    for q in &p {
-                        if q[2] == 0.0 {
-                            acc.waterline_point(q);
-                        }
+            return acc.finish();
+        }
+        SCRATCH.with(|s| {
+            let mut earth = s.borrow_mut();
+            transform(&mut earth);
+            accumulate(&self.triangles, &earth).finish()
+        })
+    }
+}
+
+/// Clips and integrates the triangles `tris` whose vertices have earth coordinates `earth`.
+fn accumulate(tris: &[[u32; 3]], earth: &[[f64; 3]]) -> Accumulator {
+    let mut acc = Accumulator::default();
+    for t in tris {
+        let p = [earth[t[0] as usize], earth[t[1] as usize], earth[t[2] as usize]];
+        let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
+        match wet.iter().filter(|w| **w).count() {
+            0 => {
+                for q in &p {
+                    if q[2] == 0.0 {
+                        acc.waterline_point(q);
                     }
                 }
-                3 => acc.add(&p[0], &p[1], &p[2]),
-                _ => {
-                    let mut poly = [[0.0f64; 3]; 4];
-                    let mut n = 0;
-                    for k in 0..3 {
-                        let a = &p[k];
-                        let b = &p[(k + 1) % 3];
-                        let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
-                        if wa {
-                            poly[n] = *a;
-                            n += 1;
-                        }
-                        if wa != wb {
-                            let t = a[2] / (a[2] - b[2]);
-                            let q = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.0];
-                            acc.waterline_point(&q);
-                            poly[n] = q;
-                            n += 1;
-                        }
+            }
+            3 => acc.add(&p[0], &p[1], &p[2]),
+            _ => {
+                let mut poly = [[0.0f64; 3]; 4];
+                let mut n = 0;
+                for k in 0..3 {
+                    let a = &p[k];
+                    let b = &p[(k + 1) % 3];
+                    let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
+                    if wa {
+                        poly[n] = *a;
+                        n += 1;
                     }
-                    acc.add(&poly[0], &poly[1], &poly[2]);
-                    if n == 4 {
-                        acc.add(&poly[0], &poly[2], &poly[3]);
+                    if wa != wb {
+                        let t = a[2] / (a[2] - b[2]);
+                        let q = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.0];
+                        acc.waterline_point(&q);
+                        poly[n] = q;
+                        n += 1;
                     }
+                }
+                acc.add(&poly[0], &poly[1], &poly[2]);
+                if n == 4 {
+                    acc.add(&poly[0], &poly[2], &poly[3]);
                 }
             }
         }
-        acc.finish()
     }
+    acc
 }
 
 /// Running sums; every term is accumulated as 2·N_Z × (polynomial average) and scaled once.
@@ -203,6 +230,25 @@ impl Accumulator {
         self.axx += nz * xx;
         self.ayy += nz * yy;
         self.axy += nz * xy;
+    }
+
+    fn merge(&mut self, o: &Accumulator) {
+        self.vol += o.vol;
+        self.mx += o.mx;
+        self.my += o.my;
+        self.mz += o.mz;
+        self.aw += o.aw;
+        self.ax += o.ax;
+        self.ay += o.ay;
+        self.axx += o.axx;
+        self.ayy += o.ayy;
+        self.axy += o.axy;
+        self.wetted += o.wetted;
+        if let Some(e) = o.ext {
+            let q = |x: f64, y: f64| [x, y, 0.0];
+            self.waterline_point(&q(e[0], e[2]));
+            self.waterline_point(&q(e[1], e[3]));
+        }
     }
 
     #[inline]
