@@ -5,6 +5,7 @@
 pub mod dynamic;
 pub mod inputs;
 pub mod kg_limit;
+pub mod weather_sim;
 
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
 use crate::hydrostatics::gz::SolvedHeel;

@@ -97,4 +97,53 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
+    /// The weather criterion simulated in the time domain beside the classical one
+    /// (informative: exit 0 unless the input is bad).
+    WeatherSim {
+        ship: PathBuf,
+        #[arg(long)]
+        condition: String,
+        /// Rule-set file with a weather criterion (default: rules/default.toml).
+        #[arg(long)]
+        rules: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+        /// Write time, heel of the two gust scenarios to this CSV file.
+        #[arg(long, value_name = "FILE.csv")]
+        timeseries: Option<PathBuf>,
+        /// Irregular-sea realisations.
+        #[arg(long, default_value_t = 20, allow_negative_numbers = true)]
+        realisations: i64,
+        /// Length of each irregular realisation, s.
+        #[arg(long, default_value_t = 3600.0, allow_negative_numbers = true)]
+        duration: f64,
+        /// Seed of the irregular realisations (default 2008).
+        #[arg(long, default_value_t = crate::assessment::weather_sim::DEFAULT_SEED)]
+        seed: u64,
+    },
+    /// Roll damping from records.
+    Damping {
+        #[command(subcommand)]
+        command: DampingArgs,
+    },
+}
+
+#[derive(Debug, Subcommand)]
+pub enum DampingArgs {
+    /// Period, ζ(φ), Bertin N(φ) and b1/b2 from a free roll-decay CSV record.
+    Fit {
+        decay: PathBuf,
+        #[arg(long, default_value = "time")]
+        time_column: String,
+        #[arg(long, default_value = "phi")]
+        phi_column: String,
+        /// Unit of the heel column: rad or deg.
+        #[arg(long, default_value = "rad")]
+        unit: String,
+        /// Model scale factor λ (1 = full scale); times scale with √λ.
+        #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+        scale: f64,
+        #[arg(long)]
+        json: bool,
+    },
 }

@@ -1,6 +1,8 @@
 //! Checked configuration: every command-line value is validated here, once.
 
-use super::args::CommandArgs;
+use super::args::{CommandArgs, DampingArgs};
+use crate::assessment::weather_sim::WeatherSimOptions;
+use crate::dynamics::decay::AngleUnit;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -23,6 +25,10 @@ pub enum ConfigError {
     },
     #[error("give one of --condition NAME, --draft T or --drafts FROM:TO:STEP")]
     HydrostaticsMode,
+    #[error("--realisations must be a whole number from 1 to {max} (got {value})")]
+    BadRealisations { value: i64, max: i64 },
+    #[error("--unit {0:?}: expected rad or deg")]
+    BadUnit(String),
 }
 
 /// How `hydrostatics` chooses its floating position(s).
@@ -81,7 +87,27 @@ pub enum Command {
         condition: Option<String>,
         json: bool,
     },
+    WeatherSim {
+        ship: PathBuf,
+        rules: PathBuf,
+        condition: String,
+        options: WeatherSimOptions,
+        timeseries: Option<PathBuf>,
+        json: bool,
+    },
+    DampingFit {
+        decay: PathBuf,
+        time_column: String,
+        phi_column: String,
+        unit: AngleUnit,
+        scale: f64,
+        json: bool,
+    },
 }
+
+/// Most irregular realisations accepted, and the longest realisation (s, one day).
+const MAX_REALISATIONS: i64 = 10_000;
+const MAX_DURATION_S: f64 = 86_400.0;
 
 /// The rule set used when none is named: the combined IS Code 2008 set shipped in `rules/`.
 pub fn default_rules_path() -> PathBuf {
@@ -178,6 +204,75 @@ impl Command {
                 condition,
                 json,
             },
+            CommandArgs::WeatherSim {
+                ship,
+                condition,
+                rules,
+                json,
+                timeseries,
+                realisations,
+                duration,
+                seed,
+            } => {
+                if !(1..=MAX_REALISATIONS).contains(&realisations) {
+                    return Err(ConfigError::BadRealisations {
+                        value: realisations,
+                        max: MAX_REALISATIONS,
+                    });
+                }
+                let duration_s = finite("duration", duration, true)?;
+                if duration_s > MAX_DURATION_S {
+                    return Err(ConfigError::BadNumber {
+                        flag: "duration",
+                        value: duration_s,
+                        extra: " of at most 86400 s",
+                    });
+                }
+                Command::WeatherSim {
+                    ship,
+                    rules: rules.unwrap_or_else(default_rules_path),
+                    condition,
+                    options: WeatherSimOptions {
+                        realisations: realisations as usize,
+                        duration_s,
+                        seed,
+                    },
+                    timeseries,
+                    json,
+                }
+            }
+            CommandArgs::Damping {
+                command:
+                    DampingArgs::Fit {
+                        decay,
+                        time_column,
+                        phi_column,
+                        unit,
+                        scale,
+                        json,
+                    },
+            } => {
+                let unit = match unit.as_str() {
+                    "rad" => AngleUnit::Rad,
+                    "deg" => AngleUnit::Deg,
+                    _ => return Err(ConfigError::BadUnit(unit)),
+                };
+                if !(scale.is_finite() && scale >= 1.0) {
+                    return Err(ConfigError::BadNumber {
+                        flag: "scale",
+                        value: scale,
+                        extra: " of at least 1 (1 = full scale)",
+                    });
+                }
+                Command::DampingFit {
+                    decay,
+                    time_column,
+                    phi_column,
+                    unit,
+                    scale,
+                    json,
+                }
+            }
         })
     }
 }

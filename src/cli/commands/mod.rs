@@ -2,10 +2,12 @@
 
 mod assess;
 mod check_hull;
+mod damping;
 mod gz;
 mod hydrostatics;
 mod kg_limit;
 mod kn;
+mod weather_sim;
 
 use super::config::Command;
 use super::Outcome;
@@ -50,6 +52,29 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             condition,
             json,
         } => kg_limit::run(&ship, &rules, &drafts_m, trim_m, condition.as_deref(), json),
+        Command::WeatherSim {
+            ship,
+            rules,
+            condition,
+            options,
+            timeseries,
+            json,
+        } => weather_sim::run(
+            &ship,
+            &rules,
+            &condition,
+            &options,
+            timeseries.as_deref(),
+            json,
+        ),
+        Command::DampingFit {
+            decay,
+            time_column,
+            phi_column,
+            unit,
+            scale,
+            json,
+        } => damping::run(&decay, &time_column, &phi_column, unit, scale, json),
     }
 }
 

@@ -1,0 +1,670 @@
+//! The weather criterion simulated beside the classical one (issue 4; physics.md §5–6;
+//! is-code-2008.md §2–3): Ship + condition → engine GZ curve (both sides, computed) →
+//! classical [`WeatherDetails`] → 1-DOF roll model → four scenarios → [`WeatherSimSummary`].
+//!
+//! Choices, all reported in the output:
+//! * **Inertia** from the natural roll period T (the condition's `roll_period_s`, else the
+//!   IS Code 2.3.4 T = 2CB/√GM the rule computed): I + a44 = Δ g GM (T/2π)².
+//! * **Damping**: the condition's `roll_damping_ratio` (0 = undamped) overrides; otherwise the
+//!   simplified Ikeda method (sgisc.md §5.1) at zero speed, ω = ω0, fitted to b1 + b2 over
+//!   5–30°, when every input lies in its validity box; else ζ = 0.05 (sgisc.md §5.2) with a
+//!   warning saying why.
+//! * **Sway–roll wind force**: the steady couple keeps the rule's moment,
+//!   F (z_w − z_r) = Δ g lw2, with z_w = T + the windage centroid above the waterline and the
+//!   water's reaction at z_r = 0.65 T [5.33–5.34]; so F = Δ g lw2 / (z_w − z_r). Before the
+//!   gust the ship drifts steadily under the mean wind F/gust_factor; cross-flow drag
+//!   coefficient 1.0 on L·T.
+//! * **Beam seas**: Circ.1200 Table 4.5.1 steepness s(T), r from the rule (0.73 + 0.6 OG/d).
+//!   Three-step φ1r with Bertin's N(φ) implied by the model's damping: for b1 φ̇ + b2 φ̇|φ̇|,
+//!   the decrement per half cycle at amplitude φ is Δφ = π ζ1 φ + (4/3)(b2/I) φ², N = Δφ/φ²
+//!   in 1/deg (damping.rs `bertin_n_per_deg`), tabulated every 2.5° up to 50°.
+//! * **Irregular seas** (a choice, not a rule): JONSWAP, Hs = 9 m (WMO probable wave height
+//!   of Beaufort 10, the force of the 26 m/s Circ.1200 wind), spectral peak at the natural
+//!   roll frequency (T1 = 5.242/ω0), the rule's r; Davenport gusts about 26 m/s scaling the
+//!   steady-wind moment Δ g lw1 with (U(t)/U)².
+
+use super::{assessment_heels_deg, condition_windage, rule_input};
+use crate::assessment::dynamic::{
+    BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, TimeHistory, WeatherSimSummary,
+};
+use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint, Damping};
+use crate::dynamics::ikeda::{fit_linear_quadratic, simplified_ikeda, IkedaInput};
+use crate::dynamics::restoring::{Restoring, RestoringError};
+use crate::dynamics::roll::{RollError, RollModel, Stop};
+use crate::dynamics::scenarios::{
+    beam_sea_response, circ1200_steepness, dynamic_lever_angle, gust_from_rollback, gust_sway_roll,
+    irregular_beam_sea, three_step_rollback, GustResult, GustSpec, IrregularInput, ScenarioError,
+};
+use crate::dynamics::sway_roll::{SwayRollError, SwayRollModel};
+use crate::dynamics::waves::WaveSpectrum;
+use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
+use crate::hydrostatics::upright::Hydrostatics;
+use crate::rules::{RuleSet, Verdict, WeatherDetails};
+use crate::ship::{Condition, Ship};
+use serde::Serialize;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Seed of the irregular realisations when none is given (the IS Code's year).
+pub const DEFAULT_SEED: u64 = 2008;
+/// Linear damping ratio used when Ikeda cannot be applied (sgisc.md §5.2).
+pub const FALLBACK_ZETA: f64 = 0.05;
+/// Frequencies of Circ.1200 §4.5 (ω/ω0).
+pub const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
+/// Irregular sea: significant height (m) and mean wind (m/s), see the module doc.
+pub const IRREGULAR_HS_M: f64 = 9.0;
+pub const MEAN_WIND_M_S: f64 = 26.0;
+/// Cross-flow drag coefficient of the sway–roll model (on L·T).
+pub const SWAY_DRAG_COEFFICIENT: f64 = 1.0;
+/// Kinematic viscosity of sea water at 15 °C, m²/s (ITTC 7.5-02-01-03).
+const NU_SEA_M2_S: f64 = 1.188_31e-6;
+const IKEDA_AMPLITUDES_DEG: [f64; 6] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
+
+#[derive(Debug, Error)]
+pub enum WeatherSimError {
+    #[error(transparent)]
+    Ship(#[from] crate::ship::ShipError),
+    #[error(transparent)]
+    Condition(#[from] ConditionError),
+    #[error("the rule set has no weather criterion (kind = \"weather\")")]
+    NoWeatherRule,
+    #[error("condition {condition:?}: the classical weather criterion gives no {what}, which the simulation needs ({reason})")]
+    Classical {
+        condition: String,
+        what: &'static str,
+        reason: String,
+    },
+    #[error("condition {condition:?}: {source}")]
+    Restoring {
+        condition: String,
+        source: RestoringError,
+    },
+    #[error("condition {condition:?}: roll model: {source}")]
+    Roll {
+        condition: String,
+        source: RollError,
+    },
+    #[error("condition {condition:?}: sway–roll model: {source}")]
+    SwayRoll {
+        condition: String,
+        source: SwayRollError,
+    },
+    #[error("condition {condition:?}: {scenario}: {source}")]
+    Scenario {
+        condition: String,
+        scenario: &'static str,
+        source: ScenarioError,
+    },
+}
+
+/// Run options (checked by the caller).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WeatherSimOptions {
+    pub realisations: usize,
+    pub duration_s: f64,
+    pub seed: u64,
+}
+
+impl Default for WeatherSimOptions {
+    fn default() -> Self {
+        Self {
+            realisations: 20,
+            duration_s: 3600.0,
+            seed: DEFAULT_SEED,
+        }
+    }
+}
+
+/// The roll model as built for this condition.
+#[derive(Debug, Clone, Serialize)]
+pub struct RollModelInfo {
+    pub displacement_t: f64,
+    pub gm_m: f64,
+    pub kg_fluid_m: f64,
+    pub draft_m: f64,
+    pub natural_period_s: f64,
+    /// `measured` (the condition's roll_period_s) or `formula` (IS Code 2.3.4).
+    pub period_source: String,
+    pub inertia_kgm2: f64,
+    /// `condition` (roll_damping_ratio), `ikeda` or `fallback`.
+    pub damping_source: &'static str,
+    pub damping: String,
+    pub b1_nms: f64,
+    pub b2_nms2: f64,
+    /// Equivalent linear ratio at 10° amplitude (b1 and b2 together).
+    pub zeta_at_10_deg: f64,
+    /// The engine's GZ curve the model uses (both sides computed).
+    pub heel_deg: Vec<f64>,
+    pub gz_m: Vec<f64>,
+}
+
+/// Extra numbers of the scenarios beyond the summary's keys.
+#[derive(Debug, Clone, Serialize)]
+pub struct ScenarioDetails {
+    pub time_step_s: f64,
+    pub gust_duration_s: f64,
+    pub sway_force_n: f64,
+    pub windage_centroid_above_keel_m: f64,
+    pub reaction_height_m: f64,
+    pub initial_drift_m_s: f64,
+    pub beam_sea_r: Option<f64>,
+    pub beam_sea_peak_omega_ratio: Option<f64>,
+    pub three_step_n_per_deg: Option<f64>,
+    pub irregular_spectrum: String,
+    pub irregular_start_heel_deg: Option<f64>,
+    pub irregular_capsize_times_s: Vec<f64>,
+}
+
+/// Everything `weather-sim` reports: the classical details (`classical`) and the summary.
+#[derive(Debug, Clone, Serialize)]
+pub struct WeatherSimOutput {
+    pub ship: String,
+    pub condition: String,
+    pub classical: WeatherDetails,
+    pub classical_verdict: Verdict,
+    pub model: RollModelInfo,
+    #[serde(flatten)]
+    pub summary: WeatherSimSummary,
+    pub details: ScenarioDetails,
+}
+
+/// The classical evaluation and what the roll model is built from.
+struct Classical {
+    details: WeatherDetails,
+    verdict: Verdict,
+    upright: Hydrostatics,
+    curve: crate::hydrostatics::GzCurve,
+    kg_fluid_m: f64,
+    warnings: Vec<String>,
+}
+
+fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical, WeatherSimError> {
+    let rule = rules.weather_rule().ok_or(WeatherSimError::NoWeatherRule)?;
+    let hull = hull_model(ship);
+    let rc = resolve(ship, &hull, cond)?;
+    let (r, warnings) = condition_gz(&hull, cond, &rc, &assessment_heels_deg(), true)?;
+    let windage = condition_windage(ship, cond, &r.upright);
+    let input = rule_input(ship, cond, &r.curve, &r.upright, rc.kg_fluid_m, windage);
+    let e = rule.evaluate_details(&input);
+    Ok(Classical {
+        details: e.details,
+        verdict: e.pass,
+        upright: r.upright,
+        curve: r.curve,
+        kg_fluid_m: rc.kg_fluid_m,
+        warnings,
+    })
+}
+
+struct DampingChoice {
+    damping: Damping,
+    source: &'static str,
+    text: String,
+    warning: Option<String>,
+}
+
+/// Damping per the module doc: condition override, else Ikeda in its box, else ζ = 0.05.
+fn choose_damping(
+    ship: &Ship,
+    cond: &Condition,
+    up: &Hydrostatics,
+    kg_m: f64,
+    gm_m: f64,
+    omega0: f64,
+) -> DampingChoice {
+    if let Some(z) = cond.roll_damping_ratio {
+        let (damping, text) = if z == 0.0 {
+            (
+                Damping::None,
+                "undamped (roll_damping_ratio = 0 in the condition)".to_string(),
+            )
+        } else {
+            (
+                Damping::LinearRatio { zeta: z },
+                format!("linear ζ = {z} (roll_damping_ratio in the condition)"),
+            )
+        };
+        return DampingChoice {
+            damping,
+            source: "condition",
+            text,
+            warning: None,
+        };
+    }
+    let fallback = |why: String| DampingChoice {
+        damping: Damping::LinearRatio {
+            zeta: FALLBACK_ZETA,
+        },
+        source: "fallback",
+        text: format!("linear ζ = {FALLBACK_ZETA} (simplified Ikeda not applicable: {why})"),
+        warning: Some(format!(
+            "roll damping: simplified Ikeda not applicable ({why}); linear ζ = {FALLBACK_ZETA} used"
+        )),
+    };
+    let p = &ship.particulars;
+    let (bk_b, bk_l) = match (p.bilge_keel_breadth_m, p.bilge_keel_length_m) {
+        (Some(b), Some(l)) => (b, l),
+        _ if p.bilge_keel_area_m2 > 0.0 => {
+            return fallback(
+                "bilge keels are given only as an area; Ikeda needs bilge_keel_length_m and \
+                 bilge_keel_breadth_m"
+                    .into(),
+            )
+        }
+        _ => (0.0, 0.0),
+    };
+    let inp = IkedaInput {
+        lpp_m: p.lpp_m,
+        beam_m: p.breadth_m,
+        draft_m: 0.5 * (up.draft_aft_m + up.draft_fwd_m),
+        cb: up.cb,
+        cm: up.cm,
+        kg_m,
+        gm_m,
+        phi_a_deg: 10.0,
+        omega_rad_s: omega0,
+        bk_breadth_m: bk_b,
+        bk_length_m: bk_l,
+        speed_m_s: 0.0,
+        rho_kg_m3: cond.water_density_t_m3 * 1000.0,
+        nu_m2_s: NU_SEA_M2_S,
+    };
+    let at10 = match simplified_ikeda(&inp) {
+        Ok(r) => r,
+        Err(e) => return fallback(e.to_string()),
+    };
+    if !at10.violations.is_empty() {
+        let why = at10
+            .violations
+            .iter()
+            .map(|v| {
+                format!(
+                    "{} = {:.3} outside [{}, {}]",
+                    v.parameter, v.value, v.lo, v.hi
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        return fallback(why);
+    }
+    match fit_linear_quadratic(&inp, &IKEDA_AMPLITUDES_DEG) {
+        Ok(k) => DampingChoice {
+            text: format!(
+                "simplified Ikeda (zero speed, fitted over 5–30°): b1 = {:.4e} N·m·s, \
+                 b2 = {:.4e} N·m·s², ζ at 10° = {:.4}",
+                k.b1, k.b2, at10.zeta
+            ),
+            damping: Damping::Ikeda(k),
+            source: "ikeda",
+            warning: None,
+        },
+        Err(e) => fallback(e.to_string()),
+    }
+}
+
+fn need(
+    v: Option<f64>,
+    cond: &str,
+    what: &'static str,
+    verdict: &Verdict,
+) -> Result<f64, WeatherSimError> {
+    v.ok_or_else(|| WeatherSimError::Classical {
+        condition: cond.to_string(),
+        what,
+        reason: match verdict {
+            Verdict::Fail { reason: Some(r) }
+            | Verdict::NotEvaluable { reason: r }
+            | Verdict::NeedsAlternativeAssessment { reason: r } => r.clone(),
+            _ => "not computed".into(),
+        },
+    })
+}
+
+fn summary_of(
+    g: &GustResult,
+    classical: Option<f64>,
+    phi2: f64,
+    start: f64,
+    d: &str,
+) -> GustSummary {
+    let pass = g.capsized.is_none() && g.stop.is_none() && g.max_heel_deg < phi2;
+    GustSummary {
+        max_heel_deg: g.max_heel_deg,
+        time_of_max_s: g.time_of_max_s,
+        classical_max_heel_deg: classical,
+        phi2_deg: phi2,
+        pass,
+        capsize_time_s: g.capsized,
+        start_heel_deg: start,
+        damping: d.to_string(),
+        history: TimeHistory {
+            time_s: g.time_s.clone(),
+            heel_deg: g.heel_deg.clone(),
+        },
+    }
+}
+
+fn stop_warning(name: &str, g: &GustResult) -> Option<String> {
+    match g.stop {
+        Some(Stop::Capsize { time_s, heel_deg }) => Some(format!(
+            "{name}: capsize at t = {time_s:.2} s (heel {heel_deg:.1}° beyond the vanishing angle)"
+        )),
+        Some(Stop::OutOfRange { time_s, heel_deg }) => Some(format!(
+            "{name}: stopped at t = {time_s:.2} s, heel {heel_deg:.1}° beyond the computed GZ curve"
+        )),
+        None => None,
+    }
+}
+
+/// Runs the classical criterion and the four scenarios for the condition named `condition`.
+pub fn weather_sim(
+    ship: &Ship,
+    rules: &RuleSet,
+    condition: &str,
+    opt: &WeatherSimOptions,
+) -> Result<WeatherSimOutput, WeatherSimError> {
+    let cond = ship.condition(condition)?;
+    let c = classical(ship, rules, cond)?;
+    let name = cond.name.as_str();
+    let d = &c.details;
+    let lw1 = need(d.lw1_m, name, "steady wind lever lw1", &c.verdict)?;
+    let lw2 = need(d.lw2_m, name, "gust lever lw2", &c.verdict)?;
+    let phir = need(
+        d.phi_rollback_deg,
+        name,
+        "roll-back angle φ0 − φ1",
+        &c.verdict,
+    )?;
+    let phi1_rule = need(d.phi1_deg, name, "roll angle φ1", &c.verdict)?;
+    let phi2 = need(d.phi2_deg, name, "angle φ2", &c.verdict)?;
+    let period = need(d.roll_period_s, name, "roll period", &c.verdict)?;
+    let r_coef = need(d.r, name, "effective wave slope coefficient r", &c.verdict)?;
+    let centroid = need(
+        d.windage_centroid_above_wl_m,
+        name,
+        "windage centroid",
+        &c.verdict,
+    )?;
+    let mut warnings = c.warnings.clone();
+
+    let restoring =
+        Restoring::from_curve(&c.curve).map_err(|source| WeatherSimError::Restoring {
+            condition: name.into(),
+            source,
+        })?;
+    let gm = restoring.gm_m;
+    let omega0 = 2.0 * PI / period;
+    let choice = choose_damping(ship, cond, &c.upright, c.kg_fluid_m, gm, omega0);
+    warnings.extend(choice.warning.clone());
+    let roll_err = |source| WeatherSimError::Roll {
+        condition: name.into(),
+        source,
+    };
+    let model = RollModel::from_natural_period(
+        c.upright.displacement_t,
+        period,
+        restoring,
+        choice.damping.clone(),
+    )
+    .map_err(roll_err)?;
+    let scen = |scenario: &'static str| {
+        move |source| WeatherSimError::Scenario {
+            condition: name.to_string(),
+            scenario,
+            source,
+        }
+    };
+
+    // Scenarios 1 and 2: the gust from the roll-back angle.
+    let dt = period / 400.0;
+    let gust_duration = 3.0 * period;
+    let g1 = gust_from_rollback(&model, phir, lw2, gust_duration, dt).map_err(scen("gust"))?;
+    let phi_dyn = match dynamic_lever_angle(&model.restoring, phir, lw2) {
+        Ok(a) => Some(a),
+        Err(e) => {
+            warnings.push(format!("classical dynamic-lever angle: {e}"));
+            None
+        }
+    };
+    let draft = d.draft_m;
+    let z_w = draft + centroid;
+    let z_r = 0.65 * draft;
+    let force = model.weight_n() * lw2 / (z_w - z_r);
+    let sway = SwayRollModel::new(
+        model.clone(),
+        c.kg_fluid_m,
+        draft,
+        ship.particulars.lpp_m,
+        cond.water_density_t_m3 * 1000.0,
+        SWAY_DRAG_COEFFICIENT,
+    )
+    .map_err(|source| WeatherSimError::SwayRoll {
+        condition: name.into(),
+        source,
+    })?;
+    let v0 = sway.steady_drift_m_s(force / d.gust_factor);
+    let g2 = gust_sway_roll(&sway, phir, force, z_w, v0, gust_duration, dt)
+        .map_err(scen("sway–roll gust"))?;
+    warnings.extend(stop_warning("gust", &g1));
+    warnings.extend(stop_warning("sway–roll gust", &g2));
+    let gust = summary_of(&g1, phi_dyn, phi2, phir, &choice.text);
+    let sway_roll = summary_of(&g2, phi_dyn, phi2, phir, &choice.text);
+
+    // Scenario 3: resonant beam seas.
+    let steepness = circ1200_steepness(period);
+    let lq = model.lin_quad;
+    let (beam_sea, peak_ratio, n_three) = if lq.b1 == 0.0 && lq.b2 == 0.0 {
+        warnings.push(
+            "beam seas: the model is undamped, so no steady resonant amplitude exists; \
+             the simulated roll-back angle is not evaluated"
+                .into(),
+        );
+        (None, None, None)
+    } else {
+        let b = beam_sea_response(&model, steepness, r_coef, &OMEGA_RATIOS)
+            .map_err(scen("beam seas"))?;
+        for p in b.response.iter().filter(|p| !p.converged) {
+            warnings.push(match p.stopped_at_s {
+                Some(t) => format!(
+                    "beam seas at ω/ω0 = {}: capsize or GZ range left at t = {t:.1} s",
+                    p.omega_ratio
+                ),
+                None => format!(
+                    "beam seas at ω/ω0 = {}: no steady state within 4000 periods",
+                    p.omega_ratio
+                ),
+            });
+        }
+        let table: Vec<BertinPoint> = (1..=20)
+            .map(|i| {
+                let a = 2.5 * i as f64;
+                BertinPoint {
+                    amplitude_deg: a,
+                    n_per_deg: bertin_n_per_deg(&lq, model.inertia_kgm2, model.omega0(), a),
+                }
+            })
+            .collect();
+        let three = match three_step_rollback(r_coef, steepness, &table) {
+            Ok(t) => {
+                if t.n_clamped {
+                    warnings.push(format!(
+                        "three-step: φ1r = {:.1}° lies beyond the N table (2.5–50°)",
+                        t.phi1r_deg
+                    ));
+                }
+                Some(t)
+            }
+            Err(e) => {
+                warnings.push(format!("three-step roll-back angle: {e}"));
+                None
+            }
+        };
+        let summary = BeamSeaSummary {
+            roll_amplitude_deg: b.peak_amplitude_deg,
+            rollback_deg: b.rollback_deg,
+            rule_rollback_deg: phi1_rule,
+            three_step_rollback_deg: three.as_ref().map(|t| t.phi1_deg),
+            steepness,
+            response: b
+                .response
+                .iter()
+                .map(|p| ResponsePoint {
+                    omega_ratio: p.omega_ratio,
+                    amplitude_deg: p.amplitude_deg,
+                })
+                .collect(),
+        };
+        (
+            Some(summary),
+            Some(b.peak_omega_ratio),
+            three.map(|t| t.n_per_deg),
+        )
+    };
+
+    // Scenario 4: irregular beam seas with gusty wind.
+    let spectrum = WaveSpectrum::Jonswap {
+        hs_m: IRREGULAR_HS_M,
+        t1_s: (4.0 * 944.0 / 5.0f64).powf(0.25) / omega0,
+    };
+    let input = IrregularInput {
+        spectrum,
+        r: r_coef,
+        n_components: 200,
+        dt_s: (period / 80.0).min(0.1),
+        ramp_s: 50.0,
+    };
+    let gust_spec = GustSpec {
+        mean_wind_m_s: MEAN_WIND_M_S,
+        mean_moment_nm: model.weight_n() * lw1,
+        n_components: 200,
+    };
+    let irr = irregular_beam_sea(
+        &model,
+        &input,
+        Some(&gust_spec),
+        opt.realisations,
+        opt.duration_s,
+        opt.seed,
+        phi2,
+    )
+    .map_err(scen("irregular beam seas"))?;
+    if !irr.out_of_range.is_empty() {
+        warnings.push(format!(
+            "irregular seas: {} realisation(s) left the computed GZ curve",
+            irr.out_of_range.len()
+        ));
+    }
+    let WaveSpectrum::Jonswap { t1_s, .. } = spectrum else {
+        unreachable!()
+    };
+    let irregular = IrregularSummary {
+        realisations: irr.realisations,
+        duration_s: irr.duration_s,
+        seed: irr.seed,
+        max_heel_deg: irr.max_heel_deg.clone(),
+        exceedances: irr.exceedances,
+        capsizes: irr.capsizes.len(),
+        hs_m: IRREGULAR_HS_M,
+        t1_s,
+        wind_speed_m_s: MEAN_WIND_M_S,
+    };
+
+    let comparison = comparison(&gust, &sway_roll, beam_sea.as_ref(), phi1_rule);
+    let model_info = RollModelInfo {
+        displacement_t: model.displacement_t,
+        gm_m: gm,
+        kg_fluid_m: c.kg_fluid_m,
+        draft_m: draft,
+        natural_period_s: period,
+        period_source: d.roll_period_source.unwrap_or("formula").to_string(),
+        inertia_kgm2: model.inertia_kgm2,
+        damping_source: choice.source,
+        damping: choice.text.clone(),
+        b1_nms: lq.b1,
+        b2_nms2: lq.b2,
+        zeta_at_10_deg: lq.b1 / (2.0 * model.inertia_kgm2 * model.omega0())
+            + 4.0 / (3.0 * PI) * lq.b2 / model.inertia_kgm2 * 10f64.to_radians(),
+        heel_deg: c.curve.heel_deg.clone(),
+        gz_m: c.curve.gz_m.clone(),
+    };
+    Ok(WeatherSimOutput {
+        ship: ship.name.clone(),
+        condition: name.to_string(),
+        classical: c.details.clone(),
+        classical_verdict: c.verdict.clone(),
+        model: model_info,
+        summary: WeatherSimSummary {
+            gust: Some(gust),
+            sway_roll: Some(sway_roll),
+            beam_sea,
+            irregular: Some(irregular),
+            comparison,
+            warnings,
+        },
+        details: ScenarioDetails {
+            time_step_s: dt,
+            gust_duration_s: gust_duration,
+            sway_force_n: force,
+            windage_centroid_above_keel_m: z_w,
+            reaction_height_m: z_r,
+            initial_drift_m_s: v0,
+            beam_sea_r: Some(r_coef),
+            beam_sea_peak_omega_ratio: peak_ratio,
+            three_step_n_per_deg: n_three,
+            irregular_spectrum: format!(
+                "JONSWAP Hs {IRREGULAR_HS_M} m, T1 {t1_s:.2} s (peak at ω0); Davenport gusts about {MEAN_WIND_M_S} m/s"
+            ),
+            irregular_start_heel_deg: Some(irr.start_heel_deg),
+            irregular_capsize_times_s: irr.capsizes.iter().map(|e| e.time_s).collect(),
+        },
+    })
+}
+
+/// The comparison sentence: classical dynamic angle against the simulated gust maxima, and the
+/// simulated against the rule's roll-back angle.
+fn comparison(
+    gust: &GustSummary,
+    sway: &GustSummary,
+    beam: Option<&BeamSeaSummary>,
+    phi1_rule: f64,
+) -> String {
+    let sim = |g: &GustSummary| match g.capsize_time_s {
+        Some(t) => format!("capsizes at t = {t:.1} s"),
+        None => format!("reaches {:.2}°", g.max_heel_deg),
+    };
+    let mut s = match (gust.classical_max_heel_deg, gust.capsize_time_s) {
+        (Some(c), None) => {
+            let diff = c - gust.max_heel_deg;
+            let which = if diff >= 0.0 {
+                format!("the classical dynamic-lever angle {c:.2}° is more conservative than the simulated gust maximum {:.2}° by {diff:.2}°", gust.max_heel_deg)
+            } else {
+                format!("the simulated gust maximum {:.2}° exceeds the classical dynamic-lever angle {c:.2}° by {:.2}°: the simulation is more conservative", gust.max_heel_deg, -diff)
+            };
+            format!("Gust from the roll-back angle: {which}")
+        }
+        (None, None) => format!(
+            "Gust from the roll-back angle: the classical energy balance does not close (see warnings); the simulated gust {}",
+            sim(gust)
+        ),
+        (c, Some(_)) => format!(
+            "Gust from the roll-back angle: the simulated ship {}{}",
+            sim(gust),
+            c.map(|c| format!(" while the classical dynamic-lever angle is {c:.2}°: the simulation is more conservative")).unwrap_or_default()
+        ),
+    };
+    s.push_str(&format!(
+        "; with sway–roll the simulated ship {}",
+        sim(sway)
+    ));
+    match beam {
+        Some(b) => s.push_str(&format!(
+            ". Simulated roll-back angle 0.7·φ1r = {:.2}° against the rule's φ1 = {phi1_rule:.2}° ({:+.2}°).",
+            b.rollback_deg,
+            b.rollback_deg - phi1_rule
+        )),
+        None => s.push_str(&format!(
+            ". Simulated roll-back angle not evaluated (undamped model); the rule's φ1 = {phi1_rule:.2}°."
+        )),
+    }
+    s
+}
