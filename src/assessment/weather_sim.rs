@@ -149,6 +149,9 @@ pub struct ScenarioDetails {
     pub initial_drift_m_s: f64,
     pub beam_sea_r: Option<f64>,
     pub beam_sea_peak_omega_ratio: Option<f64>,
+    /// ω/ω0 at which the ship capsized (or left the GZ curve) in regular beam seas: then
+    /// φ1r has no steady value and the reported peak is over the other frequencies only.
+    pub beam_sea_capsized_at_omega_ratios: Vec<f64>,
     pub three_step_n_per_deg: Option<f64>,
     pub irregular_spectrum: String,
     pub irregular_start_heel_deg: Option<f64>,
@@ -453,6 +456,7 @@ pub fn weather_sim(
     // Scenario 3: resonant beam seas.
     let steepness = circ1200_steepness(period);
     let lq = model.lin_quad;
+    let mut beam_capsized = Vec::new();
     let (beam_sea, peak_ratio, n_three) = if lq.b1 == 0.0 && lq.b2 == 0.0 {
         warnings.push(
             "beam seas: the model is undamped, so no steady resonant amplitude exists; \
@@ -465,10 +469,13 @@ pub fn weather_sim(
             .map_err(scen("beam seas"))?;
         for p in b.response.iter().filter(|p| !p.converged) {
             warnings.push(match p.stopped_at_s {
-                Some(t) => format!(
-                    "beam seas at ω/ω0 = {}: capsize or GZ range left at t = {t:.1} s",
-                    p.omega_ratio
-                ),
+                Some(t) => {
+                    beam_capsized.push(p.omega_ratio);
+                    format!(
+                        "beam seas at ω/ω0 = {}: capsize or GZ range left at t = {t:.1} s",
+                        p.omega_ratio
+                    )
+                }
                 None => format!(
                     "beam seas at ω/ω0 = {}: no steady state within 4000 periods",
                     p.omega_ratio
@@ -569,7 +576,13 @@ pub fn weather_sim(
         wind_speed_m_s: MEAN_WIND_M_S,
     };
 
-    let comparison = comparison(&gust, &sway_roll, beam_sea.as_ref(), phi1_rule);
+    let mut comparison = comparison(&gust, &sway_roll, beam_sea.as_ref(), phi1_rule);
+    if !beam_capsized.is_empty() {
+        comparison.push_str(&format!(
+            " In the Circ.1200 regular waves the ship capsized at ω/ω0 = {beam_capsized:?}: \
+             φ1r has no steady value there and the simulated roll-back angle is only a lower bound."
+        ));
+    }
     let model_info = RollModelInfo {
         displacement_t: model.displacement_t,
         gm_m: gm,
@@ -610,6 +623,7 @@ pub fn weather_sim(
             initial_drift_m_s: v0,
             beam_sea_r: Some(r_coef),
             beam_sea_peak_omega_ratio: peak_ratio,
+            beam_sea_capsized_at_omega_ratios: beam_capsized.clone(),
             three_step_n_per_deg: n_three,
             irregular_spectrum: format!(
                 "JONSWAP Hs {IRREGULAR_HS_M} m, T1 {t1_s:.2} s (peak at ω0); Davenport gusts about {MEAN_WIND_M_S} m/s"

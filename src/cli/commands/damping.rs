@@ -14,7 +14,9 @@ pub fn run(
     scale: f64,
     json: bool,
 ) -> anyhow::Result<Outcome> {
-    let rec = read_decay_csv(decay, time_column, phi_column, unit)?;
+    // The error's message already names its cause: print it once, not as a chain.
+    let rec =
+        read_decay_csv(decay, time_column, phi_column, unit).map_err(|e| anyhow::anyhow!("{e}"))?;
     let fit = fit_decay(&rec, scale).map_err(|e| anyhow::anyhow!("{}: {e}", decay.display()))?;
     let stdout = if json {
         serde_json::to_string_pretty(&fit)? + "\n"

@@ -1,0 +1,350 @@
+//! `intact weather-sim` and `intact damping fit` end to end, through the built binary
+//! (issue 4). Expectations come from the physics (energy balance on the engine's GZ curve,
+//! the record's own zero crossings), never from earlier output of the simulator.
+
+use intact::hydrostatics::GzCurve;
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_intact");
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tmp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("intact-wsim-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(BIN).args(args).output().expect("binary runs")
+}
+
+/// A copy of a sample ship file with the hull path made absolute and, when given,
+/// `roll_damping_ratio` added to every condition.
+fn ship_copy(sample: &str, damping: Option<f64>, dir: &Path) -> PathBuf {
+    let src = root().join("ships").join(sample);
+    let text = std::fs::read_to_string(src.join("ship.toml")).unwrap();
+    let mut out = String::new();
+    for line in text.lines() {
+        let l = line.trim_start();
+        if let Some(rest) = l
+            .strip_prefix("offsets = \"")
+            .map(|r| ("offsets", r))
+            .or_else(|| l.strip_prefix("mesh = \"").map(|r| ("mesh", r)))
+        {
+            let (key, r) = rest;
+            let file = &r[..r.find('"').unwrap()];
+            out.push_str(&format!(
+                "{key} = {:?}\n",
+                src.join(file).display().to_string()
+            ));
+            continue;
+        }
+        out.push_str(line);
+        out.push('\n');
+        if let (Some(z), true) = (damping, l.starts_with("[[condition]]")) {
+            out.push_str(&format!("roll_damping_ratio = {z}\n"));
+        }
+    }
+    let path = dir.join(format!(
+        "{sample}-{}.toml",
+        damping.map_or("default".into(), |z| z.to_string())
+    ));
+    std::fs::write(&path, out).unwrap();
+    path
+}
+
+fn sim_json(ship: &Path, extra: &[&str]) -> Value {
+    let mut args = vec![
+        "weather-sim",
+        ship.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--json",
+        "--realisations",
+        "2",
+        "--duration",
+        "300",
+    ];
+    args.extend_from_slice(extra);
+    let o = run(&args);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).expect("JSON")
+}
+
+fn f(v: &Value, path: &[&str]) -> f64 {
+    let mut x = v;
+    for p in path {
+        x = &x[*p];
+    }
+    x.as_f64()
+        .unwrap_or_else(|| panic!("{path:?} is not a number: {x}"))
+}
+
+/// The classical energy balance on the engine's curve, solved here by bisection:
+/// E(φ) = ∫_{φr}^{φ} GZ dφ − lw2 (φ − φr) returns to zero above the lw2 intercept.
+fn energy_balance_angle(v: &Value) -> f64 {
+    let m = &v["model"];
+    let heel: Vec<f64> = serde_json::from_value(m["heel_deg"].clone()).unwrap();
+    let gz: Vec<f64> = serde_json::from_value(m["gz_m"].clone()).unwrap();
+    let curve = GzCurve::from_samples(
+        heel,
+        gz,
+        f(m, &["gm_m"]),
+        f(m, &["kg_fluid_m"]),
+        f(m, &["displacement_t"]),
+    )
+    .unwrap();
+    let phir = f(v, &["classical", "phi_rollback_deg"]);
+    let lw2 = f(v, &["classical", "lw2_m"]);
+    let e = |x: f64| curve.area_mrad(phir, x).unwrap() - lw2 * (x - phir).to_radians();
+    // Scan upward for the first sign change of E after it went negative.
+    let mut lo = phir + 0.01;
+    assert!(
+        e(lo) < 0.0,
+        "the gust must heel the ship from the roll-back angle"
+    );
+    let mut hi = lo;
+    while e(hi) < 0.0 {
+        lo = hi;
+        hi += 0.05;
+        assert!(hi < 89.0, "no energy balance within the curve");
+    }
+    for _ in 0..80 {
+        let mid = 0.5 * (lo + hi);
+        if e(mid) < 0.0 {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
+    let dir = tmp_dir("gust");
+    for sample in ["box-barge", "s175"] {
+        let undamped = sim_json(&ship_copy(sample, Some(0.0), &dir), &[]);
+        let reference = energy_balance_angle(&undamped);
+        let max0 = f(&undamped, &["gust", "max_heel_deg"]);
+        eprintln!("{sample}: energy balance {reference:.4}°, undamped simulation {max0:.4}°");
+        assert!(
+            (max0 - reference).abs() < 0.05,
+            "{sample}: {max0} vs {reference}"
+        );
+        assert!(
+            (f(&undamped, &["gust", "classical_max_heel_deg"]) - reference).abs() < 0.01,
+            "{sample}: the reported classical angle is the energy balance"
+        );
+        assert_eq!(undamped["model"]["damping_source"], "condition");
+        assert!(
+            undamped["beam_sea"].is_null(),
+            "no steady resonance undamped"
+        );
+
+        let damped = sim_json(&ship_copy(sample, None, &dir), &[]);
+        let max1 = f(&damped, &["gust", "max_heel_deg"]);
+        let sway = f(&damped, &["sway_roll", "max_heel_deg"]);
+        eprintln!("{sample}: damped {max1:.3}°, sway–roll {sway:.3}°");
+        assert!(
+            max1 < reference - 0.5,
+            "{sample}: damping must lower the heel"
+        );
+        assert_eq!(
+            damped["gust"]["pass"],
+            Value::Bool(max1 < f(&damped, &["gust", "phi2_deg"]))
+        );
+        // The force model keeps the rule's steady couple: F (z_w − 0.65 T) = Δ g lw2.
+        let d = &damped["details"];
+        let couple = f(d, &["sway_force_n"])
+            * (f(d, &["windage_centroid_above_keel_m"]) - f(d, &["reaction_height_m"]));
+        let rule = f(&damped, &["model", "displacement_t"])
+            * 1000.0
+            * 9.81
+            * f(&damped, &["classical", "lw2_m"]);
+        assert!((couple / rule - 1.0).abs() < 1e-9);
+        assert!(
+            (f(d, &["reaction_height_m"]) / f(&damped, &["model", "draft_m"]) - 0.65).abs() < 1e-12
+        );
+        if sample == "s175" {
+            // Windage centroid high above G: at the gust's onset most of the wind force
+            // accelerates the ship sideways at G instead of meeting the water's reaction
+            // low on the hull, so the heeling moment builds up and the first swing is smaller.
+            assert!(
+                f(d, &["windage_centroid_above_keel_m"])
+                    > f(&damped, &["model", "kg_fluid_m"]) + 3.0
+            );
+            assert!(sway < max1 - 0.05, "sway–roll {sway} vs 1-DOF {max1}");
+            assert_eq!(damped["model"]["damping_source"], "ikeda");
+        } else {
+            // Cb = Cm = 1 lies outside the simplified Ikeda box: linear ζ = 0.05, with a warning.
+            assert_eq!(damped["model"]["damping_source"], "fallback");
+            let w = damped["warnings"].to_string();
+            assert!(w.contains("Cb") && w.contains("0.05"), "{w}");
+        }
+        for key in ["roll_amplitude_deg", "rollback_deg", "rule_rollback_deg"] {
+            assert!(damped["beam_sea"][key].is_number(), "{key}");
+        }
+        assert!(damped["beam_sea"]["response"].as_array().unwrap().len() == 7);
+        assert!(damped["comparison"].as_str().unwrap().contains("roll-back"));
+    }
+}
+
+#[test]
+fn irregular_results_repeat_for_a_seed_and_timeseries_is_written() {
+    let dir = tmp_dir("irr");
+    let ship = root().join("ships/s175/ship.toml");
+    let csv = dir.join("ts.csv");
+    let extra = ["--seed", "7", "--timeseries", csv.to_str().unwrap()];
+    let a = sim_json(&ship, &extra);
+    let b = sim_json(&ship, &extra);
+    let c = sim_json(&ship, &["--seed", "8"]);
+    let irr = |v: &Value| v["irregular"]["max_heel_deg"].clone();
+    assert_eq!(irr(&a).as_array().unwrap().len(), 2);
+    // Bit-identical: the JSON text of the floats is the shortest round-trip representation.
+    assert_eq!(irr(&a).to_string(), irr(&b).to_string());
+    assert_ne!(irr(&a).to_string(), irr(&c).to_string());
+    assert_eq!(a["irregular"]["seed"], 7);
+    assert_eq!(f(&a, &["irregular", "duration_s"]), 300.0);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time_s,gust_heel_deg,sway_roll_heel_deg")
+    );
+    let first: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert_eq!(first[0], 0.0);
+    assert!((first[1] - f(&a, &["classical", "phi_rollback_deg"])).abs() < 1e-5);
+    assert!(text.lines().count() > 100);
+}
+
+/// Damped period of the raw record from its zero crossings (linear interpolation between
+/// samples), counted after the release, without any of the fitting code.
+fn record_period_s(csv: &Path) -> f64 {
+    let text = std::fs::read_to_string(csv).unwrap();
+    let mut lines = text.lines();
+    let head: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let (it, ip) = (
+        head.iter().position(|h| *h == "time").unwrap(),
+        head.iter().position(|h| *h == "phi").unwrap(),
+    );
+    let (mut t, mut p) = (Vec::new(), Vec::new());
+    for l in lines {
+        let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+        t.push(v[it]);
+        p.push(v[ip]);
+    }
+    let release = (0..p.len())
+        .max_by(|&a, &b| p[a].abs().total_cmp(&p[b].abs()))
+        .unwrap();
+    let mean = p[release..].iter().sum::<f64>() / (p.len() - release) as f64;
+    let mut crossings = Vec::new();
+    for i in release..p.len() - 1 {
+        let (a, b) = (p[i] - mean, p[i + 1] - mean);
+        if a != 0.0 && a * b <= 0.0 {
+            crossings.push(t[i] + (t[i + 1] - t[i]) * a / (a - b));
+        }
+        if crossings.len() == 21 {
+            break;
+        }
+    }
+    assert_eq!(crossings.len(), 21);
+    // Noise could only add spurious crossings close together: refuse the record if so.
+    let gaps: Vec<f64> = crossings.windows(2).map(|w| w[1] - w[0]).collect();
+    let g_mean = gaps.iter().sum::<f64>() / gaps.len() as f64;
+    assert!(
+        gaps.iter().all(|g| (g / g_mean - 1.0).abs() < 0.2),
+        "{gaps:?}"
+    );
+    (crossings[20] - crossings[0]) / 10.0
+}
+
+#[test]
+fn damping_fit_gives_the_kvlcc2_record_period() {
+    let csv = root().join("tests/data/kvlcc2/model_test_21337.csv");
+    let o = run(&[
+        "damping",
+        "fit",
+        csv.to_str().unwrap(),
+        "--scale",
+        "68",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let model = record_period_s(&csv);
+    let full = model * 68f64.sqrt();
+    let fitted = f(&v, &["period_s"]);
+    eprintln!(
+        "KVLCC2: zero crossings {model:.4} s model = {full:.3} s full scale; fit {fitted:.3} s"
+    );
+    assert!((fitted / full - 1.0).abs() < 0.01);
+    assert!((f(&v, &["period_model_s"]) / model - 1.0).abs() < 0.01);
+    assert!(!v["bertin_n_vs_amplitude"].as_array().unwrap().is_empty());
+    let t = run(&["damping", "fit", csv.to_str().unwrap(), "--scale", "68"]);
+    let text = String::from_utf8_lossy(&t.stdout);
+    assert!(
+        text.contains("full scale") && text.contains("N (1/deg)"),
+        "{text}"
+    );
+}
+
+#[test]
+fn bad_input_exits_2_with_a_clear_message() {
+    let ship = root().join("ships/s175/ship.toml");
+    let s = ship.to_str().unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["weather-sim", "no/such/ship.toml", "--condition", "design"],
+            "no/such/ship.toml",
+        ),
+        (vec!["weather-sim", s, "--condition", "nope"], "nope"),
+        (
+            vec![
+                "weather-sim",
+                s,
+                "--condition",
+                "design",
+                "--realisations",
+                "-3",
+            ],
+            "--realisations",
+        ),
+        (
+            vec!["weather-sim", s, "--condition", "design", "--duration", "0"],
+            "--duration",
+        ),
+        (
+            vec!["damping", "fit", "no/such/decay.csv"],
+            "no/such/decay.csv",
+        ),
+        (vec!["damping", "fit", s, "--unit", "grad"], "--unit"),
+    ];
+    for (args, needle) in cases {
+        let o = run(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
