@@ -682,3 +682,143 @@ fn comparison(
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ship::load_ship;
+
+    fn ship(sample: &str) -> Ship {
+        let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("ships")
+            .join(sample)
+            .join("ship.toml");
+        load_ship(&p).unwrap()
+    }
+
+    fn gust(max: f64, classical: Option<f64>, capsize: Option<f64>) -> GustSummary {
+        GustSummary {
+            max_heel_deg: max,
+            time_of_max_s: 1.0,
+            classical_max_heel_deg: classical,
+            phi2_deg: 50.0,
+            pass: capsize.is_none() && max < 50.0,
+            capsize_time_s: capsize,
+            start_heel_deg: -10.0,
+            damping: String::new(),
+            history: TimeHistory::default(),
+        }
+    }
+
+    #[test]
+    fn comparison_names_the_more_conservative_side_and_the_margin() {
+        let s = comparison(
+            &gust(27.0, Some(30.0), None),
+            &gust(25.0, None, None),
+            None,
+            15.0,
+        );
+        assert!(s.contains("classical dynamic-lever angle 30.00° is more conservative"));
+        assert!(s.contains("by 3.00°") && s.contains("25.00°"), "{s}");
+        let s = comparison(
+            &gust(31.0, Some(30.0), None),
+            &gust(29.0, None, None),
+            None,
+            15.0,
+        );
+        assert!(s.contains("the simulation is more conservative") && s.contains("by 1.00°"));
+        let s = comparison(
+            &gust(80.0, None, Some(12.5)),
+            &gust(20.0, None, None),
+            None,
+            15.0,
+        );
+        assert!(s.contains("capsizes at t = 12.5 s"), "{s}");
+    }
+
+    #[test]
+    fn damping_choice_follows_override_then_ikeda_box() {
+        let s175 = ship("s175");
+        let up = |s: &Ship| {
+            let hull = hull_model(s);
+            let c = &s.conditions[0];
+            let rc = resolve(s, &hull, c).unwrap();
+            crate::hydrostatics::condition::condition_upright(&hull, c, &rc)
+                .unwrap()
+                .0
+        };
+        let c = s175.conditions[0].clone();
+        let h = up(&s175);
+        let k = choose_damping(&s175, &c, &h, 9.55, 1.0, 0.34);
+        assert_eq!(k.source, "ikeda", "{}", k.text);
+        assert!(matches!(k.damping, Damping::Ikeda(_)) && k.warning.is_none());
+        let mut undamped = c.clone();
+        undamped.roll_damping_ratio = Some(0.0);
+        assert_eq!(
+            choose_damping(&s175, &undamped, &h, 9.55, 1.0, 0.34).damping,
+            Damping::None
+        );
+        // Bilge keels known only by area: Ikeda would omit their (dominant) term.
+        let mut no_dims = s175.clone();
+        no_dims.particulars.bilge_keel_length_m = None;
+        let k = choose_damping(&no_dims, &c, &h, 9.55, 1.0, 0.34);
+        assert_eq!(k.source, "fallback");
+        assert!(k.warning.unwrap().contains("only as an area"));
+        // The box (Cb = Cm = 1) is outside the regression's box.
+        let bx = ship("box-barge");
+        let k = choose_damping(&bx, &bx.conditions[0], &up(&bx), 6.0, 3.17, 0.66);
+        assert_eq!(
+            k.damping,
+            Damping::LinearRatio {
+                zeta: FALLBACK_ZETA
+            }
+        );
+        assert!(k.text.contains("Cb = 1.000 outside"), "{}", k.text);
+    }
+
+    /// Undamped box barge: the simulated gust closes the energy balance of the engine's curve
+    /// (computed here with the curve's exact area and a bisection, not the scenario code).
+    #[test]
+    fn undamped_box_gust_meets_the_energy_balance() {
+        let mut s = ship("box-barge");
+        s.conditions[0].roll_damping_ratio = Some(0.0);
+        let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
+        let opt = WeatherSimOptions {
+            realisations: 1,
+            duration_s: 60.0,
+            seed: 1,
+        };
+        let o = weather_sim(&s, &rules, "design", &opt).unwrap();
+        let curve = crate::hydrostatics::GzCurve::from_samples(
+            o.model.heel_deg.clone(),
+            o.model.gz_m.clone(),
+            o.model.gm_m,
+            o.model.kg_fluid_m,
+            o.model.displacement_t,
+        )
+        .unwrap();
+        let (phir, lw2) = (
+            o.classical.phi_rollback_deg.unwrap(),
+            o.classical.lw2_m.unwrap(),
+        );
+        let e = |x: f64| curve.area_mrad(phir, x).unwrap() - lw2 * (x - phir).to_radians();
+        let (mut lo, mut hi) = (0.0, 60.0);
+        assert!(e(lo) < 0.0 && e(hi) > 0.0);
+        for _ in 0..60 {
+            let m = 0.5 * (lo + hi);
+            if e(m) < 0.0 {
+                lo = m
+            } else {
+                hi = m
+            }
+        }
+        let g = o.summary.gust.unwrap();
+        assert!(
+            (g.max_heel_deg - lo).abs() < 0.05,
+            "{} vs {lo}",
+            g.max_heel_deg
+        );
+        assert!(g.pass && g.capsize_time_s.is_none());
+        assert!(o.summary.beam_sea.is_none());
+    }
+}
