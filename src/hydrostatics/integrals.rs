@@ -159,7 +159,7 @@ impl PreparedHull {
 
 /// Running sums; every term is accumulated as 2·N_Z × (polynomial average) and scaled once.
 #[derive(Default)]
-struct Accumulator {
+pub(super) struct Accumulator {
     vol: f64,
     mx: f64,
     my: f64,
@@ -176,7 +176,7 @@ struct Accumulator {
 
 impl Accumulator {
     #[inline]
-    fn add(&mut self, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
+    pub(super) fn add(&mut self, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
         let nx = u[1] * v[2] - u[2] * v[1];
@@ -206,7 +206,7 @@ impl Accumulator {
     }
 
     #[inline]
-    fn waterline_point(&mut self, q: &[f64; 3]) {
+    pub(super) fn waterline_point(&mut self, q: &[f64; 3]) {
         let e = self.ext.get_or_insert([q[0], q[0], q[1], q[1]]);
         e[0] = e[0].min(q[0]);
         e[1] = e[1].max(q[0]);
@@ -214,7 +214,7 @@ impl Accumulator {
         e[3] = e[3].max(q[1]);
     }
 
-    fn finish(self) -> WettedIntegrals {
+    pub(super) fn finish(self) -> WettedIntegrals {
         // Area vector = n/2; averages: Σ/3 for linear, (…)/12 for quadratic terms.
         WettedIntegrals {
             volume_m3: self.vol / 6.0,

@@ -12,6 +12,7 @@ pub mod table;
 pub(crate) mod testing;
 pub mod upright;
 pub mod water;
+pub mod wave;
 
 pub use curve::GzCurve;
 pub use integrals::{PreparedHull, WettedIntegrals};

@@ -3,6 +3,7 @@
 
 use super::integrals::{PreparedHull, WettedIntegrals};
 use super::pose::FloatingPosition;
+pub use super::wave::LongitudinalWave;
 
 /// The free surface.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -10,6 +11,8 @@ pub enum Water {
     /// Still water, the plane Z = 0.
     #[default]
     Calm,
+    /// A regular longitudinal wave, hydrostatic pressure below its profile ([`super::wave`]).
+    Wave(LongitudinalWave),
 }
 
 impl PreparedHull {
@@ -17,6 +20,7 @@ impl PreparedHull {
     pub fn integrate_in(&self, pos: &FloatingPosition, water: &Water) -> WettedIntegrals {
         match water {
             Water::Calm => self.integrate(pos),
+            Water::Wave(w) => self.integrate_wave(pos, w),
         }
     }
 }

@@ -8,6 +8,7 @@
 pub mod averaging;
 pub mod grim;
 pub mod gzfit;
+pub mod hull;
 pub mod level1;
 pub mod level2;
 pub mod mathieu;

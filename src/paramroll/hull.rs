@@ -1,0 +1,417 @@
+//! The ship's hull as the parametric-roll checks see it: [`WaveStability`] (GM and GZ in a
+//! longitudinal wave, the ship balanced in sinkage and trim at constant displacement,
+//! sgisc.md §1.3) and [`WaterplaneSource`] (calm-water waterplane at a draft and trim, §1.2),
+//! both on the hydrostatics engine.
+//!
+//! **GM in a wave** is KB + BM − KG on the wave-cut hull at the balanced position
+//! (sgisc.md §1.3, first reading): KB the body height of the centre of buoyancy, BM = I_T/V
+//! with I_T the transverse second moment of the horizontal projection of the cut about its
+//! centre. For a wave that does not vary across the ship this is the exact initial slope of
+//! GZ: heeling about a longitudinal axis moves each section's wedge about its own waterline
+//! at height ζ(X), so the wedge moments add up to I_T δφ (checked against the slope of the
+//! engine's GZ in the tests) when the ship floats level; trimmed by θ in the wave, the engine's
+//! heel about the trimmed body axis adds an O(θ·k·a) roll–yaw coupling (0.1 % of GM in the
+//! test). One balance per crest position instead of two heeled ones.
+//!
+//! **GZ in a wave** is the engine's free-trim curve with [`Water::Wave`]: the whole curve with
+//! its characteristic angles ([`HullInWaves::gz_curve`], `gz_curve`), or a plain continuation
+//! in heel for the time-domain tables ([`WaveStability::gz_in_wave`]).
+
+use super::level1::{SourceError, WaterplaneAtDraft, WaterplaneSource, WaveStability};
+use crate::hydrostatics::equilibrium::{
+    solve_at_heel, solve_upright, Equilibrium, EquilibriumError, Problem, SolverSettings, Target,
+    TrimMode,
+};
+use crate::hydrostatics::gz::{
+    gz_curve, upright_equilibrium, GzError, GzOptions, GzResult, Loading,
+};
+use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::pose::FloatingPosition;
+use crate::hydrostatics::water::{LongitudinalWave, Water};
+use crate::hydrostatics::wave::WaveError;
+use serde::Serialize;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum HullWaveError {
+    #[error(transparent)]
+    Wave(#[from] WaveError),
+    #[error("calm-water upright equilibrium: {0}")]
+    Calm(EquilibriumError),
+    #[error("balance in the wave λ = {wave_length_m:.3} m, H = {wave_height_m:.3} m, crest at {crest_x_m:.3} m from AP: {source}")]
+    Balance {
+        wave_length_m: f64,
+        wave_height_m: f64,
+        crest_x_m: f64,
+        source: EquilibriumError,
+    },
+    #[error("GZ in the wave: {0}")]
+    Gz(#[from] GzError),
+    #[error("heels for a GZ table must be ≥ 0 and increasing (got {heel_deg}°)")]
+    BadHeels { heel_deg: f64 },
+    #[error("waterplane at draft {draft_m} m: {reason}")]
+    BadDraft { draft_m: f64, reason: &'static str },
+}
+
+/// GM of the balanced ship in one water (calm or a wave).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BalancedGm {
+    /// Crest position from AP (`None` in calm water).
+    pub crest_from_ap_m: Option<f64>,
+    pub gm_m: f64,
+    pub kb_m: f64,
+    pub bm_m: f64,
+    /// Draft at Lpp/2 and trim T_fwd − T_aft of the balanced position.
+    pub draft_m: f64,
+    pub trim_m: f64,
+    pub iterations: usize,
+}
+
+/// The hull and loading condition, with the calm upright equilibrium as starting point.
+#[derive(Debug, Clone)]
+pub struct HullInWaves<'a> {
+    pub hull: &'a HullModel,
+    pub loading: Loading,
+    calm: Equilibrium,
+    settings: SolverSettings,
+    /// Largest heel step of the GZ continuation, degrees.
+    pub max_heel_step_deg: f64,
+}
+
+impl<'a> HullInWaves<'a> {
+    pub fn new(hull: &'a HullModel, loading: Loading) -> Result<Self, HullWaveError> {
+        let calm = upright_equilibrium(hull, &loading).map_err(HullWaveError::Calm)?;
+        Ok(Self {
+            hull,
+            loading,
+            calm,
+            settings: SolverSettings::for_length(hull.lpp_m),
+            max_heel_step_deg: 2.5,
+        })
+    }
+
+    fn target(&self) -> Target {
+        Target {
+            volume_m3: self.loading.displacement_t / self.loading.water_density_t_m3,
+            gravity: self.loading.gravity,
+        }
+    }
+
+    /// Solves at `heel_rad` in `water` from `guess`.
+    fn solve(
+        &self,
+        water: &Water,
+        heel_rad: f64,
+        guess: FloatingPosition,
+    ) -> Result<Equilibrium, EquilibriumError> {
+        let target = self.target();
+        let p = Problem {
+            hull: &self.hull.prepared,
+            target: &target,
+            settings: &self.settings,
+            length_m: self.hull.lpp_m,
+            water,
+        };
+        solve_at_heel(&p, heel_rad, TrimMode::Free, guess).or_else(|e| {
+            if heel_rad == 0.0 {
+                solve_upright(&p, TrimMode::Free, self.hull.z_range_m)
+            } else {
+                Err(e)
+            }
+        })
+    }
+
+    /// Upright balance (free trim, displacement held) in `wave`, from the calm position.
+    pub fn balance(&self, wave: &LongitudinalWave) -> Result<Equilibrium, HullWaveError> {
+        self.solve(&Water::Wave(*wave), 0.0, self.calm.position)
+            .map_err(|source| HullWaveError::Balance {
+                wave_length_m: wave.length_m,
+                wave_height_m: wave.height_m,
+                crest_x_m: wave.crest_x_m,
+                source,
+            })
+    }
+
+    fn gm_of(&self, e: &Equilibrium, crest: Option<f64>) -> BalancedGm {
+        let pl = e.position.placement(self.hull.reference());
+        let kb = pl.to_body(&e.integrals.centroid()).z;
+        let bm = e.integrals.transverse_inertia_m4() / e.integrals.volume_m3;
+        let lpp = self.hull.lpp_m;
+        BalancedGm {
+            crest_from_ap_m: crest,
+            gm_m: kb + bm - self.loading.gravity.z,
+            kb_m: kb,
+            bm_m: bm,
+            draft_m: pl.draft_at(0.5 * lpp),
+            trim_m: pl.draft_at(lpp) - pl.draft_at(0.0),
+            iterations: e.iterations,
+        }
+    }
+
+    /// Calm-water upright GM by the same formula (KB + I_T/V − KG).
+    pub fn calm_gm(&self) -> BalancedGm {
+        self.gm_of(&self.calm, None)
+    }
+
+    /// GM in `wave`, balanced.
+    pub fn gm(&self, wave: &LongitudinalWave) -> Result<BalancedGm, HullWaveError> {
+        let e = self.balance(wave)?;
+        Ok(self.gm_of(&e, Some(wave.crest_x_m)))
+    }
+
+    /// The engine's whole free-trim GZ curve in `wave` (characteristic angles refined).
+    pub fn gz_curve(
+        &self,
+        wave: &LongitudinalWave,
+        base: &GzOptions,
+    ) -> Result<GzResult, HullWaveError> {
+        let opts = GzOptions {
+            water: Water::Wave(*wave),
+            ..base.clone()
+        };
+        Ok(gz_curve(self.hull, &self.loading, &opts)?)
+    }
+
+    /// GZ at increasing heels ≥ 0 by continuation from the balanced upright position (sub-steps
+    /// of at most `max_heel_step_deg`, previous solution as the guess).
+    pub fn gz_table(
+        &self,
+        wave: &LongitudinalWave,
+        heels_deg: &[f64],
+    ) -> Result<Vec<f64>, HullWaveError> {
+        let mut prev_h = 0.0;
+        for &h in heels_deg {
+            if !(h.is_finite() && h >= prev_h) {
+                return Err(HullWaveError::BadHeels { heel_deg: h });
+            }
+            prev_h = h;
+        }
+        let water = Water::Wave(*wave);
+        let up = self.balance(wave)?;
+        let mut prev = up;
+        let mut h_prev = 0.0;
+        let mut out = Vec::with_capacity(heels_deg.len());
+        let err = |source| HullWaveError::Balance {
+            wave_length_m: wave.length_m,
+            wave_height_m: wave.height_m,
+            crest_x_m: wave.crest_x_m,
+            source,
+        };
+        for &h in heels_deg {
+            let n = ((h - h_prev) / self.max_heel_step_deg).ceil().max(1.0) as usize;
+            for k in 1..=n {
+                let hk = h_prev + (h - h_prev) * k as f64 / n as f64;
+                prev = self
+                    .solve(&water, hk.to_radians(), prev.position)
+                    .map_err(err)?;
+            }
+            h_prev = h;
+            let pl = prev.position.placement(self.hull.reference());
+            out.push(pl.to_earth(&self.loading.gravity).y - prev.integrals.centroid().y);
+        }
+        Ok(out)
+    }
+}
+
+impl WaveStability for HullInWaves<'_> {
+    fn gm_in_wave(
+        &self,
+        wave_length_m: f64,
+        wave_height_m: f64,
+        crest_from_ap_m: f64,
+    ) -> Result<f64, SourceError> {
+        let w = LongitudinalWave::new(wave_length_m, wave_height_m, crest_from_ap_m)?;
+        Ok(self.gm(&w)?.gm_m)
+    }
+
+    fn gz_in_wave(
+        &self,
+        wave_length_m: f64,
+        wave_height_m: f64,
+        crest_from_ap_m: f64,
+        heels_deg: &[f64],
+    ) -> Result<Vec<f64>, SourceError> {
+        let w = LongitudinalWave::new(wave_length_m, wave_height_m, crest_from_ap_m)?;
+        Ok(self.gz_table(&w, heels_deg)?)
+    }
+}
+
+impl WaterplaneSource for HullInWaves<'_> {
+    /// Calm water, upright, at `draft_m` (at Lpp/2) and `trim_m`: I_T about the centreline
+    /// axis through the centre of flotation, A_W and V.
+    fn waterplane_at_draft(
+        &self,
+        draft_m: f64,
+        trim_m: f64,
+    ) -> Result<WaterplaneAtDraft, SourceError> {
+        if !(draft_m.is_finite() && draft_m > 0.0) || !trim_m.is_finite() {
+            return Err(Box::new(HullWaveError::BadDraft {
+                draft_m,
+                reason: "draft must be positive and trim finite",
+            }));
+        }
+        let pos = FloatingPosition::from_draft(draft_m, trim_m, self.hull.lpp_m);
+        let i = self.hull.prepared.integrate(&pos);
+        if !(i.waterplane_area_m2 > 0.0) {
+            return Err(Box::new(HullWaveError::BadDraft {
+                draft_m,
+                reason: "the hull has no waterplane there",
+            }));
+        }
+        Ok(WaterplaneAtDraft {
+            transverse_inertia_m4: i.transverse_inertia_m4(),
+            area_m2: i.waterplane_area_m2,
+            volume_m3: i.volume_m3,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::primitives::{box_mesh, wigley};
+    use crate::paramroll::level1::{
+        level1_direct_wave, level1_waterplane, HullForm, Level1Condition,
+    };
+    use crate::paramroll::rules::ParamRollRules;
+    use nalgebra::Point3;
+    use std::f64::consts::PI;
+
+    const L: f64 = 100.0;
+    const B: f64 = 20.0;
+    const D: f64 = 10.0;
+    const T: f64 = 5.0;
+    const KG: f64 = 6.0;
+
+    fn box_loading() -> Loading {
+        Loading {
+            displacement_t: 1.025 * L * B * T,
+            water_density_t_m3: 1.025,
+            gravity: Point3::new(0.5 * L, 0.0, KG),
+        }
+    }
+
+    fn level1_condition(gm: f64) -> Level1Condition {
+        Level1Condition {
+            hull: HullForm {
+                length_m: L,
+                breadth_m: B,
+                midship_coefficient: 1.0,
+                bilge_keel_area_m2: 0.0,
+                sharp_bilge: false,
+            },
+            depth_m: D,
+            draft_m: T,
+            full_load_draft_m: T,
+            trim_m: 0.0,
+            gm_m: gm,
+        }
+    }
+
+    /// Wall-sided box: I_T = B³L/12 at every draft, so method (a) gives ΔGM1 = 0 exactly, and
+    /// in a wave λ = L only KB changes. Small-angle balance (columns T + θx + ζ, ∫ζ = 0,
+    /// ∫x(θx + ζ) = 0) gives KB = T/2 + [∫ζ² − (∫xζ)²/∫x²]/(2LT)
+    ///    = T/2 + a²·(1/2 − (3/π²)·sin²(k·x_c))/(2T), x_c the crest from amidships,
+    /// so GM − GM_calm = a²/(4T) with the crest or the trough amidships (no trim: exact), and
+    /// the half range over crest positions is (3/π²)·a²/(4T).
+    #[test]
+    fn wall_sided_box_only_kb_changes_in_a_wave() {
+        let hull = HullModel::new(&box_mesh(L, B, D, 100, 4, 4), L, B, D);
+        let s = HullInWaves::new(&hull, box_loading()).unwrap();
+        let calm = s.calm_gm();
+        let gm0 = T / 2.0 + B * B / (12.0 * T) - KG;
+        assert!((calm.gm_m - gm0).abs() < 1e-9);
+
+        let rules = ParamRollRules::builtin().unwrap();
+        let a_res = level1_waterplane(&level1_condition(calm.gm_m), &rules.level1, &s).unwrap();
+        assert_eq!(a_res.delta_gm_m, 0.0);
+
+        let h = rules.level1.wave_steepness * L;
+        let a = 0.5 * h;
+        let k = 2.0 * PI / L;
+        for (crest, expect) in [(0.5 * L, a * a / (4.0 * T)), (L, a * a / (4.0 * T))] {
+            let g = s.gm(&LongitudinalWave::new(L, h, crest).unwrap()).unwrap();
+            assert!(
+                (g.gm_m - calm.gm_m - expect).abs() < 2e-4,
+                "crest {crest}: ΔGM {} vs {expect}",
+                g.gm_m - calm.gm_m
+            );
+            assert!((g.bm_m - calm.bm_m).abs() < 1e-9, "BM is unchanged");
+        }
+        for i in 0..10 {
+            let xc = 0.1 * L * i as f64;
+            let g = s
+                .gm(&LongitudinalWave::new(L, h, 0.5 * L + xc).unwrap())
+                .unwrap();
+            let expect = a * a * (0.5 - 3.0 / (PI * PI) * (k * xc).sin().powi(2)) / (2.0 * T);
+            assert!(
+                (g.gm_m - calm.gm_m - expect).abs() < 1.5e-3,
+                "crest +{xc}: {} vs {expect}",
+                g.gm_m - calm.gm_m
+            );
+        }
+        let b_res = level1_direct_wave(&level1_condition(calm.gm_m), &rules.level1, &s).unwrap();
+        let half = 3.0 / (PI * PI) * a * a / (4.0 * T);
+        assert!(
+            (b_res.delta_gm_m - half).abs() < 0.15 * half,
+            "{} vs {half}",
+            b_res.delta_gm_m
+        );
+        assert!(b_res.ratio < 0.01, "tiny compared with GM");
+    }
+
+    /// GM in a wave equals the initial slope of the engine's GZ in the same wave:
+    /// (GZ(+δ) − GZ(−δ))/(2 sin δ) at δ = 0.2° (error O(BM·δ²) ≈ 1e-5 m), on a Wigley hull
+    /// (not wall-sided) with the crest and the trough amidships and at a quarter.
+    #[test]
+    fn gm_in_wave_is_the_initial_gz_slope() {
+        let (l, b, t, d) = (100.0, 10.0, 6.25, 10.0);
+        let hull = HullModel::new(&wigley(l, b, t, d, 80, 16), l, b, d);
+        let vol = 4.0 / 9.0 * l * b * t;
+        let s = HullInWaves::new(
+            &hull,
+            Loading {
+                displacement_t: vol,
+                water_density_t_m3: 1.0,
+                gravity: Point3::new(0.5 * l, 0.0, 3.5),
+            },
+        )
+        .unwrap();
+        let dlt: f64 = 0.2;
+        for crest in [0.5 * l, 0.75 * l, l] {
+            let w = LongitudinalWave::new(l, 3.0, crest).unwrap();
+            let gm = s.gm(&w).unwrap().gm_m;
+            let trim_rad = s.balance(&w).unwrap().position.trim_rad;
+            let up = s.gz_table(&w, &[0.0, dlt]).unwrap();
+            let r = s
+                .gz_curve(
+                    &w,
+                    &GzOptions {
+                        heels_deg: vec![-dlt, 0.0, dlt],
+                        free_trim: true,
+                        max_step_deg: 2.0,
+                        deck_points: vec![],
+                        openings: vec![],
+                        water: Water::Calm,
+                    },
+                )
+                .unwrap();
+            let (gp, gn) = (r.curve.gz_m[2], r.curve.gz_m[0]);
+            let slope = (gp - gn) / (2.0 * dlt.to_radians().sin());
+            // Level (crest or trough amidships): the two agree to the difference quotient's
+            // error. Trimmed: heeling about the trimmed body axis adds a yaw −δφ·sin θ that
+            // shifts the wave across the waterplane, an O(θ·k·a) coupling (0.1 % here, with
+            // θ = 2.5° and k·a = 0.094) that KB + BM − KG leaves out.
+            let tol = if trim_rad.abs() < 1e-3 {
+                1e-4
+            } else {
+                2e-3 * gm
+            };
+            assert!(
+                (slope - gm).abs() < tol,
+                "crest {crest}: slope {slope} vs GM {gm} (trim {trim_rad} rad)"
+            );
+            assert!((up[1] - gp).abs() < 1e-9, "table and curve agree");
+        }
+    }
+}
