@@ -83,6 +83,8 @@ pub struct CrestPoint {
 /// One point of an onset map (speed × wave height).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct OnsetPoint {
+    /// "head" or "following".
+    pub heading: String,
     pub speed_kn: f64,
     pub wave_height_m: f64,
     pub roll_amplitude_deg: f64,

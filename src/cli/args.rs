@@ -91,6 +91,42 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
+    /// GZ curve in a longitudinal regular wave (ship balanced in sinkage and trim), or GM over
+    /// a sweep of crest positions.
+    GzWave {
+        ship: PathBuf,
+        #[arg(long)]
+        condition: String,
+        /// Wave length λ, m.
+        #[arg(long)]
+        wave_length: f64,
+        /// Wave height H (crest to trough), m.
+        #[arg(long)]
+        wave_height: f64,
+        /// Crest position from the AP, m: the GZ curve with the crest there.
+        #[arg(long, allow_hyphen_values = true, conflicts_with = "crests", required_unless_present = "crests")]
+        crest: Option<f64>,
+        /// Crest positions per wave length (from amidships): GM at each, mean and half range.
+        #[arg(long)]
+        crests: Option<usize>,
+        /// Heel angles FROM:TO:STEP in degrees (with --crest).
+        #[arg(long, default_value = "0:60:2", allow_hyphen_values = true)]
+        heels: String,
+        #[arg(long)]
+        json: bool,
+    },
+    /// Parametric-roll screening (SGISC Level 1 and 2, time-domain onset, Mathieu chart);
+    /// exit 1 when the condition is vulnerable at Level 2.
+    Paramroll {
+        ship: PathBuf,
+        #[arg(long)]
+        condition: String,
+        /// Parametric-roll rule file (default: rules/sgisc-parametric-roll.toml).
+        #[arg(long)]
+        rules: Option<PathBuf>,
+        #[arg(long)]
+        json: bool,
+    },
     /// Check the hull mesh: closed, manifold, oriented, sized; report its defects.
     CheckHull {
         ship: PathBuf,

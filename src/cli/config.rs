@@ -23,6 +23,19 @@ pub enum ConfigError {
     },
     #[error("give one of --condition NAME, --draft T or --drafts FROM:TO:STEP")]
     HydrostaticsMode,
+    #[error("--crests {0}: expected 1 to 360 crest positions per wave length")]
+    BadCrestCount(usize),
+    #[error("give exactly one of --crest X or --crests N")]
+    CrestMode,
+}
+
+/// Where the crest of `gz-wave` sits.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CrestChoice {
+    /// Crest at x from the AP: the GZ curve.
+    At(f64),
+    /// N crest positions per wave length from amidships: GM at each.
+    Sweep(usize),
 }
 
 /// How `hydrostatics` chooses its floating position(s).
@@ -65,6 +78,22 @@ pub enum Command {
     },
     CheckHull {
         ship: PathBuf,
+        json: bool,
+    },
+    GzWave {
+        ship: PathBuf,
+        condition: String,
+        wave_length_m: f64,
+        wave_height_m: f64,
+        crest: CrestChoice,
+        heels_deg: Vec<f64>,
+        json: bool,
+    },
+    Paramroll {
+        ship: PathBuf,
+        condition: String,
+        /// `None`: the built-in rule file.
+        rules: Option<PathBuf>,
         json: bool,
     },
     Assess {
@@ -152,6 +181,53 @@ impl Command {
                 json,
             },
             CommandArgs::CheckHull { ship, json } => Command::CheckHull { ship, json },
+            CommandArgs::GzWave {
+                ship,
+                condition,
+                wave_length,
+                wave_height,
+                crest,
+                crests,
+                heels,
+                json,
+            } => {
+                let wave_length_m = finite("wave-length", wave_length, true)?;
+                let wave_height_m = finite("wave-height", wave_height, false)?;
+                if wave_height_m < 0.0 {
+                    return Err(ConfigError::BadNumber {
+                        flag: "wave-height",
+                        value: wave_height_m,
+                        extra: " ≥ 0",
+                    });
+                }
+                let crest = match (crest, crests) {
+                    (Some(x), None) => CrestChoice::At(finite("crest", x, false)?),
+                    (None, Some(n)) if (1..=360).contains(&n) => CrestChoice::Sweep(n),
+                    (None, Some(n)) => return Err(ConfigError::BadCrestCount(n)),
+                    _ => return Err(ConfigError::CrestMode),
+                };
+                let heels_deg = heel_range(&heels)?;
+                Command::GzWave {
+                    ship,
+                    condition,
+                    wave_length_m,
+                    wave_height_m,
+                    crest,
+                    heels_deg,
+                    json,
+                }
+            }
+            CommandArgs::Paramroll {
+                ship,
+                condition,
+                rules,
+                json,
+            } => Command::Paramroll {
+                ship,
+                condition,
+                rules,
+                json,
+            },
             CommandArgs::Assess {
                 ship,
                 rules,

@@ -14,4 +14,5 @@ pub mod level2;
 pub mod mathieu;
 pub mod onset;
 pub mod rules;
+pub mod screen;
 pub mod spectrum;

@@ -3,9 +3,11 @@
 mod assess;
 mod check_hull;
 mod gz;
+mod gz_wave;
 mod hydrostatics;
 mod kg_limit;
 mod kn;
+mod paramroll;
 
 use super::config::Command;
 use super::Outcome;
@@ -36,6 +38,29 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             json,
         ),
         Command::CheckHull { ship, json } => check_hull::run(&ship, json),
+        Command::GzWave {
+            ship,
+            condition,
+            wave_length_m,
+            wave_height_m,
+            crest,
+            heels_deg,
+            json,
+        } => gz_wave::run(
+            &ship,
+            &condition,
+            wave_length_m,
+            wave_height_m,
+            &crest,
+            &heels_deg,
+            json,
+        ),
+        Command::Paramroll {
+            ship,
+            condition,
+            rules,
+            json,
+        } => paramroll::run(&ship, &condition, rules.as_deref(), json),
         Command::Assess {
             ship,
             rules,

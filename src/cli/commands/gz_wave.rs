@@ -1,0 +1,171 @@
+//! `intact gz-wave`: the GZ curve in a longitudinal regular wave with the crest at a given
+//! position, or GM over a sweep of crest positions (mean and half range, sgisc.md §1.3, §2.2).
+//! The ship is balanced in sinkage and trim at constant displacement; hydrostatic pressure
+//! below the wave profile (Froude–Krylov, no Smith effect).
+
+use super::opt;
+use crate::cli::config::CrestChoice;
+use crate::cli::Outcome;
+use crate::hydrostatics::condition::{hull_model, resolve};
+use crate::hydrostatics::gz::GzOptions;
+use crate::hydrostatics::water::{LongitudinalWave, Water};
+use crate::paramroll::hull::{BalancedGm, HullInWaves};
+use crate::ship::load_ship;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+#[derive(Serialize)]
+struct CurveJson<'a> {
+    wave_length_m: f64,
+    wave_height_m: f64,
+    crest_from_ap_m: f64,
+    calm: BalancedGm,
+    in_wave: BalancedGm,
+    heel_deg: &'a [f64],
+    gz_m: &'a [f64],
+    draft_m: &'a [f64],
+    trim_m: &'a [f64],
+    max_gz_m: f64,
+    angle_max_gz_deg: f64,
+    angle_vanishing_deg: Option<f64>,
+    deck_edge_immersion_deg: Option<f64>,
+    downflooding_deg: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct SweepJson {
+    wave_length_m: f64,
+    wave_height_m: f64,
+    calm: BalancedGm,
+    crests: Vec<BalancedGm>,
+    gm_mean_m: f64,
+    gm_half_range_m: f64,
+}
+
+pub fn run(
+    ship_path: &Path,
+    condition: &str,
+    wave_length_m: f64,
+    wave_height_m: f64,
+    crest: &CrestChoice,
+    heels_deg: &[f64],
+    json: bool,
+) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let hull = hull_model(&ship);
+    let cond = ship.condition(condition)?;
+    let rc = resolve(&ship, &hull, cond)?;
+    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    let calm = hw.calm_gm();
+    let mut warnings = ship.warnings.clone();
+    warnings.extend(rc.warnings.iter().cloned());
+    let lpp = hull.lpp_m;
+    let head = format!(
+        "{} — condition {:?}, wave λ = {wave_length_m:.3} m, H = {wave_height_m:.3} m (ship balanced, free trim)\n  calm water: GM {:.4} m, draft {:.3} m, trim {:.3} m\n",
+        ship.name, rc.name, calm.gm_m, calm.draft_m, calm.trim_m
+    );
+    let stdout = match *crest {
+        CrestChoice::At(x) => {
+            let w = LongitudinalWave::new(wave_length_m, wave_height_m, x)?;
+            let g = hw.gm(&w)?;
+            let base = GzOptions {
+                heels_deg: heels_deg.to_vec(),
+                free_trim: true,
+                max_step_deg: 2.0,
+                deck_points: rc.deck_points.clone(),
+                openings: rc.openings.clone(),
+                water: Water::Calm,
+            };
+            let r = hw.gz_curve(&w, &base)?;
+            let c = &r.curve;
+            if json {
+                serde_json::to_string_pretty(&CurveJson {
+                    wave_length_m,
+                    wave_height_m,
+                    crest_from_ap_m: x,
+                    calm,
+                    in_wave: g,
+                    heel_deg: &c.heel_deg,
+                    gz_m: &c.gz_m,
+                    draft_m: &c.draft_m,
+                    trim_m: &c.trim_m,
+                    max_gz_m: c.max_gz_m,
+                    angle_max_gz_deg: c.angle_max_gz_deg,
+                    angle_vanishing_deg: c.angle_vanishing_deg,
+                    deck_edge_immersion_deg: c.deck_edge_immersion_deg,
+                    downflooding_deg: c.downflooding_deg,
+                })?
+            } else {
+                let mut s = head;
+                let _ = writeln!(
+                    s,
+                    "  crest at {x:.3} m from AP: GM {:.4} m (KB {:.4} + BM {:.4} − KG), draft {:.3} m, trim {:.3} m",
+                    g.gm_m, g.kb_m, g.bm_m, g.draft_m, g.trim_m
+                );
+                let _ = writeln!(s, "{:>8} {:>9} {:>9} {:>9}", "heel [°]", "GZ [m]", "T [m]", "trim [m]");
+                for i in 0..c.heel_deg.len() {
+                    let _ = writeln!(
+                        s,
+                        "{:>8.2} {:>9.4} {:>9.4} {:>9.4}",
+                        c.heel_deg[i], c.gz_m[i], c.draft_m[i], c.trim_m[i]
+                    );
+                }
+                let _ = writeln!(s, "  max GZ {:.4} m at {:.2}°, vanishing {} °, deck edge {} °, down-flooding {} °",
+                    c.max_gz_m, c.angle_max_gz_deg, opt(c.angle_vanishing_deg, 2),
+                    opt(c.deck_edge_immersion_deg, 2), opt(c.downflooding_deg, 2));
+                s
+            }
+        }
+        CrestChoice::Sweep(n) => {
+            let crests = (0..n)
+                .map(|k| {
+                    let x = 0.5 * lpp + k as f64 / n as f64 * wave_length_m;
+                    hw.gm(&LongitudinalWave::new(wave_length_m, wave_height_m, x)?)
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            let mean = crests.iter().map(|c| c.gm_m).sum::<f64>() / n as f64;
+            let max = crests.iter().map(|c| c.gm_m).fold(f64::MIN, f64::max);
+            let min = crests.iter().map(|c| c.gm_m).fold(f64::MAX, f64::min);
+            let sweep = SweepJson {
+                wave_length_m,
+                wave_height_m,
+                calm,
+                gm_mean_m: mean,
+                gm_half_range_m: 0.5 * (max - min),
+                crests,
+            };
+            if json {
+                serde_json::to_string_pretty(&sweep)?
+            } else {
+                let mut s = head;
+                let _ = writeln!(
+                    s,
+                    "{:>14} {:>9} {:>9} {:>9} {:>9} {:>9}",
+                    "crest [m AP]", "GM [m]", "KB [m]", "BM [m]", "T [m]", "trim [m]"
+                );
+                for c in &sweep.crests {
+                    let _ = writeln!(
+                        s,
+                        "{:>14.3} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4}",
+                        c.crest_from_ap_m.unwrap_or(f64::NAN),
+                        c.gm_m,
+                        c.kb_m,
+                        c.bm_m,
+                        c.draft_m,
+                        c.trim_m
+                    );
+                }
+                let _ = writeln!(
+                    s,
+                    "  mean GM {:.4} m, half range {:.4} m (ΔGM/GM_calm = {:.4})",
+                    sweep.gm_mean_m,
+                    sweep.gm_half_range_m,
+                    sweep.gm_half_range_m / calm.gm_m
+                );
+                s
+            }
+        }
+    };
+    Ok(Outcome::success(stdout + "\n", warnings))
+}

@@ -1,0 +1,662 @@
+//! Parametric-roll screening of one loading condition (issue 5): Level 1 by both methods,
+//! Level 2 (C1, C2), the time-domain onset map, the Ince–Strutt chart with the ship's
+//! operating points and one roll history, gathered into [`ParamRollSummary`].
+//!
+//! Inputs and the choices made where the ship file leaves a gap (each reported in `warnings`
+//! or in the JSON; nothing is defaulted silently):
+//! * service speed: the condition's `service_speed_kn`, else `[particulars]`; without one
+//!   Level 2 and the time domain are not evaluated (reason given);
+//! * roll period T_φ: the condition's `roll_period_s`, else the IS Code 2008 Part A 2.3.4
+//!   formula T = 2·C·B/√GM, C = 0.373 + 0.023·B/d − 0.043·L_wl/100 (sgisc.md §2.2, M);
+//! * damping: the condition's `roll_damping_ratio` (it overrides estimates, ship file docs),
+//!   else simplified Ikeda when every input lies in its validity box at zero and service
+//!   speed, converted to (α, γ) by matching B44_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and
+//!   25° (sgisc.md §2.5); else C2 and the time domain "cannot be evaluated" (reason given);
+//! * d_full: the deepest upright draft over the ship's conditions (no ship-file key exists);
+//! * R_PR uses the bilge-keel area only (sgisc.md §1.1), not the bar keel.
+
+use super::hull::{HullInWaves, HullWaveError};
+use super::level1::{
+    level1_direct_wave, level1_waterplane, waterplane_precondition, HullForm, Level1Condition,
+    Level1Error, Level1Result,
+};
+use super::level2::{
+    assess_level2, c1_cases, encounter_frequency, DampingQuery, Heading, Level2Error,
+    Level2Input, Level2Result, RollDamping, RollDampingInput,
+};
+use super::mathieu::{ince_strutt_chart, MathieuError};
+use super::onset::{simulate_onset, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters};
+use super::rules::ParamRollRules;
+use crate::assessment::dynamic::{
+    CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
+};
+use crate::dynamics::ikeda::{simplified_ikeda, IkedaInput};
+use crate::dynamics::integrate::rk4_step;
+use crate::hydrostatics::condition::{condition_gz, condition_upright, hull_model, resolve, ConditionError};
+use crate::hydrostatics::gz::upright_equilibrium;
+use crate::ship::{Ship, ShipError};
+use crate::G_M_S2;
+use nalgebra::Vector2;
+use serde::Serialize;
+use serde_json::{json, Value};
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Knots to m/s.
+pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
+/// Kinematic viscosity of sea water at 15 °C (ITTC 7.5-02-01-03), m²/s, for Ikeda friction.
+pub const SEA_WATER_NU_M2_S: f64 = 1.188_31e-6;
+
+#[derive(Debug, Error)]
+pub enum ScreenError {
+    #[error(transparent)]
+    Ship(#[from] ShipError),
+    #[error(transparent)]
+    Condition(#[from] ConditionError),
+    #[error(transparent)]
+    Hull(#[from] HullWaveError),
+    #[error("Level 1: {0}")]
+    Level1(#[from] Level1Error),
+    #[error("Level 2: {0}")]
+    Level2(#[from] Level2Error),
+    #[error("time domain: {0}")]
+    Onset(#[from] OnsetError),
+    #[error("Ince–Strutt chart: {0}")]
+    Mathieu(#[from] MathieuError),
+    #[error("condition {condition:?}: upright GM {gm_m:.4} m is not positive; parametric-roll screening needs GM > 0")]
+    NonPositiveGm { condition: String, gm_m: f64 },
+}
+
+/// Where the roll damping came from.
+#[derive(Debug, Clone, Serialize)]
+#[serde(tag = "source", rename_all = "snake_case")]
+pub enum DampingSource {
+    ConditionRatio { zeta: f64 },
+    SimplifiedIkeda { amplitudes_deg: [f64; 2] },
+    Unavailable { reason: String },
+}
+
+/// Run settings of the time-domain part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeDomainSettings {
+    /// Wave heights of the onset map as fractions of L (λ = L).
+    pub height_fractions_of_length: Vec<f64>,
+    /// Speeds as fractions of the service speed.
+    pub speed_fractions: Vec<f64>,
+    pub heels_deg: Vec<f64>,
+    pub crest_count: usize,
+    pub onset: OnsetSettings,
+}
+
+impl Default for TimeDomainSettings {
+    fn default() -> Self {
+        Self {
+            height_fractions_of_length: vec![0.01, 0.02, 0.03],
+            speed_fractions: vec![0.0, 0.25, 0.5, 0.75, 1.0],
+            heels_deg: (0..=28).map(|i| 2.5 * i as f64).collect(),
+            crest_count: 10,
+            onset: OnsetSettings::default(),
+        }
+    }
+}
+
+/// The ship's roll data for Level 2 and the time domain.
+struct RollData {
+    period_s: f64,
+    period_source: &'static str,
+    damping: DampingSource,
+    /// (α, γ) per speed, when damping is available.
+    ikeda: Option<IkedaInput>,
+    zeta: Option<f64>,
+}
+
+impl RollData {
+    fn coefficients(&self, speed_m_s: f64) -> Result<Option<RollDamping>, String> {
+        let w = 2.0 * PI / self.period_s;
+        if let Some(z) = self.zeta {
+            return Ok(Some(RollDamping {
+                alpha_per_s: z * w,
+                gamma_s: 0.0,
+            }));
+        }
+        let Some(base) = self.ikeda else {
+            return Ok(None);
+        };
+        ikeda_alpha_gamma(&base, speed_m_s).map(Some)
+    }
+}
+
+/// (α, γ) from simplified Ikeda at φa = 10°, 25° (sgisc.md §2.5): with I + A44 = ρgVGM/ω²
+/// and ζ_eq = B44·ω/(2ρgV·GM), B44/(I + A44) = 2ζ_eq·ω = 2α + ¾γω²φa².
+fn ikeda_alpha_gamma(base: &IkedaInput, speed_m_s: f64) -> Result<RollDamping, String> {
+    let w = base.omega_rad_s;
+    let z = |a: f64| {
+        simplified_ikeda(&IkedaInput {
+            phi_a_deg: a,
+            speed_m_s,
+            ..*base
+        })
+        .map(|r| r.zeta)
+        .map_err(|e| e.to_string())
+    };
+    let (p1, p2) = (10f64.to_radians(), 25f64.to_radians());
+    let (z1, z2) = (z(10.0)?, z(25.0)?);
+    let gamma = 2.0 * w * (z2 - z1) / (0.75 * w * w * (p2 * p2 - p1 * p1));
+    let alpha = w * z1 - 0.375 * gamma * w * w * p1 * p1;
+    if !(alpha >= 0.0 && gamma >= 0.0) {
+        return Err(format!(
+            "Ikeda gives α = {alpha:.4e} 1/s, γ = {gamma:.4e} s: a negative coefficient"
+        ));
+    }
+    Ok(RollDamping {
+        alpha_per_s: alpha,
+        gamma_s: gamma,
+    })
+}
+
+/// The JSON contract of `level1`.
+#[derive(Debug, Clone, Serialize)]
+struct Level1Json<'a> {
+    method: super::level1::Level1Method,
+    delta_gm_m: f64,
+    gm_m: f64,
+    ratio: f64,
+    r_pr: f64,
+    vulnerable: bool,
+    precondition: super::level1::WaterplanePrecondition,
+    /// Method (a): `null` with the reason when it cannot be evaluated.
+    waterplane_inertia: Option<&'a Level1Result>,
+    waterplane_inertia_error: Option<String>,
+    direct_wave: &'a Level1Result,
+}
+
+/// Screens condition `condition` of `ship`.
+pub fn screen(
+    ship: &Ship,
+    condition: &str,
+    rules: &ParamRollRules,
+    td: &TimeDomainSettings,
+) -> Result<ParamRollSummary, ScreenError> {
+    let hull = hull_model(ship);
+    let cond = ship.condition(condition)?;
+    let rc = resolve(ship, &hull, cond)?;
+    let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
+    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    let calm = hw.calm_gm();
+    let gm = calm.gm_m;
+    if !(gm > 0.0) {
+        return Err(ScreenError::NonPositiveGm {
+            condition: rc.name.clone(),
+            gm_m: gm,
+        });
+    }
+    let p = &ship.particulars;
+    let l = p.lpp_m;
+
+    // d_full: deepest upright draft over the conditions.
+    let mut full = (hydro.draft_m, rc.name.clone());
+    for c in &ship.conditions {
+        if c.name == rc.name {
+            continue;
+        }
+        if let Ok(e) = resolve(ship, &hull, c).map(|r| upright_equilibrium(&hull, &r.loading)) {
+            if let Ok(e) = e {
+                let d = e.position.placement(hull.reference()).draft_at(0.5 * l);
+                if d > full.0 {
+                    full = (d, c.name.clone());
+                }
+            }
+        }
+    }
+    warnings.push(format!(
+        "full-load draft d_full (Level 1 d_L floor) taken as the deepest condition draft, {:.3} m ({:?}): the ship file has no full-load draft key",
+        full.0, full.1
+    ));
+
+    let form = HullForm {
+        length_m: l,
+        breadth_m: p.breadth_m,
+        midship_coefficient: hydro.cm,
+        bilge_keel_area_m2: p.bilge_keel_area_m2,
+        sharp_bilge: p.sharp_bilge,
+    };
+    let l1c = Level1Condition {
+        hull: form,
+        depth_m: p.depth_m,
+        draft_m: hydro.draft_m,
+        full_load_draft_m: full.0,
+        trim_m: hydro.trim_m,
+        gm_m: gm,
+    };
+    let pre = waterplane_precondition(&l1c, &rules.level1, &hw)?;
+    let l1a = level1_waterplane(&l1c, &rules.level1, &hw);
+    let l1b = level1_direct_wave(&l1c, &rules.level1, &hw)?;
+    let gov = match (&l1a, pre.met) {
+        (Ok(a), true) => a,
+        _ => &l1b,
+    };
+    let level1 = serde_json::to_value(Level1Json {
+        method: gov.method,
+        delta_gm_m: gov.delta_gm_m,
+        gm_m: gov.gm_m,
+        ratio: gov.ratio,
+        r_pr: gov.r_pr.value,
+        vulnerable: gov.vulnerable,
+        precondition: pre,
+        waterplane_inertia: l1a.as_ref().ok(),
+        waterplane_inertia_error: l1a.as_ref().err().map(|e| e.to_string()),
+        direct_wave: &l1b,
+    })
+    .unwrap_or(Value::Null);
+    let gm_vs_crest = l1b
+        .crest_gm
+        .iter()
+        .map(|c| CrestPoint {
+            crest_from_ap_m: c.crest_from_ap_m,
+            gm_m: c.gm_m,
+        })
+        .collect();
+
+    // Roll period, speed and damping.
+    let (period_s, period_source) = match cond.roll_period_s {
+        Some(t) => (t, "condition roll_period_s"),
+        None => {
+            let c = 0.373 + 0.023 * p.breadth_m / hydro.draft_m - 0.043 * hydro.lwl_m / 100.0;
+            (2.0 * c * p.breadth_m / gm.sqrt(), "IS Code 2008 Part A 2.3.4 formula")
+        }
+    };
+    let speed_kn = cond.service_speed_or(p.service_speed_kn);
+    let (damping, ikeda, zeta) = match cond.roll_damping_ratio {
+        Some(z) => (DampingSource::ConditionRatio { zeta: z }, None, Some(z)),
+        None => {
+            let base = IkedaInput {
+                lpp_m: l,
+                beam_m: p.breadth_m,
+                draft_m: hydro.draft_m,
+                cb: hydro.cb,
+                cm: hydro.cm,
+                kg_m: rc.kg_solid_m,
+                gm_m: gm,
+                phi_a_deg: 10.0,
+                omega_rad_s: 2.0 * PI / period_s,
+                bk_breadth_m: p.bilge_keel_breadth_m.unwrap_or(0.0),
+                bk_length_m: p.bilge_keel_length_m.unwrap_or(0.0),
+                speed_m_s: 0.0,
+                rho_kg_m3: 1000.0 * rc.loading.water_density_t_m3,
+                nu_m2_s: SEA_WATER_NU_M2_S,
+            };
+            match ikeda_validity(&base, p.bilge_keel_area_m2, speed_kn) {
+                Ok(()) => (
+                    DampingSource::SimplifiedIkeda {
+                        amplitudes_deg: [10.0, 25.0],
+                    },
+                    Some(base),
+                    None,
+                ),
+                Err(reason) => (
+                    DampingSource::Unavailable {
+                        reason: format!(
+                            "no roll_damping_ratio in the condition and simplified Ikeda is not applicable: {reason}"
+                        ),
+                    },
+                    None,
+                    None,
+                ),
+            }
+        }
+    };
+    let roll = RollData {
+        period_s,
+        period_source,
+        damping,
+        ikeda,
+        zeta,
+    };
+    if let DampingSource::Unavailable { reason } = &roll.damping {
+        warnings.push(format!("roll damping: {reason}; C2 and the time domain cannot be evaluated"));
+    }
+
+    // Level 2.
+    let calm_gz = {
+        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+        condition_gz(&hull, cond, &rc, &heels, true)?.0.curve
+    };
+    let level2 = match speed_kn {
+        None => {
+            warnings.push("no service_speed_kn in the condition or [particulars]: Level 2 and the time domain cannot be evaluated".into());
+            json!({"evaluated": false, "reason": "no service speed (service_speed_kn)"})
+        }
+        Some(vs_kn) => level2_json(&hw, &form, gm, &roll, vs_kn * KNOT_M_S, &calm_gz, rules)?,
+    };
+
+    // Time domain, Mathieu chart and history.
+    let omega_phi = 2.0 * PI / period_s;
+    let mut onset_points = Vec::new();
+    let mut time_domain = json!({"evaluated": false});
+    let mut history = TimeHistory::default();
+    let mut operating_points = Vec::new();
+    let h_l1 = rules.level1.wave_steepness * l;
+    for (heading, k) in c2_speed_cases(rules) {
+        if let Some(vs) = speed_kn {
+            let v = k * vs * KNOT_M_S;
+            let we = encounter_frequency(l, v, heading);
+            operating_points.push(OperatingPoint {
+                label: format!("{} {:.1} kn, λ = L, H = {:.2} m", heading_name(heading), k * vs, h_l1),
+                frequency_ratio: we / omega_phi,
+                h: l1b.ratio,
+            });
+        }
+    }
+    let zeta_chart = match roll.coefficients(speed_kn.unwrap_or(0.0) * KNOT_M_S) {
+        Ok(Some(d)) => d.alpha_per_s / omega_phi,
+        _ => 0.0,
+    };
+    if let (Some(vs_kn), Ok(Some(_))) = (speed_kn, roll.coefficients(0.0)) {
+        let mut tables = Vec::new();
+        for f in &td.height_fractions_of_length {
+            tables.push(GzWaveTable::from_wave_stability(
+                &hw,
+                l,
+                l,
+                f * l,
+                td.crest_count,
+                td.heels_deg.clone(),
+            )?);
+        }
+        let mut runs: Vec<OnsetRun> = Vec::new();
+        for heading in [Heading::Head, Heading::Following] {
+            for t in &tables {
+                for sf in &td.speed_fractions {
+                    let v = sf * vs_kn * KNOT_M_S;
+                    let d = roll
+                        .coefficients(v)
+                        .map_err(|m| ScreenError::Onset(OnsetError::Table(m)))?
+                        .expect("damping checked above");
+                    let ship_roll = RollParameters {
+                        gm_m: gm,
+                        roll_period_s: period_s,
+                        alpha_per_s: d.alpha_per_s,
+                        gamma_s: d.gamma_s,
+                    };
+                    let r = simulate_onset(t, &ship_roll, v, heading, &td.onset)?;
+                    onset_points.push(OnsetPoint {
+                        heading: heading_name(heading).into(),
+                        speed_kn: sf * vs_kn,
+                        wave_height_m: t.wave_height_m,
+                        roll_amplitude_deg: run_amplitude(&r),
+                        onset_periods: r.onset_encounter_periods,
+                    });
+                    runs.push(r);
+                }
+            }
+        }
+        let worst = runs
+            .iter()
+            .max_by(|a, b| run_amplitude(a).total_cmp(&run_amplitude(b)))
+            .cloned();
+        if let Some(w) = &worst {
+            let t = tables
+                .iter()
+                .find(|t| t.wave_height_m == w.wave_height_m)
+                .expect("run from a table");
+            let d = roll.coefficients(w.speed_m_s).ok().flatten().expect("checked");
+            history = roll_history(t, gm, period_s, &d, w, &td.onset);
+            time_domain = json!({
+                "evaluated": true,
+                "speed_kn": w.speed_m_s / KNOT_M_S,
+                "heading": heading_name(w.heading),
+                "wave_height_m": w.wave_height_m,
+                "wave_length_m": l,
+                "roll_amplitude_deg": run_amplitude(w),
+                "left_gz_table": w.left_table_at_s.is_some(),
+                "onset_periods": w.onset_encounter_periods,
+                "roll_period_s": period_s,
+                "settings": {
+                    "initial_roll_deg": td.onset.initial_roll_deg,
+                    "onset_threshold_deg": td.onset.onset_threshold_deg,
+                    "encounter_periods": td.onset.encounter_periods,
+                    "gz_table_max_heel_deg": t.max_heel_deg(),
+                },
+                "runs": runs,
+            });
+        }
+    } else {
+        time_domain = json!({"evaluated": false, "reason": "needs the service speed and roll damping (see warnings)"});
+    }
+
+    let ratios: Vec<f64> = (0..=50).map(|i| 0.5 + 0.05 * i as f64).collect();
+    let hs: Vec<f64> = (0..=12).map(|i| 0.05 * i as f64).collect();
+    let chart = ince_strutt_chart(zeta_chart, &ratios, &hs)?;
+    let boundary = chart
+        .boundary
+        .iter()
+        .filter_map(|b| b.h_min.map(|h| [b.frequency_ratio, h]))
+        .collect();
+    if zeta_chart == 0.0 {
+        warnings.push("Ince–Strutt chart drawn undamped (ζ = 0): no damping available".into());
+    }
+
+    let mut unconfirmed = vec![format!(
+        "{}: status {:?}. Every constant of the parametric-roll rule file (R_PR table, S_W, d_L floor, method (a) precondition, crest steps, wave cases, C1/C2 thresholds and names, speed factors, 25° roll limit, C2 wave-height grid, GZ fit order, Rec.34 scatter table) is this implementation's reading of MSC.1/Circ.1627, not checked against the primary text",
+        rules.name, rules.status
+    )];
+    let flagged = rules
+        .level2
+        .wave_cases
+        .iter()
+        .filter(|w| w.recalled_unverified)
+        .count();
+    unconfirmed.push(format!(
+        "{flagged} of the {} C1 wave cases carry recalled, unverified λ/H values (sgisc.md §2.3)",
+        rules.level2.wave_cases.len()
+    ));
+    unconfirmed.push(
+        "V_PR formula, the roll-period source of C1 and the choice of the largest averaging root are M items (sgisc.md §2.2, §2.5)".into(),
+    );
+    warnings.push(format!(
+        "roll period T_φ = {period_s:.2} s from the {}",
+        roll.period_source
+    ));
+
+    Ok(ParamRollSummary {
+        level1,
+        level2,
+        time_domain,
+        gm_vs_crest,
+        ince_strutt: InceStruttSummary {
+            zeta: zeta_chart,
+            boundary,
+            operating_points,
+        },
+        onset_map: onset_points,
+        roll_history: history,
+        unconfirmed,
+        warnings,
+    })
+}
+
+fn heading_name(h: Heading) -> &'static str {
+    match h {
+        Heading::Head => "head",
+        Heading::Following => "following",
+        Heading::ZeroSpeed => "zero speed",
+    }
+}
+
+/// Roll amplitude reported for a run: the steady amplitude, or the largest roll reached when
+/// the run left the GZ table (beyond its last heel).
+fn run_amplitude(r: &OnsetRun) -> f64 {
+    r.steady_amplitude_deg.unwrap_or(r.max_roll_deg)
+}
+
+/// The 7 C2 cases in the order of sgisc.md §2.4: head at K_i, zero speed, following at K_i.
+fn c2_speed_cases(rules: &ParamRollRules) -> Vec<(Heading, f64)> {
+    let k = &rules.level2.speed_factors;
+    let mut v: Vec<(Heading, f64)> = k.iter().map(|k| (Heading::Head, *k)).collect();
+    v.push((Heading::ZeroSpeed, 0.0));
+    v.extend(k.iter().map(|k| (Heading::Following, *k)));
+    v
+}
+
+/// Whether simplified Ikeda may be used: inputs inside its validity box at zero and service
+/// speed, and bilge-keel dimensions given when there are bilge keels.
+fn ikeda_validity(base: &IkedaInput, ak_m2: f64, speed_kn: Option<f64>) -> Result<(), String> {
+    if ak_m2 > 0.0 && (base.bk_breadth_m <= 0.0 || base.bk_length_m <= 0.0) {
+        return Err("the ship has bilge keels (bilge_keel_area_m2 > 0) but no bilge_keel_length_m / bilge_keel_breadth_m".into());
+    }
+    for v in [0.0, speed_kn.unwrap_or(0.0) * KNOT_M_S] {
+        for a in [10.0, 25.0] {
+            let r = simplified_ikeda(&IkedaInput {
+                phi_a_deg: a,
+                speed_m_s: v,
+                ..*base
+            })
+            .map_err(|e| e.to_string())?;
+            if let Some(x) = r.violations.first() {
+                return Err(format!(
+                    "{} = {:.4} outside its validity range [{}, {}]",
+                    x.parameter, x.value, x.lo, x.hi
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct C2CaseJson {
+    heading: Heading,
+    speed_factor: f64,
+    speed_kn: f64,
+    froude_number: f64,
+    omega_e: f64,
+    alpha_per_s: f64,
+    gamma_s: f64,
+    c2: f64,
+    /// Sea states whose maximum roll exceeds the limit (or is unbounded).
+    exceeding_sea_states: usize,
+}
+
+fn level2_json(
+    hw: &HullInWaves,
+    form: &HullForm,
+    gm: f64,
+    roll: &RollData,
+    vs: f64,
+    calm_gz: &crate::hydrostatics::GzCurve,
+    rules: &ParamRollRules,
+) -> Result<Value, ScreenError> {
+    let l2 = &rules.level2;
+    let thresholds = json!([
+        {"check": "C1", "name": l2.c1_threshold.name, "value": l2.c1_threshold.value},
+        {"check": "C2", "name": l2.c2_threshold.name, "value": l2.c2_threshold.value},
+    ]);
+    let closure = |q: &DampingQuery| -> Result<RollDamping, String> {
+        roll.coefficients(q.speed_m_s)?
+            .ok_or_else(|| "no damping".to_string())
+    };
+    let available = matches!(roll.coefficients(0.0), Ok(Some(_)));
+    let input = Level2Input {
+        hull: *form,
+        gm_m: gm,
+        roll_period_s: roll.period_s,
+        service_speed_m_s: vs,
+        calm_gz,
+        damping: RollDampingInput::Closure(&closure),
+    };
+    if !available {
+        // C1 needs no damping: evaluate it alone.
+        let rpr = super::level1::r_pr(form, &rules.level1.r_pr)?;
+        let cases = c1_cases(&input, rules, rpr.value, hw)?;
+        let c1: f64 = cases.iter().map(|c| c.weight * c.c).sum();
+        let pass_c1 = c1 <= l2.c1_threshold.value;
+        return Ok(json!({
+            "c1": c1,
+            "c2": null,
+            "c2_reason": "roll damping unavailable (see warnings)",
+            "r_pr0": l2.c1_threshold.value,
+            "r_pr1": l2.c2_threshold.value,
+            "thresholds": thresholds,
+            "vulnerable": if pass_c1 { json!(false) } else { Value::Null },
+            "r_pr": rpr.value,
+            "c1_cases": cases,
+            "c2_cases": [],
+        }));
+    }
+    let r: Level2Result = assess_level2(&input, rules, hw)?;
+    let cases: Vec<C2CaseJson> = r
+        .c2_cases
+        .iter()
+        .map(|c| C2CaseJson {
+            heading: c.heading,
+            speed_factor: c.speed_factor,
+            speed_kn: c.speed_m_s / KNOT_M_S,
+            froude_number: c.froude_number,
+            omega_e: c.omega_e,
+            alpha_per_s: c.outcomes.first().map_or(f64::NAN, |o| o.damping.alpha_per_s),
+            gamma_s: c.outcomes.first().map_or(f64::NAN, |o| o.damping.gamma_s),
+            c2: c.c2,
+            exceeding_sea_states: c.outcomes.iter().filter(|o| o.c > 0.0).count(),
+        })
+        .collect();
+    Ok(json!({
+        "c1": r.c1,
+        "c2": r.c2,
+        "r_pr0": r.c1_threshold.value,
+        "r_pr1": r.c2_threshold.value,
+        "thresholds": thresholds,
+        "vulnerable": r.vulnerable,
+        "r_pr": r.r_pr.value,
+        "service_speed_kn": vs / KNOT_M_S,
+        "roll_period_s": roll.period_s,
+        "damping": roll.damping,
+        "gz_fit": r.gz_fit,
+        "c2_wave_length_m": r.c2_wave_length_m,
+        "c2_gm_table": r.c2_gm_table,
+        "c2_height_clamped_count": r.c2_height_clamped_count,
+        "c1_cases": r.c1_cases,
+        "c2_cases": cases,
+    }))
+}
+
+/// The roll history of one run (same equation and table as [`simulate_onset`]), sampled
+/// every step, for the report's chart.
+fn roll_history(
+    t: &GzWaveTable,
+    gm: f64,
+    period_s: f64,
+    d: &RollDamping,
+    run: &OnsetRun,
+    s: &OnsetSettings,
+) -> TimeHistory {
+    let c = (G_M_S2 * t.wave_length_m / (2.0 * PI)).sqrt();
+    let u = match run.heading {
+        Heading::Head => -(c + run.speed_m_s),
+        Heading::Following => c - run.speed_m_s,
+        Heading::ZeroSpeed => -c,
+    };
+    let te = 2.0 * PI / run.omega_e;
+    let dt = te.min(period_s) / s.steps_per_period.max(8) as f64;
+    let n = (s.encounter_periods as f64 * te / dt).ceil() as usize;
+    let k = (2.0 * PI / period_s).powi(2) / gm;
+    let lam = t.wave_length_m;
+    let mut out = TimeHistory::default();
+    let mut y = Vector2::new(s.initial_roll_deg.to_radians(), 0.0);
+    let stride = (n / 2000).max(1);
+    for i in 0..n {
+        let time = i as f64 * dt;
+        if i % stride == 0 {
+            out.time_s.push(time);
+            out.heel_deg.push(y[0].to_degrees());
+        }
+        let mut f = |tt: f64, y: &Vector2<f64>| {
+            let gz = t.gz(y[0], u * tt / lam).unwrap_or(f64::NAN);
+            Vector2::new(y[1], -2.0 * d.alpha_per_s * y[1] - d.gamma_s * y[1].powi(3) - k * gz)
+        };
+        y = rk4_step(&mut f, time, &y, dt);
+        if !y[0].is_finite() || y[0].abs().to_degrees() > t.max_heel_deg() {
+            break;
+        }
+    }
+    out
+}
