@@ -104,7 +104,12 @@ pub enum CommandArgs {
         #[arg(long)]
         wave_height: f64,
         /// Crest position from the AP, m: the GZ curve with the crest there.
-        #[arg(long, allow_hyphen_values = true, conflicts_with = "crests", required_unless_present = "crests")]
+        #[arg(
+            long,
+            allow_hyphen_values = true,
+            conflicts_with = "crests",
+            required_unless_present = "crests"
+        )]
         crest: Option<f64>,
         /// Crest positions per wave length (from amidships): GM at each, mean and half range.
         #[arg(long)]

@@ -244,7 +244,7 @@ impl WaterplaneSource for HullInWaves<'_> {
         draft_m: f64,
         trim_m: f64,
     ) -> Result<WaterplaneAtDraft, SourceError> {
-        if !(draft_m.is_finite() && draft_m > 0.0) || !trim_m.is_finite() {
+        if !(draft_m.is_finite() && draft_m > 0.0 && trim_m.is_finite()) {
             return Err(Box::new(HullWaveError::BadDraft {
                 draft_m,
                 reason: "draft must be positive and trim finite",
@@ -252,7 +252,7 @@ impl WaterplaneSource for HullInWaves<'_> {
         }
         let pos = FloatingPosition::from_draft(draft_m, trim_m, self.hull.lpp_m);
         let i = self.hull.prepared.integrate(&pos);
-        if !(i.waterplane_area_m2 > 0.0) {
+        if i.waterplane_area_m2.is_nan() || i.waterplane_area_m2 <= 0.0 {
             return Err(Box::new(HullWaveError::BadDraft {
                 draft_m,
                 reason: "the hull has no waterplane there",

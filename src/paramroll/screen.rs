@@ -21,18 +21,22 @@ use super::level1::{
     Level1Error, Level1Result,
 };
 use super::level2::{
-    assess_level2, c1_cases, encounter_frequency, DampingQuery, Heading, Level2Error,
-    Level2Input, Level2Result, RollDamping, RollDampingInput,
+    assess_level2, c1_cases, encounter_frequency, DampingQuery, Heading, Level2Error, Level2Input,
+    Level2Result, RollDamping, RollDampingInput,
 };
 use super::mathieu::{ince_strutt_chart, MathieuError};
-use super::onset::{simulate_onset, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters};
+use super::onset::{
+    simulate_onset, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters,
+};
 use super::rules::ParamRollRules;
 use crate::assessment::dynamic::{
     CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
 };
 use crate::dynamics::ikeda::{simplified_ikeda, IkedaInput};
 use crate::dynamics::integrate::rk4_step;
-use crate::hydrostatics::condition::{condition_gz, condition_upright, hull_model, resolve, ConditionError};
+use crate::hydrostatics::condition::{
+    condition_gz, condition_upright, hull_model, resolve, ConditionError,
+};
 use crate::hydrostatics::gz::upright_equilibrium;
 use crate::ship::{Ship, ShipError};
 use crate::G_M_S2;
@@ -184,7 +188,7 @@ pub fn screen(
     let hw = HullInWaves::new(&hull, rc.loading.clone())?;
     let calm = hw.calm_gm();
     let gm = calm.gm_m;
-    if !(gm > 0.0) {
+    if gm.is_nan() || gm <= 0.0 {
         return Err(ScreenError::NonPositiveGm {
             condition: rc.name.clone(),
             gm_m: gm,
@@ -192,6 +196,19 @@ pub fn screen(
     }
     let p = &ship.particulars;
     let l = p.lpp_m;
+    // The wave cut interpolates h = Z − ζ linearly along edges: long edges misplace it.
+    let span = hull
+        .prepared
+        .corners()
+        .iter()
+        .map(|c| c[0].max(c[3]).max(c[6]) - c[0].min(c[3]).min(c[6]))
+        .fold(0.0, f64::max);
+    if span > l / 25.0 {
+        warnings.push(format!(
+            "the mesh has triangles {span:.2} m long (more than L/25 = {:.2} m): the wave cut is interpolated along edges, so GM in waves (method (b), Level 2, time domain) is inaccurate; refine the mesh along the length",
+            l / 25.0
+        ));
+    }
 
     // d_full: deepest upright draft over the conditions.
     let mut full = (hydro.draft_m, rc.name.clone());
@@ -199,12 +216,10 @@ pub fn screen(
         if c.name == rc.name {
             continue;
         }
-        if let Ok(e) = resolve(ship, &hull, c).map(|r| upright_equilibrium(&hull, &r.loading)) {
-            if let Ok(e) = e {
-                let d = e.position.placement(hull.reference()).draft_at(0.5 * l);
-                if d > full.0 {
-                    full = (d, c.name.clone());
-                }
+        if let Ok(Ok(e)) = resolve(ship, &hull, c).map(|r| upright_equilibrium(&hull, &r.loading)) {
+            let d = e.position.placement(hull.reference()).draft_at(0.5 * l);
+            if d > full.0 {
+                full = (d, c.name.clone());
             }
         }
     }
@@ -262,7 +277,10 @@ pub fn screen(
         Some(t) => (t, "condition roll_period_s"),
         None => {
             let c = 0.373 + 0.023 * p.breadth_m / hydro.draft_m - 0.043 * hydro.lwl_m / 100.0;
-            (2.0 * c * p.breadth_m / gm.sqrt(), "IS Code 2008 Part A 2.3.4 formula")
+            (
+                2.0 * c * p.breadth_m / gm.sqrt(),
+                "IS Code 2008 Part A 2.3.4 formula",
+            )
         }
     };
     let speed_kn = cond.service_speed_or(p.service_speed_kn);
@@ -313,7 +331,9 @@ pub fn screen(
         zeta,
     };
     if let DampingSource::Unavailable { reason } = &roll.damping {
-        warnings.push(format!("roll damping: {reason}; C2 and the time domain cannot be evaluated"));
+        warnings.push(format!(
+            "roll damping: {reason}; C2 and the time domain cannot be evaluated"
+        ));
     }
 
     // Level 2.
@@ -341,7 +361,12 @@ pub fn screen(
             let v = k * vs * KNOT_M_S;
             let we = encounter_frequency(l, v, heading);
             operating_points.push(OperatingPoint {
-                label: format!("{} {:.1} kn, λ = L, H = {:.2} m", heading_name(heading), k * vs, h_l1),
+                label: format!(
+                    "{} {:.1} kn, λ = L, H = {:.2} m",
+                    heading_name(heading),
+                    k * vs,
+                    h_l1
+                ),
                 frequency_ratio: we / omega_phi,
                 h: l1b.ratio,
             });
@@ -399,7 +424,11 @@ pub fn screen(
                 .iter()
                 .find(|t| t.wave_height_m == w.wave_height_m)
                 .expect("run from a table");
-            let d = roll.coefficients(w.speed_m_s).ok().flatten().expect("checked");
+            let d = roll
+                .coefficients(w.speed_m_s)
+                .ok()
+                .flatten()
+                .expect("checked");
             history = roll_history(t, gm, period_s, &d, w, &td.onset);
             time_domain = json!({
                 "evaluated": true,
@@ -593,7 +622,10 @@ fn level2_json(
             speed_kn: c.speed_m_s / KNOT_M_S,
             froude_number: c.froude_number,
             omega_e: c.omega_e,
-            alpha_per_s: c.outcomes.first().map_or(f64::NAN, |o| o.damping.alpha_per_s),
+            alpha_per_s: c
+                .outcomes
+                .first()
+                .map_or(f64::NAN, |o| o.damping.alpha_per_s),
             gamma_s: c.outcomes.first().map_or(f64::NAN, |o| o.damping.gamma_s),
             c2: c.c2,
             exceeding_sea_states: c.outcomes.iter().filter(|o| o.c > 0.0).count(),
@@ -651,7 +683,10 @@ fn roll_history(
         }
         let mut f = |tt: f64, y: &Vector2<f64>| {
             let gz = t.gz(y[0], u * tt / lam).unwrap_or(f64::NAN);
-            Vector2::new(y[1], -2.0 * d.alpha_per_s * y[1] - d.gamma_s * y[1].powi(3) - k * gz)
+            Vector2::new(
+                y[1],
+                -2.0 * d.alpha_per_s * y[1] - d.gamma_s * y[1].powi(3) - k * gz,
+            )
         };
         y = rk4_step(&mut f, time, &y, dt);
         if !y[0].is_finite() || y[0].abs().to_degrees() > t.max_heel_deg() {
@@ -659,4 +694,55 @@ fn roll_history(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ship::load_ship;
+    use std::path::Path;
+
+    /// Timing of Level 2 on the S175 (C1 and C2 with the GM-in-waves tables); run once with
+    /// `cargo test --release --lib paramroll::screen -- --ignored --nocapture`.
+    #[test]
+    #[ignore]
+    fn s175_level2_timing() {
+        let ship =
+            load_ship(&Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/s175/ship.toml")).unwrap();
+        let hull = hull_model(&ship);
+        let cond = ship.condition("design").unwrap();
+        let rc = resolve(&ship, &hull, cond).unwrap();
+        let (hydro, _) = condition_upright(&hull, cond, &rc).unwrap();
+        let rules = ParamRollRules::builtin().unwrap();
+        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+        let gz = condition_gz(&hull, cond, &rc, &heels, true)
+            .unwrap()
+            .0
+            .curve;
+        let t0 = std::time::Instant::now();
+        let hw = HullInWaves::new(&hull, rc.loading.clone()).unwrap();
+        let input = Level2Input {
+            hull: HullForm {
+                length_m: 175.0,
+                breadth_m: 25.4,
+                midship_coefficient: hydro.cm,
+                bilge_keel_area_m2: 39.375,
+                sharp_bilge: false,
+            },
+            gm_m: hw.calm_gm().gm_m,
+            roll_period_s: 18.0,
+            service_speed_m_s: 22.5 * KNOT_M_S,
+            calm_gz: &gz,
+            damping: RollDampingInput::LinearRatio { zeta: 0.05 },
+        };
+        let r = assess_level2(&input, &rules, &hw).unwrap();
+        println!(
+            "S175 Level 2 (C1 16×10 balances, C2 table 11×10, {} sea states × 7 cases): {:.3} s, {} triangles, C1 {}, C2 {}",
+            r.c2_sea_states.len(),
+            t0.elapsed().as_secs_f64(),
+            hull.prepared.triangle_count(),
+            r.c1,
+            r.c2
+        );
+    }
 }

@@ -103,7 +103,11 @@ pub fn run(
                     "  crest at {x:.3} m from AP: GM {:.4} m (KB {:.4} + BM {:.4} − KG), draft {:.3} m, trim {:.3} m",
                     g.gm_m, g.kb_m, g.bm_m, g.draft_m, g.trim_m
                 );
-                let _ = writeln!(s, "{:>8} {:>9} {:>9} {:>9}", "heel [°]", "GZ [m]", "T [m]", "trim [m]");
+                let _ = writeln!(
+                    s,
+                    "{:>8} {:>9} {:>9} {:>9}",
+                    "heel [°]", "GZ [m]", "T [m]", "trim [m]"
+                );
                 for i in 0..c.heel_deg.len() {
                     let _ = writeln!(
                         s,

@@ -28,34 +28,64 @@ pub fn run(
     let stdout = if json {
         serde_json::to_string_pretty(&s)?
     } else {
-        let num = |v: &Value, k: &str| v.get(k).and_then(Value::as_f64).map_or("—".to_string(), |x| format!("{x:.4}"));
+        let num = |v: &Value, k: &str| {
+            v.get(k)
+                .and_then(Value::as_f64)
+                .map_or("—".to_string(), |x| format!("{x:.4}"))
+        };
         let flag = |v: &Value, k: &str| match v.get(k) {
             Some(Value::Bool(true)) => "VULNERABLE",
             Some(Value::Bool(false)) => "not vulnerable",
             _ => "not determined",
         };
         let mut t = String::new();
-        let _ = writeln!(t, "{} — parametric-roll screening, condition {condition:?}", ship.name);
+        let _ = writeln!(
+            t,
+            "{} — parametric-roll screening, condition {condition:?}",
+            ship.name
+        );
         let l1 = &s.level1;
         let _ = writeln!(
             t,
             "Level 1 ({}): ΔGM1 {} m, GM {} m, ΔGM1/GM {} vs R_PR {} → {}",
             l1.get("method").and_then(Value::as_str).unwrap_or("?"),
-            num(l1, "delta_gm_m"), num(l1, "gm_m"), num(l1, "ratio"), num(l1, "r_pr"), flag(l1, "vulnerable")
+            num(l1, "delta_gm_m"),
+            num(l1, "gm_m"),
+            num(l1, "ratio"),
+            num(l1, "r_pr"),
+            flag(l1, "vulnerable")
         );
-        for (k, name) in [("waterplane_inertia", "method (a) waterplane inertias"), ("direct_wave", "method (b) wave λ = L")] {
+        for (k, name) in [
+            ("waterplane_inertia", "method (a) waterplane inertias"),
+            ("direct_wave", "method (b) wave λ = L"),
+        ] {
             if let Some(m) = l1.get(k).filter(|m| !m.is_null()) {
-                let _ = writeln!(t, "  {name}: ΔGM1 {} m, ratio {} → {}", num(m, "delta_gm_m"), num(m, "ratio"), flag(m, "vulnerable"));
+                let _ = writeln!(
+                    t,
+                    "  {name}: ΔGM1 {} m, ratio {} → {}",
+                    num(m, "delta_gm_m"),
+                    num(m, "ratio"),
+                    flag(m, "vulnerable")
+                );
             }
         }
         if let Some(p) = l1.get("precondition") {
-            let _ = writeln!(t, "  method (a) precondition (V_D − V)/(A_W (D − d)) = {} (needs ≥ {})", num(p, "value"), num(p, "required"));
+            let _ = writeln!(
+                t,
+                "  method (a) precondition (V_D − V)/(A_W (D − d)) = {} (needs ≥ {})",
+                num(p, "value"),
+                num(p, "required")
+            );
         }
         let l2 = &s.level2;
         let _ = writeln!(
             t,
             "Level 2: C1 {} (≤ {}), C2 {} (≤ {}) → {}",
-            num(l2, "c1"), num(l2, "r_pr0"), num(l2, "c2"), num(l2, "r_pr1"), flag(l2, "vulnerable")
+            num(l2, "c1"),
+            num(l2, "r_pr0"),
+            num(l2, "c2"),
+            num(l2, "r_pr1"),
+            flag(l2, "vulnerable")
         );
         if let Some(Value::Array(cases)) = l2.get("c2_cases") {
             for c in cases {
@@ -78,11 +108,23 @@ pub fn run(
                 num(td, "speed_kn"), num(td, "wave_height_m"), num(td, "roll_amplitude_deg"), num(td, "onset_periods")
             );
         } else {
-            let _ = writeln!(t, "Time domain: not evaluated ({})", td.get("reason").and_then(Value::as_str).unwrap_or(""));
+            let _ = writeln!(
+                t,
+                "Time domain: not evaluated ({})",
+                td.get("reason").and_then(Value::as_str).unwrap_or("")
+            );
         }
-        let _ = writeln!(t, "Ince–Strutt operating points (ζ = {:.4}):", s.ince_strutt.zeta);
+        let _ = writeln!(
+            t,
+            "Ince–Strutt operating points (ζ = {:.4}):",
+            s.ince_strutt.zeta
+        );
         for p in &s.ince_strutt.operating_points {
-            let _ = writeln!(t, "  {:<40} ω_e/ω_φ {:.3}, h {:.4}", p.label, p.frequency_ratio, p.h);
+            let _ = writeln!(
+                t,
+                "  {:<40} ω_e/ω_φ {:.3}, h {:.4}",
+                p.label, p.frequency_ratio, p.h
+            );
         }
         let _ = writeln!(t, "Unconfirmed:");
         for u in &s.unconfirmed {
@@ -93,6 +135,10 @@ pub fn run(
     Ok(Outcome {
         stdout: stdout + "\n",
         warnings,
-        status: if vulnerable { Status::CriterionFailed } else { Status::Success },
+        status: if vulnerable {
+            Status::CriterionFailed
+        } else {
+            Status::Success
+        },
     })
 }
