@@ -35,12 +35,24 @@ fn curve(hull: &HullModel, loading: &Loading) -> f64 {
 }
 
 /// Loading that floats `mesh` at `draft` even keel (LCG = LCB there) with the given KG.
-fn case(mesh: &Mesh, lpp: f64, breadth: f64, depth: f64, draft: f64, kg: f64, rho: f64) -> (HullModel, Loading) {
+fn case(
+    mesh: &Mesh,
+    lpp: f64,
+    breadth: f64,
+    depth: f64,
+    draft: f64,
+    kg: f64,
+    rho: f64,
+) -> (HullModel, Loading) {
     let hull = HullModel::new(mesh, lpp, breadth, depth);
     let pos = FloatingPosition::upright(draft);
     let i = hull.prepared.integrate(&pos);
     let b = pos.placement(hull.reference()).to_body(&i.centroid());
-    let loading = Loading { displacement_t: rho * i.volume_m3, water_density_t_m3: rho, gravity: Point3::new(b.x, 0.0, kg) };
+    let loading = Loading {
+        displacement_t: rho * i.volume_m3,
+        water_density_t_m3: rho,
+        gravity: Point3::new(b.x, 0.0, kg),
+    };
     (hull, loading)
 }
 
@@ -102,5 +114,10 @@ fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
     let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
     let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
     let drafts: Vec<f64> = (0..13).map(|i| 7.0 + 0.25 * i as f64).collect();
-    bencher.bench(|| kg_limits(&ship, &rules, &drafts, 0.0, &ship.conditions[0]).unwrap().limits.len());
+    bencher.bench(|| {
+        kg_limits(&ship, &rules, &drafts, 0.0, &ship.conditions[0])
+            .unwrap()
+            .limits
+            .len()
+    });
 }

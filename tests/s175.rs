@@ -16,14 +16,20 @@ use std::path::Path;
 
 #[test]
 fn s175_design_condition_matches_published_particulars() {
-    let ship = load_ship(&Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/s175/ship.toml")).unwrap();
+    let ship =
+        load_ship(&Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/s175/ship.toml")).unwrap();
     let hull = hull_model(&ship);
     let cond = ship.condition("design").unwrap();
     let rc = resolve(&ship, &hull, cond).unwrap();
     let (h, _) = condition_upright(&hull, cond, &rc).unwrap();
     let published_volume = 0.572 * 175.0 * 25.4 * 9.5;
     let rel = (h.volume_m3 - published_volume) / published_volume;
-    assert!(rel.abs() < 0.012, "volume {} m³ vs C_B volume {published_volume} m³ ({:.2} %)", h.volume_m3, 100.0 * rel);
+    assert!(
+        rel.abs() < 0.012,
+        "volume {} m³ vs C_B volume {published_volume} m³ ({:.2} %)",
+        h.volume_m3,
+        100.0 * rel
+    );
     assert!((h.cb - 0.572).abs() < 0.007, "C_B {}", h.cb);
     // The published LCG floats her level: the free-trim solution has (almost) no trim.
     assert!(h.trim_m.abs() < 0.10, "trim {} m", h.trim_m);

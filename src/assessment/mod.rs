@@ -225,14 +225,7 @@ fn assess_condition(
     let rc = resolve(ship, hull, cond)?;
     let (r, warnings) = condition_gz(hull, cond, &rc, &assessment_heels_deg(), true)?;
     let windage = condition_windage(ship, cond, &r.upright);
-    let input = rule_input(
-        ship,
-        cond,
-        &r.curve,
-        &r.upright,
-        rc.kg_fluid_m,
-        windage,
-    );
+    let input = rule_input(ship, cond, &r.curve, &r.upright, rc.kg_fluid_m, windage);
     let a = assess(rules, &input);
     let limit =
         crate::hydrostatics::equilibrium::SolverSettings::for_length(hull.lpp_m).max_iterations;

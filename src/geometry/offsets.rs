@@ -132,16 +132,32 @@ impl Completed {
 /// One warning for all stations carried vertically to the deck (rule 3) instead of one per
 /// station; other warnings are kept as they are.
 fn summarise_extensions(warnings: Vec<String>, stations: &[Station], depth: f64) -> Vec<String> {
-    let (ext, mut rest): (Vec<String>, Vec<String>) = warnings.into_iter().partition(|w| w.contains("sides carried vertically"));
+    let (ext, mut rest): (Vec<String>, Vec<String>) = warnings
+        .into_iter()
+        .partition(|w| w.contains("sides carried vertically"));
     if ext.len() < 2 {
         rest.extend(ext);
         return rest;
     }
-    let extended: Vec<&Station> = stations.iter().filter(|st| st.points.last().is_some_and(|p| p.1 < depth - 1e-9)).collect();
+    let extended: Vec<&Station> = stations
+        .iter()
+        .filter(|st| st.points.last().is_some_and(|p| p.1 < depth - 1e-9))
+        .collect();
     let xs: Vec<String> = extended.iter().map(|st| format!("{:.3}", st.x_m)).collect();
-    let tops: Vec<f64> = extended.iter().filter_map(|st| st.points.last().map(|p| p.1)).collect();
-    let (lo, hi) = tops.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| (a.min(*z), b.max(*z)));
-    let from = if (hi - lo).abs() < 1e-9 { format!("z = {lo:.3} m") } else { format!("z = {lo:.3} … {hi:.3} m") };
+    let tops: Vec<f64> = extended
+        .iter()
+        .filter_map(|st| st.points.last().map(|p| p.1))
+        .collect();
+    let (lo, hi) = tops
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
+            (a.min(*z), b.max(*z))
+        });
+    let from = if (hi - lo).abs() < 1e-9 {
+        format!("z = {lo:.3} m")
+    } else {
+        format!("z = {lo:.3} … {hi:.3} m")
+    };
     rest.insert(
         0,
         format!(
@@ -560,7 +576,9 @@ mod tests {
         .unwrap();
         assert_eq!(hull.stations.len(), 24);
         assert_eq!(hull.warnings.len(), 1);
-        assert!(hull.warnings[0].contains("24 of 24 stations stop below the deck (at z = 11.000 m)"));
+        assert!(
+            hull.warnings[0].contains("24 of 24 stations stop below the deck (at z = 11.000 m)")
+        );
         let box_v = 175.0 * 25.4 * 15.4;
         let ratio = r.volume_m3 / box_v;
         assert!(

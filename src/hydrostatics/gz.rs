@@ -161,9 +161,16 @@ impl Solver<'_> {
 /// Lagrange polynomial through up to three of them.
 fn predict(history: &[FloatingPosition], heel_deg: f64) -> FloatingPosition {
     let x = heel_deg.to_radians();
-    let mut guess = FloatingPosition { heel_rad: x, ..history[0] };
+    let mut guess = FloatingPosition {
+        heel_rad: x,
+        ..history[0]
+    };
     let pts = &history[..history.len().min(3)];
-    if pts.len() < 2 || pts.windows(2).any(|w| (w[0].heel_rad - w[1].heel_rad).abs() < 1e-12) {
+    if pts.len() < 2
+        || pts
+            .windows(2)
+            .any(|w| (w[0].heel_rad - w[1].heel_rad).abs() < 1e-12)
+    {
         return guess;
     }
     let (mut d, mut t) = (0.0, 0.0);
@@ -353,7 +360,11 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
         if imax > i0 && imax + 1 < heels.len() {
             let f = |h: f64| at(h).map(|e| solver.gz(&e)).unwrap_or(f64::NEG_INFINITY);
             let (lo, hi) = (heels[imax - 1], heels[imax + 1]);
-            let mut pts = [(lo, curve.gz_m[imax - 1]), (heels[imax], curve.gz_m[imax]), (hi, curve.gz_m[imax + 1])];
+            let mut pts = [
+                (lo, curve.gz_m[imax - 1]),
+                (heels[imax], curve.gz_m[imax]),
+                (hi, curve.gz_m[imax + 1]),
+            ];
             for _ in 0..12 {
                 pts.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
                 let [(x0, y0), (x1, y1), (x2, y2)] = pts;
@@ -363,16 +374,30 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
                     break;
                 }
                 let x = (x1 - 0.5 * num / den).clamp(lo, hi);
-                let best = pts.iter().copied().fold((f64::NAN, f64::NEG_INFINITY), |b, p| if p.1 > b.1 { p } else { b });
+                let best = pts
+                    .iter()
+                    .copied()
+                    .fold(
+                        (f64::NAN, f64::NEG_INFINITY),
+                        |b, p| if p.1 > b.1 { p } else { b },
+                    );
                 if (x - best.0).abs() < 1e-6 || pts.iter().any(|p| p.0 == x) {
                     break;
                 }
                 let y = f(x);
                 // Replace the lowest of the three points.
-                let k = (0..3).min_by(|a, b| pts[*a].1.partial_cmp(&pts[*b].1).unwrap()).unwrap();
+                let k = (0..3)
+                    .min_by(|a, b| pts[*a].1.partial_cmp(&pts[*b].1).unwrap())
+                    .unwrap();
                 pts[k] = (x, y);
             }
-            let best = pts.iter().copied().fold((f64::NAN, f64::NEG_INFINITY), |b, p| if p.1 > b.1 { p } else { b });
+            let best = pts
+                .iter()
+                .copied()
+                .fold(
+                    (f64::NAN, f64::NEG_INFINITY),
+                    |b, p| if p.1 > b.1 { p } else { b },
+                );
             curve.angle_max_gz_deg = best.0;
             curve.max_gz_m = best.1;
         } else {
@@ -550,13 +575,21 @@ mod tests {
                 a = c;
             }
         }
-        assert!((r.curve.angle_max_gz_deg - a).abs() < 2e-3, "max at {} vs {a}", r.curve.angle_max_gz_deg);
+        assert!(
+            (r.curve.angle_max_gz_deg - a).abs() < 2e-3,
+            "max at {} vs {a}",
+            r.curve.angle_max_gz_deg
+        );
         assert!((r.curve.max_gz_m - section_gz(a.to_radians())).abs() < 1e-7);
         let (mut lo, mut hi) = (60.0f64, 90.0f64);
         if section_gz(hi.to_radians()) < 0.0 {
             for _ in 0..100 {
                 let m = 0.5 * (lo + hi);
-                if section_gz(m.to_radians()) > 0.0 { lo = m } else { hi = m }
+                if section_gz(m.to_radians()) > 0.0 {
+                    lo = m
+                } else {
+                    hi = m
+                }
             }
             assert!((r.curve.angle_vanishing_deg.unwrap() - lo).abs() < 1e-4);
         }

@@ -94,8 +94,17 @@ impl PreparedHull {
                 [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
             })
             .collect();
-        let vertices = mesh.vertices.iter().map(|p| [p.x - reference.x, p.y - reference.y, p.z - reference.z]).collect();
-        Self { corners, vertices, triangles: mesh.triangles.clone(), reference }
+        let vertices = mesh
+            .vertices
+            .iter()
+            .map(|p| [p.x - reference.x, p.y - reference.y, p.z - reference.z])
+            .collect();
+        Self {
+            corners,
+            vertices,
+            triangles: mesh.triangles.clone(),
+            reference,
+        }
     }
 
     pub(crate) fn corners_slice(&self) -> &[[f64; 9]] {
@@ -124,8 +133,11 @@ impl PreparedHull {
             use rayon::prelude::*;
             let mut earth = Vec::with_capacity(self.vertices.len());
             transform(&mut earth);
-            let parts: Vec<Accumulator> =
-                self.triangles.par_chunks(PARALLEL_CHUNK).map(|tris| accumulate(tris, &earth)).collect();
+            let parts: Vec<Accumulator> = self
+                .triangles
+                .par_chunks(PARALLEL_CHUNK)
+                .map(|tris| accumulate(tris, &earth))
+                .collect();
             let mut acc = Accumulator::default();
             for p in &parts {
                 acc.merge(p);
@@ -144,7 +156,11 @@ impl PreparedHull {
 fn accumulate(tris: &[[u32; 3]], earth: &[[f64; 3]]) -> Accumulator {
     let mut acc = Accumulator::default();
     for t in tris {
-        let p = [earth[t[0] as usize], earth[t[1] as usize], earth[t[2] as usize]];
+        let p = [
+            earth[t[0] as usize],
+            earth[t[1] as usize],
+            earth[t[2] as usize],
+        ];
         let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
         match wet.iter().filter(|w| **w).count() {
             0 => {
@@ -186,7 +202,7 @@ fn accumulate(tris: &[[u32; 3]], earth: &[[f64; 3]]) -> Accumulator {
 
 /// Running sums; every term is accumulated as 2·N_Z × (polynomial average) and scaled once.
 #[derive(Default)]
-struct Accumulator {
+pub(super) struct Accumulator {
     vol: f64,
     mx: f64,
     my: f64,
@@ -203,7 +219,7 @@ struct Accumulator {
 
 impl Accumulator {
     #[inline]
-    fn add(&mut self, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
+    pub(super) fn add(&mut self, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
         let nx = u[1] * v[2] - u[2] * v[1];
@@ -252,7 +268,7 @@ impl Accumulator {
     }
 
     #[inline]
-    fn waterline_point(&mut self, q: &[f64; 3]) {
+    pub(super) fn waterline_point(&mut self, q: &[f64; 3]) {
         let e = self.ext.get_or_insert([q[0], q[0], q[1], q[1]]);
         e[0] = e[0].min(q[0]);
         e[1] = e[1].max(q[0]);
@@ -260,7 +276,7 @@ impl Accumulator {
         e[3] = e[3].max(q[1]);
     }
 
-    fn finish(self) -> WettedIntegrals {
+    pub(super) fn finish(self) -> WettedIntegrals {
         // Area vector = n/2; averages: Σ/3 for linear, (…)/12 for quadratic terms.
         WettedIntegrals {
             volume_m3: self.vol / 6.0,

@@ -8,9 +8,11 @@
 pub mod averaging;
 pub mod grim;
 pub mod gzfit;
+pub mod hull;
 pub mod level1;
 pub mod level2;
 pub mod mathieu;
 pub mod onset;
 pub mod rules;
+pub mod screen;
 pub mod spectrum;
