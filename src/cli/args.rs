@@ -73,6 +73,34 @@ pub enum CommandArgs {
         condition: Option<String>,
         #[arg(long)]
         json: bool,
+        /// Also write the HTML report (without the limiting-KG curve) to FILE.
+        #[arg(long, value_name = "FILE")]
+        html: Option<PathBuf>,
+    },
+    /// Write the HTML compliance report (one self-contained file) of an assessment.
+    Report {
+        ship: PathBuf,
+        #[arg(long)]
+        rules: Option<PathBuf>,
+        /// Condition to report, or `all` (default: all).
+        #[arg(long)]
+        condition: Option<String>,
+        /// Output HTML file.
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
+        /// Drafts FROM:TO:STEP (m) of the limiting-KG curve (default: 0.6·d to
+        /// min(1.1·d, D − 0.5) of the first condition, 11 drafts).
+        #[arg(long, value_name = "FROM:TO:STEP", conflicts_with = "no_kg_limit")]
+        kg_drafts: Option<String>,
+        /// Leave the limiting-KG curve out.
+        #[arg(long)]
+        no_kg_limit: bool,
+    },
+    /// Criteria whose value or verdict changed between two `assess --json` results
+    /// (exit 1 when a criterion went from pass to fail).
+    Compare {
+        old: PathBuf,
+        new: PathBuf,
     },
     /// Limiting KG (free-surface corrected) against draft, with the governing criterion.
     KgLimit {

@@ -72,6 +72,19 @@ pub enum Command {
         rules: PathBuf,
         condition: Option<String>,
         json: bool,
+        html: Option<PathBuf>,
+    },
+    Report {
+        ship: PathBuf,
+        rules: PathBuf,
+        /// Empty: all conditions.
+        conditions: Vec<String>,
+        out: PathBuf,
+        kg_drafts: KgDrafts,
+    },
+    Compare {
+        old: PathBuf,
+        new: PathBuf,
     },
     KgLimit {
         ship: PathBuf,
@@ -81,6 +94,15 @@ pub enum Command {
         condition: Option<String>,
         json: bool,
     },
+}
+
+/// Drafts of the report's limiting-KG curve.
+#[derive(Debug, Clone, PartialEq)]
+pub enum KgDrafts {
+    /// 0.6·d to min(1.1·d, D − 0.5) of the first reported condition.
+    Auto,
+    Given(Vec<f64>),
+    Off,
 }
 
 /// The rule set used when none is named: the combined IS Code 2008 set shipped in `rules/`.
@@ -157,12 +179,33 @@ impl Command {
                 rules,
                 condition,
                 json,
+                html,
             } => Command::Assess {
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 condition,
                 json,
+                html,
             },
+            CommandArgs::Report {
+                ship,
+                rules,
+                condition,
+                out,
+                kg_drafts,
+                no_kg_limit,
+            } => Command::Report {
+                ship,
+                rules: rules.unwrap_or_else(default_rules_path),
+                conditions: condition.filter(|c| c != "all").into_iter().collect(),
+                out,
+                kg_drafts: match (kg_drafts, no_kg_limit) {
+                    (_, true) => KgDrafts::Off,
+                    (Some(r), false) => KgDrafts::Given(positive_range("kg-drafts", &r)?),
+                    (None, false) => KgDrafts::Auto,
+                },
+            },
+            CommandArgs::Compare { old, new } => Command::Compare { old, new },
             CommandArgs::KgLimit {
                 ship,
                 rules,

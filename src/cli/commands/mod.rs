@@ -2,10 +2,12 @@
 
 mod assess;
 mod check_hull;
+mod compare;
 mod gz;
 mod hydrostatics;
 mod kg_limit;
 mod kn;
+mod report;
 
 use super::config::Command;
 use super::Outcome;
@@ -41,7 +43,23 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             rules,
             condition,
             json,
+            html: None,
         } => assess::run(&ship, &rules, condition.as_deref(), json),
+        Command::Assess {
+            ship,
+            rules,
+            condition,
+            json,
+            html: Some(out),
+        } => report::assess_with_html(&ship, &rules, condition.as_deref(), json, &out),
+        Command::Report {
+            ship,
+            rules,
+            conditions,
+            out,
+            kg_drafts,
+        } => report::run(&ship, &rules, &conditions, &out, &kg_drafts),
+        Command::Compare { old, new } => compare::run(&old, &new),
         Command::KgLimit {
             ship,
             rules,

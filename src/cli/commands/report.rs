@@ -1,0 +1,97 @@
+//! `intact report` (and `assess --html`): the assessment, optionally the limiting-KG curve,
+//! rendered to one self-contained HTML file; stdout gets the `assess` text table.
+
+use super::assess;
+use crate::assessment::kg_limit::{kg_limits, KgLimits};
+use crate::assessment::{assess_ship, Assessment};
+use crate::cli::config::KgDrafts;
+use crate::cli::{Outcome, Status};
+use crate::report::{date::report_date, render, Extras};
+use crate::rules::{load_rule_set, RuleSet};
+use crate::ship::{load_ship, Ship};
+use anyhow::Context;
+use std::path::Path;
+use std::time::Instant;
+
+/// Drafts of the default limiting-KG curve: 11 from 0.6·d to min(1.1·d, D − 0.5).
+pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
+    let (lo, hi) = (0.6 * draft_m, (1.1 * draft_m).min(depth_m - 0.5));
+    (hi > lo && lo > 0.0).then(|| (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect())
+}
+
+fn kg_curve(ship: &Ship, rules: &RuleSet, a: &Assessment, k: &KgDrafts) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
+    let Some(first) = a.conditions.first() else {
+        return Ok((None, vec![]));
+    };
+    let drafts = match k {
+        KgDrafts::Off => return Ok((None, vec![])),
+        KgDrafts::Given(d) => d.clone(),
+        KgDrafts::Auto => match auto_kg_drafts(first.hydrostatics.draft_m, ship.particulars.depth_m) {
+            Some(d) => d,
+            None => return Ok((None, vec![format!("no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}", first.name)])),
+        },
+    };
+    let base = ship.condition(&first.name)?;
+    Ok((Some(kg_limits(ship, rules, &drafts, 0.0, base)?), vec![]))
+}
+
+fn write_report(a: &Assessment, kg: Option<KgLimits>, out: &Path) -> anyhow::Result<String> {
+    let x = Extras { kg_limits: kg, date: report_date().map_err(anyhow::Error::msg)? };
+    let t = Instant::now();
+    let html = render(a, &x)?;
+    let ms = t.elapsed().as_secs_f64() * 1e3;
+    std::fs::write(out, &html).with_context(|| format!("writing the report to {}", out.display()))?;
+    Ok(format!("\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n", out.display(), html.len() / 1024))
+}
+
+fn status(a: &Assessment) -> Status {
+    if a.pass {
+        Status::Success
+    } else {
+        Status::CriterionFailed
+    }
+}
+
+pub fn run(ship_path: &Path, rules_path: &Path, names: &[String], out: &Path, k: &KgDrafts) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let rules = load_rule_set(rules_path)?;
+    for n in names {
+        ship.condition(n)?;
+    }
+    let a = assess_ship(&ship, &rules, names)?;
+    let (kg, mut warnings) = kg_curve(&ship, &rules, &a, k)?;
+    warnings.extend(a.warnings.iter().cloned());
+    warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
+    let note = write_report(&a, kg, out)?;
+    Ok(Outcome { stdout: assess::text(&a) + &note, warnings, status: status(&a) })
+}
+
+/// `assess --html FILE`: the assess output, and the report (without the KG curve) written.
+pub fn assess_with_html(ship_path: &Path, rules_path: &Path, condition: Option<&str>, json: bool, out: &Path) -> anyhow::Result<Outcome> {
+    let ship = load_ship(ship_path)?;
+    let rules = load_rule_set(rules_path)?;
+    let names: Vec<String> = match condition {
+        Some(n) => vec![ship.condition(n)?.name.clone()],
+        None => vec![],
+    };
+    let a = assess_ship(&ship, &rules, &names)?;
+    let note = write_report(&a, None, out)?;
+    let stdout = if json { serde_json::to_string_pretty(&a)? + "\n" } else { assess::text(&a) + &note };
+    Ok(Outcome { stdout, warnings: a.warnings.clone(), status: status(&a) })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::auto_kg_drafts;
+
+    #[test]
+    fn default_drafts_span_the_stated_range() {
+        let d = auto_kg_drafts(9.5, 15.4).unwrap();
+        assert_eq!(d.len(), 11);
+        assert!((d[0] - 5.7).abs() < 1e-12 && (d[10] - 10.45).abs() < 1e-12);
+        // Deep draft: capped at D − 0.5.
+        let d = auto_kg_drafts(9.0, 10.0).unwrap();
+        assert!((d[10] - 9.5).abs() < 1e-12);
+        assert!(auto_kg_drafts(9.0, 5.0).is_none());
+    }
+}

@@ -1,0 +1,153 @@
+//! View of the dynamic results (issue 4 weather simulation, issue 5 parametric roll): their
+//! charts and rounded tables. Level 1 and Level 2 are the stages' own JSON, shown flattened.
+
+use super::charts::{paramroll as pr, weather_sim as ws};
+use super::view::{anchor, f, kv, pass_word, ChartView, Kv};
+use crate::assessment::dynamic::{GustSummary, ParamRollSummary, WeatherSimSummary};
+use serde_json::Value;
+
+pub struct SimView {
+    pub comparison: String,
+    pub charts: Vec<ChartView>,
+    pub rows: Vec<Kv>,
+}
+
+pub struct ParamView {
+    pub level1: Vec<Kv>,
+    pub level2: Vec<Kv>,
+    pub time_domain: Vec<Kv>,
+    pub charts: Vec<ChartView>,
+}
+
+fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
+    let capsize = g.capsize_time_s.map_or(String::new(), |t| format!(", capsized at {t:.1} s"));
+    rows.push(kv(
+        &format!("{what}: max heel [deg]"),
+        format!(
+            "{} at {} s (classical {}, φ2 {}) — {}{capsize}",
+            f(Some(g.max_heel_deg), 2),
+            f(Some(g.time_of_max_s), 1),
+            f(g.classical_max_heel_deg, 2),
+            f(Some(g.phi2_deg), 2),
+            pass_word(g.pass).0
+        ),
+    ));
+    rows.push(kv(&format!("{what}: start heel [deg], damping"), format!("{}, {}", f(Some(g.start_heel_deg), 2), g.damping)));
+}
+
+pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) -> SimView {
+    let id = |k: &str| format!("{k}-{}", anchor(cond));
+    let mut charts = vec![];
+    let mut rows = vec![];
+    if let Some(g) = &s.gust {
+        charts.push(ws::gust_chart(&id("gust"), "Gust roll history (rolled back, then gust)", g).into());
+        gust_rows(&mut rows, "gust", g);
+    }
+    if let Some(b) = &s.beam_sea {
+        charts.push(ws::beam_sea_chart(&id("beam-sea"), "Beam-sea roll response", b).into());
+        rows.push(kv("beam sea: φ1r / 0.7·φ1r / rule φ1 [deg]", format!("{} / {} / {}", f(Some(b.roll_amplitude_deg), 2), f(Some(b.rollback_deg), 2), f(Some(b.rule_rollback_deg), 2))));
+        rows.push(kv("beam sea: three-step roll-back [deg], steepness", format!("{}, {}", f(b.three_step_rollback_deg, 2), f(Some(b.steepness), 4))));
+    }
+    if let Some(g) = &s.sway_roll {
+        charts.push(ws::gust_chart(&id("sway-roll"), "Coupled sway–roll gust response", g).into());
+        gust_rows(&mut rows, "sway–roll", g);
+    }
+    if let Some(r) = &s.irregular {
+        charts.push(ws::irregular_chart(&id("irregular"), "Irregular beam seas with gusty wind", r, phi2).into());
+        let mean = r.max_heel_deg.iter().sum::<f64>() / r.max_heel_deg.len().max(1) as f64;
+        let max = r.max_heel_deg.iter().copied().fold(f64::NAN, f64::max);
+        rows.push(kv("irregular: realisations × duration [s], seed", format!("{} × {}, {}", r.realisations, f(Some(r.duration_s), 0), r.seed)));
+        rows.push(kv("irregular: Hs [m], T1 [s], wind [m/s]", format!("{}, {}, {}", f(Some(r.hs_m), 2), f(Some(r.t1_s), 2), f(Some(r.wind_speed_m_s), 1))));
+        rows.push(kv("irregular: max heel mean / largest [deg]", format!("{} / {}", f(Some(mean), 2), f(Some(max), 2))));
+        rows.push(kv("irregular: exceeding φ2 / capsized", format!("{} / {} of {}", r.exceedances, r.capsizes, r.realisations)));
+    }
+    SimView { comparison: s.comparison.clone(), charts, rows }
+}
+
+/// Flattens a JSON value into `path: value` rows, numbers to 4 significant digits.
+pub fn flatten(v: &Value) -> Vec<Kv> {
+    let mut out = vec![];
+    walk("", v, &mut out);
+    out
+}
+
+fn walk(path: &str, v: &Value, out: &mut Vec<Kv>) {
+    let join = |k: &str| if path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    match v {
+        Value::Object(m) => m.iter().for_each(|(k, x)| walk(&join(k), x, out)),
+        Value::Array(a) if a.iter().all(|x| !x.is_object() && !x.is_array()) && a.len() <= 12 => {
+            out.push(kv(path, a.iter().map(scalar).collect::<Vec<_>>().join(", ")))
+        }
+        Value::Array(a) if a.len() > 40 => out.push(kv(path, format!("({} values)", a.len()))),
+        Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| walk(&join(&i.to_string()), x, out)),
+        Value::Null => {}
+        x => out.push(kv(path, scalar(x))),
+    }
+}
+
+fn scalar(v: &Value) -> String {
+    match v {
+        Value::Number(n) => match n.as_f64() {
+            Some(x) if n.is_f64() => sig4(x),
+            _ => n.to_string(),
+        },
+        Value::String(s) => s.clone(),
+        Value::Bool(b) => (if *b { "yes" } else { "no" }).into(),
+        Value::Null => "—".into(),
+        other => other.to_string(),
+    }
+}
+
+/// Four significant digits, no exponent for ordinary magnitudes.
+pub fn sig4(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let mag = x.abs().log10().floor() as i32;
+    if !(-4..=6).contains(&mag) {
+        return format!("{x:.3e}");
+    }
+    let digits = (3 - mag).max(0) as usize;
+    format!("{x:.digits$}")
+}
+
+pub fn paramroll_view(cond: &str, p: &ParamRollSummary) -> ParamView {
+    let id = |k: &str| format!("{k}-{}", anchor(cond));
+    let mut charts: Vec<ChartView> = vec![];
+    if !p.gm_vs_crest.is_empty() {
+        charts.push(pr::gm_crest_chart(&id("gm-crest"), &p.gm_vs_crest).into());
+    }
+    if !p.ince_strutt.boundary.is_empty() || !p.ince_strutt.operating_points.is_empty() {
+        charts.push(pr::ince_strutt_chart(&id("ince-strutt"), &p.ince_strutt).into());
+    }
+    if !p.onset_map.is_empty() {
+        charts.push(pr::onset_chart(&id("onset"), &p.onset_map).into());
+    }
+    if !p.roll_history.time_s.is_empty() {
+        charts.push(pr::roll_history_chart(&id("param-roll"), "Parametric roll time history", &p.roll_history).into());
+    }
+    ParamView { level1: flatten(&p.level1), level2: flatten(&p.level2), time_domain: flatten(&p.time_domain), charts }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn four_significant_digits() {
+        assert_eq!(sig4(0.0123456), "0.01235");
+        assert_eq!(sig4(123.456), "123.5");
+        assert_eq!(sig4(-2.0), "-2.000");
+        assert_eq!(sig4(1.5e-7), "1.500e-7");
+    }
+
+    #[test]
+    fn flattening_names_each_leaf() {
+        let v = serde_json::json!({"a": {"b": 1.23456, "c": [1, 2]}, "pass": true});
+        let rows = flatten(&v);
+        let keys: Vec<_> = rows.iter().map(|r| r.key.as_str()).collect();
+        assert_eq!(keys, ["a.b", "a.c", "pass"]);
+        assert_eq!(rows[0].value, "1.235");
+        assert_eq!(rows[1].value, "1, 2");
+    }
+}
