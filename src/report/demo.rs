@@ -1,0 +1,121 @@
+//! Hand-built dynamic results (a damped roll, a resonance curve, …) with which tests and the
+//! browser check exercise every chart of the report before the simulation stages fill them.
+//! Not physics results: the curves are closed forms chosen to look like real ones.
+
+use crate::assessment::dynamic::*;
+use serde_json::json;
+
+fn damped(t_end: f64, mean: f64, amp: f64, period: f64, zeta: f64) -> TimeHistory {
+    let w = std::f64::consts::TAU / period;
+    let time_s: Vec<f64> = (0..=400).map(|i| t_end * i as f64 / 400.0).collect();
+    let heel_deg = time_s
+        .iter()
+        .map(|t| mean - amp * (-zeta * w * t).exp() * (w * t).cos())
+        .collect();
+    TimeHistory { time_s, heel_deg }
+}
+
+fn gust(phi2_deg: f64) -> GustSummary {
+    let history = damped(60.0, 8.0, 23.0, 14.0, 0.05);
+    let (i, m) = history
+        .heel_deg
+        .iter()
+        .enumerate()
+        .fold((0, f64::MIN), |b, (i, h)| if *h > b.1 { (i, *h) } else { b });
+    GustSummary {
+        max_heel_deg: m,
+        time_of_max_s: history.time_s[i],
+        classical_max_heel_deg: Some(m + 4.0),
+        phi2_deg,
+        pass: m < phi2_deg,
+        capsize_time_s: None,
+        start_heel_deg: -15.0,
+        damping: "demo: linear ζ = 0.05".into(),
+        history,
+    }
+}
+
+/// A weather simulation summary for a ship whose weather φ2 is `phi2_deg`.
+pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
+    let zeta: f64 = 0.06;
+    let response = (0..=60)
+        .map(|i| {
+            let r = 0.5 + i as f64 / 60.0;
+            let a = 2.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
+            ResponsePoint { omega_ratio: r, amplitude_deg: a.min(30.0) }
+        })
+        .collect();
+    let peak = 2.0 / (2.0 * zeta * (1.0 - zeta * zeta).sqrt());
+    WeatherSimSummary {
+        gust: Some(gust(phi2_deg)),
+        sway_roll: Some(gust(phi2_deg)),
+        beam_sea: Some(BeamSeaSummary {
+            roll_amplitude_deg: peak.min(30.0),
+            rollback_deg: 0.7 * peak.min(30.0),
+            rule_rollback_deg: 19.0,
+            three_step_rollback_deg: Some(17.5),
+            steepness: 0.0385,
+            response,
+        }),
+        irregular: Some(IrregularSummary {
+            realisations: 20,
+            duration_s: 3600.0,
+            seed: 7,
+            max_heel_deg: (0..20).map(|i| 28.0 + 1.3 * ((i * 7) % 20) as f64).collect(),
+            exceedances: 0,
+            capsizes: 0,
+            hs_m: 6.0,
+            t1_s: 10.5,
+            wind_speed_m_s: 26.0,
+        }),
+        comparison: "demo: the classical criterion is more conservative for this ship: its roll-back angle exceeds the simulated one by 2.3°.".into(),
+        warnings: vec!["demo values, not a simulation".into()],
+    }
+}
+
+/// A parametric-roll summary.
+pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
+    let gm_vs_crest = (0..=40)
+        .map(|i| {
+            let x = lpp_m * i as f64 / 40.0;
+            CrestPoint { crest_from_ap_m: x, gm_m: gm_m * (1.0 + 0.4 * (std::f64::consts::TAU * x / lpp_m).cos()) }
+        })
+        .collect();
+    let boundary = (0..=40)
+        .map(|i| {
+            let h = i as f64 / 40.0;
+            [2.0 * (1.0 - 0.5 * h).max(0.0).sqrt(), h]
+        })
+        .chain((0..=40).rev().map(|i| {
+            let h = i as f64 / 40.0;
+            [2.0 * (1.0 + 0.5 * h).sqrt(), h]
+        }))
+        .collect();
+    let onset_map = (0..5)
+        .flat_map(|s| (1..5).map(move |h| (s, h)))
+        .map(|(s, h)| OnsetPoint {
+            speed_kn: 4.0 * s as f64,
+            wave_height_m: 2.0 * h as f64,
+            roll_amplitude_deg: if s < 2 && h > 2 { 20.0 } else { 1.0 },
+            onset_periods: (s < 2 && h > 2).then_some(12.0),
+        })
+        .collect();
+    ParamRollSummary {
+        level1: json!({"pass": false, "delta_gm_over_gm": 0.62, "limit": 0.49}),
+        level2: json!({"c1": 0.071, "c2": 0.023, "r_pr0": 0.06, "pass": true}),
+        time_domain: json!({"max_roll_deg": 22.4, "duration_s": 600.0}),
+        gm_vs_crest,
+        ince_strutt: InceStruttSummary {
+            zeta: 0.05,
+            boundary,
+            operating_points: vec![OperatingPoint { label: "head seas 0 kn".into(), frequency_ratio: 2.05, h: 0.35 }],
+        },
+        onset_map,
+        roll_history: TimeHistory {
+            time_s: (0..=300).map(|i| i as f64).collect(),
+            heel_deg: (0..=300).map(|i| (i as f64 * 0.02).min(1.0) * 20.0 * (i as f64 * 0.25).sin()).collect(),
+        },
+        unconfirmed: vec!["demo: R_PR constant".into()],
+        warnings: vec![],
+    }
+}
