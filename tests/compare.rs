@@ -19,7 +19,7 @@ fn revision(dir: &Path, kg: &str) -> PathBuf {
     std::fs::copy(root().join("ships/box-barge/box.stl"), dir.join("box.stl")).unwrap();
     let text = std::fs::read_to_string(root().join("ships/box-barge/ship.toml")).unwrap();
     let changed = text.replacen("kg = 6.0", &format!("kg = {kg}"), 1);
-    assert_ne!(text, changed, "the sample's design KG line moved");
+    assert!(text.contains("kg = 6.0\n"), "the sample's design KG line moved");
     let p = dir.join("ship.toml");
     std::fs::write(&p, changed).unwrap();
     p
@@ -44,16 +44,18 @@ fn raising_kg_is_reported_as_a_lost_pass() {
     let gm = text.lines().find(|l| l.contains("IS2008-A2.2.4")).expect("GM row");
     assert!(gm.contains("PASS → FAIL"), "{gm}");
     assert!(gm.contains("3.1667") && gm.contains("0.0667"), "old and new GM0: {gm}");
-    // Every criterion of the condition changed (all depend on KG), sorted by margin change.
+    // Every criterion of the condition changed (all depend on KG), sorted by margin change
+    // relative to the required value; the GM criterion lost most: 3.1 m of 0.15 m.
     assert!(text.contains("7 criteria changed, 0 unchanged"), "{text}");
     let deltas: Vec<f64> = text
         .lines()
         .filter(|l| l.starts_with("design"))
-        .map(|l| l.split_whitespace().nth(6).unwrap().parse().unwrap())
+        .map(|l| l.split_whitespace().nth(7).unwrap().parse().unwrap())
         .collect();
     assert_eq!(deltas.len(), 7);
     assert!(deltas.windows(2).all(|w| w[0] <= w[1]), "sorted by margin change: {deltas:?}");
-    assert!((deltas[0] + 3.1).abs() < 1e-3, "GM margin fell by 3.1 m: {deltas:?}");
+    assert!((deltas[0] + 3.1 / 0.15).abs() < 1e-3, "GM margin fell by 3.1 m: {deltas:?}");
+    assert!(gm.split_whitespace().nth(6) == Some("-3.1000"), "{gm}");
 
     let same = intact(&["compare".as_ref(), old.as_os_str(), old.as_os_str()]);
     assert_eq!(same.status.code(), Some(0));

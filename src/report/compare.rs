@@ -23,6 +23,7 @@ pub enum CompareError {
 pub struct Side {
     pub value: Option<f64>,
     pub margin: Option<f64>,
+    pub required: Option<f64>,
     pub pass: bool,
     /// `pass`, `fail`, `needs_alternative_assessment` or `not_evaluable`.
     pub status: String,
@@ -40,6 +41,13 @@ pub struct Change {
 impl Change {
     pub fn margin_change(&self) -> Option<f64> {
         Some(self.new.as_ref()?.margin? - self.old.as_ref()?.margin?)
+    }
+
+    /// Margin change as a fraction of the (old) required value, so that criteria in different
+    /// units sort together.
+    pub fn relative_margin_change(&self) -> Option<f64> {
+        let req = self.old.as_ref()?.required.or(self.new.as_ref()?.required)?;
+        Some(self.margin_change()? / req.abs().max(1e-3))
     }
 
     /// Passed in the old revision and does not in the new one (or disappeared).
@@ -102,6 +110,7 @@ fn criteria(file: &str, v: &Value) -> Result<Keyed, CompareError> {
             let side = Side {
                 value: cr["value"].as_f64(),
                 margin: cr["margin"].as_f64(),
+                required: cr["required"].as_f64(),
                 pass,
                 status: cr["verdict"]["status"].as_str().unwrap_or("?").into(),
             };
@@ -120,8 +129,9 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
     }
 }
 
-/// The criteria whose value or verdict differ, largest margin loss first; criteria without
-/// a margin change (added, removed, not evaluable) after them.
+/// The criteria whose value or verdict differ, largest relative margin loss first
+/// ([`Change::relative_margin_change`]); criteria without a margin change (added, removed,
+/// not evaluable) after them.
 pub fn compare(old: &Value, new: &Value, old_name: &str, new_name: &str) -> Result<Comparison, CompareError> {
     let (a, b) = (old["schema_version"].as_u64(), new["schema_version"].as_u64());
     if a != b {
@@ -162,7 +172,7 @@ pub fn compare(old: &Value, new: &Value, old_name: &str, new_name: &str) -> Resu
             new: Some(ns.clone()),
         });
     }
-    changes.sort_by(|x, y| match (x.margin_change(), y.margin_change()) {
+    changes.sort_by(|x, y| match (x.relative_margin_change(), y.relative_margin_change()) {
         (Some(p), Some(q)) => p.total_cmp(&q),
         (Some(_), None) => std::cmp::Ordering::Less,
         (None, Some(_)) => std::cmp::Ordering::Greater,
@@ -184,8 +194,8 @@ mod tests {
 
     fn doc(v: f64, pass: bool) -> Value {
         json!({"schema_version": 1, "ship": {"name": "s"}, "conditions": [{"name": "c", "criteria": [
-            {"id": "gm", "unit": "m", "value": v, "margin": v - 0.15, "pass": pass, "verdict": {"status": if pass {"pass"} else {"fail"}}},
-            {"id": "area", "unit": "m·rad", "value": 0.1, "margin": 0.045, "pass": true, "verdict": {"status": "pass"}}
+            {"id": "gm", "unit": "m", "value": v, "required": 0.15, "margin": v - 0.15, "pass": pass, "verdict": {"status": if pass {"pass"} else {"fail"}}},
+            {"id": "area", "unit": "m·rad", "value": 0.1, "required": 0.055, "margin": 0.045, "pass": true, "verdict": {"status": "pass"}}
         ]}]})
     }
 

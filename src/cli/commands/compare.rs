@@ -1,5 +1,5 @@
 //! `intact compare OLD.json NEW.json`: the criteria whose value or verdict changed, sorted by
-//! margin change; exit 1 when a criterion went from pass to fail, 2 on bad input.
+//! margin change relative to the required value; exit 1 when a criterion went from pass to fail, 2 on bad input.
 
 use super::opt;
 use crate::cli::{Outcome, Status};
@@ -25,15 +25,15 @@ pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
     if !c.changes.is_empty() {
         let _ = writeln!(
             s,
-            "{:<14} {:<18} {:>10} {:>10} {:>10} {:>10} {:>10} {:<7} {:<10} {:<10}",
-            "condition", "criterion", "old value", "new value", "old margin", "new margin", "Δ margin", "unit", "old", "new"
+            "{:<14} {:<18} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:<7} {:<10} {:<10}",
+            "condition", "criterion", "old value", "new value", "old margin", "new margin", "Δ margin", "Δ/req", "unit", "old", "new"
         );
     }
     for ch in &c.changes {
         let v = |x: &Option<Side>, f: fn(&Side) -> Option<f64>| opt(x.as_ref().and_then(f), 4);
         let _ = writeln!(
             s,
-            "{:<14} {:<18} {:>10} {:>10} {:>10} {:>10} {:>10} {:<7} {:<10} {:<10}{}",
+            "{:<14} {:<18} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:<7} {:<10} {:<10}{}",
             ch.condition,
             ch.id,
             v(&ch.old, |s| s.value),
@@ -41,6 +41,7 @@ pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
             v(&ch.old, |s| s.margin),
             v(&ch.new, |s| s.margin),
             opt(ch.margin_change(), 4),
+            opt(ch.relative_margin_change(), 3),
             ch.unit,
             result(&ch.old),
             result(&ch.new),
