@@ -23,21 +23,33 @@ fn chromium() -> Option<PathBuf> {
 
 fn headless(bin: &Path, profile: &Path) -> Command {
     let mut c = Command::new(bin);
-    c.args(["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update", "--no-first-run"]);
+    c.args([
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--no-first-run",
+    ]);
     c.arg(format!("--user-data-dir={}", profile.display()));
     c
 }
 
 /// Share of pixels that are not (near) white.
 fn inked_fraction(png_path: &Path) -> f64 {
-    let dec = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(png_path).unwrap()));
+    let dec = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(png_path).unwrap(),
+    ));
     let mut r = dec.read_info().unwrap();
     let mut buf = vec![0; r.output_buffer_size()];
     let info = r.next_frame(&mut buf).unwrap();
     let ch = info.color_type.samples();
     let px = &buf[..info.buffer_size()];
     let n = px.len() / ch;
-    let inked = px.chunks(ch).filter(|p| p.iter().take(3).any(|v| *v < 200)).count();
+    let inked = px
+        .chunks(ch)
+        .filter(|p| p.iter().take(3).any(|v| *v < 200))
+        .count();
     inked as f64 / n as f64
 }
 
@@ -56,7 +68,14 @@ fn chromium_renders_the_report() {
     let mut a = assess_ship(&ship, &rules, &[]).unwrap();
     a.conditions[0].weather_sim = Some(demo::weather_sim(50.0));
     a.conditions[0].paramroll = Some(demo::paramroll(100.0, a.conditions[0].gz.gm_m));
-    let html = render(&a, &Extras { kg_limits: None, date: "test".into() }).unwrap();
+    let html = render(
+        &a,
+        &Extras {
+            kg_limits: None,
+            date: "test".into(),
+        },
+    )
+    .unwrap();
     let dir = std::env::temp_dir().join(format!("intact-browser-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let page = dir.join("report.html");
@@ -70,14 +89,30 @@ fn chromium_renders_the_report() {
         .arg(&url)
         .output()
         .unwrap();
-    assert!(o.status.success() && shot.is_file(), "screenshot failed: {}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success() && shot.is_file(),
+        "screenshot failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let ink = inked_fraction(&shot);
-    assert!(ink > 0.02, "the page looks blank: {:.2}% of pixels inked", 100.0 * ink);
+    assert!(
+        ink > 0.02,
+        "the page looks blank: {:.2}% of pixels inked",
+        100.0 * ink
+    );
 
-    let o = headless(&bin, &dir.join("profile-dom")).arg("--dump-dom").arg(&url).output().unwrap();
+    let o = headless(&bin, &dir.join("profile-dom"))
+        .arg("--dump-dom")
+        .arg(&url)
+        .output()
+        .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let dom = String::from_utf8_lossy(&o.stdout);
-    assert_eq!(dom.matches("<table class=\"criteria\"").count(), a.conditions.len(), "criteria tables");
+    assert_eq!(
+        dom.matches("<table class=\"criteria\"").count(),
+        a.conditions.len(),
+        "criteria tables"
+    );
     for c in &a.conditions {
         for cr in &c.criteria {
             assert!(dom.contains(&cr.id));
@@ -85,8 +120,28 @@ fn chromium_renders_the_report() {
     }
     let charts = html.matches("<svg").count();
     assert_eq!(charts, 12);
-    assert_eq!(dom.matches("<svg").count(), charts, "every chart is in the DOM");
-    for id in ["gz-design", "weather-design", "gust-design", "beam-sea-design", "sway-roll-design", "irregular-design", "gm-crest-design", "ince-strutt-design", "onset-design", "param-roll-design", "gz-light", "weather-light"] {
-        assert!(dom.contains(&format!("id=\"{id}\"")), "chart {id} in the DOM");
+    assert_eq!(
+        dom.matches("<svg").count(),
+        charts,
+        "every chart is in the DOM"
+    );
+    for id in [
+        "gz-design",
+        "weather-design",
+        "gust-design",
+        "beam-sea-design",
+        "sway-roll-design",
+        "irregular-design",
+        "gm-crest-design",
+        "ince-strutt-design",
+        "onset-design",
+        "param-roll-design",
+        "gz-light",
+        "weather-light",
+    ] {
+        assert!(
+            dom.contains(&format!("id=\"{id}\"")),
+            "chart {id} in the DOM"
+        );
     }
 }

@@ -41,17 +41,40 @@ fn with_dynamic(mut a: Assessment) -> Assessment {
 
 #[test]
 fn every_svg_parses_and_has_a_title_and_axis_titles_with_units() {
-    let html = render(&with_dynamic(barge()), &Extras { kg_limits: None, date: "d".into() }).unwrap();
+    let html = render(
+        &with_dynamic(barge()),
+        &Extras {
+            kg_limits: None,
+            date: "d".into(),
+        },
+    )
+    .unwrap();
     let all = svgs(&html);
     // 2 conditions × (GZ + weather) + gust, beam sea, sway–roll, irregular + 4 parametric.
     assert_eq!(all.len(), 12, "charts in the report");
     for s in all {
-        let doc = roxmltree::Document::parse(s).unwrap_or_else(|e| panic!("SVG does not parse: {e}\n{}", &s[..200]));
-        let title = doc.descendants().find(|n| n.has_tag_name("title")).and_then(|n| n.text());
+        let doc = roxmltree::Document::parse(s)
+            .unwrap_or_else(|e| panic!("SVG does not parse: {e}\n{}", &s[..200]));
+        let title = doc
+            .descendants()
+            .find(|n| n.has_tag_name("title"))
+            .and_then(|n| n.text());
         assert!(title.is_some_and(|t| !t.is_empty()), "SVG without a title");
-        let texts: Vec<&str> = doc.descendants().filter(|n| n.has_tag_name("text")).filter_map(|n| n.text()).map(str::trim).collect();
-        let with_units = texts.iter().filter(|t| t.contains(" [") && t.ends_with(']')).count();
-        assert!(with_units >= 2, "{:?}: axis titles with units missing in {texts:?}", title);
+        let texts: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| n.text())
+            .map(str::trim)
+            .collect();
+        let with_units = texts
+            .iter()
+            .filter(|t| t.contains(" [") && t.ends_with(']'))
+            .count();
+        assert!(
+            with_units >= 2,
+            "{:?}: axis titles with units missing in {texts:?}",
+            title
+        );
     }
 }
 
@@ -59,19 +82,40 @@ fn every_svg_parses_and_has_a_title_and_axis_titles_with_units() {
 fn the_report_is_self_contained() {
     let html = render(&with_dynamic(barge()), &Extras::default()).unwrap();
     assert!(!html.contains("<script"), "no script");
-    assert!(!html.contains("<img") && !html.contains("url(") && !html.contains("@import") && !html.contains("<link"));
+    assert!(
+        !html.contains("<img")
+            && !html.contains("url(")
+            && !html.contains("@import")
+            && !html.contains("<link")
+    );
     let outside = html.replace("http://www.w3.org/2000/svg", "");
-    assert!(!outside.contains("http://") && !outside.contains("https://"), "nothing fetched from the network");
-    assert!(html.contains("@page") && html.contains("size: A4") && html.contains("break-before: page"));
+    assert!(
+        !outside.contains("http://") && !outside.contains("https://"),
+        "nothing fetched from the network"
+    );
+    assert!(
+        html.contains("@page") && html.contains("size: A4") && html.contains("break-before: page")
+    );
 }
 
 #[test]
 fn cover_criteria_dynamic_sections_and_warnings_are_present() {
     let a = with_dynamic(barge());
-    let html = render(&a, &Extras { kg_limits: None, date: "2023-11-14 22:13 UTC".into() }).unwrap();
+    let html = render(
+        &a,
+        &Extras {
+            kg_limits: None,
+            date: "2023-11-14 22:13 UTC".into(),
+        },
+    )
+    .unwrap();
     assert!(html.contains("2023-11-14 22:13 UTC"));
     for i in &a.inputs {
-        assert!(html.contains(i.sha256.as_deref().unwrap()), "hash of {}", i.path);
+        assert!(
+            html.contains(i.sha256.as_deref().unwrap()),
+            "hash of {}",
+            i.path
+        );
     }
     for p in &a.rule_set.paragraphs {
         assert!(html.contains(p.as_str()));
@@ -82,16 +126,41 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
         }
     }
     // Pass and fail as words and symbols, not only colour.
-    assert!(html.contains("✓ PASS") && html.contains("✗ FAIL") && html.contains("? ALTERNATIVE ASSESSMENT"));
-    for id in ["gust-design", "beam-sea-design", "sway-roll-design", "irregular-design", "gm-crest-design", "ince-strutt-design", "onset-design", "param-roll-design", "weather-design", "gz-light"] {
+    assert!(
+        html.contains("✓ PASS")
+            && html.contains("✗ FAIL")
+            && html.contains("? ALTERNATIVE ASSESSMENT")
+    );
+    for id in [
+        "gust-design",
+        "beam-sea-design",
+        "sway-roll-design",
+        "irregular-design",
+        "gm-crest-design",
+        "ince-strutt-design",
+        "onset-design",
+        "param-roll-design",
+        "weather-design",
+        "gz-light",
+    ] {
         assert!(html.contains(&format!("id=\"{id}\"")), "chart {id}");
     }
     assert!(html.contains("demo: the classical criterion is more conservative"));
-    assert!(html.contains("delta_gm_over_gm") && html.contains("r_pr0"), "Level 1 and 2 tables");
+    assert!(
+        html.contains("delta_gm_over_gm") && html.contains("r_pr0"),
+        "Level 1 and 2 tables"
+    );
     let warn = &html[html.find("id=\"warnings\"").unwrap()..];
     for w in &a.warnings {
-        let esc = w.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&#34;");
-        assert!(warn.contains(&esc) || warn.contains(w.as_str()), "warning {w}");
+        let esc = w
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+            .replace('"', "&#34;");
+        assert!(
+            warn.contains(&esc) || warn.contains(w.as_str()),
+            "warning {w}"
+        );
     }
     assert!(warn.contains("unconfirmed SGISC constant: demo: R_PR constant"));
     assert!(warn.contains("demo values, not a simulation"));
@@ -126,7 +195,10 @@ fn gz_curve_is_drawn_at_the_json_numbers() {
     // with KG = 6 m (the deck edge is under water beyond 26.57°).
     assert!((gz30 - 2.0259).abs() < 1e-3, "GZ(30) = {gz30}");
     let html = render(&a, &Extras::default()).unwrap();
-    let svg = svgs(&html).into_iter().find(|s| s.contains("GZ curve — design")).unwrap();
+    let svg = svgs(&html)
+        .into_iter()
+        .find(|s| s.contains("GZ curve — design"))
+        .unwrap();
     let doc = roxmltree::Document::parse(svg).unwrap();
     let axes = gz_axes(&a.conditions[0].gz);
     let want = axes.px(30.0, gz30);
@@ -136,12 +208,24 @@ fn gz_curve_is_drawn_at_the_json_numbers() {
         .max_by_key(|n| points(*n).len())
         .expect("GZ polyline");
     let pts = points(gz_line);
-    assert!(pts.contains(&want), "GZ(30°) = {gz30} m expected at {want:?}");
+    assert!(
+        pts.contains(&want),
+        "GZ(30°) = {gz30} m expected at {want:?}"
+    );
     // The curve's first point is the origin.
-    assert_eq!(pts[0], axes.px(0.0, levers[heels.iter().position(|h| *h == 0.0).unwrap()]));
+    assert_eq!(
+        pts[0],
+        axes.px(0.0, levers[heels.iter().position(|h| *h == 0.0).unwrap()])
+    );
     let mut checked = 0;
-    for t in doc.descendants().filter(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some("end")) {
-        if let (Some(v), Some(y)) = (t.text().and_then(|s| s.trim().parse::<f64>().ok()), t.attribute("y")) {
+    for t in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text") && n.attribute("text-anchor") == Some("end"))
+    {
+        if let (Some(v), Some(y)) = (
+            t.text().and_then(|s| s.trim().parse::<f64>().ok()),
+            t.attribute("y"),
+        ) {
             let y: i32 = y.parse().unwrap();
             assert!((y - axes.px(0.0, v).1).abs() <= 1, "tick {v} at y {y}");
             checked += 1;
@@ -156,7 +240,14 @@ fn limiting_kg_curve_is_drawn_with_its_governing_criteria() {
     let rules = load_rule_set(&root().join("rules/is2008-general.toml")).unwrap();
     let a = assess_ship(&ship, &rules, &[]).unwrap();
     let k = kg_limits(&ship, &rules, &[3.0, 5.0, 7.0], 0.0, &ship.conditions[0]).unwrap();
-    let html = render(&a, &Extras { kg_limits: Some(k.clone()), date: String::new() }).unwrap();
+    let html = render(
+        &a,
+        &Extras {
+            kg_limits: Some(k.clone()),
+            date: String::new(),
+        },
+    )
+    .unwrap();
     assert!(html.contains("id=\"kg-limit\""));
     for r in &k.limits {
         assert!(html.contains(&format!("{:.3}", r.kg_max_m.unwrap())));
@@ -183,13 +274,20 @@ fn rendering_takes_milliseconds() {
 /// (`UPDATE_SNAPSHOTS=1 cargo test --test report` rewrites it after a reviewed change).
 #[test]
 fn assess_text_snapshots() {
-    for (name, ship) in [("box-barge", "ships/box-barge/ship.toml"), ("s175", "ships/s175/ship.toml")] {
+    for (name, ship) in [
+        ("box-barge", "ships/box-barge/ship.toml"),
+        ("s175", "ships/s175/ship.toml"),
+    ] {
         let out = Command::new(env!("CARGO_BIN_EXE_intact"))
             .current_dir(root())
             .args(["assess", ship])
             .output()
             .unwrap();
-        assert!(out.status.code().is_some_and(|c| c <= 1), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.code().is_some_and(|c| c <= 1),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let got = String::from_utf8(out.stdout).unwrap();
         let path = root().join(format!("tests/snapshots/assess-{name}.txt"));
         if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
@@ -197,8 +295,12 @@ fn assess_text_snapshots() {
             std::fs::write(&path, &got).unwrap();
             continue;
         }
-        let want = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing {}: run with UPDATE_SNAPSHOTS=1", path.display()));
-        assert_eq!(got, want, "{name}: the assess output changed; review and run with UPDATE_SNAPSHOTS=1");
+        let want = std::fs::read_to_string(&path)
+            .unwrap_or_else(|_| panic!("missing {}: run with UPDATE_SNAPSHOTS=1", path.display()));
+        assert_eq!(
+            got, want,
+            "{name}: the assess output changed; review and run with UPDATE_SNAPSHOTS=1"
+        );
     }
 }
 
@@ -210,21 +312,42 @@ fn report_command_writes_a_reproducible_file() {
         Command::new(env!("CARGO_BIN_EXE_intact"))
             .current_dir(root())
             .env("SOURCE_DATE_EPOCH", "1700000000")
-            .args(["report", "ships/box-barge/ship.toml", "--condition", "design", "--kg-drafts", "4:6:1", "--out"])
+            .args([
+                "report",
+                "ships/box-barge/ship.toml",
+                "--condition",
+                "design",
+                "--kg-drafts",
+                "4:6:1",
+                "--out",
+            ])
             .arg(out)
             .output()
             .unwrap()
     };
     let (p1, p2) = (dir.join("a.html"), dir.join("b.html"));
     let o = run(&p1);
-    assert_eq!(o.status.code(), Some(1), "the box barge needs an alternative weather assessment");
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "the box barge needs an alternative weather assessment"
+    );
     run(&p2);
-    let (a, b) = (std::fs::read_to_string(&p1).unwrap(), std::fs::read_to_string(&p2).unwrap());
+    let (a, b) = (
+        std::fs::read_to_string(&p1).unwrap(),
+        std::fs::read_to_string(&p2).unwrap(),
+    );
     assert_eq!(a, b, "same inputs and SOURCE_DATE_EPOCH give the same file");
     assert!(a.contains("2023-11-14 22:13 UTC") && a.contains("id=\"kg-limit\""));
     let bad = Command::new(env!("CARGO_BIN_EXE_intact"))
         .current_dir(root())
-        .args(["report", "ships/box-barge/ship.toml", "--kg-drafts", "6:4:1", "--out"])
+        .args([
+            "report",
+            "ships/box-barge/ship.toml",
+            "--kg-drafts",
+            "6:4:1",
+            "--out",
+        ])
         .arg(dir.join("c.html"))
         .output()
         .unwrap();

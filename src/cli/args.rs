@@ -98,10 +98,7 @@ pub enum CommandArgs {
     },
     /// Criteria whose value or verdict changed between two `assess --json` results
     /// (exit 1 when a criterion went from pass to fail).
-    Compare {
-        old: PathBuf,
-        new: PathBuf,
-    },
+    Compare { old: PathBuf, new: PathBuf },
     /// Limiting KG (free-surface corrected) against draft, with the governing criterion.
     KgLimit {
         ship: PathBuf,

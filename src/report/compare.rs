@@ -46,7 +46,11 @@ impl Change {
     /// Margin change as a fraction of the (old) required value, so that criteria in different
     /// units sort together.
     pub fn relative_margin_change(&self) -> Option<f64> {
-        let req = self.old.as_ref()?.required.or(self.new.as_ref()?.required)?;
+        let req = self
+            .old
+            .as_ref()?
+            .required
+            .or(self.new.as_ref()?.required)?;
         Some(self.margin_change()? / req.abs().max(1e-3))
     }
 
@@ -80,7 +84,9 @@ pub fn read(path: &Path) -> Result<Value, CompareError> {
     let text = std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read: {e}")))?;
     let v: Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
     if v.get("schema_version").and_then(Value::as_u64).is_none() {
-        return Err(bad("no schema_version: not an `intact assess --json` result".into()));
+        return Err(bad(
+            "no schema_version: not an `intact assess --json` result".into(),
+        ));
     }
     if !v.get("conditions").is_some_and(Value::is_array) {
         return Err(bad("no conditions array".into()));
@@ -132,8 +138,16 @@ fn same(a: Option<f64>, b: Option<f64>) -> bool {
 /// The criteria whose value or verdict differ, largest relative margin loss first
 /// ([`Change::relative_margin_change`]); criteria without a margin change (added, removed,
 /// not evaluable) after them.
-pub fn compare(old: &Value, new: &Value, old_name: &str, new_name: &str) -> Result<Comparison, CompareError> {
-    let (a, b) = (old["schema_version"].as_u64(), new["schema_version"].as_u64());
+pub fn compare(
+    old: &Value,
+    new: &Value,
+    old_name: &str,
+    new_name: &str,
+) -> Result<Comparison, CompareError> {
+    let (a, b) = (
+        old["schema_version"].as_u64(),
+        new["schema_version"].as_u64(),
+    );
     if a != b {
         return Err(CompareError::Schema {
             old: old_name.into(),
@@ -147,7 +161,10 @@ pub fn compare(old: &Value, new: &Value, old_name: &str, new_name: &str) -> Resu
     let mut changes = vec![];
     let mut unchanged = 0;
     for (key, (unit, os)) in &o {
-        let ns = n.iter().find(|(k, _)| k == key).map(|(_, (_, s))| s.clone());
+        let ns = n
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, (_, s))| s.clone());
         let changed = ns.as_ref().is_none_or(|ns| {
             !same(os.value, ns.value) || os.pass != ns.pass || os.status != ns.status
         });
@@ -172,12 +189,14 @@ pub fn compare(old: &Value, new: &Value, old_name: &str, new_name: &str) -> Resu
             new: Some(ns.clone()),
         });
     }
-    changes.sort_by(|x, y| match (x.relative_margin_change(), y.relative_margin_change()) {
-        (Some(p), Some(q)) => p.total_cmp(&q),
-        (Some(_), None) => std::cmp::Ordering::Less,
-        (None, Some(_)) => std::cmp::Ordering::Greater,
-        (None, None) => std::cmp::Ordering::Equal,
-    });
+    changes.sort_by(
+        |x, y| match (x.relative_margin_change(), y.relative_margin_change()) {
+            (Some(p), Some(q)) => p.total_cmp(&q),
+            (Some(_), None) => std::cmp::Ordering::Less,
+            (None, Some(_)) => std::cmp::Ordering::Greater,
+            (None, None) => std::cmp::Ordering::Equal,
+        },
+    );
     let ship = |v: &Value| v["ship"]["name"].as_str().unwrap_or("?").to_string();
     Ok(Comparison {
         old_ship: ship(old),
@@ -218,6 +237,9 @@ mod tests {
     fn different_schemas_are_refused() {
         let mut b = doc(0.3, true);
         b["schema_version"] = json!(2);
-        assert!(matches!(compare(&doc(0.3, true), &b, "a", "b"), Err(CompareError::Schema { .. })));
+        assert!(matches!(
+            compare(&doc(0.3, true), &b, "a", "b"),
+            Err(CompareError::Schema { .. })
+        ));
     }
 }

@@ -17,11 +17,11 @@ fn damped(t_end: f64, mean: f64, amp: f64, period: f64, zeta: f64) -> TimeHistor
 
 fn gust(phi2_deg: f64) -> GustSummary {
     let history = damped(60.0, 8.0, 23.0, 14.0, 0.05);
-    let (i, m) = history
-        .heel_deg
-        .iter()
-        .enumerate()
-        .fold((0, f64::MIN), |b, (i, h)| if *h > b.1 { (i, *h) } else { b });
+    let (i, m) =
+        history.heel_deg.iter().enumerate().fold(
+            (0, f64::MIN),
+            |b, (i, h)| if *h > b.1 { (i, *h) } else { b },
+        );
     GustSummary {
         max_heel_deg: m,
         time_of_max_s: history.time_s[i],
@@ -42,7 +42,10 @@ pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
         .map(|i| {
             let r = 0.5 + i as f64 / 60.0;
             let a = 2.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
-            ResponsePoint { omega_ratio: r, amplitude_deg: a.min(30.0) }
+            ResponsePoint {
+                omega_ratio: r,
+                amplitude_deg: a.min(30.0),
+            }
         })
         .collect();
     let peak = 2.0 / (2.0 * zeta * (1.0 - zeta * zeta).sqrt());
@@ -78,7 +81,10 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
     let gm_vs_crest = (0..=40)
         .map(|i| {
             let x = lpp_m * i as f64 / 40.0;
-            CrestPoint { crest_from_ap_m: x, gm_m: gm_m * (1.0 + 0.4 * (std::f64::consts::TAU * x / lpp_m).cos()) }
+            CrestPoint {
+                crest_from_ap_m: x,
+                gm_m: gm_m * (1.0 + 0.4 * (std::f64::consts::TAU * x / lpp_m).cos()),
+            }
         })
         .collect();
     let boundary = (0..=40)
@@ -108,12 +114,18 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
         ince_strutt: InceStruttSummary {
             zeta: 0.05,
             boundary,
-            operating_points: vec![OperatingPoint { label: "head seas 0 kn".into(), frequency_ratio: 2.05, h: 0.35 }],
+            operating_points: vec![OperatingPoint {
+                label: "head seas 0 kn".into(),
+                frequency_ratio: 2.05,
+                h: 0.35,
+            }],
         },
         onset_map,
         roll_history: TimeHistory {
             time_s: (0..=300).map(|i| i as f64).collect(),
-            heel_deg: (0..=300).map(|i| (i as f64 * 0.02).min(1.0) * 20.0 * (i as f64 * 0.25).sin()).collect(),
+            heel_deg: (0..=300)
+                .map(|i| (i as f64 * 0.02).min(1.0) * 20.0 * (i as f64 * 0.25).sin())
+                .collect(),
         },
         unconfirmed: vec!["demo: R_PR constant".into()],
         warnings: vec![],

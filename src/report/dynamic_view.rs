@@ -20,7 +20,9 @@ pub struct ParamView {
 }
 
 fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
-    let capsize = g.capsize_time_s.map_or(String::new(), |t| format!(", capsized at {t:.1} s"));
+    let capsize = g
+        .capsize_time_s
+        .map_or(String::new(), |t| format!(", capsized at {t:.1} s"));
     rows.push(kv(
         &format!("{what}: max heel [deg]"),
         format!(
@@ -32,7 +34,10 @@ fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
             pass_word(g.pass).0
         ),
     ));
-    rows.push(kv(&format!("{what}: start heel [deg], damping"), format!("{}, {}", f(Some(g.start_heel_deg), 2), g.damping)));
+    rows.push(kv(
+        &format!("{what}: start heel [deg], damping"),
+        format!("{}, {}", f(Some(g.start_heel_deg), 2), g.damping),
+    ));
 }
 
 pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) -> SimView {
@@ -40,28 +45,79 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
     let mut charts = vec![];
     let mut rows = vec![];
     if let Some(g) = &s.gust {
-        charts.push(ws::gust_chart(&id("gust"), "Gust roll history (rolled back, then gust)", g).into());
+        charts.push(
+            ws::gust_chart(&id("gust"), "Gust roll history (rolled back, then gust)", g).into(),
+        );
         gust_rows(&mut rows, "gust", g);
     }
     if let Some(b) = &s.beam_sea {
         charts.push(ws::beam_sea_chart(&id("beam-sea"), "Beam-sea roll response", b).into());
-        rows.push(kv("beam sea: φ1r / 0.7·φ1r / rule φ1 [deg]", format!("{} / {} / {}", f(Some(b.roll_amplitude_deg), 2), f(Some(b.rollback_deg), 2), f(Some(b.rule_rollback_deg), 2))));
-        rows.push(kv("beam sea: three-step roll-back [deg], steepness", format!("{}, {}", f(b.three_step_rollback_deg, 2), f(Some(b.steepness), 4))));
+        rows.push(kv(
+            "beam sea: φ1r / 0.7·φ1r / rule φ1 [deg]",
+            format!(
+                "{} / {} / {}",
+                f(Some(b.roll_amplitude_deg), 2),
+                f(Some(b.rollback_deg), 2),
+                f(Some(b.rule_rollback_deg), 2)
+            ),
+        ));
+        rows.push(kv(
+            "beam sea: three-step roll-back [deg], steepness",
+            format!(
+                "{}, {}",
+                f(b.three_step_rollback_deg, 2),
+                f(Some(b.steepness), 4)
+            ),
+        ));
     }
     if let Some(g) = &s.sway_roll {
         charts.push(ws::gust_chart(&id("sway-roll"), "Coupled sway–roll gust response", g).into());
         gust_rows(&mut rows, "sway–roll", g);
     }
     if let Some(r) = &s.irregular {
-        charts.push(ws::irregular_chart(&id("irregular"), "Irregular beam seas with gusty wind", r, phi2).into());
+        charts.push(
+            ws::irregular_chart(
+                &id("irregular"),
+                "Irregular beam seas with gusty wind",
+                r,
+                phi2,
+            )
+            .into(),
+        );
         let mean = r.max_heel_deg.iter().sum::<f64>() / r.max_heel_deg.len().max(1) as f64;
         let max = r.max_heel_deg.iter().copied().fold(f64::NAN, f64::max);
-        rows.push(kv("irregular: realisations × duration [s], seed", format!("{} × {}, {}", r.realisations, f(Some(r.duration_s), 0), r.seed)));
-        rows.push(kv("irregular: Hs [m], T1 [s], wind [m/s]", format!("{}, {}, {}", f(Some(r.hs_m), 2), f(Some(r.t1_s), 2), f(Some(r.wind_speed_m_s), 1))));
-        rows.push(kv("irregular: max heel mean / largest [deg]", format!("{} / {}", f(Some(mean), 2), f(Some(max), 2))));
-        rows.push(kv("irregular: exceeding φ2 / capsized", format!("{} / {} of {}", r.exceedances, r.capsizes, r.realisations)));
+        rows.push(kv(
+            "irregular: realisations × duration [s], seed",
+            format!(
+                "{} × {}, {}",
+                r.realisations,
+                f(Some(r.duration_s), 0),
+                r.seed
+            ),
+        ));
+        rows.push(kv(
+            "irregular: Hs [m], T1 [s], wind [m/s]",
+            format!(
+                "{}, {}, {}",
+                f(Some(r.hs_m), 2),
+                f(Some(r.t1_s), 2),
+                f(Some(r.wind_speed_m_s), 1)
+            ),
+        ));
+        rows.push(kv(
+            "irregular: max heel mean / largest [deg]",
+            format!("{} / {}", f(Some(mean), 2), f(Some(max), 2)),
+        ));
+        rows.push(kv(
+            "irregular: exceeding φ2 / capsized",
+            format!("{} / {} of {}", r.exceedances, r.capsizes, r.realisations),
+        ));
     }
-    SimView { comparison: s.comparison.clone(), charts, rows }
+    SimView {
+        comparison: s.comparison.clone(),
+        charts,
+        rows,
+    }
 }
 
 /// Flattens a JSON value into `path: value` rows, numbers to 4 significant digits.
@@ -72,14 +128,26 @@ pub fn flatten(v: &Value) -> Vec<Kv> {
 }
 
 fn walk(path: &str, v: &Value, out: &mut Vec<Kv>) {
-    let join = |k: &str| if path.is_empty() { k.to_string() } else { format!("{path}.{k}") };
+    let join = |k: &str| {
+        if path.is_empty() {
+            k.to_string()
+        } else {
+            format!("{path}.{k}")
+        }
+    };
     match v {
         Value::Object(m) => m.iter().for_each(|(k, x)| walk(&join(k), x, out)),
         Value::Array(a) if a.iter().all(|x| !x.is_object() && !x.is_array()) && a.len() <= 12 => {
-            out.push(kv(path, a.iter().map(scalar).collect::<Vec<_>>().join(", ")))
+            out.push(kv(
+                path,
+                a.iter().map(scalar).collect::<Vec<_>>().join(", "),
+            ))
         }
         Value::Array(a) if a.len() > 40 => out.push(kv(path, format!("({} values)", a.len()))),
-        Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| walk(&join(&i.to_string()), x, out)),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| walk(&join(&i.to_string()), x, out)),
         Value::Null => {}
         x => out.push(kv(path, scalar(x))),
     }
@@ -124,9 +192,21 @@ pub fn paramroll_view(cond: &str, p: &ParamRollSummary) -> ParamView {
         charts.push(pr::onset_chart(&id("onset"), &p.onset_map).into());
     }
     if !p.roll_history.time_s.is_empty() {
-        charts.push(pr::roll_history_chart(&id("param-roll"), "Parametric roll time history", &p.roll_history).into());
+        charts.push(
+            pr::roll_history_chart(
+                &id("param-roll"),
+                "Parametric roll time history",
+                &p.roll_history,
+            )
+            .into(),
+        );
     }
-    ParamView { level1: flatten(&p.level1), level2: flatten(&p.level2), time_domain: flatten(&p.time_domain), charts }
+    ParamView {
+        level1: flatten(&p.level1),
+        level2: flatten(&p.level2),
+        time_domain: flatten(&p.time_domain),
+        charts,
+    }
 }
 
 #[cfg(test)]

@@ -155,19 +155,70 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
     vec![
         kv("displacement Δ [t]", f(Some(c.displacement_t), 1)),
         kv("draft at Lpp/2 [m]", f(Some(h.draft_m), 3)),
-        kv("draft aft / fwd [m]", format!("{} / {}", f(Some(h.draft_aft_m), 3), f(Some(h.draft_fwd_m), 3))),
+        kv(
+            "draft aft / fwd [m]",
+            format!(
+                "{} / {}",
+                f(Some(h.draft_aft_m), 3),
+                f(Some(h.draft_fwd_m), 3)
+            ),
+        ),
         kv("trim (fwd − aft) [m]", f(Some(h.trim_m), 3)),
-        kv("KG solid / fluid [m]", format!("{} / {}", f(Some(c.kg_solid_m), 3), f(Some(c.kg_fluid_m), 3))),
-        kv("LCG / TCG [m]", format!("{} / {}", f(Some(c.lcg_m), 3), f(Some(c.tcg_m), 3))),
-        kv("KB / KMt [m]", format!("{} / {}", f(Some(h.kb_m), 3), f(Some(h.kmt_m), 3))),
+        kv(
+            "KG solid / fluid [m]",
+            format!(
+                "{} / {}",
+                f(Some(c.kg_solid_m), 3),
+                f(Some(c.kg_fluid_m), 3)
+            ),
+        ),
+        kv(
+            "LCG / TCG [m]",
+            format!("{} / {}", f(Some(c.lcg_m), 3), f(Some(c.tcg_m), 3)),
+        ),
+        kv(
+            "KB / KMt [m]",
+            format!("{} / {}", f(Some(h.kb_m), 3), f(Some(h.kmt_m), 3)),
+        ),
         kv("GM0 fluid [m]", f(Some(c.gz.gm_m), 3)),
-        kv("LCB / LCF [m]", format!("{} / {}", f(Some(h.lcb_m), 3), f(Some(h.lcf_m), 3))),
-        kv("Lwl / Bwl [m]", format!("{} / {}", f(Some(h.lwl_m), 2), f(Some(h.bwl_m), 2))),
-        kv("CB / CW / CM", format!("{} / {} / {}", f(Some(h.cb), 4), f(Some(h.cw), 4), f(Some(h.cm), 4))),
-        kv("TPC [t/cm] / MCT [t·m/cm]", format!("{} / {}", f(Some(h.tpc_t_per_cm), 2), f(Some(h.mct_tm_per_cm), 1))),
-        kv("max GZ [m] at [deg]", format!("{} at {}", f(Some(c.gz.max_gz_m), 3), f(Some(c.gz.angle_max_gz_deg), 1))),
+        kv(
+            "LCB / LCF [m]",
+            format!("{} / {}", f(Some(h.lcb_m), 3), f(Some(h.lcf_m), 3)),
+        ),
+        kv(
+            "Lwl / Bwl [m]",
+            format!("{} / {}", f(Some(h.lwl_m), 2), f(Some(h.bwl_m), 2)),
+        ),
+        kv(
+            "CB / CW / CM",
+            format!(
+                "{} / {} / {}",
+                f(Some(h.cb), 4),
+                f(Some(h.cw), 4),
+                f(Some(h.cm), 4)
+            ),
+        ),
+        kv(
+            "TPC [t/cm] / MCT [t·m/cm]",
+            format!(
+                "{} / {}",
+                f(Some(h.tpc_t_per_cm), 2),
+                f(Some(h.mct_tm_per_cm), 1)
+            ),
+        ),
+        kv(
+            "max GZ [m] at [deg]",
+            format!(
+                "{} at {}",
+                f(Some(c.gz.max_gz_m), 3),
+                f(Some(c.gz.angle_max_gz_deg), 1)
+            ),
+        ),
         kv("vanishing angle [deg]", f(c.gz.angle_vanishing_deg, 1)),
-        kv("deck-edge immersion [deg]", f(c.gz.deck_edge_immersion_deg, 1)),
+        kv(
+            "deck-edge immersion [deg]",
+            f(c.gz.deck_edge_immersion_deg, 1),
+        ),
         kv(
             "down-flooding [deg]",
             match &c.gz.downflooding_opening {
@@ -175,7 +226,10 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
                 None => f(c.gz.downflooding_deg, 1),
             },
         ),
-        kv("trim at heel", (if c.gz.free_trim { "free" } else { "fixed" }).into()),
+        kv(
+            "trim at heel",
+            (if c.gz.free_trim { "free" } else { "fixed" }).into(),
+        ),
     ]
 }
 
@@ -186,12 +240,18 @@ fn weather_rows(c: &ConditionResult) -> Vec<Kv> {
     let d = &cr.details;
     let n = |k: &str| d.get(k).and_then(serde_json::Value::as_f64);
     vec![
-        kv("lw1 / lw2 [m]", format!("{} / {}", f(n("lw1_m"), 4), f(n("lw2_m"), 4))),
+        kv(
+            "lw1 / lw2 [m]",
+            format!("{} / {}", f(n("lw1_m"), 4), f(n("lw2_m"), 4)),
+        ),
         kv("φ0 (steady heel) [deg]", f(n("phi0_deg"), 2)),
         kv("φ1 (roll amplitude) [deg]", f(n("phi1_deg"), 2)),
         kv("φ0 − φ1 (roll-back) [deg]", f(n("phi_rollback_deg"), 2)),
         kv("φ2 [deg]", f(n("phi2_deg"), 2)),
-        kv("area a / b [m·rad]", format!("{} / {}", f(n("area_a_mrad"), 4), f(n("area_b_mrad"), 4))),
+        kv(
+            "area a / b [m·rad]",
+            format!("{} / {}", f(n("area_a_mrad"), 4), f(n("area_b_mrad"), 4)),
+        ),
         kv("roll period T [s]", f(n("roll_period_s"), 2)),
     ]
 }
@@ -216,7 +276,10 @@ fn condition(c: &ConditionResult) -> CondView {
         criteria: c.criteria.iter().map(crit_row).collect(),
         weather: weather::weather_chart(c).map(Into::into),
         weather_rows: weather_rows(c),
-        sim: c.weather_sim.as_ref().map(|s| weather_sim_view(&c.name, s, phi2)),
+        sim: c
+            .weather_sim
+            .as_ref()
+            .map(|s| weather_sim_view(&c.name, s, phi2)),
         paramroll: c.paramroll.as_ref().map(|p| paramroll_view(&c.name, p)),
     }
 }
@@ -224,7 +287,13 @@ fn condition(c: &ConditionResult) -> CondView {
 /// A CSS-safe id.
 pub fn anchor(s: &str) -> String {
     s.chars()
-        .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '-' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '-'
+            }
+        })
         .collect()
 }
 
@@ -262,10 +331,25 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
         ship: vec![
             kv("ship", s.name.clone()),
             kv("ship file", s.file.clone()),
-            kv("Lpp × B × D [m]", format!("{} × {} × {}", f(Some(s.lpp_m), 2), f(Some(s.breadth_m), 2), f(Some(s.depth_m), 2))),
+            kv(
+                "Lpp × B × D [m]",
+                format!(
+                    "{} × {} × {}",
+                    f(Some(s.lpp_m), 2),
+                    f(Some(s.breadth_m), 2),
+                    f(Some(s.depth_m), 2)
+                ),
+            ),
             kv("hull mesh [triangles]", s.triangles.to_string()),
             kv("bilge keels [m²]", f(Some(s.bilge_keel_area_m2), 2)),
-            kv("conditions", a.conditions.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")),
+            kv(
+                "conditions",
+                a.conditions
+                    .iter()
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            ),
         ],
         rule_name: a.rule_set.name.clone(),
         instrument: a.rule_set.instrument.clone(),
@@ -281,7 +365,10 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
             .map(|i| InputRow {
                 role: i.role.into(),
                 path: i.path.clone(),
-                sha256: i.sha256.clone().unwrap_or_else(|| "(file could not be read)".into()),
+                sha256: i
+                    .sha256
+                    .clone()
+                    .unwrap_or_else(|| "(file could not be read)".into()),
             })
             .collect(),
         conditions: a.conditions.iter().map(condition).collect(),

@@ -13,19 +13,42 @@ pub fn collect(a: &Assessment, x: &Extras) -> Vec<String> {
     let mut w: Vec<String> = a.warnings.clone();
     for c in &a.conditions {
         for cr in c.criteria.iter().filter(|cr| cr.kind == "weather") {
-            if let Some(notes) = cr.details.get("empirical_range_notes").and_then(|n| n.as_array()) {
-                w.extend(notes.iter().filter_map(|n| n.as_str()).map(|n| format!("{} / {}: outside the empirical range: {n}", c.name, cr.id)));
+            if let Some(notes) = cr
+                .details
+                .get("empirical_range_notes")
+                .and_then(|n| n.as_array())
+            {
+                w.extend(
+                    notes.iter().filter_map(|n| n.as_str()).map(|n| {
+                        format!("{} / {}: outside the empirical range: {n}", c.name, cr.id)
+                    }),
+                );
             }
         }
         if let Some(s) = &c.weather_sim {
-            w.extend(s.warnings.iter().map(|m| format!("{} / weather simulation: {m}", c.name)));
+            w.extend(
+                s.warnings
+                    .iter()
+                    .map(|m| format!("{} / weather simulation: {m}", c.name)),
+            );
         }
         if let Some(p) = &c.paramroll {
-            w.extend(p.warnings.iter().map(|m| format!("{} / parametric roll: {m}", c.name)));
-            w.extend(p.unconfirmed.iter().map(|m| format!("{} / parametric roll: unconfirmed SGISC constant: {m}", c.name)));
+            w.extend(
+                p.warnings
+                    .iter()
+                    .map(|m| format!("{} / parametric roll: {m}", c.name)),
+            );
+            w.extend(p.unconfirmed.iter().map(|m| {
+                format!(
+                    "{} / parametric roll: unconfirmed SGISC constant: {m}",
+                    c.name
+                )
+            }));
         }
         let s = &c.solver;
-        if s.iteration_limit > 0 && s.max_iterations_per_heel as f64 >= ITERATIONS_NEAR_LIMIT * s.iteration_limit as f64 {
+        if s.iteration_limit > 0
+            && s.max_iterations_per_heel as f64 >= ITERATIONS_NEAR_LIMIT * s.iteration_limit as f64
+        {
             w.push(format!(
                 "{}: the equilibrium solver needed {} of its {} iterations at one heel",
                 c.name, s.max_iterations_per_heel, s.iteration_limit

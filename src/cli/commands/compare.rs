@@ -18,15 +18,42 @@ fn result(s: &Option<Side>) -> String {
 
 pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
     let (a, b) = (read(old)?, read(new)?);
-    let c = compare(&a, &b, &old.display().to_string(), &new.display().to_string())?;
+    let c = compare(
+        &a,
+        &b,
+        &old.display().to_string(),
+        &new.display().to_string(),
+    )?;
     let mut s = String::new();
-    let _ = writeln!(s, "old: {} ({})\nnew: {} ({})", old.display(), c.old_ship, new.display(), c.new_ship);
-    let _ = writeln!(s, "{} criteria changed, {} unchanged", c.changes.len(), c.unchanged);
+    let _ = writeln!(
+        s,
+        "old: {} ({})\nnew: {} ({})",
+        old.display(),
+        c.old_ship,
+        new.display(),
+        c.new_ship
+    );
+    let _ = writeln!(
+        s,
+        "{} criteria changed, {} unchanged",
+        c.changes.len(),
+        c.unchanged
+    );
     if !c.changes.is_empty() {
         let _ = writeln!(
             s,
             "{:<14} {:<18} {:>10} {:>10} {:>10} {:>10} {:>10} {:>9} {:<7} {:<10} {:<10}",
-            "condition", "criterion", "old value", "new value", "old margin", "new margin", "Δ margin", "Δ/req", "unit", "old", "new"
+            "condition",
+            "criterion",
+            "old value",
+            "new value",
+            "old margin",
+            "new margin",
+            "Δ margin",
+            "Δ/req",
+            "unit",
+            "old",
+            "new"
         );
     }
     for ch in &c.changes {
@@ -45,9 +72,21 @@ pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
             ch.unit,
             result(&ch.old),
             result(&ch.new),
-            if ch.newly_failed() { "  ← PASS → FAIL" } else { "" }
+            if ch.newly_failed() {
+                "  ← PASS → FAIL"
+            } else {
+                ""
+            }
         );
     }
-    let status = if c.any_newly_failed() { Status::CriterionFailed } else { Status::Success };
-    Ok(Outcome { stdout: s, warnings: vec![], status })
+    let status = if c.any_newly_failed() {
+        Status::CriterionFailed
+    } else {
+        Status::Success
+    };
+    Ok(Outcome {
+        stdout: s,
+        warnings: vec![],
+        status,
+    })
 }

@@ -19,7 +19,12 @@ pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
     (hi > lo && lo > 0.0).then(|| (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect())
 }
 
-fn kg_curve(ship: &Ship, rules: &RuleSet, a: &Assessment, k: &KgDrafts) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
+fn kg_curve(
+    ship: &Ship,
+    rules: &RuleSet,
+    a: &Assessment,
+    k: &KgDrafts,
+) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
     let Some(first) = a.conditions.first() else {
         return Ok((None, vec![]));
     };
@@ -36,12 +41,20 @@ fn kg_curve(ship: &Ship, rules: &RuleSet, a: &Assessment, k: &KgDrafts) -> anyho
 }
 
 fn write_report(a: &Assessment, kg: Option<KgLimits>, out: &Path) -> anyhow::Result<String> {
-    let x = Extras { kg_limits: kg, date: report_date().map_err(anyhow::Error::msg)? };
+    let x = Extras {
+        kg_limits: kg,
+        date: report_date().map_err(anyhow::Error::msg)?,
+    };
     let t = Instant::now();
     let html = render(a, &x)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
-    std::fs::write(out, &html).with_context(|| format!("writing the report to {}", out.display()))?;
-    Ok(format!("\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n", out.display(), html.len() / 1024))
+    std::fs::write(out, &html)
+        .with_context(|| format!("writing the report to {}", out.display()))?;
+    Ok(format!(
+        "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n",
+        out.display(),
+        html.len() / 1024
+    ))
 }
 
 fn status(a: &Assessment) -> Status {
@@ -52,7 +65,13 @@ fn status(a: &Assessment) -> Status {
     }
 }
 
-pub fn run(ship_path: &Path, rules_path: &Path, names: &[String], out: &Path, k: &KgDrafts) -> anyhow::Result<Outcome> {
+pub fn run(
+    ship_path: &Path,
+    rules_path: &Path,
+    names: &[String],
+    out: &Path,
+    k: &KgDrafts,
+) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
     let rules = load_rule_set(rules_path)?;
     for n in names {
@@ -63,11 +82,21 @@ pub fn run(ship_path: &Path, rules_path: &Path, names: &[String], out: &Path, k:
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
     let note = write_report(&a, kg, out)?;
-    Ok(Outcome { stdout: assess::text(&a) + &note, warnings, status: status(&a) })
+    Ok(Outcome {
+        stdout: assess::text(&a) + &note,
+        warnings,
+        status: status(&a),
+    })
 }
 
 /// `assess --html FILE`: the assess output, and the report (without the KG curve) written.
-pub fn assess_with_html(ship_path: &Path, rules_path: &Path, condition: Option<&str>, json: bool, out: &Path) -> anyhow::Result<Outcome> {
+pub fn assess_with_html(
+    ship_path: &Path,
+    rules_path: &Path,
+    condition: Option<&str>,
+    json: bool,
+    out: &Path,
+) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
     let rules = load_rule_set(rules_path)?;
     let names: Vec<String> = match condition {
@@ -76,8 +105,16 @@ pub fn assess_with_html(ship_path: &Path, rules_path: &Path, condition: Option<&
     };
     let a = assess_ship(&ship, &rules, &names)?;
     let note = write_report(&a, None, out)?;
-    let stdout = if json { serde_json::to_string_pretty(&a)? + "\n" } else { assess::text(&a) + &note };
-    Ok(Outcome { stdout, warnings: a.warnings.clone(), status: status(&a) })
+    let stdout = if json {
+        serde_json::to_string_pretty(&a)? + "\n"
+    } else {
+        assess::text(&a) + &note
+    };
+    Ok(Outcome {
+        stdout,
+        warnings: a.warnings.clone(),
+        status: status(&a),
+    })
 }
 
 #[cfg(test)]

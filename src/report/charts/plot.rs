@@ -56,6 +56,8 @@ pub struct Plot {
     pub lines: Vec<Line>,
     pub markers: Vec<Marker>,
     pub dots: Vec<Dots>,
+    /// Where the legend goes (chosen per chart to keep clear of the data).
+    pub legend: SeriesLabelPosition,
 }
 
 pub const INK: RGBColor = RGBColor(20, 20, 20);
@@ -86,6 +88,7 @@ impl Plot {
             lines: vec![],
             markers: vec![],
             dots: vec![],
+            legend: SeriesLabelPosition::UpperRight,
         }
     }
 
@@ -161,8 +164,11 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
         .x_label_area_size(LABEL_BOTTOM as u32)
         .y_label_area_size(LABEL_LEFT as u32)
         .build_cartesian_2d(a.x[0]..a.x[1], a.y[0]..a.y[1])?;
+    let (fx, fy) = (tick_format(a.x[1] - a.x[0]), tick_format(a.y[1] - a.y[0]));
     chart
         .configure_mesh()
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
         .x_desc(p.x_title.as_str())
         .y_desc(p.y_title.as_str())
         .label_style(("sans-serif", 13))
@@ -179,14 +185,20 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
                 s.color.mix(0.25).filled(),
             )))?
             .label(s.label.clone())
-            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 18, y + 5)], s.color.mix(0.25).filled()));
+            .legend(move |(x, y)| {
+                Rectangle::new([(x, y - 5), (x + 18, y + 5)], s.color.mix(0.25).filled())
+            });
     }
     if a.y[0] < 0.0 && a.y[1] > 0.0 {
         chart.draw_series(LineSeries::new([(a.x[0], 0.0), (a.x[1], 0.0)], GREY))?;
     }
     for l in &p.lines {
         let style = l.color.stroke_width(l.width);
-        let pts = l.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite());
+        let pts = l
+            .points
+            .iter()
+            .copied()
+            .filter(|(x, y)| x.is_finite() && y.is_finite());
         let c = l.color;
         let drawn = match l.stroke {
             Stroke::Solid => chart.draw_series(LineSeries::new(pts, style))?,
@@ -203,29 +215,65 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
     }
     for d in &p.dots {
         let (c, filled) = (d.color, d.filled);
-        let style = if filled { c.filled() } else { c.stroke_width(1) };
+        let style = if filled {
+            c.filled()
+        } else {
+            c.stroke_width(1)
+        };
         chart
             .draw_series(d.points.iter().map(|&pt| Circle::new(pt, 4, style)))?
             .label(d.label.clone())
-            .legend(move |(x, y)| Circle::new((x + 9, y), 4, if filled { c.filled() } else { c.stroke_width(1) }));
+            .legend(move |(x, y)| {
+                Circle::new(
+                    (x + 9, y),
+                    4,
+                    if filled {
+                        c.filled()
+                    } else {
+                        c.stroke_width(1)
+                    },
+                )
+            });
     }
     for (i, m) in p.markers.iter().enumerate() {
         let style = m.color.stroke_width(1);
-        chart.draw_series(DashedLineSeries::new([(m.x, a.y[0]), (m.x, a.y[1])], 3, 3, style))?;
+        chart.draw_series(DashedLineSeries::new(
+            [(m.x, a.y[0]), (m.x, a.y[1])],
+            3,
+            3,
+            style,
+        ))?;
         let (px, _) = a.px(m.x, a.y[1]);
         let y = a.top + 4 + 14 * (i as i32 % 3);
-        root.draw(&Text::new(m.label.clone(), (px + 3, y), ("sans-serif", 12).into_font().color(&m.color)))?;
+        root.draw(&Text::new(
+            m.label.clone(),
+            (px + 3, y),
+            ("sans-serif", 12).into_font().color(&m.color),
+        ))?;
     }
     if p.lines.iter().any(|l| !l.label.is_empty()) || !p.shades.is_empty() || !p.dots.is_empty() {
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
+            .position(p.legend.clone())
             .background_style(WHITE.mix(0.85))
             .border_style(GREY)
             .label_font(("sans-serif", 12))
             .draw()?;
     }
     Ok(())
+}
+
+/// Tick labels with as many decimals as a tenth of the axis span needs; never "-0".
+fn tick_format(span: f64) -> impl Fn(&f64) -> String {
+    let d = (-(span / 10.0).log10().floor()).max(0.0) as usize;
+    move |v: &f64| {
+        let s = format!("{v:.d$}");
+        if s.starts_with('-') && s[1..].chars().all(|c| c == '0' || c == '.') {
+            s[1..].to_string()
+        } else {
+            s
+        }
+    }
 }
 
 /// Escapes text for XML content and attributes.

@@ -25,9 +25,14 @@ pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
     let gz = &c.gz;
     let first = gz.heel_deg.first().copied().unwrap_or(back);
     let x0 = (back - 5.0).max(first).floor();
-    let x1 = phi2.map_or(60.0, |p| p + 10.0).min(*gz.heel_deg.last()?).ceil();
+    let x1 = phi2
+        .map_or(60.0, |p| p + 10.0)
+        .min(*gz.heel_deg.last()?)
+        .ceil();
     let pts = samples_between(gz, x0, x1);
-    let (lo, hi) = pts.iter().fold((lw2, lw2), |(l, h), (_, g)| (l.min(*g), h.max(*g)));
+    let (lo, hi) = pts
+        .iter()
+        .fold((lw2, lw2), |(l, h), (_, g)| (l.min(*g), h.max(*g)));
     let axes = Axes::new([x0, x1], nice_range(lo, hi, true));
     let mut p = Plot::new(
         &format!("weather-{}", c.name),
@@ -36,6 +41,7 @@ pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
         "lever [m]",
         axes,
     );
+    p.legend = plotters::chart::SeriesLabelPosition::LowerRight;
     if let Some(x) = cross {
         let mut a = vec![(back, lw2), (x, lw2)];
         a.extend(samples_between(gz, back, x).into_iter().rev());
@@ -43,12 +49,26 @@ pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
         if let Some(p2) = phi2.filter(|p2| *p2 > x) {
             let mut b = samples_between(gz, x, p2);
             b.extend([(p2, lw2), (x, lw2)]);
-            p.shade(&format!("area b = {}", fmt(num(d, "area_b_mrad"))), b, GREEN);
+            p.shade(
+                &format!("area b = {}", fmt(num(d, "area_b_mrad"))),
+                b,
+                GREEN,
+            );
         }
     }
     p.line("GZ", pts, INK, Stroke::Solid);
-    p.line(&format!("lw1 = {lw1:.3} m"), vec![(x0, lw1), (x1, lw1)], BLUE, Stroke::Dashed);
-    p.line(&format!("lw2 = {lw2:.3} m"), vec![(x0, lw2), (x1, lw2)], ORANGE, Stroke::Solid);
+    p.line(
+        &format!("lw1 = {lw1:.3} m"),
+        vec![(x0, lw1), (x1, lw1)],
+        BLUE,
+        Stroke::Dashed,
+    );
+    p.line(
+        &format!("lw2 = {lw2:.3} m"),
+        vec![(x0, lw2), (x1, lw2)],
+        ORANGE,
+        Stroke::Solid,
+    );
     if let Some(v) = phi0 {
         p.marker(&format!("φ0 {v:.1}°"), v, BLUE);
     }

@@ -8,27 +8,56 @@ use crate::assessment::dynamic::{BeamSeaSummary, GustSummary, IrregularSummary};
 
 fn extent(v: impl Iterator<Item = f64>) -> (f64, f64) {
     v.filter(|x| x.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+            (l.min(x), h.max(x))
+        })
 }
 
 /// Roll history of a gust scenario; horizontal lines at the classical maximum heel and φ2.
 pub fn gust_chart(id: &str, title: &str, g: &GustSummary) -> Chart {
     let h = &g.history;
     let (t0, t1) = extent(h.time_s.iter().copied());
-    let refs = [Some(g.max_heel_deg), g.classical_max_heel_deg, Some(g.phi2_deg)];
-    let (lo, hi) = extent(h.heel_deg.iter().copied().chain(refs.iter().flatten().copied()));
+    let refs = [
+        Some(g.max_heel_deg),
+        g.classical_max_heel_deg,
+        Some(g.phi2_deg),
+    ];
+    let (lo, hi) = extent(
+        h.heel_deg
+            .iter()
+            .copied()
+            .chain(refs.iter().flatten().copied()),
+    );
     let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
     let axes = Axes::new([t0.min(0.0), t1], nice_range(lo, hi, true));
     let mut p = Plot::new(id, title, "time t [s]", "heel φ [deg]", axes);
-    let pts = h.time_s.iter().copied().zip(h.heel_deg.iter().copied()).collect();
+    let pts = h
+        .time_s
+        .iter()
+        .copied()
+        .zip(h.heel_deg.iter().copied())
+        .collect();
     p.line("simulated roll", pts, INK, Stroke::Solid);
     let span = |y: f64| vec![(axes.x[0], y), (axes.x[1], y)];
     if let Some(c) = g.classical_max_heel_deg {
-        p.line(&format!("classical max heel {c:.1}°"), span(c), BLUE, Stroke::Dashed);
+        p.line(
+            &format!("classical max heel {c:.1}°"),
+            span(c),
+            BLUE,
+            Stroke::Dashed,
+        );
     }
-    p.line(&format!("φ2 {:.1}°", g.phi2_deg), span(g.phi2_deg), RED, Stroke::Dotted);
+    p.line(
+        &format!("φ2 {:.1}°", g.phi2_deg),
+        span(g.phi2_deg),
+        RED,
+        Stroke::Dotted,
+    );
     p.dots.push(Dots {
-        label: format!("simulated max {:.1}° at {:.1} s", g.max_heel_deg, g.time_of_max_s),
+        label: format!(
+            "simulated max {:.1}° at {:.1} s",
+            g.max_heel_deg, g.time_of_max_s
+        ),
         points: vec![(g.time_of_max_s, g.max_heel_deg)],
         color: ORANGE,
         filled: true,
@@ -43,17 +72,42 @@ pub fn beam_sea_chart(id: &str, title: &str, b: &BeamSeaSummary) -> Chart {
     let refs = [b.roll_amplitude_deg, b.rollback_deg, b.rule_rollback_deg];
     let (_, hi) = extent(b.response.iter().map(|r| r.amplitude_deg).chain(refs));
     let axes = Axes::new([x0, x1], nice_range(0.0, hi, true));
-    let mut p = Plot::new(id, title, "wave frequency / roll natural frequency ω/ωφ [–]", "roll amplitude [deg]", axes);
-    let pts = b.response.iter().map(|r| (r.omega_ratio, r.amplitude_deg)).collect();
+    let mut p = Plot::new(
+        id,
+        title,
+        "wave frequency / roll natural frequency ω/ωφ [–]",
+        "roll amplitude [deg]",
+        axes,
+    );
+    let pts = b
+        .response
+        .iter()
+        .map(|r| (r.omega_ratio, r.amplitude_deg))
+        .collect();
     p.line("steady roll amplitude", pts, INK, Stroke::Solid);
     let span = |y: f64| vec![(x0, y), (x1, y)];
-    p.line(&format!("simulated roll-back 0.7·φ1r = {:.1}°", b.rollback_deg), span(b.rollback_deg), ORANGE, Stroke::Dashed);
-    p.line(&format!("rule roll-back φ1 = {:.1}°", b.rule_rollback_deg), span(b.rule_rollback_deg), BLUE, Stroke::Dotted);
+    p.line(
+        &format!("simulated roll-back 0.7·φ1r = {:.1}°", b.rollback_deg),
+        span(b.rollback_deg),
+        ORANGE,
+        Stroke::Dashed,
+    );
+    p.line(
+        &format!("rule roll-back φ1 = {:.1}°", b.rule_rollback_deg),
+        span(b.rule_rollback_deg),
+        BLUE,
+        Stroke::Dotted,
+    );
     p.draw()
 }
 
 /// Maximum heel of every realisation (filled: above φ2) against the realisation number.
-pub fn irregular_chart(id: &str, title: &str, r: &IrregularSummary, phi2_deg: Option<f64>) -> Chart {
+pub fn irregular_chart(
+    id: &str,
+    title: &str,
+    r: &IrregularSummary,
+    phi2_deg: Option<f64>,
+) -> Chart {
     let n = r.max_heel_deg.len().max(1) as f64;
     let (_, hi) = extent(r.max_heel_deg.iter().copied().chain(phi2_deg));
     let axes = Axes::new([0.0, n + 1.0], nice_range(0.0, hi, true));
@@ -66,10 +120,25 @@ pub fn irregular_chart(id: &str, title: &str, r: &IrregularSummary, phi2_deg: Op
             .map(|(i, m)| ((i + 1) as f64, *m))
             .collect()
     };
-    p.dots.push(Dots { label: "max heel ≤ φ2".into(), points: pts(false), color: GREEN, filled: false });
-    p.dots.push(Dots { label: "max heel > φ2".into(), points: pts(true), color: RED, filled: true });
+    p.dots.push(Dots {
+        label: "max heel ≤ φ2".into(),
+        points: pts(false),
+        color: GREEN,
+        filled: false,
+    });
+    p.dots.push(Dots {
+        label: "max heel > φ2".into(),
+        points: pts(true),
+        color: RED,
+        filled: true,
+    });
     if let Some(p2) = phi2_deg {
-        p.line(&format!("φ2 {p2:.1}°"), vec![(0.0, p2), (n + 1.0, p2)], RED, Stroke::Dotted);
+        p.line(
+            &format!("φ2 {p2:.1}°"),
+            vec![(0.0, p2), (n + 1.0, p2)],
+            RED,
+            Stroke::Dotted,
+        );
     }
     p.draw()
 }
