@@ -247,3 +247,43 @@ fn assess_condition(
         warnings,
     })
 }
+
+/// Adds the simulated weather criterion and the parametric-roll screening to every condition
+/// of `a` (the report shows them beside the classical results). A stage that cannot run for
+/// a condition leaves its field empty and says why in the condition's warnings.
+pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
+    let pr_rules = crate::paramroll::rules::ParamRollRules::builtin();
+    let opts = weather_sim::WeatherSimOptions::default();
+    let td = crate::paramroll::screen::TimeDomainSettings::default();
+    for c in &mut a.conditions {
+        match weather_sim::weather_sim(ship, rules, &c.name, &opts) {
+            Ok(o) => c.weather_sim = Some(o.summary),
+            Err(e) => c
+                .warnings
+                .push(format!("weather criterion not simulated: {e}")),
+        }
+        match &pr_rules {
+            Ok(r) => match crate::paramroll::screen::screen(ship, &c.name, r, &td) {
+                Ok(s) => c.paramroll = Some(s),
+                Err(e) => c
+                    .warnings
+                    .push(format!("parametric roll not screened: {e}")),
+            },
+            Err(e) => c.warnings.push(format!(
+                "parametric roll not screened: the rule data did not load: {e}"
+            )),
+        }
+    }
+    a.warnings = ship.warnings.clone();
+    for c in &a.conditions {
+        a.warnings
+            .extend(c.warnings.iter().map(|w| format!("{}: {w}", c.name)));
+        for cr in &c.criteria {
+            a.warnings.extend(
+                cr.warnings
+                    .iter()
+                    .map(|w| format!("{} / {}: {w}", c.name, cr.id)),
+            );
+        }
+    }
+}

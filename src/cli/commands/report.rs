@@ -77,7 +77,8 @@ pub fn run(
     for n in names {
         ship.condition(n)?;
     }
-    let a = assess_ship(&ship, &rules, names)?;
+    let mut a = assess_ship(&ship, &rules, names)?;
+    crate::assessment::add_dynamics(&ship, &rules, &mut a);
     let (kg, mut warnings) = kg_curve(&ship, &rules, &a, k)?;
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
