@@ -162,7 +162,19 @@ impl GzCurve {
     /// First heel ≥ `from_deg` (or ≤ when `downward`) where GZ − `lever_m` changes sign,
     /// refined on the interpolant; `None` when it does not within the range.
     pub fn first_crossing(&self, from_deg: f64, lever_m: f64, downward: bool) -> Option<f64> {
-        let f = |h: f64| self.gz_at_deg(h).map(|g| g - lever_m);
+        self.first_crossing_with(from_deg, |_| lever_m, downward)
+    }
+
+    /// As [`Self::first_crossing`] against a lever that varies with heel. Each interval
+    /// between computed heels is scanned in four parts, so two crossings close together are
+    /// still seen; the crossing is refined by Brent's method.
+    pub fn first_crossing_with(
+        &self,
+        from_deg: f64,
+        lever: impl Fn(f64) -> f64,
+        downward: bool,
+    ) -> Option<f64> {
+        let f = |h: f64| self.gz_at_deg(h).map(|g| g - lever(h));
         let mut knots: Vec<f64> = self.heel_deg.clone();
         if downward {
             knots.retain(|h| *h < from_deg);
@@ -176,15 +188,21 @@ impl GzCurve {
             return Some(a);
         }
         for b in knots {
-            let fb = f(b)?;
-            if fa * fb <= 0.0 {
-                let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-                return crate::numeric::brent(|h| f(h).unwrap(), lo, hi, 1e-10)
-                    .ok()
-                    .map(|r| r.x);
+            for j in 1..=4 {
+                let x = a + (b - a) * f64::from(j) / 4.0;
+                let fx = f(x)?;
+                if fx == 0.0 {
+                    return Some(x);
+                }
+                if fa * fx < 0.0 {
+                    let (lo, hi) = if a < x { (a, x) } else { (x, a) };
+                    return crate::numeric::brent(|h| f(h).unwrap_or(f64::NAN), lo, hi, 1e-10)
+                        .ok()
+                        .map(|r| r.x);
+                }
+                a = x;
+                fa = fx;
             }
-            a = b;
-            fa = fb;
         }
         None
     }

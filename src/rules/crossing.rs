@@ -2,7 +2,6 @@
 //! over an interval, on the curve's own interpolant (hydrostatics/curve.rs).
 
 use crate::hydrostatics::GzCurve;
-use crate::numeric::brent;
 
 /// First heel at or above `from_deg` (up to the curve's end) where `GZ(φ) − lever(φ)` is zero
 /// or changes sign; `None` if it does not in the computed range.
@@ -24,39 +23,7 @@ pub(crate) fn first_intercept_down(
 }
 
 fn scan(curve: &GzCurve, from_deg: f64, lever: impl Fn(f64) -> f64, down: bool) -> Option<f64> {
-    let f = |h: f64| curve.gz_at_deg(h).map(|g| g - lever(h));
-    let mut knots: Vec<f64> = curve.heel_deg.clone();
-    if down {
-        knots.retain(|h| *h < from_deg);
-        knots.reverse();
-    } else {
-        knots.retain(|h| *h > from_deg);
-    }
-    // Subdivide each knot interval so two sign changes between knots are still seen.
-    let mut a = from_deg;
-    let mut fa = f(a)?;
-    if fa == 0.0 {
-        return Some(a);
-    }
-    for b in knots {
-        let n = 4;
-        for j in 1..=n {
-            let x = a + (b - a) * (j as f64) / (n as f64);
-            let fx = f(x)?;
-            if fx == 0.0 {
-                return Some(x);
-            }
-            if fa * fx < 0.0 {
-                let (lo, hi) = if a < x { (a, x) } else { (x, a) };
-                return brent(|h| f(h).unwrap_or(f64::NAN), lo, hi, 1e-10)
-                    .ok()
-                    .map(|r| r.x);
-            }
-            a = x;
-            fa = fx;
-        }
-    }
-    None
+    curve.first_crossing_with(from_deg, lever, down)
 }
 
 /// Heel of static equilibrium nearest upright (GZ = 0): 0 when GZ(0) = 0, otherwise the first
