@@ -182,7 +182,7 @@ pub fn bertin_n_per_deg(lq: &LinQuad, inertia: f64, omega0: f64, amplitude_deg: 
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     #[test]
@@ -217,22 +217,7 @@ mod tests {
     #[test]
     fn circ1227_table_gives_positive_linear_and_quadratic_parts() {
         // Circ.1227 N(φ): decreasing with amplitude → both a > 0 and c > 0.
-        let rows = [
-            (10.0, 0.0122),
-            (12.5, 0.0117),
-            (15.0, 0.0113),
-            (17.5, 0.0111),
-            (20.0, 0.0109),
-            (22.5, 0.0108),
-            (25.0, 0.0106),
-        ];
-        let table: Vec<BertinPoint> = rows
-            .iter()
-            .map(|&(a, n)| BertinPoint {
-                amplitude_deg: a,
-                n_per_deg: n,
-            })
-            .collect();
+        let table = circ1227_bertin_table();
         let (a, c) = fit_bertin(&table).unwrap();
         assert!(a > 0.0 && c > 0.0);
         for p in &table {
@@ -261,5 +246,24 @@ mod tests {
             fit_bertin(&grow),
             Err(DampingError::BertinFitNegative { .. })
         ));
+    }
+
+    /// Bertin's N measured in the MSC.1/Circ.1227 example (is-code-2008.md §3.3).
+    pub(crate) fn circ1227_bertin_table() -> Vec<BertinPoint> {
+        [
+            (10.0, 0.0122),
+            (12.5, 0.0117),
+            (15.0, 0.0113),
+            (17.5, 0.0111),
+            (20.0, 0.0109),
+            (22.5, 0.0108),
+            (25.0, 0.0106),
+        ]
+        .iter()
+        .map(|&(a, n)| BertinPoint {
+            amplitude_deg: a,
+            n_per_deg: n,
+        })
+        .collect()
     }
 }

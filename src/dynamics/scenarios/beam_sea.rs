@@ -337,22 +337,7 @@ mod tests {
     fn three_step_on_the_circ1227_example() {
         // is-code-2008.md §3.3: N table of Circ.1227, s = 0.0383, r ≈ 0.73 → φ1r ≈ 27.6° was
         // measured. With N clamped at its 25° value 0.0106: √(π·0.73·6.894/(2·0.0106)) = 27.31°.
-        let rows = [
-            (10.0, 0.0122),
-            (12.5, 0.0117),
-            (15.0, 0.0113),
-            (17.5, 0.0111),
-            (20.0, 0.0109),
-            (22.5, 0.0108),
-            (25.0, 0.0106),
-        ];
-        let table: Vec<BertinPoint> = rows
-            .iter()
-            .map(|&(a, n)| BertinPoint {
-                amplitude_deg: a,
-                n_per_deg: n,
-            })
-            .collect();
+        let table = crate::dynamics::damping::tests::circ1227_bertin_table();
         let t = three_step_rollback(0.73, 0.0383, &table).unwrap();
         assert!((t.phi1r_deg - 27.31).abs() < 0.01, "{}", t.phi1r_deg);
         assert!(t.n_clamped);
