@@ -111,6 +111,15 @@ impl PreparedHull {
         &self.corners
     }
 
+    /// Vertices relative to the reference point.
+    pub(super) fn vertices(&self) -> &[[f64; 3]] {
+        &self.vertices
+    }
+
+    pub(super) fn triangle_indices(&self) -> &[[u32; 3]] {
+        &self.triangles
+    }
+
     pub fn triangle_count(&self) -> usize {
         self.triangles.len()
     }
@@ -248,7 +257,7 @@ impl Accumulator {
         self.axy += nz * xy;
     }
 
-    fn merge(&mut self, o: &Accumulator) {
+    pub(super) fn merge(&mut self, o: &Accumulator) {
         self.vol += o.vol;
         self.mx += o.mx;
         self.my += o.my;

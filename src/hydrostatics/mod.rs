@@ -3,6 +3,7 @@
 pub mod condition;
 pub mod curve;
 pub mod equilibrium;
+pub mod froude_krylov;
 pub mod gz;
 pub mod integrals;
 pub mod model;
@@ -13,6 +14,7 @@ pub(crate) mod testing;
 pub mod upright;
 pub mod water;
 pub mod wave;
+mod wave_cut;
 
 pub use curve::GzCurve;
 pub use integrals::{PreparedHull, WettedIntegrals};

@@ -10,14 +10,15 @@
 //! * A_W = −∫ n_Z dS and the other "waterplane" integrals are unchanged: they now give the
 //!   horizontal projection of the cut (what the Newton Jacobian and BM need).
 //!
-//! Each triangle is clipped where h = Z − ζ(X) changes sign, by linear interpolation of h
-//! along its edges; the cut point is placed on the surface at the interpolated (X, Y). This is
+//! The hull is cut by the surface in [`super::wave_cut`] (h = Z − ζ(X) interpolated along
+//! edges, cut points placed on the surface). This is
 //! exact for the calm plane (a wave of height 0 gives bit for bit the calm integrals) and
 //! converges as O((k·Δx)²) with the mesh size Δx for the wave. The polynomial parts are
 //! integrated in closed form (as for calm water); the ζ terms with the 7-point Radon rule on
 //! each wetted sub-triangle (exact for polynomials of degree 5; error O((k·Δx)⁶)).
 
 use super::integrals::{Accumulator, PreparedHull, WettedIntegrals};
+use super::wave_cut::{rule7_points, Surface, RULE7};
 use super::pose::FloatingPosition;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -78,23 +79,6 @@ impl LongitudinalWave {
     }
 }
 
-/// Radon's 7-point rule on a triangle: barycentric (λ₁, λ₂) and weights (sum 1), degree 5.
-const RULE7: [(f64, f64, f64); 7] = {
-    const A1: f64 = 0.101_286_507_323_456_34; // (6 − √15)/21
-    const A2: f64 = 0.470_142_064_105_115_1; // (6 + √15)/21
-    const W1: f64 = 0.125_939_180_544_827_15; // (155 − √15)/1200
-    const W2: f64 = 0.132_394_152_788_506_2; // (155 + √15)/1200
-    [
-        (1.0 / 3.0, 1.0 / 3.0, 0.225),
-        (A1, A1, W1),
-        (A1, 1.0 - 2.0 * A1, W1),
-        (1.0 - 2.0 * A1, A1, W1),
-        (A2, A2, W2),
-        (A2, 1.0 - 2.0 * A2, W2),
-        (1.0 - 2.0 * A2, A2, W2),
-    ]
-};
-
 /// Sums of the ζ terms, each as N_Z·(weighted mean), N = 2·area·n.
 #[derive(Default)]
 struct WaveTerms {
@@ -104,29 +88,15 @@ struct WaveTerms {
     zz: f64,
 }
 
-struct Surface {
-    k: f64,
-    amp: f64,
-    x_c: f64,
-}
-
-impl Surface {
-    #[inline]
-    fn zeta(&self, x: f64) -> f64 {
-        self.amp * (self.k * (x - self.x_c)).cos()
-    }
-}
-
 impl WaveTerms {
     #[inline]
     fn add(&mut self, s: &Surface, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
         let nz = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+        let pts = rule7_points(a, b, c);
+        let zeta = s.zeta_rule7(&pts.map(|p| p[0]));
         let (mut z, mut xz, mut yz, mut zz) = (0.0, 0.0, 0.0, 0.0);
-        for &(l1, l2, w) in &RULE7 {
-            let l3 = 1.0 - l1 - l2;
-            let x = l1 * a[0] + l2 * b[0] + l3 * c[0];
-            let y = l1 * a[1] + l2 * b[1] + l3 * c[1];
-            let e = s.zeta(x);
+        for ((&(_, _, w), p), e) in RULE7.iter().zip(&pts).zip(zeta) {
+            let (x, y) = (p[0], p[1]);
             z += w * e;
             xz += w * x * e;
             yz += w * y * e;
@@ -146,19 +116,6 @@ impl PreparedHull {
         pos: &FloatingPosition,
         wave: &LongitudinalWave,
     ) -> WettedIntegrals {
-        let r = pos.rotation();
-        let d = pos.depth_m;
-        let m = [
-            r[(0, 0)],
-            r[(0, 1)],
-            r[(0, 2)],
-            r[(1, 0)],
-            r[(1, 1)],
-            r[(1, 2)],
-            r[(2, 0)],
-            r[(2, 1)],
-            r[(2, 2)],
-        ];
         let s = Surface {
             k: 2.0 * PI / wave.length_m,
             amp: 0.5 * wave.height_m,
@@ -166,58 +123,17 @@ impl PreparedHull {
         };
         let mut acc = Accumulator::default();
         let mut wt = WaveTerms::default();
-        for c in self.corners_slice() {
-            let mut p = [[0.0f64; 3]; 3];
-            let mut h = [0.0f64; 3];
-            for (k, q) in p.iter_mut().enumerate() {
-                let (x, y, z) = (c[3 * k], c[3 * k + 1], c[3 * k + 2]);
-                q[0] = m[0] * x + m[1] * y + m[2] * z;
-                q[1] = m[3] * x + m[4] * y + m[5] * z;
-                q[2] = m[6] * x + m[7] * y + m[8] * z - d;
-                h[k] = q[2] - s.zeta(q[0]);
-            }
-            let wet = [h[0] < 0.0, h[1] < 0.0, h[2] < 0.0];
-            match wet.iter().filter(|w| **w).count() {
-                0 => {
-                    for (q, hq) in p.iter().zip(&h) {
-                        if *hq == 0.0 {
-                            acc.waterline_point(q);
-                        }
-                    }
-                }
-                3 => {
-                    acc.add(&p[0], &p[1], &p[2]);
-                    wt.add(&s, &p[0], &p[1], &p[2]);
-                }
-                _ => {
-                    let mut poly = [[0.0f64; 3]; 4];
-                    let mut n = 0;
-                    for k in 0..3 {
-                        let (a, b) = (&p[k], &p[(k + 1) % 3]);
-                        let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
-                        if wa {
-                            poly[n] = *a;
-                            n += 1;
-                        }
-                        if wa != wb {
-                            let (ha, hb) = (h[k], h[(k + 1) % 3]);
-                            let t = ha / (ha - hb);
-                            let x = a[0] + t * (b[0] - a[0]);
-                            let q = [x, a[1] + t * (b[1] - a[1]), s.zeta(x)];
-                            acc.waterline_point(&q);
-                            poly[n] = q;
-                            n += 1;
-                        }
-                    }
-                    acc.add(&poly[0], &poly[1], &poly[2]);
-                    wt.add(&s, &poly[0], &poly[1], &poly[2]);
-                    if n == 4 {
-                        acc.add(&poly[0], &poly[2], &poly[3]);
-                        wt.add(&s, &poly[0], &poly[2], &poly[3]);
-                    }
-                }
-            }
-        }
+        let mut line = Accumulator::default();
+        self.cut_below_wave(
+            pos,
+            &s,
+            |q| line.waterline_point(q),
+            |a, b, c| {
+                acc.add(a, b, c);
+                wt.add(&s, a, b, c);
+            },
+        );
+        acc.merge(&line);
         let mut out = acc.finish();
         // ∫ f n_Z dS = (N_Z/2)·mean(f) on a flat triangle.
         out.volume_m3 -= 0.5 * wt.z;
@@ -243,25 +159,6 @@ mod tests {
     const B: f64 = 20.0;
     const D: f64 = 10.0;
     const T: f64 = 5.0;
-
-    #[test]
-    fn radon_rule_integrates_degree_five_exactly() {
-        // Reference triangle (0,0),(1,0),(0,1): ∫ x^i y^j = i! j! / (i + j + 2)!.
-        let fact = |n: u32| (1..=n).map(f64::from).product::<f64>();
-        for i in 0..=5u32 {
-            for j in 0..=(5 - i) {
-                let q: f64 = RULE7
-                    .iter()
-                    .map(|&(l1, l2, w)| {
-                        let (x, y) = (l2, 1.0 - l1 - l2);
-                        0.5 * w * x.powi(i as i32) * y.powi(j as i32)
-                    })
-                    .sum();
-                let exact = fact(i) * fact(j) / fact(i + j + 2);
-                assert!((q - exact).abs() < 1e-15, "x^{i} y^{j}: {q} vs {exact}");
-            }
-        }
-    }
 
     #[test]
     fn zero_height_wave_gives_exactly_the_calm_integrals() {
