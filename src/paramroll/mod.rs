@@ -13,6 +13,7 @@ pub mod level1;
 pub mod level2;
 pub mod mathieu;
 pub mod onset;
+pub mod roll_data;
 pub mod rules;
 pub mod screen;
 pub mod spectrum;

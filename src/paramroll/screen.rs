@@ -28,11 +28,12 @@ use super::mathieu::{ince_strutt_chart, MathieuError};
 use super::onset::{
     simulate_onset, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters,
 };
+use super::roll_data::RollData;
+pub use super::roll_data::DampingSource;
 use super::rules::ParamRollRules;
 use crate::assessment::dynamic::{
     CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
 };
-use crate::dynamics::ikeda::{simplified_ikeda, IkedaInput};
 use crate::dynamics::integrate::rk4_step;
 use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
@@ -71,14 +72,6 @@ pub enum ScreenError {
     NonPositiveGm { condition: String, gm_m: f64 },
 }
 
-/// Where the roll damping came from.
-#[derive(Debug, Clone, Serialize)]
-#[serde(tag = "source", rename_all = "snake_case")]
-pub enum DampingSource {
-    ConditionRatio { zeta: f64 },
-    SimplifiedIkeda { amplitudes_deg: [f64; 2] },
-    Unavailable { reason: String },
-}
 
 /// Run settings of the time-domain part.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,59 +97,7 @@ impl Default for TimeDomainSettings {
     }
 }
 
-/// The ship's roll data for Level 2 and the time domain.
-struct RollData {
-    period_s: f64,
-    period_source: &'static str,
-    damping: DampingSource,
-    /// (α, γ) per speed, when damping is available.
-    ikeda: Option<IkedaInput>,
-    zeta: Option<f64>,
-}
 
-impl RollData {
-    fn coefficients(&self, speed_m_s: f64) -> Result<Option<RollDamping>, String> {
-        let w = 2.0 * PI / self.period_s;
-        if let Some(z) = self.zeta {
-            return Ok(Some(RollDamping {
-                alpha_per_s: z * w,
-                gamma_s: 0.0,
-            }));
-        }
-        let Some(base) = self.ikeda else {
-            return Ok(None);
-        };
-        ikeda_alpha_gamma(&base, speed_m_s).map(Some)
-    }
-}
-
-/// (α, γ) from simplified Ikeda at φa = 10°, 25° (sgisc.md §2.5): with I + A44 = ρgVGM/ω²
-/// and ζ_eq = B44·ω/(2ρgV·GM), B44/(I + A44) = 2ζ_eq·ω = 2α + ¾γω²φa².
-fn ikeda_alpha_gamma(base: &IkedaInput, speed_m_s: f64) -> Result<RollDamping, String> {
-    let w = base.omega_rad_s;
-    let z = |a: f64| {
-        simplified_ikeda(&IkedaInput {
-            phi_a_deg: a,
-            speed_m_s,
-            ..*base
-        })
-        .map(|r| r.zeta)
-        .map_err(|e| e.to_string())
-    };
-    let (p1, p2) = (10f64.to_radians(), 25f64.to_radians());
-    let (z1, z2) = (z(10.0)?, z(25.0)?);
-    let gamma = 2.0 * w * (z2 - z1) / (0.75 * w * w * (p2 * p2 - p1 * p1));
-    let alpha = w * z1 - 0.375 * gamma * w * w * p1 * p1;
-    if !(alpha >= 0.0 && gamma >= 0.0) {
-        return Err(format!(
-            "Ikeda gives α = {alpha:.4e} 1/s, γ = {gamma:.4e} s: a negative coefficient"
-        ));
-    }
-    Ok(RollDamping {
-        alpha_per_s: alpha,
-        gamma_s: gamma,
-    })
-}
 
 /// The JSON contract of `level1`.
 #[derive(Debug, Clone, Serialize)]
@@ -273,63 +214,9 @@ pub fn screen(
         .collect();
 
     // Roll period, speed and damping.
-    let (period_s, period_source) = match cond.roll_period_s {
-        Some(t) => (t, "condition roll_period_s"),
-        None => {
-            let c = 0.373 + 0.023 * p.breadth_m / hydro.draft_m - 0.043 * hydro.lwl_m / 100.0;
-            (
-                2.0 * c * p.breadth_m / gm.sqrt(),
-                "IS Code 2008 Part A 2.3.4 formula",
-            )
-        }
-    };
     let speed_kn = cond.service_speed_or(p.service_speed_kn);
-    let (damping, ikeda, zeta) = match cond.roll_damping_ratio {
-        Some(z) => (DampingSource::ConditionRatio { zeta: z }, None, Some(z)),
-        None => {
-            let base = IkedaInput {
-                lpp_m: l,
-                beam_m: p.breadth_m,
-                draft_m: hydro.draft_m,
-                cb: hydro.cb,
-                cm: hydro.cm,
-                kg_m: rc.kg_solid_m,
-                gm_m: gm,
-                phi_a_deg: 10.0,
-                omega_rad_s: 2.0 * PI / period_s,
-                bk_breadth_m: p.bilge_keel_breadth_m.unwrap_or(0.0),
-                bk_length_m: p.bilge_keel_length_m.unwrap_or(0.0),
-                speed_m_s: 0.0,
-                rho_kg_m3: 1000.0 * rc.loading.water_density_t_m3,
-                nu_m2_s: SEA_WATER_NU_M2_S,
-            };
-            match ikeda_validity(&base, p.bilge_keel_area_m2, speed_kn) {
-                Ok(()) => (
-                    DampingSource::SimplifiedIkeda {
-                        amplitudes_deg: [10.0, 25.0],
-                    },
-                    Some(base),
-                    None,
-                ),
-                Err(reason) => (
-                    DampingSource::Unavailable {
-                        reason: format!(
-                            "no roll_damping_ratio in the condition and simplified Ikeda is not applicable: {reason}"
-                        ),
-                    },
-                    None,
-                    None,
-                ),
-            }
-        }
-    };
-    let roll = RollData {
-        period_s,
-        period_source,
-        damping,
-        ikeda,
-        zeta,
-    };
+    let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
+    let period_s = roll.period_s;
     if let DampingSource::Unavailable { reason } = &roll.damping {
         warnings.push(format!(
             "roll damping: {reason}; C2 and the time domain cannot be evaluated"
@@ -529,28 +416,6 @@ fn c2_speed_cases(rules: &ParamRollRules) -> Vec<(Heading, f64)> {
 
 /// Whether simplified Ikeda may be used: inputs inside its validity box at zero and service
 /// speed, and bilge-keel dimensions given when there are bilge keels.
-fn ikeda_validity(base: &IkedaInput, ak_m2: f64, speed_kn: Option<f64>) -> Result<(), String> {
-    if ak_m2 > 0.0 && (base.bk_breadth_m <= 0.0 || base.bk_length_m <= 0.0) {
-        return Err("the ship has bilge keels (bilge_keel_area_m2 > 0) but no bilge_keel_length_m / bilge_keel_breadth_m".into());
-    }
-    for v in [0.0, speed_kn.unwrap_or(0.0) * KNOT_M_S] {
-        for a in [10.0, 25.0] {
-            let r = simplified_ikeda(&IkedaInput {
-                phi_a_deg: a,
-                speed_m_s: v,
-                ..*base
-            })
-            .map_err(|e| e.to_string())?;
-            if let Some(x) = r.violations.first() {
-                return Err(format!(
-                    "{} = {:.4} outside its validity range [{}, {}]",
-                    x.parameter, x.value, x.lo, x.hi
-                ));
-            }
-        }
-    }
-    Ok(())
-}
 
 #[derive(Serialize)]
 struct C2CaseJson {
