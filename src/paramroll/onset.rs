@@ -190,7 +190,7 @@ pub struct OnsetRun {
 }
 
 /// Relative crest speed in the ship frame (signed, +x forward) for a heading.
-fn crest_velocity(wave_length_m: f64, speed_m_s: f64, heading: Heading) -> f64 {
+pub(crate) fn crest_velocity(wave_length_m: f64, speed_m_s: f64, heading: Heading) -> f64 {
     let c = (G_M_S2 * wave_length_m / (2.0 * PI)).sqrt();
     match heading {
         Heading::Head => -(c + speed_m_s),
@@ -206,6 +206,18 @@ pub fn simulate_onset(
     speed_m_s: f64,
     heading: Heading,
     s: &OnsetSettings,
+) -> Result<OnsetRun, OnsetError> {
+    simulate_onset_observed(table, ship, speed_m_s, heading, s, &mut |_, _| {})
+}
+
+/// [`simulate_onset`], calling `observe(t_s, roll_rad)` at the start and after every step.
+pub fn simulate_onset_observed(
+    table: &GzWaveTable,
+    ship: &RollParameters,
+    speed_m_s: f64,
+    heading: Heading,
+    s: &OnsetSettings,
+    observe: &mut dyn FnMut(f64, f64),
 ) -> Result<OnsetRun, OnsetError> {
     for (name, v) in [
         ("gm_m", ship.gm_m),
@@ -254,10 +266,12 @@ pub fn simulate_onset(
         )
     };
     let mut y = Vector2::new(s.initial_roll_deg.to_radians(), 0.0);
+    observe(0.0, y[0]);
     let mut steady: f64 = 0.0;
     for i in 0..n {
         let t = i as f64 * dt;
         y = rk4_step(&mut f, t, &y, dt);
+        observe(t + dt, y[0]);
         let a = y[0].abs().to_degrees();
         if out_of_table.get() || !a.is_finite() || a > table.max_heel_deg() {
             run.left_table_at_s = Some(t + dt);

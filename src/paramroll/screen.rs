@@ -26,7 +26,8 @@ use super::level2::{
 };
 use super::mathieu::{ince_strutt_chart, MathieuError};
 use super::onset::{
-    simulate_onset, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters,
+    simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
+    RollParameters,
 };
 use super::roll_data::RollData;
 pub use super::roll_data::DampingSource;
@@ -34,14 +35,11 @@ use super::rules::ParamRollRules;
 use crate::assessment::dynamic::{
     CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
 };
-use crate::dynamics::integrate::rk4_step;
 use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };
 use crate::hydrostatics::gz::upright_equilibrium;
 use crate::ship::{Ship, ShipError};
-use crate::G_M_S2;
-use nalgebra::Vector2;
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
@@ -316,7 +314,13 @@ pub fn screen(
                 .ok()
                 .flatten()
                 .expect("checked");
-            history = roll_history(t, gm, period_s, &d, w, &td.onset);
+            let ship_roll = RollParameters {
+                gm_m: gm,
+                roll_period_s: period_s,
+                alpha_per_s: d.alpha_per_s,
+                gamma_s: d.gamma_s,
+            };
+            history = roll_history(t, &ship_roll, w, &td.onset)?;
             time_domain = json!({
                 "evaluated": true,
                 "speed_kn": w.speed_m_s / KNOT_M_S,
@@ -518,47 +522,26 @@ fn level2_json(
 
 /// The roll history of one run (same equation and table as [`simulate_onset`]), sampled
 /// every step, for the report's chart.
+/// The roll history of run `run` (every step up to 2000 samples).
 fn roll_history(
     t: &GzWaveTable,
-    gm: f64,
-    period_s: f64,
-    d: &RollDamping,
+    ship: &RollParameters,
     run: &OnsetRun,
     s: &OnsetSettings,
-) -> TimeHistory {
-    let c = (G_M_S2 * t.wave_length_m / (2.0 * PI)).sqrt();
-    let u = match run.heading {
-        Heading::Head => -(c + run.speed_m_s),
-        Heading::Following => c - run.speed_m_s,
-        Heading::ZeroSpeed => -c,
-    };
+) -> Result<TimeHistory, OnsetError> {
     let te = 2.0 * PI / run.omega_e;
-    let dt = te.min(period_s) / s.steps_per_period.max(8) as f64;
-    let n = (s.encounter_periods as f64 * te / dt).ceil() as usize;
-    let k = (2.0 * PI / period_s).powi(2) / gm;
-    let lam = t.wave_length_m;
+    let dt = te.min(ship.roll_period_s) / s.steps_per_period.max(8) as f64;
+    let stride = ((s.encounter_periods as f64 * te / dt / 2000.0).ceil() as usize).max(1);
     let mut out = TimeHistory::default();
-    let mut y = Vector2::new(s.initial_roll_deg.to_radians(), 0.0);
-    let stride = (n / 2000).max(1);
-    for i in 0..n {
-        let time = i as f64 * dt;
-        if i % stride == 0 {
+    let mut i = 0usize;
+    simulate_onset_observed(t, ship, run.speed_m_s, run.heading, s, &mut |time, phi| {
+        if i % stride == 0 && phi.is_finite() {
             out.time_s.push(time);
-            out.heel_deg.push(y[0].to_degrees());
+            out.heel_deg.push(phi.to_degrees());
         }
-        let mut f = |tt: f64, y: &Vector2<f64>| {
-            let gz = t.gz(y[0], u * tt / lam).unwrap_or(f64::NAN);
-            Vector2::new(
-                y[1],
-                -2.0 * d.alpha_per_s * y[1] - d.gamma_s * y[1].powi(3) - k * gz,
-            )
-        };
-        y = rk4_step(&mut f, time, &y, dt);
-        if !y[0].is_finite() || y[0].abs().to_degrees() > t.max_heel_deg() {
-            break;
-        }
-    }
-    out
+        i += 1;
+    })?;
+    Ok(out)
 }
 
 #[cfg(test)]

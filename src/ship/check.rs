@@ -181,6 +181,7 @@ fn check_particulars(
             NonNegative,
         )?,
         roll_gyradius_m: cx.opt(&k("roll_gyradius_m"), None, &p.roll_gyradius_m, Positive)?,
+        pitch_gyradius_m: cx.opt(&k("pitch_gyradius_m"), None, &p.pitch_gyradius_m, Positive)?,
     };
     let bk_dims = p
         .bilge_keel_length_m

@@ -10,7 +10,8 @@
 //!   `units = "m" | "mm"` (required).
 //! * `[particulars]` — `lpp`, `breadth`, `depth`, `bilge_keel_area_m2` (Ak, both sides, IS Code
 //!   2.3.4), `sharp_bilge` (required); optional `bar_keel_area_m2` (0 if absent),
-//!   `bilge_keel_length_m`, `bilge_keel_breadth_m`, `service_speed_kn`, `roll_gyradius_m`.
+//!   `bilge_keel_length_m`, `bilge_keel_breadth_m`, `service_speed_kn`, `roll_gyradius_m`,
+//!   `pitch_gyradius_m`.
 //! * `[[condition]]` (at least one, unique names) — `name`; `displacement` (t) **or** `draft`
 //!   (m at Lpp/2) with optional `trim` (m, T_fwd − T_aft, 0 if absent); `kg`, `lcg` (required);
 //!   `tcg` (0 if absent, + to port), `water_density` (1.025 t/m³ if absent, 0.9 … 1.1),

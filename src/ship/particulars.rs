@@ -25,6 +25,8 @@ pub struct Particulars {
     pub service_speed_kn: Option<f64>,
     /// Roll radius of gyration about the centre of gravity, m.
     pub roll_gyradius_m: Option<f64>,
+    /// Pitch radius of gyration about the centre of gravity, m (3-DOF direct simulation).
+    pub pitch_gyradius_m: Option<f64>,
 }
 
 impl Particulars {

@@ -41,6 +41,7 @@ pub(super) struct RawParticulars {
     pub bilge_keel_breadth_m: Option<S<f64>>,
     pub service_speed_kn: Option<S<f64>>,
     pub roll_gyradius_m: Option<S<f64>>,
+    pub pitch_gyradius_m: Option<S<f64>>,
 }
 
 #[derive(Debug, Deserialize)]
