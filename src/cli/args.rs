@@ -157,6 +157,34 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
+    /// The direct 3-DOF (heave, roll, pitch) simulation in a regular head or following wave,
+    /// loads integrated over the instantaneous wetted hull, beside the 1-DOF roll model
+    /// (informative: exit 0 unless the input is bad).
+    Roll3dof {
+        ship: PathBuf,
+        #[arg(long)]
+        condition: String,
+        /// Ship speed, knots.
+        #[arg(long)]
+        speed: f64,
+        #[arg(long, value_enum)]
+        heading: HeadingArg,
+        /// Wave height H (crest to trough), m.
+        #[arg(long)]
+        wave_height: f64,
+        /// Wave length λ, m (default: Lpp).
+        #[arg(long)]
+        wave_length: Option<f64>,
+        /// Encounter periods to simulate.
+        #[arg(long, default_value_t = 100)]
+        periods: usize,
+        /// Froude–Krylov pressure with the Smith effect (linear wave pressure, stretched)
+        /// instead of hydrostatic pressure below the wave profile.
+        #[arg(long)]
+        smith: bool,
+        #[arg(long)]
+        json: bool,
+    },
     /// Check the hull mesh: closed, manifold, oriented, sized; report its defects.
     CheckHull {
         ship: PathBuf,
@@ -212,4 +240,11 @@ pub enum DampingArgs {
         #[arg(long)]
         json: bool,
     },
+}
+
+/// Wave heading relative to the ship.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum HeadingArg {
+    Head,
+    Following,
 }

@@ -33,6 +33,8 @@ pub enum ConfigError {
     BadCrestCount(usize),
     #[error("give exactly one of --crest X or --crests N")]
     CrestMode,
+    #[error("--periods {0}: expected 10 to 100000 encounter periods")]
+    BadPeriods(usize),
 }
 
 /// Where the crest of `gz-wave` sits.
@@ -93,6 +95,18 @@ pub enum Command {
         wave_height_m: f64,
         crest: CrestChoice,
         heels_deg: Vec<f64>,
+        json: bool,
+    },
+    Roll3dof {
+        ship: PathBuf,
+        condition: String,
+        speed_kn: f64,
+        heading: crate::paramroll::level2::Heading,
+        wave_height_m: f64,
+        /// `None`: Lpp.
+        wave_length_m: Option<f64>,
+        periods: usize,
+        smith: bool,
         json: bool,
     },
     Paramroll {
@@ -261,6 +275,46 @@ impl Command {
                     wave_height_m,
                     crest,
                     heels_deg,
+                    json,
+                }
+            }
+            CommandArgs::Roll3dof {
+                ship,
+                condition,
+                speed,
+                heading,
+                wave_height,
+                wave_length,
+                periods,
+                smith,
+                json,
+            } => {
+                let speed_kn = finite("speed", speed, false)?;
+                if speed_kn < 0.0 {
+                    return Err(ConfigError::BadNumber {
+                        flag: "speed",
+                        value: speed_kn,
+                        extra: " ≥ 0",
+                    });
+                }
+                if !(10..=100_000).contains(&periods) {
+                    return Err(ConfigError::BadPeriods(periods));
+                }
+                use crate::paramroll::level2::Heading;
+                Command::Roll3dof {
+                    ship,
+                    condition,
+                    speed_kn,
+                    heading: match heading {
+                        super::args::HeadingArg::Head => Heading::Head,
+                        super::args::HeadingArg::Following => Heading::Following,
+                    },
+                    wave_height_m: finite("wave-height", wave_height, true)?,
+                    wave_length_m: wave_length
+                        .map(|l| finite("wave-length", l, true))
+                        .transpose()?,
+                    periods,
+                    smith,
                     json,
                 }
             }

@@ -6,6 +6,7 @@
 //! [`level1::WaveStability`]), which the hydrostatics engine implements.
 
 pub mod averaging;
+pub mod direct;
 pub mod grim;
 pub mod gzfit;
 pub mod hull;

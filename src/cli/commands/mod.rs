@@ -11,6 +11,7 @@ mod kg_limit;
 mod kn;
 mod paramroll;
 mod report;
+mod roll3dof;
 mod weather_sim;
 
 use super::config::Command;
@@ -57,6 +58,29 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             wave_height_m,
             &crest,
             &heels_deg,
+            json,
+        ),
+        Command::Roll3dof {
+            ship,
+            condition,
+            speed_kn,
+            heading,
+            wave_height_m,
+            wave_length_m,
+            periods,
+            smith,
+            json,
+        } => roll3dof::run(
+            &ship,
+            &condition,
+            roll3dof::Request {
+                speed_kn,
+                heading,
+                wave_height_m,
+                wave_length_m,
+                periods,
+                smith,
+            },
             json,
         ),
         Command::Paramroll {

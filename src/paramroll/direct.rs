@@ -1,0 +1,364 @@
+//! The direct route for a ship that fails Level 2 (issue 5, physics.md §5): heave, roll and
+//! pitch coupled ([`crate::dynamics::heave_roll_pitch`]) in a regular head or following wave,
+//! with the loads integrated over the instantaneous wetted mesh, beside the 1-DOF roll model
+//! with the quasi-static GZ(φ, crest) table in the same wave ([`super::onset`]).
+//!
+//! Both start from the same state: the ship balanced quasi-statically in the wave with the crest
+//! amidships, heeled by `initial_roll_deg`, at rest. Onset and steady amplitude are defined as
+//! in [`super::onset`]. Inputs and the choices made where the ship file is silent:
+//! * roll inertia I + A₄₄ = Δ·g·GM·(T_φ/2π)² and damping (α, γ) from [`super::roll_data`]
+//!   (the 1-DOF model's values, so the two models differ only in their restoring);
+//! * pitch gyradius: `pitch_gyradius_m`, else 0.25·Lpp (warned); yaw inertia = pitch inertia;
+//! * heave–pitch radiation: strip theory with Lewis sections, added mass at ω → ∞ and wave
+//!   damping at the encounter frequency ([`crate::dynamics::radiation`]);
+//! * G at the free-surface-corrected KG (as the statics use).
+
+use super::hull::{HullInWaves, HullWaveError};
+use super::level2::Heading;
+use super::onset::{
+    crest_velocity, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
+    RollParameters,
+};
+use super::roll_data::{DampingSource, RollData};
+use crate::assessment::dynamic::TimeHistory;
+use crate::dynamics::heave_roll_pitch::{
+    HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, ThreeDofError,
+    TravellingWave,
+};
+use crate::dynamics::radiation::{strip_theory, RadiationError};
+use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
+use crate::hydrostatics::froude_krylov::FkPressure;
+use crate::hydrostatics::wave::LongitudinalWave;
+use crate::ship::{Ship, ShipError};
+use crate::G_M_S2;
+use serde::Serialize;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Knots to m/s.
+use super::screen::KNOT_M_S;
+
+#[derive(Debug, Error)]
+pub enum DirectError {
+    #[error(transparent)]
+    Ship(#[from] ShipError),
+    #[error(transparent)]
+    Condition(#[from] ConditionError),
+    #[error(transparent)]
+    Hull(#[from] HullWaveError),
+    #[error("1-DOF comparison: {0}")]
+    Onset(#[from] OnsetError),
+    #[error("radiation coefficients: {0}")]
+    Radiation(#[from] RadiationError),
+    #[error(transparent)]
+    Dynamics(#[from] ThreeDofError),
+    #[error("condition {condition:?}: {reason}")]
+    NotEvaluable { condition: String, reason: String },
+    #[error("direct run input {name} = {value} is not valid: {reason}")]
+    BadInput {
+        name: &'static str,
+        value: f64,
+        reason: &'static str,
+    },
+}
+
+/// The wave, speed and run length of one direct run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct DirectCase {
+    pub speed_kn: f64,
+    pub heading: Heading,
+    pub wave_length_m: f64,
+    pub wave_height_m: f64,
+    pub pressure: FkPressure,
+    pub onset: OnsetSettings,
+    /// Strips of the radiation strip theory.
+    pub strips: usize,
+}
+
+/// Summary of one model's run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// Largest |φ| over the last `steady_window_periods` periods; `None` if the run stopped.
+    pub steady_amplitude_deg: Option<f64>,
+    pub max_roll_deg: f64,
+    pub onset_periods: Option<f64>,
+    /// Why and when the run stopped early (left the GZ table, or |φ| past 70°).
+    pub stopped: Option<String>,
+}
+
+/// Heave and pitch of the 3-DOF run, and its cost.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ThreeDofSummary {
+    #[serde(flatten)]
+    pub roll: RunSummary,
+    /// Half the range of heave of G over the steady window, m.
+    pub heave_amplitude_m: f64,
+    pub pitch_amplitude_deg: f64,
+    pub steps: usize,
+    pub time_step_s: f64,
+    pub simulated_s: f64,
+    pub triangles: usize,
+}
+
+/// The comparison of the direct 3-DOF run with the 1-DOF model.
+#[derive(Debug, Clone, Serialize)]
+pub struct DirectComparison {
+    pub condition: String,
+    pub case: DirectCase,
+    pub omega_e_rad_s: f64,
+    pub roll_period_s: f64,
+    pub gm_m: f64,
+    pub mass: MassProperties,
+    pub radiation: Radiation,
+    pub roll_damping: RollDampingCoefficients,
+    pub damping_source: DampingSource,
+    pub three_dof: ThreeDofSummary,
+    pub one_dof: RunSummary,
+    /// Roll histories (sampled alike) and the 3-DOF heave (m) and pitch (deg).
+    pub history_3dof: TimeHistory,
+    pub history_1dof: TimeHistory,
+    pub heave_m: Vec<f64>,
+    pub pitch_deg: Vec<f64>,
+    pub warnings: Vec<String>,
+}
+
+/// Largest heel of the 1-DOF GZ table and the 3-DOF run's stop angle, degrees.
+const MAX_HEEL_DEG: f64 = 70.0;
+
+fn check_case(c: &DirectCase) -> Result<(), DirectError> {
+    let bad = |name, value, reason| Err(DirectError::BadInput {
+        name,
+        value,
+        reason,
+    });
+    if !(c.speed_kn.is_finite() && c.speed_kn >= 0.0) {
+        return bad("speed_kn", c.speed_kn, "must be ≥ 0");
+    }
+    if !(c.wave_length_m.is_finite() && c.wave_length_m > 0.0) {
+        return bad("wave_length_m", c.wave_length_m, "must be positive");
+    }
+    if !(c.wave_height_m.is_finite() && c.wave_height_m > 0.0) {
+        return bad("wave_height_m", c.wave_height_m, "must be positive");
+    }
+    if c.onset.encounter_periods < 2 || c.onset.steps_per_period < 8 {
+        return bad(
+            "encounter_periods / steps_per_period",
+            c.onset.encounter_periods as f64,
+            "need ≥ 2 periods and ≥ 8 steps per period",
+        );
+    }
+    Ok(())
+}
+
+/// Runs `case` on condition `condition` of `ship` with both models.
+pub fn direct_comparison(
+    ship: &Ship,
+    condition: &str,
+    case: &DirectCase,
+) -> Result<DirectComparison, DirectError> {
+    check_case(case)?;
+    let hull = hull_model(ship);
+    let cond = ship.condition(condition)?;
+    let rc = resolve(ship, &hull, cond)?;
+    let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
+    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    let gm = hw.calm_gm().gm_m;
+    let not_evaluable = |reason: String| DirectError::NotEvaluable {
+        condition: rc.name.clone(),
+        reason,
+    };
+    if !(gm > 0.0) {
+        return Err(not_evaluable(format!("upright GM {gm:.4} m is not positive")));
+    }
+    let p = &ship.particulars;
+    let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
+    let speed_m_s = case.speed_kn * KNOT_M_S;
+    let damping = roll
+        .coefficients(speed_m_s)
+        .map_err(&not_evaluable)?
+        .ok_or_else(|| match &roll.damping {
+            DampingSource::Unavailable { reason } => not_evaluable(reason.clone()),
+            _ => not_evaluable("no roll damping".into()),
+        })?;
+    warnings.push(format!(
+        "roll period T_φ = {:.2} s from the {}",
+        roll.period_s, roll.period_source
+    ));
+    let u = crest_velocity(case.wave_length_m, speed_m_s, case.heading);
+    let omega_e = 2.0 * PI * u.abs() / case.wave_length_m;
+    if omega_e < 1e-9 {
+        return Err(not_evaluable(
+            "the wave travels with the ship (encounter frequency 0)".into(),
+        ));
+    }
+
+    // Mass properties.
+    let rho = 1000.0 * rc.loading.water_density_t_m3;
+    let mass_kg = 1000.0 * rc.loading.displacement_t;
+    let omega_phi = 2.0 * PI / roll.period_s;
+    let k_yy = match p.pitch_gyradius_m {
+        Some(k) => k,
+        None => {
+            warnings.push(format!(
+                "pitch radius of gyration ASSUMED 0.25·Lpp = {:.2} m (no pitch_gyradius_m in [particulars]); yaw inertia taken equal to pitch inertia",
+                0.25 * p.lpp_m
+            ));
+            0.25 * p.lpp_m
+        }
+    };
+    let g = rc.loading.gravity;
+    let mass = MassProperties {
+        mass_kg,
+        gravity_m: [g.x, g.y, g.z],
+        roll_inertia_kg_m2: mass_kg * G_M_S2 * gm / (omega_phi * omega_phi),
+        pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
+        yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
+    };
+
+    // Start: balanced in the wave, crest amidships.
+    let crest0 = 0.5 * p.lpp_m;
+    let wave0 = LongitudinalWave::new(case.wave_length_m, case.wave_height_m, crest0)
+        .map_err(HullWaveError::from)?;
+    let start = hw.balance(&wave0)?;
+    let rad = strip_theory(&hull, &start.position, g.x, omega_e, rho, case.strips)?;
+    warnings.extend(rad.warnings.iter().map(|w| format!("radiation: {w}")));
+    let radiation = Radiation {
+        added_mass: rad.added_mass,
+        damping: rad.damping,
+    };
+    let roll_damping = RollDampingCoefficients {
+        alpha_per_s: damping.alpha_per_s,
+        gamma_s: damping.gamma_s,
+    };
+    let model = HeaveRollPitch {
+        hull: &hull.prepared,
+        mass,
+        radiation,
+        roll_damping,
+        rho_kg_m3: rho,
+        wave: Some(TravellingWave {
+            length_m: case.wave_length_m,
+            height_m: case.wave_height_m,
+            crest_at_start_from_ap_m: crest0,
+            crest_velocity_m_s: u,
+            pressure: case.pressure,
+        }),
+    };
+    let s = &case.onset;
+    let te = 2.0 * PI / omega_e;
+    let dt = te.min(roll.period_s) / s.steps_per_period as f64;
+    let steps = (s.encounter_periods as f64 * te / dt).ceil() as usize;
+    let t_window = s.encounter_periods.saturating_sub(s.steady_window_periods) as f64 * te;
+    let stride = (steps / 2000).max(1);
+
+    let mut y0 = model.state_at(&start.position);
+    y0[1] = s.initial_roll_deg.to_radians();
+    let mut hist3 = TimeHistory::default();
+    let (mut heave, mut pitch) = (Vec::new(), Vec::new());
+    let mut roll3 = RunSummary {
+        steady_amplitude_deg: None,
+        max_roll_deg: s.initial_roll_deg.abs(),
+        onset_periods: None,
+        stopped: None,
+    };
+    let (mut steady, mut zr, mut tr) = (0.0f64, [f64::MAX, f64::MIN], [f64::MAX, f64::MIN]);
+    let mut i = 0usize;
+    let mut taken = 0usize;
+    model.run(y0, dt, steps, |t, y| {
+        let a = y[1].abs().to_degrees();
+        if i % stride == 0 {
+            hist3.time_s.push(t);
+            hist3.heel_deg.push(y[1].to_degrees());
+            heave.push(y[0] - y0[0]);
+            pitch.push(y[2].to_degrees());
+        }
+        i += 1;
+        taken = i - 1;
+        if a > MAX_HEEL_DEG {
+            roll3.stopped = Some(format!("|φ| passed {MAX_HEEL_DEG}° at t = {t:.1} s"));
+            return false;
+        }
+        roll3.max_roll_deg = roll3.max_roll_deg.max(a);
+        if roll3.onset_periods.is_none() && a > s.onset_threshold_deg {
+            roll3.onset_periods = Some(t / te);
+        }
+        if t >= t_window && t > 0.0 {
+            steady = steady.max(a);
+            zr = [zr[0].min(y[0]), zr[1].max(y[0])];
+            tr = [tr[0].min(y[2]), tr[1].max(y[2])];
+        }
+        true
+    })?;
+    if roll3.stopped.is_none() {
+        roll3.steady_amplitude_deg = Some(steady);
+    }
+    let amp = |r: [f64; 2]| if r[1] >= r[0] { 0.5 * (r[1] - r[0]) } else { f64::NAN };
+    let three_dof = ThreeDofSummary {
+        roll: roll3,
+        heave_amplitude_m: amp(zr),
+        pitch_amplitude_deg: amp(tr).to_degrees(),
+        steps: taken,
+        time_step_s: dt,
+        simulated_s: taken as f64 * dt,
+        triangles: hull.prepared.triangle_count(),
+    };
+
+    // The 1-DOF model in the same wave.
+    let heels: Vec<f64> = (0..=28).map(|i| 2.5 * i as f64).collect();
+    let table = GzWaveTable::from_wave_stability(
+        &hw,
+        p.lpp_m,
+        case.wave_length_m,
+        case.wave_height_m,
+        10,
+        heels,
+    )?;
+    let ship_roll = RollParameters {
+        gm_m: gm,
+        roll_period_s: roll.period_s,
+        alpha_per_s: damping.alpha_per_s,
+        gamma_s: damping.gamma_s,
+    };
+    let mut hist1 = TimeHistory::default();
+    let mut j = 0usize;
+    let r1: OnsetRun = simulate_onset_observed(
+        &table,
+        &ship_roll,
+        speed_m_s,
+        case.heading,
+        s,
+        &mut |t, phi| {
+            if j % stride == 0 && phi.is_finite() {
+                hist1.time_s.push(t);
+                hist1.heel_deg.push(phi.to_degrees());
+            }
+            j += 1;
+        },
+    )?;
+    let one_dof = RunSummary {
+        steady_amplitude_deg: r1.steady_amplitude_deg,
+        max_roll_deg: r1.max_roll_deg,
+        onset_periods: r1.onset_encounter_periods,
+        stopped: r1
+            .left_table_at_s
+            .map(|t| format!("left the GZ table (|φ| > {MAX_HEEL_DEG}°) at t = {t:.1} s")),
+    };
+    Ok(DirectComparison {
+        condition: rc.name.clone(),
+        case: *case,
+        omega_e_rad_s: omega_e,
+        roll_period_s: roll.period_s,
+        gm_m: gm,
+        mass,
+        radiation,
+        roll_damping,
+        damping_source: roll.damping.clone(),
+        three_dof,
+        one_dof,
+        history_3dof: hist3,
+        history_1dof: hist1,
+        heave_m: heave,
+        pitch_deg: pitch,
+        warnings,
+    })
+}
