@@ -16,6 +16,7 @@ pub mod damping;
 pub mod decay;
 pub mod ikeda;
 pub mod integrate;
+pub mod radiation;
 pub mod restoring;
 pub mod roll;
 pub mod scenarios;
