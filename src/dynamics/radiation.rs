@@ -99,9 +99,24 @@ pub fn strip_theory(
             })
         }
     };
-    check("omega_rad_s", omega_rad_s, omega_rad_s > 0.0 && omega_rad_s.is_finite(), "positive and finite")?;
-    check("rho_kg_m3", rho_kg_m3, rho_kg_m3 > 0.0 && rho_kg_m3.is_finite(), "positive and finite")?;
-    check("lcg_from_ap_m", lcg_from_ap_m, lcg_from_ap_m.is_finite(), "finite")?;
+    check(
+        "omega_rad_s",
+        omega_rad_s,
+        omega_rad_s > 0.0 && omega_rad_s.is_finite(),
+        "positive and finite",
+    )?;
+    check(
+        "rho_kg_m3",
+        rho_kg_m3,
+        rho_kg_m3 > 0.0 && rho_kg_m3.is_finite(),
+        "positive and finite",
+    )?;
+    check(
+        "lcg_from_ap_m",
+        lcg_from_ap_m,
+        lcg_from_ap_m.is_finite(),
+        "finite",
+    )?;
     for (name, v) in [
         ("heel_rad", pos.heel_rad),
         ("trim_rad", pos.trim_rad),
@@ -125,7 +140,11 @@ pub fn strip_theory(
     for i in 0..strips {
         let x = x_min + (i as f64 + 0.5) * width;
         let section = hull.section_cut(x, pos);
-        let (bw, t, area) = (section.waterline_breadth_m, section.draft_m, section.area_m2);
+        let (bw, t, area) = (
+            section.waterline_breadth_m,
+            section.draft_m,
+            section.area_m2,
+        );
         let xi = x - lcg_from_ap_m;
         let lewis = if bw <= tol || t <= tol || area <= tol * tol {
             if area > 1e6 * tol * tol && bw <= tol {
@@ -253,6 +272,55 @@ mod tests {
         m.finish()
     }
 
+    /// Double-ended hull with plane faces: rectangular sections of depth D and breadth
+    /// 2b·(1 − |2x/L − 1|), exactly fore–aft symmetric whatever the triangulation.
+    fn diamond(l: f64, b: f64, d: f64) -> Mesh {
+        let mut m = MeshBuilder::default();
+        let mut v = |x: f64, y: f64, z: f64| m.vertex(Point3::new(x, y, z));
+        let (s0, s1) = (v(0.0, 0.0, 0.0), v(0.0, 0.0, d));
+        let (f0, f1) = (v(l, 0.0, 0.0), v(l, 0.0, d));
+        let (p0, p1) = (v(l / 2.0, b, 0.0), v(l / 2.0, b, d));
+        let (q0, q1) = (v(l / 2.0, -b, 0.0), v(l / 2.0, -b, d));
+        let h = l / 2.0;
+        let faces = [
+            ([s0, p0, q0], -Vector3::z()),
+            ([f0, q0, p0], -Vector3::z()),
+            ([s1, p1, q1], Vector3::z()),
+            ([f1, q1, p1], Vector3::z()),
+            ([s0, p0, p1], Vector3::new(-b, h, 0.0)),
+            ([s0, p1, s1], Vector3::new(-b, h, 0.0)),
+            ([p0, f0, f1], Vector3::new(b, h, 0.0)),
+            ([p0, f1, p1], Vector3::new(b, h, 0.0)),
+            ([s0, q0, q1], Vector3::new(-b, -h, 0.0)),
+            ([s0, q1, s1], Vector3::new(-b, -h, 0.0)),
+            ([q0, f0, f1], Vector3::new(b, -h, 0.0)),
+            ([q0, f1, q1], Vector3::new(b, -h, 0.0)),
+        ];
+        for ([a, b, c], n) in faces {
+            m.triangle_outward(a, b, c, n);
+        }
+        m.finish()
+    }
+
+    /// A fore–aft symmetric hull about its midship has no heave–pitch coupling; its sections
+    /// are the rectangles B(x) × T.
+    #[test]
+    fn symmetric_hull_has_no_coupling_about_midship() {
+        let (l, b, d, t) = (90.0, 9.0, 10.0, 4.0);
+        let hull = HullModel::new(&diamond(l, b, d), l, 2.0 * b, d);
+        let rad =
+            strip_theory(&hull, &FloatingPosition::upright(t), l / 2.0, 0.6, RHO, 30).unwrap();
+        assert!(rad.warnings.is_empty(), "{:?}", rad.warnings);
+        for m in [rad.added_mass, rad.damping] {
+            assert!(m[0][1].abs() < 1e-12 * m[0][0] * l, "{m:?}");
+        }
+        for s in &rad.strips {
+            let breadth = 2.0 * b * (1.0 - (2.0 * s.section.x_m / l - 1.0).abs());
+            assert!((s.section.waterline_breadth_m - breadth).abs() < 1e-9);
+            assert!((s.section.area_m2 - breadth * t).abs() < 1e-9);
+        }
+    }
+
     fn cylinder_hull(l: f64, r: f64, n_around: usize) -> HullModel {
         HullModel::new(&horizontal_cylinder(l, r, n_around, 4), l, 2.0 * r, 2.0 * r)
     }
@@ -267,9 +335,15 @@ mod tests {
         let mut errors = Vec::new();
         for (n_around, strips) in [(24, 20), (48, 40), (96, 80)] {
             let hull = cylinder_hull(l, r, n_around);
-            let rad =
-                strip_theory(&hull, &FloatingPosition::upright(r), l / 2.0, 0.5, RHO, strips)
-                    .unwrap();
+            let rad = strip_theory(
+                &hull,
+                &FloatingPosition::upright(r),
+                l / 2.0,
+                0.5,
+                RHO,
+                strips,
+            )
+            .unwrap();
             assert!(rad.warnings.is_empty(), "{:?}", rad.warnings);
             let e33 = (rad.added_mass[0][0] - a33).abs() / a33;
             let e55 = (rad.added_mass[1][1] - a55).abs() / a55;
@@ -279,7 +353,10 @@ mod tests {
         }
         assert!(errors[1].0 < 0.01 && errors[1].1 < 0.01, "{errors:?}");
         for w in errors.windows(2) {
-            assert!(w[0].0 / w[1].0 > 3.0 && w[0].1 / w[1].1 > 3.0, "O(h²): {errors:?}");
+            assert!(
+                w[0].0 / w[1].0 > 3.0 && w[0].1 / w[1].1 > 3.0,
+                "O(h²): {errors:?}"
+            );
         }
     }
 
@@ -298,7 +375,9 @@ mod tests {
         let b33 = RHO * w * b * b * l * (-2.0 * k * t).exp();
         let rad = strip_theory(&hull, &pos, l / 2.0, w, RHO, 40).unwrap();
         assert!((rad.damping[0][0] - b33).abs() < 1e-10 * b33);
-        assert!((rad.damping[1][1] - b33 * l * l / 12.0).abs() < 1.0 / 40f64.powi(2) * b33 * l * l / 12.0 + 1e-6);
+        // Midpoint rule on ξ²: Σξ_i²Δ = L³/12·(1 − 1/N²) exactly.
+        let b55 = b33 * l * l / 12.0;
+        assert!((rad.damping[1][1] - b55 * (1.0 - 1.0 / 1600.0)).abs() < 1e-10 * b55);
         assert!(rad.damping[0][1].abs() < 1e-9 * b33 * l);
         // Each strip's fit reproduces the box's σ = 1 and H0 = B/(2T).
         for s in &rad.strips {
@@ -316,12 +395,12 @@ mod tests {
         let hull = HullModel::new(&wigley(l, b, t, 1.5 * t, 40, 8), l, b, 1.5 * t);
         let pos = FloatingPosition::upright(t);
         let base = strip_theory(&hull, &pos, 50.0, 0.6, RHO, 60).unwrap();
-        // Fore–aft symmetric hull about its midship: no coupling.
-        assert!(base.added_mass[0][1].abs() < 1e-9 * base.added_mass[0][0] * l);
-        assert!(base.damping[0][1].abs() < 1e-9 * base.damping[0][0] * l);
         let d = 7.5;
         let moved = strip_theory(&hull, &pos, 50.0 + d, 0.6, RHO, 60).unwrap();
-        for (m0, m1) in [(base.added_mass, moved.added_mass), (base.damping, moved.damping)] {
+        for (m0, m1) in [
+            (base.added_mass, moved.added_mass),
+            (base.damping, moved.damping),
+        ] {
             assert!((m1[0][0] - m0[0][0]).abs() < 1e-12 * m0[0][0]);
             assert!((m1[0][1] - (m0[0][1] + d * m0[0][0])).abs() < 1e-10 * m0[0][0] * l);
             let a55 = m0[1][1] + 2.0 * d * m0[0][1] + d * d * m0[0][0];
@@ -359,7 +438,10 @@ mod tests {
         for w in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(
                 strip_theory(&hull, &pos, 10.0, w, RHO, 20),
-                Err(RadiationError::BadInput { name: "omega_rad_s", .. })
+                Err(RadiationError::BadInput {
+                    name: "omega_rad_s",
+                    ..
+                })
             ));
         }
         assert!(matches!(
@@ -368,11 +450,17 @@ mod tests {
         ));
         assert!(matches!(
             strip_theory(&hull, &pos, f64::NAN, 1.0, RHO, 20),
-            Err(RadiationError::BadInput { name: "lcg_from_ap_m", .. })
+            Err(RadiationError::BadInput {
+                name: "lcg_from_ap_m",
+                ..
+            })
         ));
         assert!(matches!(
             strip_theory(&hull, &pos, 10.0, 1.0, 0.0, 20),
-            Err(RadiationError::BadInput { name: "rho_kg_m3", .. })
+            Err(RadiationError::BadInput {
+                name: "rho_kg_m3",
+                ..
+            })
         ));
         assert!(matches!(
             strip_theory(&hull, &FloatingPosition::upright(-1.0), 10.0, 1.0, RHO, 20),

@@ -200,9 +200,15 @@ mod tests {
         assert!((c.waterline_breadth_m - b).abs() < 1e-12 && (c.draft_m - 4.0).abs() < 1e-12);
         // Outside the hull, and above the water: nothing.
         let c = hull.section_cut(l + 1.0, &pos);
-        assert_eq!((c.area_m2, c.waterline_breadth_m, c.draft_m), (0.0, 0.0, 0.0));
+        assert_eq!(
+            (c.area_m2, c.waterline_breadth_m, c.draft_m),
+            (0.0, 0.0, 0.0)
+        );
         let c = hull.section_cut(10.0, &FloatingPosition::upright(-1.0));
-        assert_eq!((c.area_m2, c.waterline_breadth_m, c.draft_m), (0.0, 0.0, 0.0));
+        assert_eq!(
+            (c.area_m2, c.waterline_breadth_m, c.draft_m),
+            (0.0, 0.0, 0.0)
+        );
     }
 
     /// Heeled box whose waterline cuts both sides: breadth B/cos φ along the waterline,
@@ -241,7 +247,10 @@ mod tests {
         assert!(errors[2] < 2e-3, "n = 64: relative error {}", errors[2]);
         for w in errors.windows(2) {
             let ratio = w[0] / w[1];
-            assert!((ratio - 4.0).abs() < 0.1, "second-order convergence, ratio {ratio}");
+            assert!(
+                (ratio - 4.0).abs() < 0.1,
+                "second-order convergence, ratio {ratio}"
+            );
         }
     }
 }

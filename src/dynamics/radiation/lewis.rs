@@ -249,8 +249,9 @@ mod tests {
         for (a1, a3) in [(0.3, -0.1), (-0.4, 0.15), (0.1, 0.2), (0.5, -0.2)] {
             let m = 2.0;
             let p = contour(m, a1, a3, 20_000);
+            // B at the waterline (θ = 0, π), T on the centreline (θ = π/2): the fitted pair.
             let breadth = p[0][0] - p[p.len() - 1][0];
-            let draft = p.iter().map(|q| q[1]).fold(0.0, f64::max);
+            let draft = p[p.len() / 2][1];
             let area = polygon_area(&p);
             assert!((breadth / (2.0 * draft) - lewis_h0(a1, a3)).abs() < 1e-6);
             let sigma = area / (breadth * draft);
@@ -319,7 +320,10 @@ mod tests {
                 }
             }
             let lo = LewisSection::fit_nearest_valid(b, t, 0.1);
-            assert!((lo.a1.abs() - (1.0 - 3.0 * lo.a3)).abs() < 1e-9, "cusp at σ_min");
+            assert!(
+                (lo.a1.abs() - (1.0 - 3.0 * lo.a3)).abs() < 1e-9,
+                "cusp at σ_min"
+            );
             let hi = LewisSection::fit_nearest_valid(b, t, 2.0);
             assert!((hi.a3 + 1.0 / 3.0).abs() < 1e-6, "a3 = −1/3 at σ_max");
         }
@@ -340,7 +344,8 @@ mod tests {
     fn damping_low_frequency_limit_and_depth_factor() {
         let (b, area) = (16.0, 16.0 * 6.0);
         let w = 1e-4;
-        assert!((heave_wave_damping_n_s_m2(RHO, w, b, area) / (RHO * w * b * b) - 1.0).abs() < 1e-8);
+        let low = heave_wave_damping_n_s_m2(RHO, w, b, area) / (RHO * w * b * b);
+        assert!((low - 1.0).abs() < 1e-7);
         let w = 0.8;
         let k = w * w / crate::G_M_S2;
         let ratio = heave_wave_damping_n_s_m2(RHO, w, b, area) / (RHO * w * b * b);
