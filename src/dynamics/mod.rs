@@ -17,6 +17,7 @@ pub mod heave_roll_pitch;
 pub mod decay;
 pub mod ikeda;
 pub mod integrate;
+pub mod radiation;
 pub mod restoring;
 pub mod roll;
 pub mod scenarios;
