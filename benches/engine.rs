@@ -121,3 +121,49 @@ fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
             .len()
     });
 }
+
+/// The 3-DOF heave–roll–pitch model on a Wigley hull of 5 394 triangles in a head wave
+/// λ = L, H = 2 m: 1 000 RK4 steps of 0.1 s (100 s of ship time, 4 000 pressure integrations
+/// over the instantaneous wetted mesh). Real-time factor = 100 s / the measured time.
+#[divan::bench(sample_count = 5)]
+fn direct_3dof_wigley_5k_100s(bencher: divan::Bencher) {
+    use intact::dynamics::heave_roll_pitch::{
+        HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, TravellingWave,
+    };
+    use intact::hydrostatics::froude_krylov::FkPressure;
+    use intact::hydrostatics::gz::upright_equilibrium;
+    let mesh = wigley(100.0, 10.0, 6.25, 10.0, 50, 16);
+    eprintln!("wigley 50x16: {} triangles", mesh.triangle_count());
+    let (hull, loading) = case(&mesh, 100.0, 10.0, 10.0, 6.25, 4.0, 1.025);
+    let m = 1000.0 * loading.displacement_t;
+    let g = loading.gravity;
+    let model = HeaveRollPitch {
+        hull: &hull.prepared,
+        mass: MassProperties {
+            mass_kg: m,
+            gravity_m: [g.x, g.y, g.z],
+            roll_inertia_kg_m2: m * 4.0f64.powi(2),
+            pitch_inertia_kg_m2: m * 25.0f64.powi(2),
+            yaw_inertia_kg_m2: m * 25.0f64.powi(2),
+        },
+        radiation: Radiation {
+            added_mass: [[m, 0.0], [0.0, m * 625.0]],
+            damping: [[0.1 * m, 0.0], [0.0, 0.1 * m * 625.0]],
+        },
+        roll_damping: RollDampingCoefficients {
+            alpha_per_s: 0.02,
+            gamma_s: 0.0,
+        },
+        rho_kg_m3: 1025.0,
+        wave: Some(TravellingWave {
+            length_m: 100.0,
+            height_m: 2.0,
+            crest_at_start_from_ap_m: 50.0,
+            crest_velocity_m_s: -15.0,
+            pressure: FkPressure::Hydrostatic,
+        }),
+    };
+    let mut y0 = model.state_at(&upright_equilibrium(&hull, &loading).unwrap().position);
+    y0[1] = 0.05;
+    bencher.bench(|| model.run(y0, 0.1, 1000, |_, _| true).unwrap()[1]);
+}

@@ -15,7 +15,7 @@
 use super::integrals::PreparedHull;
 use super::pose::FloatingPosition;
 use super::wave::LongitudinalWave;
-use super::wave_cut::{rule7_points, Surface, RULE7};
+use super::wave_cut::{cut_triangles, rule7_points, Phase, Surface, RULE7};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -38,7 +38,6 @@ pub struct PressureLoads {
     pub force_m3: [f64; 3],
     /// M/ρg about the earth origin, m⁴.
     pub moment_m4: [f64; 3],
-    pub wetted_area_m2: f64,
 }
 
 impl PressureLoads {
@@ -63,6 +62,11 @@ fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// Meshes with more triangles than this are integrated in fixed chunks in parallel; the chunk
+/// sums are added in chunk order, so the result does not depend on thread scheduling.
+const PARALLEL_MIN_TRIANGLES: usize = 3000;
+const CHUNK_TRIANGLES: usize = 1024;
+
 impl PreparedHull {
     /// Loads of the pressure `model` of `wave` on the hull at `pos`.
     pub fn pressure_loads(
@@ -76,51 +80,90 @@ impl PreparedHull {
             amp: 0.5 * wave.height_m,
             x_c: wave.crest_x_m - self.reference.x,
         };
-        let mut f = [0.0f64; 3];
-        let mut m = [0.0f64; 3];
-        let mut area2 = 0.0;
-        self.cut_below_wave(
-            pos,
-            &s,
-            |_| {},
-            |a, b, c| {
-                let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-                let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-                let n = cross(&u, &v); // 2·area·n̂
-                area2 += (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-                // Mean of −Z and of −Z·r over the triangle (exact: (Σ zᵢrᵢ + Σz·Σr)/12).
-                let sr = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
-                let mut p_mean = -sr[2] / 3.0;
-                let mut pr_mean = [0.0f64; 3];
-                for (k, pr) in pr_mean.iter_mut().enumerate() {
-                    *pr = -(a[2] * a[k] + b[2] * b[k] + c[2] * c[k] + sr[2] * sr[k]) / 12.0;
-                }
-                if s.amp != 0.0 {
-                    let pts = rule7_points(a, b, c);
-                    let zeta = s.zeta_rule7(&pts.map(|p| p[0]));
-                    for ((&(_, _, w), p), e) in RULE7.iter().zip(&pts).zip(zeta) {
-                        let pe = match model {
-                            FkPressure::Hydrostatic => e,
-                            FkPressure::Linear => e * (s.k * (p[2] - e)).exp(),
-                        };
-                        let we = w * pe;
-                        p_mean += we;
-                        for k in 0..3 {
-                            pr_mean[k] += we * p[k];
-                        }
-                    }
-                }
-                let mr = cross(&pr_mean, &n);
+        let tris = self.triangle_indices();
+        if tris.len() < PARALLEL_MIN_TRIANGLES {
+            let mut acc = LoadSums::default();
+            self.cut_below_wave(pos, &s, |_| {}, |a, b, c, ph| acc.add(&s, model, a, b, c, ph));
+            return acc.finish();
+        }
+        use rayon::prelude::*;
+        let mut verts = Vec::with_capacity(self.vertices().len());
+        self.wave_vertices(pos, &s, &mut verts);
+        let parts: Vec<LoadSums> = tris
+            .par_chunks(CHUNK_TRIANGLES)
+            .map(|chunk| {
+                let mut acc = LoadSums::default();
+                cut_triangles(chunk, &verts, &s, |_| {}, |a, b, c, ph| {
+                    acc.add(&s, model, a, b, c, ph)
+                });
+                acc
+            })
+            .collect();
+        let mut total = LoadSums::default();
+        for p in &parts {
+            for k in 0..3 {
+                total.f[k] += p.f[k];
+                total.m[k] += p.m[k];
+            }
+        }
+        total.finish()
+    }
+}
+
+/// Running sums of F/ρg and M/ρg.
+#[derive(Default)]
+struct LoadSums {
+    f: [f64; 3],
+    m: [f64; 3],
+}
+
+impl LoadSums {
+    #[inline]
+    fn add(
+        &mut self,
+        s: &Surface,
+        model: FkPressure,
+        a: &[f64; 3],
+        b: &[f64; 3],
+        c: &[f64; 3],
+        phase: Option<Phase>,
+    ) {
+        let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+        let n = cross(&u, &v); // 2·area·n̂
+        // Mean of −Z and of −Z·r over the triangle (exact: (Σ zᵢrᵢ + Σz·Σr)/12).
+        let sr = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
+        let mut p_mean = -sr[2] / 3.0;
+        let mut pr_mean = [0.0f64; 3];
+        for (k, pr) in pr_mean.iter_mut().enumerate() {
+            *pr = -(a[2] * a[k] + b[2] * b[k] + c[2] * c[k] + sr[2] * sr[k]) / 12.0;
+        }
+        if s.amp != 0.0 {
+            let pts = rule7_points(a, b, c);
+            let zeta = s.zeta_rule7(&pts.map(|p| p[0]), [a[0], b[0], c[0]], phase);
+            for ((&(_, _, w), p), e) in RULE7.iter().zip(&pts).zip(zeta) {
+                let pe = match model {
+                    FkPressure::Hydrostatic => e,
+                    FkPressure::Linear => e * (s.k * (p[2] - e)).exp(),
+                };
+                let we = w * pe;
+                p_mean += we;
                 for k in 0..3 {
-                    f[k] -= 0.5 * n[k] * p_mean;
-                    m[k] -= 0.5 * mr[k];
+                    pr_mean[k] += we * p[k];
                 }
-            },
-        );
+            }
+        }
+        let mr = cross(&pr_mean, &n);
+        for k in 0..3 {
+            self.f[k] -= 0.5 * n[k] * p_mean;
+            self.m[k] -= 0.5 * mr[k];
+        }
+    }
+
+    fn finish(self) -> PressureLoads {
         PressureLoads {
-            force_m3: f,
-            moment_m4: m,
-            wetted_area_m2: 0.5 * area2,
+            force_m3: self.f,
+            moment_m4: self.m,
         }
     }
 }
@@ -163,7 +206,6 @@ mod tests {
                 assert!(rel(p.moment_m4[0], i.volume_moment[1], v * L) < 1e-12);
                 assert!(rel(p.moment_m4[1], -i.volume_moment[0], v * L) < 1e-12);
                 assert!(p.moment_m4[2].abs() < 1e-10 * v * L);
-                assert!(rel(p.wetted_area_m2, i.wetted_surface_m2, i.wetted_surface_m2) < 1e-12);
             }
         }
     }
@@ -215,18 +257,23 @@ mod tests {
     /// ∫Y dV on the same cut (identical integrands), for any position.
     #[test]
     fn vertical_force_and_roll_moment_equal_the_wave_integrals() {
-        let hull = HullModel::new(&wigley(L, B, T, 8.0, 40, 12), L, B, 8.0).prepared;
-        let wave = LongitudinalWave::new(L, 2.0, 30.0).unwrap();
-        let pos = FloatingPosition {
-            heel_rad: 0.3,
-            trim_rad: 0.01,
-            depth_m: 4.8,
-        };
-        let p = hull.pressure_loads(&pos, &wave, FkPressure::Hydrostatic);
-        let i = hull.integrate_wave(&pos, &wave);
-        assert!(rel(p.force_m3[2], i.volume_m3, i.volume_m3) < 1e-12);
-        // Roll moment: −∫p(Y n_Z − Z n_Y)dS equals ∫Y dV up to the cut's discretisation.
-        assert!(rel(p.moment_m4[0], i.volume_moment[1], i.volume_m3 * B) < 1e-4);
+        // The second mesh is above the parallel threshold.
+        for (nx, nz) in [(40, 12), (80, 24)] {
+            let hull = HullModel::new(&wigley(L, B, T, 8.0, nx, nz), L, B, 8.0).prepared;
+            let wave = LongitudinalWave::new(L, 2.0, 30.0).unwrap();
+            let pos = FloatingPosition {
+                heel_rad: 0.3,
+                trim_rad: 0.01,
+                depth_m: 4.8,
+            };
+            let p = hull.pressure_loads(&pos, &wave, FkPressure::Hydrostatic);
+            let i = hull.integrate_wave(&pos, &wave);
+            assert!(rel(p.force_m3[2], i.volume_m3, i.volume_m3) < 1e-12);
+            // Roll moment: −∫p(Y n_Z − Z n_Y)dS equals ∫Y dV up to the cut's discretisation.
+            assert!(rel(p.moment_m4[0], i.volume_moment[1], i.volume_m3 * B) < 1e-4);
+            let again = hull.pressure_loads(&pos, &wave, FkPressure::Hydrostatic);
+            assert_eq!(p, again, "{} triangles", hull.triangle_count());
+        }
     }
 
     /// Linear pressure with stretching on the upright box: only the bottom (n_Z = −1, Z = −T)

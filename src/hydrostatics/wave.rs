@@ -18,7 +18,7 @@
 //! each wetted sub-triangle (exact for polynomials of degree 5; error O((k·Δx)⁶)).
 
 use super::integrals::{Accumulator, PreparedHull, WettedIntegrals};
-use super::wave_cut::{rule7_points, Surface, RULE7};
+use super::wave_cut::{rule7_points, Phase, Surface, RULE7};
 use super::pose::FloatingPosition;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -90,10 +90,10 @@ struct WaveTerms {
 
 impl WaveTerms {
     #[inline]
-    fn add(&mut self, s: &Surface, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) {
+    fn add(&mut self, s: &Surface, a: &[f64; 3], b: &[f64; 3], c: &[f64; 3], phase: Option<Phase>) {
         let nz = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
         let pts = rule7_points(a, b, c);
-        let zeta = s.zeta_rule7(&pts.map(|p| p[0]));
+        let zeta = s.zeta_rule7(&pts.map(|p| p[0]), [a[0], b[0], c[0]], phase);
         let (mut z, mut xz, mut yz, mut zz) = (0.0, 0.0, 0.0, 0.0);
         for ((&(_, _, w), p), e) in RULE7.iter().zip(&pts).zip(zeta) {
             let (x, y) = (p[0], p[1]);
@@ -128,9 +128,9 @@ impl PreparedHull {
             pos,
             &s,
             |q| line.waterline_point(q),
-            |a, b, c| {
+            |a, b, c, phase| {
                 acc.add(a, b, c);
-                wt.add(&s, a, b, c);
+                wt.add(&s, a, b, c, phase);
             },
         );
         acc.merge(&line);

@@ -38,7 +38,7 @@ pub(super) struct Surface {
 }
 
 /// Largest |k·(X − X̄)| over a triangle for which [`Surface::zeta_rule7`] uses its series.
-const SERIES_LIMIT: f64 = 0.5;
+const SERIES_LIMIT: f64 = 0.3;
 
 impl Surface {
     #[inline]
@@ -46,35 +46,40 @@ impl Surface {
         self.amp * (self.k * (x - self.x_c)).cos()
     }
 
-    /// ζ at the seven [`RULE7`] points `xs` of one triangle (`xs[0]` the centroid). One sin/cos
-    /// at the centroid, then cos(θ̄ + v) = cos θ̄·cos v − sin θ̄·sin v with v = k(X − X̄) from
-    /// their Taylor series to v⁹ (relative error < v¹⁰/10! ≈ 3·10⁻¹⁰ for |v| ≤ 0.5); direct
-    /// cosines on triangles that are large against the wave length.
+    /// ζ at the seven [`RULE7`] points `xs` of the triangle with vertex abscissae `corners`
+    /// (`xs[0]` the centroid). The phase θ₀ at a corner (`phase`) or one sin/cos at the
+    /// centroid, then cos(θ₀ + v) = cos θ₀·cos v − sin θ₀·sin v with v = k(X − X₀) from their
+    /// Taylor series to
+    /// v⁷ (error below v⁸/8! ≈ 1.6·10⁻⁹ of the amplitude for |v| ≤ 0.3); direct cosines on
+    /// triangles that are large against the wave length.
     #[inline]
-    pub fn zeta_rule7(&self, xs: &[f64; 7]) -> [f64; 7] {
-        let x0 = xs[0];
-        let vmax = xs
-            .iter()
-            .fold(0.0f64, |m, x| m.max((self.k * (x - x0)).abs()));
+    pub fn zeta_rule7(&self, xs: &[f64; 7], corners: [f64; 3], phase: Option<Phase>) -> [f64; 7] {
+        let x0 = phase.map_or(xs[0], |p| p.x_m);
+        let lo = corners[0].min(corners[1]).min(corners[2]);
+        let hi = corners[0].max(corners[1]).max(corners[2]);
         let mut out = [0.0; 7];
-        if vmax > SERIES_LIMIT {
+        if self.k * (hi - x0).max(x0 - lo) > SERIES_LIMIT {
             for (o, x) in out.iter_mut().zip(xs) {
                 *o = self.zeta(*x);
             }
             return out;
         }
-        let (s, c) = (self.k * (x0 - self.x_c)).sin_cos();
+        let (s, c) = match phase {
+            Some(p) => (p.sin_cos[0], p.sin_cos[1]),
+            None => (self.k * (x0 - self.x_c)).sin_cos(),
+        };
         let (s, c) = (self.amp * s, self.amp * c);
+        const C2: f64 = 1.0 / 2.0;
+        const C4: f64 = 1.0 / 24.0;
+        const C6: f64 = 1.0 / 720.0;
+        const S3: f64 = 1.0 / 6.0;
+        const S5: f64 = 1.0 / 120.0;
+        const S7: f64 = 1.0 / 5040.0;
         for (o, x) in out.iter_mut().zip(xs) {
             let v = self.k * (x - x0);
             let v2 = v * v;
-            let cv = 1.0
-                - v2 / 2.0
-                    * (1.0 - v2 / 12.0 * (1.0 - v2 / 30.0 * (1.0 - v2 / 56.0 * (1.0 - v2 / 90.0))));
-            let sv = v
-                * (1.0
-                    - v2 / 6.0
-                        * (1.0 - v2 / 20.0 * (1.0 - v2 / 42.0 * (1.0 - v2 / 72.0))));
+            let cv = 1.0 - v2 * (C2 - v2 * (C4 - v2 * C6));
+            let sv = v * (1.0 - v2 * (S3 - v2 * (S5 - v2 * S7)));
             *o = c * cv - s * sv;
         }
         out
@@ -94,84 +99,124 @@ pub(super) fn rule7_points(a: &[f64; 3], b: &[f64; 3], c: &[f64; 3]) -> [[f64; 3
     out
 }
 
+/// A vertex in the earth frame with its height h = Z − ζ(X) above the surface and the sine and
+/// cosine of its wave phase k(X − X_c).
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct WaveVertex {
+    pub p: [f64; 3],
+    pub h: f64,
+    pub sin_cos: [f64; 2],
+}
+
+/// The sine and cosine of the wave phase at a corner `x_m` of a wetted triangle, when known.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Phase {
+    pub x_m: f64,
+    pub sin_cos: [f64; 2],
+}
+
 thread_local! {
-    /// Earth coordinates and surface heights of the vertices, reused between calls.
-    static CUT_SCRATCH: RefCell<(Vec<[f64; 3]>, Vec<f64>)> = const { RefCell::new((Vec::new(), Vec::new())) };
+    /// Vertices in the earth frame, reused between calls.
+    static CUT_SCRATCH: RefCell<Vec<WaveVertex>> = const { RefCell::new(Vec::new()) };
 }
 
 impl PreparedHull {
-    /// Cuts the hull at `pos` by the surface `s`: calls `wet(a, b, c)` for every wetted
-    /// (sub-)triangle, outward oriented, in earth coordinates, and `line(q)` for every point
-    /// where the hull meets the surface (cut points and vertices lying on it).
-    pub(super) fn cut_below_wave<L, W>(
-        &self,
-        pos: &FloatingPosition,
-        s: &Surface,
-        mut line: L,
-        mut wet: W,
-    ) where
-        L: FnMut(&[f64; 3]),
-        W: FnMut(&[f64; 3], &[f64; 3], &[f64; 3]),
-    {
+    /// The vertices at `pos` under the surface `s`, into `out`.
+    pub(super) fn wave_vertices(&self, pos: &FloatingPosition, s: &Surface, out: &mut Vec<WaveVertex>) {
         let r = pos.rotation();
         let d = pos.depth_m;
+        out.clear();
+        out.extend(self.vertices().iter().map(|v| {
+            let x = r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2];
+            let y = r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2];
+            let z = r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d;
+            let (sn, cs) = (s.k * (x - s.x_c)).sin_cos();
+            WaveVertex {
+                p: [x, y, z],
+                h: z - s.amp * cs,
+                sin_cos: [sn, cs],
+            }
+        }));
+    }
+
+    /// Cuts the hull at `pos` by the surface `s`: calls `wet(a, b, c, phase)` for every wetted
+    /// (sub-)triangle, outward oriented, in earth coordinates (`phase` at `a` for uncut
+    /// triangles), and `line(q)` for every point where the hull meets the surface (cut points
+    /// and vertices lying on it).
+    pub(super) fn cut_below_wave<L, W>(&self, pos: &FloatingPosition, s: &Surface, line: L, wet: W)
+    where
+        L: FnMut(&[f64; 3]),
+        W: FnMut(&[f64; 3], &[f64; 3], &[f64; 3], Option<Phase>),
+    {
         CUT_SCRATCH.with(|cell| {
-            let mut guard = cell.borrow_mut();
-            let (earth, height) = &mut *guard;
-            earth.clear();
-            height.clear();
-            for v in self.vertices() {
-                let x = r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2];
-                let y = r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2];
-                let z = r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d;
-                earth.push([x, y, z]);
-                height.push(z - s.zeta(x));
-            }
-            for t in self.triangle_indices() {
-                let i = [t[0] as usize, t[1] as usize, t[2] as usize];
-                let p = [earth[i[0]], earth[i[1]], earth[i[2]]];
-                let h = [height[i[0]], height[i[1]], height[i[2]]];
-                let w = [h[0] < 0.0, h[1] < 0.0, h[2] < 0.0];
-                match w.iter().filter(|w| **w).count() {
-                    0 => {
-                        for (q, hq) in p.iter().zip(&h) {
-                            if *hq == 0.0 {
-                                line(q);
-                            }
-                        }
-                    }
-                    3 => wet(&p[0], &p[1], &p[2]),
-                    _ => {
-                        let mut poly = [[0.0f64; 3]; 4];
-                        let mut n = 0;
-                        for k in 0..3 {
-                            let (a, b) = (&p[k], &p[(k + 1) % 3]);
-                            let (wa, wb) = (w[k], w[(k + 1) % 3]);
-                            if wa {
-                                poly[n] = *a;
-                                n += 1;
-                            }
-                            if wa != wb {
-                                let (ha, hb) = (h[k], h[(k + 1) % 3]);
-                                let t = ha / (ha - hb);
-                                let x = a[0] + t * (b[0] - a[0]);
-                                let q = [x, a[1] + t * (b[1] - a[1]), s.zeta(x)];
-                                line(&q);
-                                poly[n] = q;
-                                n += 1;
-                            }
-                        }
-                        wet(&poly[0], &poly[1], &poly[2]);
-                        if n == 4 {
-                            wet(&poly[0], &poly[2], &poly[3]);
-                        }
-                    }
-                }
-            }
+            let mut verts = cell.borrow_mut();
+            self.wave_vertices(pos, s, &mut verts);
+            cut_triangles(self.triangle_indices(), &verts, s, line, wet);
         });
     }
 }
 
+/// The cut of triangles `tris` whose vertices are `verts` (see [`PreparedHull::cut_below_wave`]).
+pub(super) fn cut_triangles<L, W>(
+    tris: &[[u32; 3]],
+    verts: &[WaveVertex],
+    s: &Surface,
+    mut line: L,
+    mut wet: W,
+) where
+    L: FnMut(&[f64; 3]),
+    W: FnMut(&[f64; 3], &[f64; 3], &[f64; 3], Option<Phase>),
+{
+    for t in tris {
+        let v = [verts[t[0] as usize], verts[t[1] as usize], verts[t[2] as usize]];
+        let p = [v[0].p, v[1].p, v[2].p];
+        let h = [v[0].h, v[1].h, v[2].h];
+        let w = [h[0] < 0.0, h[1] < 0.0, h[2] < 0.0];
+        match w.iter().filter(|w| **w).count() {
+            0 => {
+                for (q, hq) in p.iter().zip(&h) {
+                    if *hq == 0.0 {
+                        line(q);
+                    }
+                }
+            }
+            3 => wet(
+                &p[0],
+                &p[1],
+                &p[2],
+                Some(Phase {
+                    x_m: p[0][0],
+                    sin_cos: v[0].sin_cos,
+                }),
+            ),
+            _ => {
+                let mut poly = [[0.0f64; 3]; 4];
+                let mut n = 0;
+                for k in 0..3 {
+                    let (a, b) = (&p[k], &p[(k + 1) % 3]);
+                    let (wa, wb) = (w[k], w[(k + 1) % 3]);
+                    if wa {
+                        poly[n] = *a;
+                        n += 1;
+                    }
+                    if wa != wb {
+                        let (ha, hb) = (h[k], h[(k + 1) % 3]);
+                        let t = ha / (ha - hb);
+                        let x = a[0] + t * (b[0] - a[0]);
+                        let q = [x, a[1] + t * (b[1] - a[1]), s.zeta(x)];
+                        line(&q);
+                        poly[n] = q;
+                        n += 1;
+                    }
+                }
+                wet(&poly[0], &poly[1], &poly[2], None);
+                if n == 4 {
+                    wet(&poly[0], &poly[2], &poly[3], None);
+                }
+            }
+        }
+    }
+}
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -204,13 +249,22 @@ mod tests {
             x_c: 13.0,
         };
         // Triangles of growing size against λ: series below the limit, cosines above.
-        for size in [0.5, 3.0, 5.5, 20.0] {
+        for size in [0.5, 3.0, 5.0, 20.0] {
             let (a, b, c) = ([-40.0, 0.0, 0.0], [-40.0 + size, 1.0, 0.0], [-40.0, 2.0, -1.0]);
             let pts = rule7_points(&a, &b, &c);
             let xs = pts.map(|p| p[0]);
-            let z = s.zeta_rule7(&xs);
+            let z = s.zeta_rule7(&xs, [a[0], b[0], c[0]], None);
+            let (sn, cs) = (s.k * (a[0] - s.x_c)).sin_cos();
+            let phase = Phase {
+                x_m: a[0],
+                sin_cos: [sn, cs],
+            };
+            let zp = s.zeta_rule7(&xs, [a[0], b[0], c[0]], Some(phase));
+            for (zi, x) in zp.iter().zip(&xs) {
+                assert!((zi - s.zeta(*x)).abs() < 5e-9, "size {size} from a corner: {zi}");
+            }
             for (zi, x) in z.iter().zip(&xs) {
-                assert!((zi - s.zeta(*x)).abs() < 1e-12, "size {size}: {zi}");
+                assert!((zi - s.zeta(*x)).abs() < 5e-9, "size {size}: {zi}");
             }
         }
     }

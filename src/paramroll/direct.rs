@@ -14,7 +14,7 @@
 //! * G at the free-surface-corrected KG (as the statics use).
 
 use super::hull::{HullInWaves, HullWaveError};
-use super::level2::Heading;
+use super::level2::{Heading, RollDamping};
 use super::onset::{
     crest_velocity, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
@@ -28,6 +28,9 @@ use crate::dynamics::heave_roll_pitch::{
 use crate::dynamics::radiation::{strip_theory, RadiationError};
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
 use crate::hydrostatics::froude_krylov::FkPressure;
+use crate::hydrostatics::gz::Loading;
+use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::ship::{Ship, ShipError};
 use crate::G_M_S2;
@@ -84,6 +87,11 @@ pub struct RunSummary {
     pub onset_periods: Option<f64>,
     /// Why and when the run stopped early (left the GZ table, or |φ| past 70°).
     pub stopped: Option<String>,
+    /// Mean and half range of the upright GM the model sees over one encounter period: for the
+    /// 1-DOF model the quasi-static balanced GM at its table's crest positions, for the 3-DOF
+    /// model −∂Q_φ/∂φ/(mg) at its own heave, pitch and time over the last period.
+    pub gm_mean_m: f64,
+    pub gm_half_range_m: f64,
 }
 
 /// Heave and pitch of the 3-DOF run, and its cost.
@@ -122,6 +130,19 @@ pub struct DirectComparison {
     pub warnings: Vec<String>,
 }
 
+/// Heel step of the 3-DOF model's instantaneous GM (central difference), rad.
+const GM_HEEL_STEP_RAD: f64 = 1e-3;
+
+fn mean_and_half_range(v: &[f64]) -> (f64, f64) {
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let (lo, hi) = v
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    (v.iter().sum::<f64>() / v.len() as f64, 0.5 * (hi - lo))
+}
+
 /// Largest heel of the 1-DOF GZ table and the 3-DOF run's stop angle, degrees.
 const MAX_HEEL_DEG: f64 = 70.0;
 
@@ -150,108 +171,163 @@ fn check_case(c: &DirectCase) -> Result<(), DirectError> {
     Ok(())
 }
 
+/// Everything a direct run needs, resolved from the ship file: the hull, the loading, the
+/// roll data and the 3-DOF model's inputs.
+#[derive(Debug, Clone)]
+pub struct DirectSetup {
+    pub hull: HullModel,
+    pub loading: Loading,
+    pub condition: String,
+    pub gm_m: f64,
+    pub roll_period_s: f64,
+    pub damping: RollDamping,
+    pub damping_source: DampingSource,
+    pub mass: MassProperties,
+    pub radiation: Radiation,
+    pub wave: TravellingWave,
+    pub omega_e_rad_s: f64,
+    /// Balanced upright in the wave with the crest at `wave.crest_at_start_from_ap_m`.
+    pub start: FloatingPosition,
+    pub warnings: Vec<String>,
+}
+
+impl DirectSetup {
+    /// Resolves `case` on condition `condition` of `ship`.
+    pub fn new(ship: &Ship, condition: &str, case: &DirectCase) -> Result<Self, DirectError> {
+        check_case(case)?;
+        let hull = hull_model(ship);
+        let cond = ship.condition(condition)?;
+        let rc = resolve(ship, &hull, cond)?;
+        let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
+        let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+        let gm = hw.calm_gm().gm_m;
+        let not_evaluable = |reason: String| DirectError::NotEvaluable {
+            condition: rc.name.clone(),
+            reason,
+        };
+        if !(gm > 0.0) {
+            return Err(not_evaluable(format!("upright GM {gm:.4} m is not positive")));
+        }
+        let p = &ship.particulars;
+        let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
+        let speed_m_s = case.speed_kn * KNOT_M_S;
+        let damping = roll
+            .coefficients(speed_m_s)
+            .map_err(&not_evaluable)?
+            .ok_or_else(|| match &roll.damping {
+                DampingSource::Unavailable { reason } => not_evaluable(reason.clone()),
+                _ => not_evaluable("no roll damping".into()),
+            })?;
+        warnings.push(format!(
+            "roll period T_φ = {:.2} s from the {}",
+            roll.period_s, roll.period_source
+        ));
+        let u = crest_velocity(case.wave_length_m, speed_m_s, case.heading);
+        let omega_e = 2.0 * PI * u.abs() / case.wave_length_m;
+        if omega_e < 1e-9 {
+            return Err(not_evaluable(
+                "the wave travels with the ship (encounter frequency 0)".into(),
+            ));
+        }
+
+        // Mass properties.
+        let rho = 1000.0 * rc.loading.water_density_t_m3;
+        let mass_kg = 1000.0 * rc.loading.displacement_t;
+        let omega_phi = 2.0 * PI / roll.period_s;
+        let k_yy = match p.pitch_gyradius_m {
+            Some(k) => k,
+            None => {
+                warnings.push(format!(
+                    "pitch radius of gyration ASSUMED 0.25·Lpp = {:.2} m (no pitch_gyradius_m in [particulars]); yaw inertia taken equal to pitch inertia",
+                    0.25 * p.lpp_m
+                ));
+                0.25 * p.lpp_m
+            }
+        };
+        let g = rc.loading.gravity;
+        let mass = MassProperties {
+            mass_kg,
+            gravity_m: [g.x, g.y, g.z],
+            roll_inertia_kg_m2: mass_kg * G_M_S2 * gm / (omega_phi * omega_phi),
+            pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
+            yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
+        };
+
+        // Start: balanced in the wave, crest amidships.
+        let crest0 = 0.5 * p.lpp_m;
+        let wave0 = LongitudinalWave::new(case.wave_length_m, case.wave_height_m, crest0)
+            .map_err(HullWaveError::from)?;
+        let start = hw.balance(&wave0)?.position;
+        let rad = strip_theory(&hull, &start, g.x, omega_e, rho, case.strips)?;
+        warnings.extend(rad.warnings.iter().map(|w| format!("radiation: {w}")));
+        Ok(Self {
+            loading: rc.loading.clone(),
+            condition: rc.name.clone(),
+            gm_m: gm,
+            roll_period_s: roll.period_s,
+            damping,
+            damping_source: roll.damping.clone(),
+            mass,
+            radiation: Radiation {
+                added_mass: rad.added_mass,
+                damping: rad.damping,
+            },
+            wave: TravellingWave {
+                length_m: case.wave_length_m,
+                height_m: case.wave_height_m,
+                crest_at_start_from_ap_m: crest0,
+                crest_velocity_m_s: u,
+                pressure: case.pressure,
+            },
+            omega_e_rad_s: omega_e,
+            start,
+            warnings,
+            hull,
+        })
+    }
+
+    /// The 3-DOF model.
+    pub fn model(&self) -> HeaveRollPitch<'_> {
+        HeaveRollPitch {
+            hull: &self.hull.prepared,
+            mass: self.mass,
+            radiation: self.radiation,
+            roll_damping: RollDampingCoefficients {
+                alpha_per_s: self.damping.alpha_per_s,
+                gamma_s: self.damping.gamma_s,
+            },
+            rho_kg_m3: 1000.0 * self.loading.water_density_t_m3,
+            wave: Some(self.wave),
+        }
+    }
+
+    /// The quasi-static view of the same hull and loading.
+    pub fn in_waves(&self) -> Result<HullInWaves<'_>, HullWaveError> {
+        HullInWaves::new(&self.hull, self.loading.clone())
+    }
+}
+
 /// Runs `case` on condition `condition` of `ship` with both models.
 pub fn direct_comparison(
     ship: &Ship,
     condition: &str,
     case: &DirectCase,
 ) -> Result<DirectComparison, DirectError> {
-    check_case(case)?;
-    let hull = hull_model(ship);
-    let cond = ship.condition(condition)?;
-    let rc = resolve(ship, &hull, cond)?;
-    let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
-    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
-    let gm = hw.calm_gm().gm_m;
-    let not_evaluable = |reason: String| DirectError::NotEvaluable {
-        condition: rc.name.clone(),
-        reason,
-    };
-    if !(gm > 0.0) {
-        return Err(not_evaluable(format!("upright GM {gm:.4} m is not positive")));
-    }
-    let p = &ship.particulars;
-    let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
+    let su = DirectSetup::new(ship, condition, case)?;
+    let model = su.model();
+    let hw = su.in_waves()?;
+    let omega_e = su.omega_e_rad_s;
+    let roll_period_s = su.roll_period_s;
     let speed_m_s = case.speed_kn * KNOT_M_S;
-    let damping = roll
-        .coefficients(speed_m_s)
-        .map_err(&not_evaluable)?
-        .ok_or_else(|| match &roll.damping {
-            DampingSource::Unavailable { reason } => not_evaluable(reason.clone()),
-            _ => not_evaluable("no roll damping".into()),
-        })?;
-    warnings.push(format!(
-        "roll period T_φ = {:.2} s from the {}",
-        roll.period_s, roll.period_source
-    ));
-    let u = crest_velocity(case.wave_length_m, speed_m_s, case.heading);
-    let omega_e = 2.0 * PI * u.abs() / case.wave_length_m;
-    if omega_e < 1e-9 {
-        return Err(not_evaluable(
-            "the wave travels with the ship (encounter frequency 0)".into(),
-        ));
-    }
-
-    // Mass properties.
-    let rho = 1000.0 * rc.loading.water_density_t_m3;
-    let mass_kg = 1000.0 * rc.loading.displacement_t;
-    let omega_phi = 2.0 * PI / roll.period_s;
-    let k_yy = match p.pitch_gyradius_m {
-        Some(k) => k,
-        None => {
-            warnings.push(format!(
-                "pitch radius of gyration ASSUMED 0.25·Lpp = {:.2} m (no pitch_gyradius_m in [particulars]); yaw inertia taken equal to pitch inertia",
-                0.25 * p.lpp_m
-            ));
-            0.25 * p.lpp_m
-        }
-    };
-    let g = rc.loading.gravity;
-    let mass = MassProperties {
-        mass_kg,
-        gravity_m: [g.x, g.y, g.z],
-        roll_inertia_kg_m2: mass_kg * G_M_S2 * gm / (omega_phi * omega_phi),
-        pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
-        yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
-    };
-
-    // Start: balanced in the wave, crest amidships.
-    let crest0 = 0.5 * p.lpp_m;
-    let wave0 = LongitudinalWave::new(case.wave_length_m, case.wave_height_m, crest0)
-        .map_err(HullWaveError::from)?;
-    let start = hw.balance(&wave0)?;
-    let rad = strip_theory(&hull, &start.position, g.x, omega_e, rho, case.strips)?;
-    warnings.extend(rad.warnings.iter().map(|w| format!("radiation: {w}")));
-    let radiation = Radiation {
-        added_mass: rad.added_mass,
-        damping: rad.damping,
-    };
-    let roll_damping = RollDampingCoefficients {
-        alpha_per_s: damping.alpha_per_s,
-        gamma_s: damping.gamma_s,
-    };
-    let model = HeaveRollPitch {
-        hull: &hull.prepared,
-        mass,
-        radiation,
-        roll_damping,
-        rho_kg_m3: rho,
-        wave: Some(TravellingWave {
-            length_m: case.wave_length_m,
-            height_m: case.wave_height_m,
-            crest_at_start_from_ap_m: crest0,
-            crest_velocity_m_s: u,
-            pressure: case.pressure,
-        }),
-    };
+    let lpp_m = ship.particulars.lpp_m;
     let s = &case.onset;
     let te = 2.0 * PI / omega_e;
-    let dt = te.min(roll.period_s) / s.steps_per_period as f64;
+    let dt = te.min(roll_period_s) / s.steps_per_period as f64;
     let steps = (s.encounter_periods as f64 * te / dt).ceil() as usize;
     let t_window = s.encounter_periods.saturating_sub(s.steady_window_periods) as f64 * te;
     let stride = (steps / 2000).max(1);
 
-    let mut y0 = model.state_at(&start.position);
+    let mut y0 = model.state_at(&su.start);
     y0[1] = s.initial_roll_deg.to_radians();
     let mut hist3 = TimeHistory::default();
     let (mut heave, mut pitch) = (Vec::new(), Vec::new());
@@ -260,7 +336,12 @@ pub fn direct_comparison(
         max_roll_deg: s.initial_roll_deg.abs(),
         onset_periods: None,
         stopped: None,
+        gm_mean_m: f64::NAN,
+        gm_half_range_m: f64::NAN,
     };
+    let t_last = (s.encounter_periods - 1) as f64 * te;
+    let gm_stride = (s.steps_per_period / 24).max(1);
+    let mut gm3 = Vec::new();
     let (mut steady, mut zr, mut tr) = (0.0f64, [f64::MAX, f64::MIN], [f64::MAX, f64::MIN]);
     let mut i = 0usize;
     let mut taken = 0usize;
@@ -287,8 +368,14 @@ pub fn direct_comparison(
             zr = [zr[0].min(y[0]), zr[1].max(y[0])];
             tr = [tr[0].min(y[2]), tr[1].max(y[2])];
         }
+        if t >= t_last && (i - 1) % gm_stride == 0 {
+            gm3.push(model.upright_gm_m(y, t, GM_HEEL_STEP_RAD));
+        }
         true
     })?;
+    let (m3, h3) = mean_and_half_range(&gm3);
+    roll3.gm_mean_m = m3;
+    roll3.gm_half_range_m = h3;
     if roll3.stopped.is_none() {
         roll3.steady_amplitude_deg = Some(steady);
     }
@@ -300,24 +387,24 @@ pub fn direct_comparison(
         steps: taken,
         time_step_s: dt,
         simulated_s: taken as f64 * dt,
-        triangles: hull.prepared.triangle_count(),
+        triangles: su.hull.prepared.triangle_count(),
     };
 
     // The 1-DOF model in the same wave.
     let heels: Vec<f64> = (0..=28).map(|i| 2.5 * i as f64).collect();
     let table = GzWaveTable::from_wave_stability(
         &hw,
-        p.lpp_m,
+        lpp_m,
         case.wave_length_m,
         case.wave_height_m,
         10,
         heels,
     )?;
     let ship_roll = RollParameters {
-        gm_m: gm,
-        roll_period_s: roll.period_s,
-        alpha_per_s: damping.alpha_per_s,
-        gamma_s: damping.gamma_s,
+        gm_m: su.gm_m,
+        roll_period_s,
+        alpha_per_s: su.damping.alpha_per_s,
+        gamma_s: su.damping.gamma_s,
     };
     let mut hist1 = TimeHistory::default();
     let mut j = 0usize;
@@ -335,7 +422,18 @@ pub fn direct_comparison(
             j += 1;
         },
     )?;
+    let qs_gm = (0..10)
+        .map(|k| {
+            let crest = 0.5 * lpp_m + k as f64 / 10.0 * case.wave_length_m;
+            let w = LongitudinalWave::new(case.wave_length_m, case.wave_height_m, crest)
+                .map_err(HullWaveError::from)?;
+            Ok(hw.gm(&w)?.gm_m)
+        })
+        .collect::<Result<Vec<f64>, DirectError>>()?;
+    let (m1, h1) = mean_and_half_range(&qs_gm);
     let one_dof = RunSummary {
+        gm_mean_m: m1,
+        gm_half_range_m: h1,
         steady_amplitude_deg: r1.steady_amplitude_deg,
         max_roll_deg: r1.max_roll_deg,
         onset_periods: r1.onset_encounter_periods,
@@ -344,21 +442,21 @@ pub fn direct_comparison(
             .map(|t| format!("left the GZ table (|φ| > {MAX_HEEL_DEG}°) at t = {t:.1} s")),
     };
     Ok(DirectComparison {
-        condition: rc.name.clone(),
+        condition: su.condition.clone(),
         case: *case,
         omega_e_rad_s: omega_e,
-        roll_period_s: roll.period_s,
-        gm_m: gm,
-        mass,
-        radiation,
-        roll_damping,
-        damping_source: roll.damping.clone(),
+        roll_period_s,
+        gm_m: su.gm_m,
+        mass: su.mass,
+        radiation: su.radiation,
+        roll_damping: model.roll_damping,
+        damping_source: su.damping_source.clone(),
         three_dof,
         one_dof,
         history_3dof: hist3,
         history_1dof: hist1,
         heave_m: heave,
         pitch_deg: pitch,
-        warnings,
+        warnings: su.warnings.clone(),
     })
 }

@@ -60,8 +60,8 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
                 .map_or("none".into(), |p| format!("{p:.1} periods"));
             let stop = s.stopped.as_deref().map_or(String::new(), |w| format!(" ({w})"));
             format!(
-                "steady roll amplitude {steady}, max {:.2}°, onset {onset}{stop}",
-                s.max_roll_deg
+                "steady roll amplitude {steady}, max {:.2}°, onset {onset}{stop}; GM {:.3} ± {:.3} m",
+                s.max_roll_deg, s.gm_mean_m, s.gm_half_range_m
             )
         };
         let mut t = String::new();
