@@ -1,5 +1,8 @@
 //! The direct 3-DOF heave–roll–pitch simulation on the S175 sample ship (issue 5).
 
+mod common;
+
+use common::{intact, json, num, ship};
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::wave::LongitudinalWave;
 use intact::paramroll::direct::{DirectCase, DirectSetup};
@@ -9,10 +12,9 @@ use intact::paramroll::screen::KNOT_M_S;
 use intact::ship::load_ship;
 use intact::G_M_S2;
 use std::f64::consts::PI;
-use std::path::Path;
 
 fn s175() -> intact::ship::Ship {
-    load_ship(&Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/s175/ship.toml")).unwrap()
+    load_ship(&ship("s175")).unwrap()
 }
 
 /// A following wave λ = L, H = 0.0167·L overtaking the ship so slowly (encounter period
@@ -69,4 +71,118 @@ fn very_low_encounter_frequency_reproduces_the_quasi_static_gm_variation() {
         worst < 0.02 * (gmax - gmin),
         "largest difference {worst} m over a GM range {gmin}..{gmax} m"
     );
+}
+
+/// `roll3dof` at one speed: both models reported on the same case, with plausible heave and
+/// pitch for λ = L head seas (wave amplitude 2.625 m, slope 5.4°) and strip-theory added mass
+/// of the order of the ship's mass.
+#[test]
+fn roll3dof_reports_both_models_on_one_case() {
+    let s = ship("s175");
+    let o = intact(&[
+        "roll3dof",
+        s.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--speed",
+        "8",
+        "--heading",
+        "head",
+        "--wave-height",
+        "5.25",
+        "--periods",
+        "40",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v = json(&o);
+    let three = &v["three_dof"];
+    let one = &v["one_dof"];
+    assert_eq!(num(three, "triangles"), 1328.0);
+    for r in [three, one] {
+        assert!(num(r, "max_roll_deg") >= 0.5);
+        assert!(num(r, "gm_mean_m") > 0.5 && num(r, "gm_half_range_m") > 0.1);
+    }
+    let heave = num(three, "heave_amplitude_m");
+    let pitch = num(three, "pitch_amplitude_deg");
+    assert!(heave > 0.5 && heave < 2.625 * 1.5, "heave {heave}");
+    assert!(pitch > 1.0 && pitch < 5.4 * 1.5, "pitch {pitch}");
+    let a33 = v["radiation"]["added_mass"][0][0].as_f64().unwrap();
+    let m = num(&v["mass"], "mass_kg");
+    assert!(a33 > 0.3 * m && a33 < 2.0 * m, "A33/m = {}", a33 / m);
+    let (h3, h1) = (&v["history_3dof"], &v["history_1dof"]);
+    assert_eq!(
+        h3["time_s"].as_array().unwrap().len(),
+        h1["time_s"].as_array().unwrap().len()
+    );
+}
+
+/// A sweep runs in parallel and prints the same bytes every time.
+#[test]
+fn roll3dof_sweep_is_reproducible() {
+    let s = ship("s175");
+    let run = || {
+        intact(&[
+            "roll3dof",
+            s.to_str().unwrap(),
+            "--condition",
+            "design",
+            "--speed",
+            "4:6:2",
+            "--heading",
+            "following",
+            "--wave-height",
+            "3",
+            "--periods",
+            "20",
+        ])
+    };
+    let (a, b) = (run(), run());
+    assert_eq!(
+        a.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&a.stderr)
+    );
+    assert_eq!(a.stdout, b.stdout);
+    let text = String::from_utf8_lossy(&a.stdout);
+    assert!(
+        text.contains("3-DOF amplitude") && text.lines().count() == 4,
+        "{text}"
+    );
+}
+
+#[test]
+fn roll3dof_bad_input_is_exit_2() {
+    let s = ship("s175");
+    let s = s.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["--speed", "8", "--periods", "5"], "--periods"),
+        (vec!["--speed", "-1:4:1"], "--speed"),
+        (vec!["--speed", "8", "--wave-height", "-2"], "--wave-height"),
+        (vec!["--speed", "8", "--condition", "nope"], "nope"),
+    ] {
+        let mut all = vec!["roll3dof", s, "--heading", "head"];
+        if !args.contains(&"--condition") {
+            all.extend(["--condition", "design"]);
+        }
+        if !args.contains(&"--wave-height") {
+            all.extend(["--wave-height", "3"]);
+        }
+        all.extend(args.iter().copied());
+        let o = intact(&all);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{all:?}: {err}");
+        assert!(err.contains(needle), "{all:?}: {err}");
+        assert!(
+            o.stdout.is_empty(),
+            "{all:?} printed {}",
+            String::from_utf8_lossy(&o.stdout)
+        );
+    }
 }

@@ -164,9 +164,9 @@ pub enum CommandArgs {
         ship: PathBuf,
         #[arg(long)]
         condition: String,
-        /// Ship speed, knots.
+        /// Ship speed in knots, or a sweep FROM:TO:STEP (at most 41 speeds, run in parallel).
         #[arg(long)]
-        speed: f64,
+        speed: String,
         #[arg(long, value_enum)]
         heading: HeadingArg,
         /// Wave height H (crest to trough), m.

@@ -100,7 +100,7 @@ pub enum Command {
     Roll3dof {
         ship: PathBuf,
         condition: String,
-        speed_kn: f64,
+        speeds_kn: Vec<f64>,
         heading: crate::paramroll::level2::Heading,
         wave_height_m: f64,
         /// `None`: Lpp.
@@ -289,11 +289,11 @@ impl Command {
                 smith,
                 json,
             } => {
-                let speed_kn = finite("speed", speed, false)?;
-                if speed_kn < 0.0 {
+                let speeds_kn = range("speed", &speed, 41)?;
+                if let Some(v) = speeds_kn.iter().find(|v| **v < 0.0) {
                     return Err(ConfigError::BadNumber {
                         flag: "speed",
-                        value: speed_kn,
+                        value: *v,
                         extra: " ≥ 0",
                     });
                 }
@@ -304,7 +304,7 @@ impl Command {
                 Command::Roll3dof {
                     ship,
                     condition,
-                    speed_kn,
+                    speeds_kn,
                     heading: match heading {
                         super::args::HeadingArg::Head => Heading::Head,
                         super::args::HeadingArg::Following => Heading::Following,

@@ -108,11 +108,13 @@ pub struct InstantLoads {
 impl<'a> HeaveRollPitch<'a> {
     /// Checks the inputs.
     pub fn validate(&self) -> Result<(), ThreeDofError> {
-        let bad = |name, value, reason| Err(ThreeDofError::BadInput {
-            name,
-            value,
-            reason,
-        });
+        let bad = |name, value, reason| {
+            Err(ThreeDofError::BadInput {
+                name,
+                value,
+                reason,
+            })
+        };
         for (name, v) in [
             ("mass_kg", self.mass.mass_kg),
             ("roll_inertia_kg_m2", self.mass.roll_inertia_kg_m2),
@@ -170,7 +172,14 @@ impl<'a> HeaveRollPitch<'a> {
     /// The state of floating position `pos` at rest.
     pub fn state_at(&self, pos: &FloatingPosition) -> State3 {
         let gr = pos.rotation() * self.g_rel();
-        State3::new(gr.z - pos.depth_m, pos.heel_rad, pos.trim_rad, 0.0, 0.0, 0.0)
+        State3::new(
+            gr.z - pos.depth_m,
+            pos.heel_rad,
+            pos.trim_rad,
+            0.0,
+            0.0,
+            0.0,
+        )
     }
 
     /// The surface at time `t` for a ship at `pos` (crest fixed in the frame moving with G).

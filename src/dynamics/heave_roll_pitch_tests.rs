@@ -99,7 +99,11 @@ fn small_oscillations_have_the_linear_restoring_periods() {
         2.0 * PI * (i44 / (mass * G_M_S2 * gm)).sqrt(),
         2.0 * PI * ((m.mass.pitch_inertia_kg_m2 + a[1][1]) / (mass * G_M_S2 * gml)).sqrt(),
     ];
-    for (k, amp) in [(0usize, 0.01), (1, 0.2f64.to_radians()), (2, 0.01f64.to_radians())] {
+    for (k, amp) in [
+        (0usize, 0.01),
+        (1, 0.2f64.to_radians()),
+        (2, 0.01f64.to_radians()),
+    ] {
         let mut y = y0;
         y[k] += amp;
         let p = period_of(&m, y, k, y0[k], expect[k] / 200.0);
@@ -148,7 +152,10 @@ fn bad_inputs_are_errors() {
     let y0 = State3::zeros();
     assert!(matches!(
         m.run(y0, 0.1, 1, |_, _| true),
-        Err(ThreeDofError::BadInput { name: "mass_kg", .. })
+        Err(ThreeDofError::BadInput {
+            name: "mass_kg",
+            ..
+        })
     ));
     let m = model(&hull, 1e9);
     assert!(m.run(y0, 0.0, 1, |_, _| true).is_err());

@@ -13,8 +13,8 @@
 //! * [`scenarios`] — gust after roll-back, beam-sea response, irregular beam seas.
 
 pub mod damping;
-pub mod heave_roll_pitch;
 pub mod decay;
+pub mod heave_roll_pitch;
 pub mod ikeda;
 pub mod integrate;
 pub mod radiation;

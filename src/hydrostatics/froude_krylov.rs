@@ -83,7 +83,12 @@ impl PreparedHull {
         let tris = self.triangle_indices();
         if tris.len() < PARALLEL_MIN_TRIANGLES {
             let mut acc = LoadSums::default();
-            self.cut_below_wave(pos, &s, |_| {}, |a, b, c, ph| acc.add(&s, model, a, b, c, ph));
+            self.cut_below_wave(
+                pos,
+                &s,
+                |_| {},
+                |a, b, c, ph| acc.add(&s, model, a, b, c, ph),
+            );
             return acc.finish();
         }
         use rayon::prelude::*;
@@ -93,9 +98,13 @@ impl PreparedHull {
             .par_chunks(CHUNK_TRIANGLES)
             .map(|chunk| {
                 let mut acc = LoadSums::default();
-                cut_triangles(chunk, &verts, &s, |_| {}, |a, b, c, ph| {
-                    acc.add(&s, model, a, b, c, ph)
-                });
+                cut_triangles(
+                    chunk,
+                    &verts,
+                    &s,
+                    |_| {},
+                    |a, b, c, ph| acc.add(&s, model, a, b, c, ph),
+                );
                 acc
             })
             .collect();
@@ -131,7 +140,7 @@ impl LoadSums {
         let u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let v = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
         let n = cross(&u, &v); // 2·area·n̂
-        // Mean of −Z and of −Z·r over the triangle (exact: (Σ zᵢrᵢ + Σz·Σr)/12).
+                               // Mean of −Z and of −Z·r over the triangle (exact: (Σ zᵢrᵢ + Σz·Σr)/12).
         let sr = [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]];
         let mut p_mean = -sr[2] / 3.0;
         let mut pr_mean = [0.0f64; 3];
@@ -306,7 +315,10 @@ mod tests {
         let wave = LongitudinalWave::new(lam, hgt, xc + 0.5 * L).unwrap();
         let pos = FloatingPosition::upright(T);
         let lin = hull.pressure_loads(&pos, &wave, FkPressure::Linear);
-        assert!(rel(lin.force_m3[2], simpson, simpson) < 1e-5, "{lin:?} vs {simpson}");
+        assert!(
+            rel(lin.force_m3[2], simpson, simpson) < 1e-5,
+            "{lin:?} vs {simpson}"
+        );
         // The variation of the force as crest and trough pass amidships is smaller than
         // without the Smith effect.
         let swing = |model| {
@@ -317,6 +329,9 @@ mod tests {
             f(0.0) - f(0.5 * lam)
         };
         let (lin, hyd) = (swing(FkPressure::Linear), swing(FkPressure::Hydrostatic));
-        assert!(lin * hyd > 0.0 && lin.abs() < 0.95 * hyd.abs(), "{lin} vs {hyd}");
+        assert!(
+            lin * hyd > 0.0 && lin.abs() < 0.95 * hyd.abs(),
+            "{lin} vs {hyd}"
+        );
     }
 }

@@ -18,8 +18,8 @@
 //! each wetted sub-triangle (exact for polynomials of degree 5; error O((k·Δx)⁶)).
 
 use super::integrals::{Accumulator, PreparedHull, WettedIntegrals};
-use super::wave_cut::{rule7_points, Phase, Surface, RULE7};
 use super::pose::FloatingPosition;
+use super::wave_cut::{rule7_points, Phase, Surface, RULE7};
 use std::f64::consts::PI;
 use thiserror::Error;
 

@@ -122,7 +122,12 @@ thread_local! {
 
 impl PreparedHull {
     /// The vertices at `pos` under the surface `s`, into `out`.
-    pub(super) fn wave_vertices(&self, pos: &FloatingPosition, s: &Surface, out: &mut Vec<WaveVertex>) {
+    pub(super) fn wave_vertices(
+        &self,
+        pos: &FloatingPosition,
+        s: &Surface,
+        out: &mut Vec<WaveVertex>,
+    ) {
         let r = pos.rotation();
         let d = pos.depth_m;
         out.clear();
@@ -168,7 +173,11 @@ pub(super) fn cut_triangles<L, W>(
     W: FnMut(&[f64; 3], &[f64; 3], &[f64; 3], Option<Phase>),
 {
     for t in tris {
-        let v = [verts[t[0] as usize], verts[t[1] as usize], verts[t[2] as usize]];
+        let v = [
+            verts[t[0] as usize],
+            verts[t[1] as usize],
+            verts[t[2] as usize],
+        ];
         let p = [v[0].p, v[1].p, v[2].p];
         let h = [v[0].h, v[1].h, v[2].h];
         let w = [h[0] < 0.0, h[1] < 0.0, h[2] < 0.0];
@@ -250,7 +259,11 @@ mod tests {
         };
         // Triangles of growing size against λ: series below the limit, cosines above.
         for size in [0.5, 3.0, 5.0, 20.0] {
-            let (a, b, c) = ([-40.0, 0.0, 0.0], [-40.0 + size, 1.0, 0.0], [-40.0, 2.0, -1.0]);
+            let (a, b, c) = (
+                [-40.0, 0.0, 0.0],
+                [-40.0 + size, 1.0, 0.0],
+                [-40.0, 2.0, -1.0],
+            );
             let pts = rule7_points(&a, &b, &c);
             let xs = pts.map(|p| p[0]);
             let z = s.zeta_rule7(&xs, [a[0], b[0], c[0]], None);
@@ -261,7 +274,10 @@ mod tests {
             };
             let zp = s.zeta_rule7(&xs, [a[0], b[0], c[0]], Some(phase));
             for (zi, x) in zp.iter().zip(&xs) {
-                assert!((zi - s.zeta(*x)).abs() < 5e-9, "size {size} from a corner: {zi}");
+                assert!(
+                    (zi - s.zeta(*x)).abs() < 5e-9,
+                    "size {size} from a corner: {zi}"
+                );
             }
             for (zi, x) in z.iter().zip(&xs) {
                 assert!((zi - s.zeta(*x)).abs() < 5e-9, "size {size}: {zi}");

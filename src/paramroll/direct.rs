@@ -147,11 +147,13 @@ fn mean_and_half_range(v: &[f64]) -> (f64, f64) {
 const MAX_HEEL_DEG: f64 = 70.0;
 
 fn check_case(c: &DirectCase) -> Result<(), DirectError> {
-    let bad = |name, value, reason| Err(DirectError::BadInput {
-        name,
-        value,
-        reason,
-    });
+    let bad = |name, value, reason| {
+        Err(DirectError::BadInput {
+            name,
+            value,
+            reason,
+        })
+    };
     if !(c.speed_kn.is_finite() && c.speed_kn >= 0.0) {
         return bad("speed_kn", c.speed_kn, "must be ≥ 0");
     }
@@ -205,8 +207,10 @@ impl DirectSetup {
             condition: rc.name.clone(),
             reason,
         };
-        if !(gm > 0.0) {
-            return Err(not_evaluable(format!("upright GM {gm:.4} m is not positive")));
+        if gm.is_nan() || gm <= 0.0 {
+            return Err(not_evaluable(format!(
+                "upright GM {gm:.4} m is not positive"
+            )));
         }
         let p = &ship.particulars;
         let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
@@ -379,7 +383,13 @@ pub fn direct_comparison(
     if roll3.stopped.is_none() {
         roll3.steady_amplitude_deg = Some(steady);
     }
-    let amp = |r: [f64; 2]| if r[1] >= r[0] { 0.5 * (r[1] - r[0]) } else { f64::NAN };
+    let amp = |r: [f64; 2]| {
+        if r[1] >= r[0] {
+            0.5 * (r[1] - r[0])
+        } else {
+            f64::NAN
+        }
+    };
     let three_dof = ThreeDofSummary {
         roll: roll3,
         heave_amplitude_m: amp(zr),
@@ -459,4 +469,17 @@ pub fn direct_comparison(
         pitch_deg: pitch,
         warnings: su.warnings.clone(),
     })
+}
+
+/// [`direct_comparison`] for each of `cases`, in parallel, results in the order of `cases`.
+pub fn direct_sweep(
+    ship: &Ship,
+    condition: &str,
+    cases: &[DirectCase],
+) -> Result<Vec<DirectComparison>, DirectError> {
+    use rayon::prelude::*;
+    cases
+        .par_iter()
+        .map(|c| direct_comparison(ship, condition, c))
+        .collect()
 }

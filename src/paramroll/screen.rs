@@ -29,8 +29,8 @@ use super::onset::{
     simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
 };
-use super::roll_data::RollData;
 pub use super::roll_data::DampingSource;
+use super::roll_data::RollData;
 use super::rules::ParamRollRules;
 use crate::assessment::dynamic::{
     CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
@@ -70,7 +70,6 @@ pub enum ScreenError {
     NonPositiveGm { condition: String, gm_m: f64 },
 }
 
-
 /// Run settings of the time-domain part.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TimeDomainSettings {
@@ -94,8 +93,6 @@ impl Default for TimeDomainSettings {
         }
     }
 }
-
-
 
 /// The JSON contract of `level1`.
 #[derive(Debug, Clone, Serialize)]

@@ -63,7 +63,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
         Command::Roll3dof {
             ship,
             condition,
-            speed_kn,
+            speeds_kn,
             heading,
             wave_height_m,
             wave_length_m,
@@ -74,7 +74,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &ship,
             &condition,
             roll3dof::Request {
-                speed_kn,
+                speeds_kn,
                 heading,
                 wave_height_m,
                 wave_length_m,
