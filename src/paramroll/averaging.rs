@@ -116,19 +116,62 @@ impl AveragingInput {
 
     /// F(A²), the residual of the amplitude equation.
     pub fn residual(&self, amplitude_rad: f64) -> f64 {
+        AmplitudeEquation::new(self).residual(amplitude_rad)
+    }
+}
+
+/// The amplitude equation with its A-independent factors evaluated once (the scan calls it
+/// thousands of times per sea state); same operations in the same order as the formula, so
+/// the values are bit for bit those of [`AveragingInput::residual`].
+struct AmplitudeEquation {
+    w2: f64,
+    k: f64,
+    gm_mean_m: f64,
+    /// c_k·l_{2k+1}.
+    stiffening: [f64; HARMONIC_FACTORS.len()],
+    terms: usize,
+    b0: f64,
+    b1: f64,
+    r2: f64,
+}
+
+impl AmplitudeEquation {
+    fn new(p: &AveragingInput) -> Self {
+        let w = 0.5 * p.omega_e;
+        let k = p.omega_phi * p.omega_phi / p.gm_m;
+        let mut stiffening = [0.0; HARMONIC_FACTORS.len()];
+        let terms = p.nonlinear_coefficients_m.len().min(HARMONIC_FACTORS.len());
+        for ((s, c), l) in stiffening
+            .iter_mut()
+            .zip(&HARMONIC_FACTORS)
+            .zip(&p.nonlinear_coefficients_m)
+        {
+            *s = c * l;
+        }
+        let r = 0.5 * k * p.gm_amplitude_m;
+        Self {
+            w2: w * w,
+            k,
+            gm_mean_m: p.gm_mean_m,
+            stiffening,
+            terms,
+            b0: 2.0 * p.alpha_per_s * w,
+            b1: 0.75 * p.gamma_s * w.powi(3),
+            r2: r * r,
+        }
+    }
+
+    fn residual(&self, amplitude_rad: f64) -> f64 {
         let y = amplitude_rad * amplitude_rad;
-        let w = 0.5 * self.omega_e;
-        let k = self.omega_phi * self.omega_phi / self.gm_m;
         let mut stiff = self.gm_mean_m;
         let mut yk = 1.0;
-        for (c, l) in HARMONIC_FACTORS.iter().zip(&self.nonlinear_coefficients_m) {
+        for cl in &self.stiffening[..self.terms] {
             yk *= y;
-            stiff += c * l * yk;
+            stiff += cl * yk;
         }
-        let a = w * w - k * stiff;
-        let b = 2.0 * self.alpha_per_s * w + 0.75 * self.gamma_s * w.powi(3) * y;
-        let r = 0.5 * k * self.gm_amplitude_m;
-        a * a + b * b - r * r
+        let a = self.w2 - self.k * stiff;
+        let b = self.b0 + self.b1 * y;
+        a * a + b * b - self.r2
     }
 }
 
@@ -137,22 +180,22 @@ impl AveragingInput {
 pub fn steady_amplitude(input: &AveragingInput) -> Result<AveragingResult, AveragingError> {
     input.check()?;
     let a_max = input.max_amplitude_rad;
-    let trivial_unstable = input.residual(0.0) < 0.0;
+    let eq = AmplitudeEquation::new(input);
+    let trivial_unstable = eq.residual(0.0) < 0.0;
     let mut roots = Vec::new();
     let mut a0 = 0.0;
-    let mut f0 = input.residual(0.0);
+    let mut f0 = eq.residual(0.0);
     for i in 1..=SCAN_POINTS {
         let a1 = a_max * i as f64 / SCAN_POINTS as f64;
-        let f1 = input.residual(a1);
+        let f1 = eq.residual(a1);
         if f1 == 0.0 {
             roots.push(a1);
         } else if f0 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
-            let r =
-                brent(|a| input.residual(a), a0, a1, 1e-12).map_err(|e| AveragingError::Root {
-                    a_lo_rad: a0,
-                    a_hi_rad: a1,
-                    message: e.to_string(),
-                })?;
+            let r = brent(|a| eq.residual(a), a0, a1, 1e-12).map_err(|e| AveragingError::Root {
+                a_lo_rad: a0,
+                a_hi_rad: a1,
+                message: e.to_string(),
+            })?;
             roots.push(r.x);
         }
         a0 = a1;
@@ -273,6 +316,33 @@ mod tests {
         p.nonlinear_coefficients_m.clear();
         let r = steady_amplitude(&p).unwrap();
         assert!(r.trivial_unstable && r.max_roll_deg.is_none());
+    }
+
+    /// The prepared equation gives F bit for bit as the formula of the module doc written out.
+    #[test]
+    fn prepared_residual_is_the_formula_bit_for_bit() {
+        let mut p = issue_case();
+        p.nonlinear_coefficients_m = vec![-0.8, 0.3, -0.05];
+        p.gamma_s = 0.7;
+        let eq = AmplitudeEquation::new(&p);
+        for i in 0..=200 {
+            let a = 1.2 * i as f64 / 200.0;
+            let y = a * a;
+            let w = 0.5 * p.omega_e;
+            let k = p.omega_phi * p.omega_phi / p.gm_m;
+            let stiff = p.gm_mean_m
+                + 0.75 * -0.8 * y
+                + 5.0 / 8.0 * 0.3 * (y * y)
+                + 35.0 / 64.0 * -0.05 * (y * y * y);
+            let f = (w * w - k * stiff).powi(2)
+                + (2.0 * p.alpha_per_s * w + 0.75 * p.gamma_s * w.powi(3) * y).powi(2)
+                - (0.5 * k * p.gm_amplitude_m).powi(2);
+            assert_eq!(eq.residual(a).to_bits(), p.residual(a).to_bits());
+            assert!(
+                (eq.residual(a) - f).abs() <= 1e-15 * f.abs().max(1e-6),
+                "{a}"
+            );
+        }
     }
 
     #[test]

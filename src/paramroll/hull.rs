@@ -17,7 +17,9 @@
 //! its characteristic angles ([`HullInWaves::gz_curve`], `gz_curve`), or a plain continuation
 //! in heel for the time-domain tables ([`WaveStability::gz_in_wave`]).
 
-use super::level1::{SourceError, WaterplaneAtDraft, WaterplaneSource, WaveStability};
+use super::level1::{
+    ChainFailure, SourceError, WaterplaneAtDraft, WaterplaneSource, WavePoint, WaveStability,
+};
 use crate::hydrostatics::equilibrium::{
     solve_at_heel, solve_upright, Equilibrium, EquilibriumError, Problem, SolverSettings, Target,
     TrimMode,
@@ -29,6 +31,7 @@ use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
 use crate::hydrostatics::wave::WaveError;
+use rayon::prelude::*;
 use serde::Serialize;
 use thiserror::Error;
 
@@ -123,13 +126,52 @@ impl<'a> HullInWaves<'a> {
 
     /// Upright balance (free trim, displacement held) in `wave`, from the calm position.
     pub fn balance(&self, wave: &LongitudinalWave) -> Result<Equilibrium, HullWaveError> {
-        self.solve(&Water::Wave(*wave), 0.0, self.calm.position)
-            .map_err(|source| HullWaveError::Balance {
-                wave_length_m: wave.length_m,
-                wave_height_m: wave.height_m,
-                crest_x_m: wave.crest_x_m,
-                source,
-            })
+        self.balance_from(wave, self.calm.position)
+    }
+
+    /// Upright balance in `wave` from `guess`; if Newton fails from there, from the calm
+    /// position (and then from rest). Converges to the same tolerances as [`Self::balance`].
+    pub fn balance_from(
+        &self,
+        wave: &LongitudinalWave,
+        guess: FloatingPosition,
+    ) -> Result<Equilibrium, HullWaveError> {
+        let water = Water::Wave(*wave);
+        let up = FloatingPosition {
+            heel_rad: 0.0,
+            ..guess
+        };
+        let r = if up == self.calm.position {
+            self.solve(&water, 0.0, up)
+        } else {
+            self.solve(&water, 0.0, up)
+                .or_else(|_| self.solve(&water, 0.0, self.calm.position))
+        };
+        r.map_err(|source| HullWaveError::Balance {
+            wave_length_m: wave.length_m,
+            wave_height_m: wave.height_m,
+            crest_x_m: wave.crest_x_m,
+            source,
+        })
+    }
+
+    /// GM along a chain of nearby waves (e.g. rising heights at one crest phase): each balance
+    /// starts from the previous ones, extrapolated linearly in the wave height when it
+    /// changes (a predictor only: every balance converges to the solver tolerances). The
+    /// first failure ends the chain with its index.
+    pub fn gm_chain(
+        &self,
+        waves: &[LongitudinalWave],
+    ) -> Result<Vec<BalancedGm>, (usize, HullWaveError)> {
+        let mut out = Vec::with_capacity(waves.len());
+        let mut path = ContinuationPath::new(2);
+        for (i, w) in waves.iter().enumerate() {
+            let guess = path.predict(w.height_m, 0.0).unwrap_or(self.calm.position);
+            let e = self.balance_from(w, guess).map_err(|e| (i, e))?;
+            out.push(self.gm_of(&e, Some(w.crest_x_m)));
+            path.push(w.height_m, &e.position);
+        }
+        Ok(out)
     }
 
     fn gm_of(&self, e: &Equilibrium, crest: Option<f64>) -> BalancedGm {
@@ -197,19 +239,78 @@ impl<'a> HullInWaves<'a> {
             crest_x_m: wave.crest_x_m,
             source,
         };
+        let mut path = ContinuationPath::new(2);
+        path.push(0.0, &up.position);
         for &h in heels_deg {
             let n = ((h - h_prev) / self.max_heel_step_deg).ceil().max(1.0) as usize;
             for k in 1..=n {
                 let hk = h_prev + (h - h_prev) * k as f64 / n as f64;
+                let guess = path.predict(hk, hk.to_radians()).unwrap_or(prev.position);
                 prev = self
-                    .solve(&water, hk.to_radians(), prev.position)
+                    .solve(&water, hk.to_radians(), guess)
+                    .or_else(|_| self.solve(&water, hk.to_radians(), prev.position))
                     .map_err(err)?;
+                path.push(hk, &prev.position);
             }
             h_prev = h;
             let pl = prev.position.placement(self.hull.reference());
             out.push(pl.to_earth(&self.loading.gravity).y - prev.integrals.centroid().y);
         }
         Ok(out)
+    }
+}
+
+/// The last solutions (depth, trim) of a continuation in a parameter s (heel, wave height),
+/// for a polynomial predictor of the next one.
+#[derive(Debug)]
+struct ContinuationPath {
+    /// Degree of the extrapolating polynomial (0: the last solution).
+    order: usize,
+    /// (s, depth, trim), oldest first, at most `order + 1` entries with distinct s.
+    points: Vec<[f64; 3]>,
+}
+
+impl ContinuationPath {
+    fn new(order: usize) -> Self {
+        Self {
+            order,
+            points: Vec::with_capacity(order + 1),
+        }
+    }
+
+    fn push(&mut self, s: f64, p: &FloatingPosition) {
+        if self.points.last().is_some_and(|q| q[0] == s) {
+            self.points.pop();
+        }
+        if self.points.len() > self.order {
+            self.points.remove(0);
+        }
+        self.points.push([s, p.depth_m, p.trim_rad]);
+    }
+
+    /// Lagrange extrapolation of depth and trim to `s`, at heel `heel_rad`; `None` before the
+    /// first solution.
+    fn predict(&self, s: f64, heel_rad: f64) -> Option<FloatingPosition> {
+        if self.points.is_empty() {
+            return None;
+        }
+        let mut depth = 0.0;
+        let mut trim = 0.0;
+        for (i, pi) in self.points.iter().enumerate() {
+            let mut w = 1.0;
+            for (j, pj) in self.points.iter().enumerate() {
+                if i != j {
+                    w *= (s - pj[0]) / (pi[0] - pj[0]);
+                }
+            }
+            depth += w * pi[1];
+            trim += w * pi[2];
+        }
+        Some(FloatingPosition {
+            heel_rad,
+            trim_rad: trim,
+            depth_m: depth,
+        })
     }
 }
 
@@ -233,6 +334,33 @@ impl WaveStability for HullInWaves<'_> {
     ) -> Result<Vec<f64>, SourceError> {
         let w = LongitudinalWave::new(wave_length_m, wave_height_m, crest_from_ap_m)?;
         Ok(self.gz_table(&w, heels_deg)?)
+    }
+
+    /// Chains in parallel (collected in order, so the results do not depend on the thread
+    /// count), each by [`HullInWaves::gm_chain`].
+    fn gm_chains(&self, chains: &[Vec<WavePoint>]) -> Result<Vec<Vec<f64>>, ChainFailure> {
+        let results: Vec<Result<Vec<f64>, ChainFailure>> = chains
+            .par_iter()
+            .enumerate()
+            .map(|(chain, points)| {
+                let fail = |index, source| ChainFailure {
+                    chain,
+                    index,
+                    source,
+                };
+                let waves = points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| {
+                        LongitudinalWave::new(p.wave_length_m, p.wave_height_m, p.crest_from_ap_m)
+                            .map_err(|e| fail(i, e.into()))
+                    })
+                    .collect::<Result<Vec<_>, _>>()?;
+                let gm = self.gm_chain(&waves).map_err(|(i, e)| fail(i, e.into()))?;
+                Ok(gm.iter().map(|g| g.gm_m).collect())
+            })
+            .collect();
+        results.into_iter().collect()
     }
 }
 
@@ -358,6 +486,88 @@ mod tests {
             b_res.delta_gm_m
         );
         assert!(b_res.ratio < 0.01, "tiny compared with GM");
+    }
+
+    fn wigley_in_waves(hull: &HullModel) -> HullInWaves<'_> {
+        let (l, b, t) = (100.0, 10.0, 6.25);
+        HullInWaves::new(
+            hull,
+            Loading {
+                displacement_t: 4.0 / 9.0 * l * b * t,
+                water_density_t_m3: 1.0,
+                gravity: Point3::new(0.5 * l, 0.0, 3.5),
+            },
+        )
+        .unwrap()
+    }
+
+    /// A warm-started chain over heights gives the cold balances' GM to the Newton tolerance
+    /// in fewer iterations; the parallel chains are the chains one by one, bit for bit.
+    #[test]
+    fn gm_chain_matches_cold_balances() {
+        let hull = HullModel::new(&wigley(100.0, 10.0, 6.25, 10.0, 80, 16), 100.0, 10.0, 10.0);
+        let s = wigley_in_waves(&hull);
+        let mut chains = Vec::new();
+        let (mut warm, mut cold) = (0, 0);
+        for crest in [50.0, 75.0, 100.0] {
+            let waves: Vec<LongitudinalWave> = (0..8)
+                .map(|j| LongitudinalWave::new(100.0, 0.5 * j as f64, crest).unwrap())
+                .collect();
+            let g = s.gm_chain(&waves).unwrap();
+            for (w, gw) in waves.iter().zip(&g) {
+                let gc = s.gm(w).unwrap();
+                assert!(
+                    (gw.gm_m - gc.gm_m).abs() < 1e-8,
+                    "{} vs {}",
+                    gw.gm_m,
+                    gc.gm_m
+                );
+                warm += gw.iterations;
+                cold += gc.iterations;
+            }
+            chains.push(
+                waves
+                    .iter()
+                    .map(|w| WavePoint {
+                        wave_length_m: w.length_m,
+                        wave_height_m: w.height_m,
+                        crest_from_ap_m: w.crest_x_m,
+                    })
+                    .collect::<Vec<_>>(),
+            );
+            let par = s.gm_chains(&chains).unwrap();
+            let last: Vec<f64> = g.iter().map(|b| b.gm_m).collect();
+            assert_eq!(par.last().unwrap(), &last);
+            assert_eq!(s.gm_chains(&chains).unwrap(), par);
+        }
+        assert!(warm < cold, "warm {warm} vs cold {cold} Newton iterations");
+    }
+
+    /// The predictor-started heel continuation gives the engine's free-trim GZ curve in the
+    /// same wave (its own continuation from the balanced upright) to the solver tolerance.
+    #[test]
+    fn gz_table_matches_engine_curve_in_wave() {
+        let hull = HullModel::new(&wigley(100.0, 10.0, 6.25, 10.0, 80, 16), 100.0, 10.0, 10.0);
+        let s = wigley_in_waves(&hull);
+        let heels: Vec<f64> = (0..=16).map(|i| 2.5 * i as f64).collect();
+        let w = LongitudinalWave::new(100.0, 3.0, 75.0).unwrap();
+        let table = s.gz_table(&w, &heels).unwrap();
+        let r = s
+            .gz_curve(
+                &w,
+                &GzOptions {
+                    heels_deg: heels.clone(),
+                    free_trim: true,
+                    max_step_deg: 2.5,
+                    deck_points: vec![],
+                    openings: vec![],
+                    water: Water::Calm,
+                },
+            )
+            .unwrap();
+        for ((h, a), b) in heels.iter().zip(&table).zip(&r.curve.gz_m) {
+            assert!((a - b).abs() < 1e-8, "heel {h}: table {a} vs curve {b}");
+        }
     }
 
     /// GM in a wave equals the initial slope of the engine's GZ in the same wave:

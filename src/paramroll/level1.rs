@@ -46,6 +46,54 @@ pub trait WaveStability {
         crest_from_ap_m: f64,
         heels_deg: &[f64],
     ) -> Result<Vec<f64>, SourceError>;
+    /// GM at every point of `chains`, in order. The points of one chain are close neighbours
+    /// (e.g. rising heights at one crest phase), so an implementation may start each balance
+    /// from the previous one; chains are independent and may run in parallel. Each value must
+    /// be [`Self::gm_in_wave`] at that point to the balance tolerance. On failure: the first
+    /// failing point in (chain, index) order. Default: one `gm_in_wave` per point.
+    fn gm_chains(&self, chains: &[Vec<WavePoint>]) -> Result<Vec<Vec<f64>>, ChainFailure> {
+        chains
+            .iter()
+            .enumerate()
+            .map(|(chain, points)| {
+                points
+                    .iter()
+                    .enumerate()
+                    .map(|(index, p)| {
+                        self.gm_in_wave(p.wave_length_m, p.wave_height_m, p.crest_from_ap_m)
+                            .map_err(|source| ChainFailure {
+                                chain,
+                                index,
+                                source,
+                            })
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+}
+
+/// A regular longitudinal wave with its crest at a position along the ship.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WavePoint {
+    pub wave_length_m: f64,
+    pub wave_height_m: f64,
+    pub crest_from_ap_m: f64,
+}
+
+/// The first point of [`WaveStability::gm_chains`] that could not be evaluated.
+#[derive(Debug)]
+pub struct ChainFailure {
+    pub chain: usize,
+    pub index: usize,
+    pub source: SourceError,
+}
+
+/// A regular wave, length and height.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RegularWave {
+    pub wave_length_m: f64,
+    pub wave_height_m: f64,
 }
 
 #[derive(Debug, Error)]
@@ -318,22 +366,60 @@ pub fn gm_over_crests(
     wave_height_m: f64,
     step_fraction: f64,
 ) -> Result<Vec<CrestGm>, Level1Error> {
-    crest_positions_m(length_m, wave_length_m, step_fraction)
-        .into_iter()
-        .map(|x| {
-            ws.gm_in_wave(wave_length_m, wave_height_m, x)
-                .map(|gm_m| CrestGm {
-                    crest_from_ap_m: x,
-                    gm_m,
+    let wave = RegularWave {
+        wave_length_m,
+        wave_height_m,
+    };
+    let mut grid = gm_over_crests_grid(ws, length_m, &[wave], step_fraction)?;
+    Ok(grid.pop().unwrap_or_default())
+}
+
+/// GM at each crest position ([`crest_positions_m`]) of each of `waves`: row i is wave i.
+/// Evaluated as one chain per crest phase running through the waves in the given order, so
+/// neighbouring waves should be close (e.g. rising heights; sgisc.md §2.2, §2.4).
+pub fn gm_over_crests_grid(
+    ws: &dyn WaveStability,
+    length_m: f64,
+    waves: &[RegularWave],
+    step_fraction: f64,
+) -> Result<Vec<Vec<CrestGm>>, Level1Error> {
+    let crests: Vec<Vec<f64>> = waves
+        .iter()
+        .map(|w| crest_positions_m(length_m, w.wave_length_m, step_fraction))
+        .collect();
+    let n = crests.first().map_or(0, Vec::len);
+    let chains: Vec<Vec<WavePoint>> = (0..n)
+        .map(|k| {
+            waves
+                .iter()
+                .zip(&crests)
+                .map(|(w, x)| WavePoint {
+                    wave_length_m: w.wave_length_m,
+                    wave_height_m: w.wave_height_m,
+                    crest_from_ap_m: x[k],
                 })
-                .map_err(|source| Level1Error::WaveGm {
-                    wave_length_m,
-                    wave_height_m,
-                    crest_from_ap_m: x,
-                    source,
-                })
+                .collect()
         })
-        .collect()
+        .collect();
+    let gm = ws.gm_chains(&chains).map_err(|f| {
+        let p = chains[f.chain][f.index];
+        Level1Error::WaveGm {
+            wave_length_m: p.wave_length_m,
+            wave_height_m: p.wave_height_m,
+            crest_from_ap_m: p.crest_from_ap_m,
+            source: f.source,
+        }
+    })?;
+    Ok((0..waves.len())
+        .map(|i| {
+            (0..n)
+                .map(|k| CrestGm {
+                    crest_from_ap_m: chains[k][i].crest_from_ap_m,
+                    gm_m: gm[k][i],
+                })
+                .collect()
+        })
+        .collect())
 }
 
 /// Method (b): ΔGM1 = (GM_max − GM_min)/2 in a wave λ = L, H = S_W·L (sgisc.md §1.3).
@@ -568,6 +654,70 @@ pub(crate) mod tests {
         ) -> Result<Vec<f64>, SourceError> {
             let gm = self.gm_in_wave(lam, h, x)?;
             Ok(heels.iter().map(|p| gm * p.to_radians().sin()).collect())
+        }
+    }
+
+    /// GM = gm0 + a·H·cos(phase), failing above `fail_above_m`.
+    struct HeightGm {
+        l: f64,
+        a: f64,
+        fail_above_m: f64,
+    }
+    impl WaveStability for HeightGm {
+        fn gm_in_wave(&self, lam: f64, h: f64, x: f64) -> Result<f64, SourceError> {
+            if h > self.fail_above_m {
+                return Err("no balance".into());
+            }
+            let ph = 2.0 * std::f64::consts::PI * (x - 0.5 * self.l) / lam;
+            Ok(1.0 + self.a * h * ph.cos())
+        }
+        fn gz_in_wave(&self, _: f64, _: f64, _: f64, h: &[f64]) -> Result<Vec<f64>, SourceError> {
+            Ok(vec![0.0; h.len()])
+        }
+    }
+
+    /// Row i of the grid is wave i at the crest positions of [`crest_positions_m`]; the
+    /// failing point is named by its own wave and crest.
+    #[test]
+    fn crest_grid_rows_are_the_waves() {
+        let ws = HeightGm {
+            l: 100.0,
+            a: 0.1,
+            fail_above_m: 10.0,
+        };
+        let waves: Vec<RegularWave> = [(80.0, 1.0), (100.0, 2.0), (150.0, 4.0)]
+            .iter()
+            .map(|&(wave_length_m, wave_height_m)| RegularWave {
+                wave_length_m,
+                wave_height_m,
+            })
+            .collect();
+        let grid = gm_over_crests_grid(&ws, 100.0, &waves, 0.1).unwrap();
+        assert_eq!(grid.len(), 3);
+        for (w, row) in waves.iter().zip(&grid) {
+            let xs = crest_positions_m(100.0, w.wave_length_m, 0.1);
+            assert_eq!(row.len(), xs.len());
+            for (g, x) in row.iter().zip(&xs) {
+                assert_eq!(g.crest_from_ap_m, *x);
+                let ph = 2.0 * std::f64::consts::PI * (x - 50.0) / w.wave_length_m;
+                assert!((g.gm_m - (1.0 + 0.1 * w.wave_height_m * ph.cos())).abs() < 1e-15);
+            }
+        }
+        let ws = HeightGm {
+            fail_above_m: 3.0,
+            ..ws
+        };
+        match gm_over_crests_grid(&ws, 100.0, &waves, 0.1) {
+            Err(Level1Error::WaveGm {
+                wave_length_m,
+                wave_height_m,
+                crest_from_ap_m,
+                ..
+            }) => {
+                assert_eq!((wave_length_m, wave_height_m), (150.0, 4.0));
+                assert_eq!(crest_from_ap_m, 50.0);
+            }
+            other => panic!("{other:?}"),
         }
     }
 

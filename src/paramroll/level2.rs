@@ -6,12 +6,15 @@
 use super::averaging::{steady_amplitude, AveragingError, AveragingInput};
 use super::grim::effective_wave_height;
 use super::gzfit::{fit_calm_gz, GzFitError, OddPolynomialFit};
-use super::level1::{gm_over_crests, r_pr, CrestGm, HullForm, Level1Error, Rpr, WaveStability};
+use super::level1::{
+    gm_over_crests_grid, r_pr, CrestGm, HullForm, Level1Error, RegularWave, Rpr, WaveStability,
+};
 use super::rules::{NamedThreshold, ParamRollRules};
 use super::spectrum::TzSpectrum;
 use crate::hydrostatics::GzCurve;
 use crate::numeric::{LinearTable, TableError};
 use crate::G_M_S2;
+use rayon::prelude::*;
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -221,7 +224,8 @@ pub fn encounter_frequency(wave_length_m: f64, speed_m_s: f64, heading: Heading)
     }
 }
 
-/// The first check, C1 = Σ W_i C_i (sgisc.md §2.2).
+/// The first check, C1 = Σ W_i C_i (sgisc.md §2.2). The 16 cases run as one continuation
+/// per crest phase (λ_i and H_i rise from case to case).
 pub fn c1_cases(
     input: &Level2Input,
     rules: &ParamRollRules,
@@ -229,23 +233,32 @@ pub fn c1_cases(
     ws: &dyn WaveStability,
 ) -> Result<Vec<C1Case>, Level2Error> {
     let l2 = &rules.level2;
-    l2.wave_cases
+    let waves: Vec<RegularWave> = l2
+        .wave_cases
         .iter()
-        .map(|wc| {
-            let crest_gm = gm_over_crests(
-                ws,
-                input.hull.length_m,
-                wc.wave_length_m,
-                wc.wave_height_m,
-                l2.crest_step_fraction_of_wave_length,
-            )?;
+        .map(|wc| RegularWave {
+            wave_length_m: wc.wave_length_m,
+            wave_height_m: wc.wave_height_m,
+        })
+        .collect();
+    let grid = gm_over_crests_grid(
+        ws,
+        input.hull.length_m,
+        &waves,
+        l2.crest_step_fraction_of_wave_length,
+    )?;
+    Ok(l2
+        .wave_cases
+        .iter()
+        .zip(grid)
+        .map(|(wc, crest_gm)| {
             let (gm_mean, delta) = mean_and_half_range(&crest_gm);
             let ratio = (gm_mean > 0.0).then(|| delta / gm_mean);
             let v_pr =
                 resonance_speed_m_s(wc.wave_length_m, input.roll_period_s, gm_mean, input.gm_m);
             let small_variation = ratio.is_some_and(|r| r < r_pr);
             let resonance_out_of_reach = v_pr.is_some_and(|v| v > input.service_speed_m_s);
-            Ok(C1Case {
+            C1Case {
                 tz_s: wc.tz_s,
                 weight: wc.weight,
                 wave_length_m: wc.wave_length_m,
@@ -263,12 +276,13 @@ pub fn c1_cases(
                     1.0
                 },
                 crest_gm,
-            })
+            }
         })
-        .collect()
+        .collect())
 }
 
-/// GM mean and half range in λ = `wave_length_m` at the rule's height grid H_j = s·j·L.
+/// GM mean and half range in λ = `wave_length_m` at the rule's height grid H_j = s·j·L,
+/// one continuation in H per crest phase.
 pub fn c2_gm_table(
     input: &Level2Input,
     rules: &ParamRollRules,
@@ -277,24 +291,25 @@ pub fn c2_gm_table(
 ) -> Result<Vec<WaveGmRow>, Level2Error> {
     let l2 = &rules.level2;
     let l = input.hull.length_m;
-    (0..l2.c2_wave_height_count)
-        .map(|j| {
-            let h = l2.c2_wave_height_step_fraction_of_length * j as f64 * l;
-            let g = gm_over_crests(
-                ws,
-                l,
-                wave_length_m,
-                h,
-                l2.crest_step_fraction_of_wave_length,
-            )?;
-            let (gm_mean_m, gm_half_range_m) = mean_and_half_range(&g);
-            Ok(WaveGmRow {
-                wave_height_m: h,
+    let waves: Vec<RegularWave> = (0..l2.c2_wave_height_count)
+        .map(|j| RegularWave {
+            wave_length_m,
+            wave_height_m: l2.c2_wave_height_step_fraction_of_length * j as f64 * l,
+        })
+        .collect();
+    let grid = gm_over_crests_grid(ws, l, &waves, l2.crest_step_fraction_of_wave_length)?;
+    Ok(waves
+        .iter()
+        .zip(&grid)
+        .map(|(w, g)| {
+            let (gm_mean_m, gm_half_range_m) = mean_and_half_range(g);
+            WaveGmRow {
+                wave_height_m: w.wave_height_m,
                 gm_mean_m,
                 gm_half_range_m,
-            })
+            }
         })
-        .collect()
+        .collect())
 }
 
 /// Level 2 assessment (sgisc.md §2).
@@ -372,28 +387,33 @@ pub fn assess_level2(
                 message,
             })?,
         };
-        let mut outcomes = Vec::with_capacity(seas.len());
-        for s in &seas {
-            let outcome = if omega_e <= 1e-9 {
-                // the wave travels with the ship: no periodic GM variation
-                C2Outcome {
-                    damping,
-                    amplitudes_deg: Vec::new(),
-                    max_roll_deg: Some(0.0),
-                    trivial_unstable: false,
-                    c: 0.0,
+        let nonlinear = fit.nonlinear();
+        let max_amplitude_rad = fit.max_heel_deg.to_radians();
+        let (gm_m, limit_deg) = (input.gm_m, l2.roll_angle_limit_deg);
+        // Sea states in parallel, collected in order (the first error in order is reported).
+        let outcomes: Vec<Result<C2Outcome, Level2Error>> = seas
+            .par_iter()
+            .map(|s| {
+                if omega_e <= 1e-9 {
+                    // the wave travels with the ship: no periodic GM variation
+                    return Ok(C2Outcome {
+                        damping,
+                        amplitudes_deg: Vec::new(),
+                        max_roll_deg: Some(0.0),
+                        trivial_unstable: false,
+                        c: 0.0,
+                    });
                 }
-            } else {
                 let avg = AveragingInput {
                     omega_phi,
-                    gm_m: input.gm_m,
+                    gm_m,
                     gm_mean_m: s.gm_mean_m,
                     gm_amplitude_m: s.gm_amplitude_m,
-                    nonlinear_coefficients_m: fit.nonlinear().to_vec(),
+                    nonlinear_coefficients_m: nonlinear.to_vec(),
                     alpha_per_s: damping.alpha_per_s,
                     gamma_s: damping.gamma_s,
                     omega_e,
-                    max_amplitude_rad: fit.max_heel_deg.to_radians(),
+                    max_amplitude_rad,
                 };
                 let r = steady_amplitude(&avg).map_err(|source| Level2Error::Averaging {
                     hs_m: s.hs_m,
@@ -402,17 +422,17 @@ pub fn assess_level2(
                     speed_m_s: v,
                     source,
                 })?;
-                let exceeds = r.max_roll_deg.is_none_or(|a| a > l2.roll_angle_limit_deg);
-                C2Outcome {
+                let exceeds = r.max_roll_deg.is_none_or(|a| a > limit_deg);
+                Ok(C2Outcome {
                     damping,
                     amplitudes_deg: r.amplitudes_deg,
                     max_roll_deg: r.max_roll_deg,
                     trivial_unstable: r.trivial_unstable,
                     c: if exceeds { 1.0 } else { 0.0 },
-                }
-            };
-            outcomes.push(outcome);
-        }
+                })
+            })
+            .collect();
+        let outcomes = outcomes.into_iter().collect::<Result<Vec<_>, _>>()?;
         let c2 = seas
             .iter()
             .zip(&outcomes)

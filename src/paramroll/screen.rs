@@ -702,7 +702,8 @@ mod tests {
     use crate::ship::load_ship;
     use std::path::Path;
 
-    /// Timing of Level 2 on the S175 (C1 and C2 with the GM-in-waves tables); run once with
+    /// Timing of Level 2 on the S175 (C1 and C2 with the GM-in-waves tables; crest phases and
+    /// sea states on the rayon pool); run once with
     /// `cargo test --release --lib paramroll::screen -- --ignored --nocapture`.
     #[test]
     #[ignore]
@@ -737,9 +738,10 @@ mod tests {
         };
         let r = assess_level2(&input, &rules, &hw).unwrap();
         println!(
-            "S175 Level 2 (C1 16×10 balances, C2 table 11×10, {} sea states × 7 cases): {:.3} s, {} triangles, C1 {}, C2 {}",
+            "S175 Level 2 (C1 16×10 balances, C2 table 11×10, {} sea states × 7 cases): {:.3} s wall on {} threads, {} triangles, C1 {}, C2 {}",
             r.c2_sea_states.len(),
             t0.elapsed().as_secs_f64(),
+            rayon::current_num_threads(),
             hull.prepared.triangle_count(),
             r.c1,
             r.c2
