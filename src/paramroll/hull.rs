@@ -56,6 +56,13 @@ pub enum HullWaveError {
     BadDraft { draft_m: f64, reason: &'static str },
 }
 
+/// The balance that ended a [`HullInWaves::gm_chain`]: its index in the chain.
+#[derive(Debug)]
+pub struct ChainBalanceError {
+    pub index: usize,
+    pub source: HullWaveError,
+}
+
 /// GM of the balanced ship in one water (calm or a wave).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BalancedGm {
@@ -162,12 +169,14 @@ impl<'a> HullInWaves<'a> {
     pub fn gm_chain(
         &self,
         waves: &[LongitudinalWave],
-    ) -> Result<Vec<BalancedGm>, (usize, HullWaveError)> {
+    ) -> Result<Vec<BalancedGm>, ChainBalanceError> {
         let mut out = Vec::with_capacity(waves.len());
         let mut path = ContinuationPath::new(2);
         for (i, w) in waves.iter().enumerate() {
             let guess = path.predict(w.height_m, 0.0).unwrap_or(self.calm.position);
-            let e = self.balance_from(w, guess).map_err(|e| (i, e))?;
+            let e = self
+                .balance_from(w, guess)
+                .map_err(|source| ChainBalanceError { index: i, source })?;
             out.push(self.gm_of(&e, Some(w.crest_x_m)));
             path.push(w.height_m, &e.position);
         }
@@ -356,7 +365,9 @@ impl WaveStability for HullInWaves<'_> {
                             .map_err(|e| fail(i, e.into()))
                     })
                     .collect::<Result<Vec<_>, _>>()?;
-                let gm = self.gm_chain(&waves).map_err(|(i, e)| fail(i, e.into()))?;
+                let gm = self
+                    .gm_chain(&waves)
+                    .map_err(|e| fail(e.index, e.source.into()))?;
                 Ok(gm.iter().map(|g| g.gm_m).collect())
             })
             .collect();
