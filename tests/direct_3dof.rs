@@ -24,6 +24,16 @@ fn s175() -> intact::ship::Ship {
 /// code path) as the crest runs from amidships to the trough amidships.
 #[test]
 fn very_low_encounter_frequency_reproduces_the_quasi_static_gm_variation() {
+    low_frequency_gm(FkPressure::Hydrostatic);
+}
+
+/// The same with the Smith effect: the quasi-static GM is then the slope of the balanced GZ.
+#[test]
+fn very_low_encounter_frequency_reproduces_the_quasi_static_gm_with_the_smith_effect() {
+    low_frequency_gm(FkPressure::Linear);
+}
+
+fn low_frequency_gm(pressure: FkPressure) {
     let ship = s175();
     let l = ship.particulars.lpp_m;
     let (lam, h, te) = (l, 0.0167 * l, 2400.0);
@@ -33,7 +43,7 @@ fn very_low_encounter_frequency_reproduces_the_quasi_static_gm_variation() {
         heading: Heading::Following,
         wave_length_m: lam,
         wave_height_m: h,
-        pressure: FkPressure::Hydrostatic,
+        pressure,
         onset: OnsetSettings::default(),
         strips: 40,
     };

@@ -142,6 +142,10 @@ pub enum CommandArgs {
         /// Heel angles FROM:TO:STEP in degrees (with --crest).
         #[arg(long, default_value = "0:60:2", allow_hyphen_values = true)]
         heels: String,
+        /// Linear wave pressure stretched to the surface (Smith effect) instead of
+        /// hydrostatic pressure below the profile; GM is then the slope of GZ.
+        #[arg(long)]
+        smith: bool,
         #[arg(long)]
         json: bool,
     },

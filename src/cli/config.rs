@@ -95,6 +95,7 @@ pub enum Command {
         wave_height_m: f64,
         crest: CrestChoice,
         heels_deg: Vec<f64>,
+        smith: bool,
         json: bool,
     },
     Roll3dof {
@@ -250,6 +251,7 @@ impl Command {
                 crest,
                 crests,
                 heels,
+                smith,
                 json,
             } => {
                 let wave_length_m = finite("wave-length", wave_length, true)?;
@@ -275,6 +277,7 @@ impl Command {
                     wave_height_m,
                     crest,
                     heels_deg,
+                    smith,
                     json,
                 }
             }

@@ -38,6 +38,9 @@ pub struct PressureLoads {
     pub force_m3: [f64; 3],
     /// M/ρg about the earth origin, m⁴.
     pub moment_m4: [f64; 3],
+    /// First moments of the vertical force, ∫X dF_Z/ρg and ∫Y dF_Z/ρg, m⁴: the centre of the
+    /// vertical force (the quasi-static "centre of buoyancy" in a wave) is their ratio to F_Z.
+    pub vertical_moment_m4: [f64; 2],
 }
 
 impl PressureLoads {
@@ -114,6 +117,9 @@ impl PreparedHull {
                 total.f[k] += p.f[k];
                 total.m[k] += p.m[k];
             }
+            for k in 0..2 {
+                total.vm[k] += p.vm[k];
+            }
         }
         total.finish()
     }
@@ -124,6 +130,7 @@ impl PreparedHull {
 struct LoadSums {
     f: [f64; 3],
     m: [f64; 3],
+    vm: [f64; 2],
 }
 
 impl LoadSums {
@@ -167,12 +174,15 @@ impl LoadSums {
             self.f[k] -= 0.5 * n[k] * p_mean;
             self.m[k] -= 0.5 * mr[k];
         }
+        self.vm[0] -= 0.5 * n[2] * pr_mean[0];
+        self.vm[1] -= 0.5 * n[2] * pr_mean[1];
     }
 
     fn finish(self) -> PressureLoads {
         PressureLoads {
             force_m3: self.f,
             moment_m4: self.m,
+            vertical_moment_m4: self.vm,
         }
     }
 }
@@ -278,6 +288,9 @@ mod tests {
             let p = hull.pressure_loads(&pos, &wave, FkPressure::Hydrostatic);
             let i = hull.integrate_wave(&pos, &wave);
             assert!(rel(p.force_m3[2], i.volume_m3, i.volume_m3) < 1e-12);
+            // The vertical force's moments are ∫X dV and ∫Y dV (same integrands).
+            assert!(rel(p.vertical_moment_m4[0], i.volume_moment[0], i.volume_m3 * L) < 1e-12);
+            assert!(rel(p.vertical_moment_m4[1], i.volume_moment[1], i.volume_m3 * B) < 1e-12);
             // Roll moment: −∫p(Y n_Z − Z n_Y)dS equals ∫Y dV up to the cut's discretisation.
             assert!(rel(p.moment_m4[0], i.volume_moment[1], i.volume_m3 * B) < 1e-4);
             let again = hull.pressure_loads(&pos, &wave, FkPressure::Hydrostatic);

@@ -201,7 +201,8 @@ impl DirectSetup {
         let cond = ship.condition(condition)?;
         let rc = resolve(ship, &hull, cond)?;
         let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
-        let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+        let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
+        hw.pressure = case.pressure;
         let gm = hw.calm_gm().gm_m;
         let not_evaluable = |reason: String| DirectError::NotEvaluable {
             condition: rc.name.clone(),
@@ -307,7 +308,9 @@ impl DirectSetup {
 
     /// The quasi-static view of the same hull and loading.
     pub fn in_waves(&self) -> Result<HullInWaves<'_>, HullWaveError> {
-        HullInWaves::new(&self.hull, self.loading.clone())
+        let mut hw = HullInWaves::new(&self.hull, self.loading.clone())?;
+        hw.pressure = self.wave.pressure;
+        Ok(hw)
     }
 }
 

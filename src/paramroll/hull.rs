@@ -24,6 +24,7 @@ use crate::hydrostatics::equilibrium::{
     solve_at_heel, solve_upright, Equilibrium, EquilibriumError, Problem, SolverSettings, Target,
     TrimMode,
 };
+use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::{
     gz_curve, upright_equilibrium, GzError, GzOptions, GzResult, Loading,
 };
@@ -86,7 +87,13 @@ pub struct HullInWaves<'a> {
     settings: SolverSettings,
     /// Largest heel step of the GZ continuation, degrees.
     pub max_heel_step_deg: f64,
+    /// Pressure below the wave: hydrostatic below the profile (default) or with the Smith
+    /// effect; with the latter GM is the slope of GZ (±[`SMITH_GM_HEEL_RAD`]), KB and BM NaN.
+    pub pressure: FkPressure,
 }
+
+/// Heel of the central difference that gives GM with the Smith effect, rad.
+pub const SMITH_GM_HEEL_RAD: f64 = 0.01;
 
 impl<'a> HullInWaves<'a> {
     pub fn new(hull: &'a HullModel, loading: Loading) -> Result<Self, HullWaveError> {
@@ -97,7 +104,16 @@ impl<'a> HullInWaves<'a> {
             calm,
             settings: SolverSettings::for_length(hull.lpp_m),
             max_heel_step_deg: 2.5,
+            pressure: FkPressure::Hydrostatic,
         })
+    }
+
+    /// The water of `wave` under this pressure model.
+    pub fn water(&self, wave: &LongitudinalWave) -> Water {
+        match self.pressure {
+            FkPressure::Hydrostatic => Water::Wave(*wave),
+            FkPressure::Linear => Water::WaveSmith(*wave),
+        }
     }
 
     fn target(&self) -> Target {
@@ -143,7 +159,7 @@ impl<'a> HullInWaves<'a> {
         wave: &LongitudinalWave,
         guess: FloatingPosition,
     ) -> Result<Equilibrium, HullWaveError> {
-        let water = Water::Wave(*wave);
+        let water = self.water(wave);
         let up = FloatingPosition {
             heel_rad: 0.0,
             ..guess
@@ -177,37 +193,68 @@ impl<'a> HullInWaves<'a> {
             let e = self
                 .balance_from(w, guess)
                 .map_err(|source| ChainBalanceError { index: i, source })?;
-            out.push(self.gm_of(&e, Some(w.crest_x_m)));
+            out.push(
+                self.gm_of(&e, Some(w))
+                    .map_err(|source| ChainBalanceError { index: i, source })?,
+            );
             path.push(w.height_m, &e.position);
         }
         Ok(out)
     }
 
-    fn gm_of(&self, e: &Equilibrium, crest: Option<f64>) -> BalancedGm {
+    fn gm_of(
+        &self,
+        e: &Equilibrium,
+        wave: Option<&LongitudinalWave>,
+    ) -> Result<BalancedGm, HullWaveError> {
         let pl = e.position.placement(self.hull.reference());
-        let kb = pl.to_body(&e.integrals.centroid()).z;
-        let bm = e.integrals.transverse_inertia_m4() / e.integrals.volume_m3;
+        let (kb, bm, gm) = match (wave, self.pressure) {
+            (Some(w), FkPressure::Linear) => {
+                let water = self.water(w);
+                let gz = |heel: f64| -> Result<f64, HullWaveError> {
+                    let h = self.solve(&water, heel, e.position).map_err(|source| {
+                        HullWaveError::Balance {
+                            wave_length_m: w.length_m,
+                            wave_height_m: w.height_m,
+                            crest_x_m: w.crest_x_m,
+                            source,
+                        }
+                    })?;
+                    let hp = h.position.placement(self.hull.reference());
+                    Ok(hp.to_earth(&self.loading.gravity).y - h.integrals.centroid().y)
+                };
+                let d = SMITH_GM_HEEL_RAD;
+                let gm = (gz(d)? - gz(-d)?) / (2.0 * d.sin());
+                (f64::NAN, f64::NAN, gm)
+            }
+            _ => {
+                let kb = pl.to_body(&e.integrals.centroid()).z;
+                let bm = e.integrals.transverse_inertia_m4() / e.integrals.volume_m3;
+                (kb, bm, kb + bm - self.loading.gravity.z)
+            }
+        };
         let lpp = self.hull.lpp_m;
-        BalancedGm {
-            crest_from_ap_m: crest,
-            gm_m: kb + bm - self.loading.gravity.z,
+        Ok(BalancedGm {
+            crest_from_ap_m: wave.map(|w| w.crest_x_m),
+            gm_m: gm,
             kb_m: kb,
             bm_m: bm,
             draft_m: pl.draft_at(0.5 * lpp),
             trim_m: pl.draft_at(lpp) - pl.draft_at(0.0),
             iterations: e.iterations,
-        }
+        })
     }
 
     /// Calm-water upright GM by the same formula (KB + I_T/V − KG).
     pub fn calm_gm(&self) -> BalancedGm {
         self.gm_of(&self.calm, None)
+            .expect("calm GM is a formula on the calm balance")
     }
 
     /// GM in `wave`, balanced.
     pub fn gm(&self, wave: &LongitudinalWave) -> Result<BalancedGm, HullWaveError> {
         let e = self.balance(wave)?;
-        Ok(self.gm_of(&e, Some(wave.crest_x_m)))
+        self.gm_of(&e, Some(wave))
     }
 
     /// The engine's whole free-trim GZ curve in `wave` (characteristic angles refined).
@@ -217,7 +264,7 @@ impl<'a> HullInWaves<'a> {
         base: &GzOptions,
     ) -> Result<GzResult, HullWaveError> {
         let opts = GzOptions {
-            water: Water::Wave(*wave),
+            water: self.water(wave),
             ..base.clone()
         };
         Ok(gz_curve(self.hull, &self.loading, &opts)?)
@@ -237,7 +284,7 @@ impl<'a> HullInWaves<'a> {
             }
             prev_h = h;
         }
-        let water = Water::Wave(*wave);
+        let water = self.water(wave);
         let up = self.balance(wave)?;
         let mut prev = up;
         let mut h_prev = 0.0;
@@ -634,5 +681,48 @@ mod tests {
             );
             assert!((up[1] - gp).abs() < 1e-9, "table and curve agree");
         }
+    }
+
+    /// With the Smith effect GM is the slope of GZ: in a wave of zero height it equals the
+    /// calm KB + BM − KG formula; in λ = L it moves the GM swing between crest and trough
+    /// amidships (its agreement with the pressure-integrated 3-DOF restoring is checked in
+    /// `tests/direct_3dof.rs`).
+    #[test]
+    fn smith_effect_gm_is_the_gz_slope_and_shrinks_the_swing() {
+        let (l, b, t, d) = (100.0, 10.0, 6.25, 10.0);
+        let hull = HullModel::new(&wigley(l, b, t, d, 50, 16), l, b, d);
+        let pos = FloatingPosition::upright(t);
+        let i = hull.prepared.integrate(&pos);
+        let cb = pos.placement(hull.reference()).to_body(&i.centroid());
+        let loading = Loading {
+            displacement_t: 1.025 * i.volume_m3,
+            water_density_t_m3: 1.025,
+            gravity: Point3::new(cb.x, 0.0, 3.0),
+        };
+        let hyd = HullInWaves::new(&hull, loading.clone()).unwrap();
+        let mut smith = hyd.clone();
+        smith.pressure = FkPressure::Linear;
+        let calm = hyd.calm_gm().gm_m;
+        let flat = smith
+            .gm(&LongitudinalWave::new(l, 0.0, 50.0).unwrap())
+            .unwrap();
+        assert!(
+            (flat.gm_m - calm).abs() < 3e-4 * calm,
+            "{} vs {calm}",
+            flat.gm_m
+        );
+        assert!(flat.kb_m.is_nan() && flat.bm_m.is_nan());
+        let swing = |h: &HullInWaves| {
+            let gm = |x: f64| {
+                h.gm(&LongitudinalWave::new(l, l / 30.0, x).unwrap())
+                    .unwrap()
+                    .gm_m
+            };
+            gm(0.5 * l) - gm(0.0)
+        };
+        let (s_hyd, s_smith) = (swing(&hyd), swing(&smith));
+        assert!(s_hyd.abs() > 0.01, "swing {s_hyd}");
+        let ratio = s_smith / s_hyd;
+        assert!((ratio - 1.0).abs() > 0.02 && ratio > 0.0, "ratio {ratio}");
     }
 }

@@ -1,12 +1,14 @@
 //! `intact gz-wave`: the GZ curve in a longitudinal regular wave with the crest at a given
 //! position, or GM over a sweep of crest positions (mean and half range, sgisc.md §1.3, §2.2).
 //! The ship is balanced in sinkage and trim at constant displacement; hydrostatic pressure
-//! below the wave profile (Froude–Krylov, no Smith effect).
+//! below the wave profile (Froude–Krylov, no Smith effect), or with `--smith` the linear wave
+//! pressure stretched to the surface.
 
 use super::opt;
 use crate::cli::config::CrestChoice;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{hull_model, resolve};
+use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::GzOptions;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
 use crate::paramroll::hull::{BalancedGm, HullInWaves};
@@ -43,27 +45,48 @@ struct SweepJson {
     gm_half_range_m: f64,
 }
 
+/// The wave of `gz-wave` and its pressure model.
+#[derive(Debug, Clone, Copy)]
+pub struct WaveArgs {
+    pub length_m: f64,
+    pub height_m: f64,
+    /// Linear wave pressure with stretching (Smith effect) instead of hydrostatic.
+    pub smith: bool,
+}
+
 pub fn run(
     ship_path: &Path,
     condition: &str,
-    wave_length_m: f64,
-    wave_height_m: f64,
+    wave: &WaveArgs,
     crest: &CrestChoice,
     heels_deg: &[f64],
     json: bool,
 ) -> anyhow::Result<Outcome> {
+    let (wave_length_m, wave_height_m) = (wave.length_m, wave.height_m);
     let ship = load_ship(ship_path)?;
     let hull = hull_model(&ship);
     let cond = ship.condition(condition)?;
     let rc = resolve(&ship, &hull, cond)?;
-    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    if wave.smith {
+        hw.pressure = FkPressure::Linear;
+    }
     let calm = hw.calm_gm();
     let mut warnings = ship.warnings.clone();
     warnings.extend(rc.warnings.iter().cloned());
     let lpp = hull.lpp_m;
     let head = format!(
-        "{} — condition {:?}, wave λ = {wave_length_m:.3} m, H = {wave_height_m:.3} m (ship balanced, free trim)\n  calm water: GM {:.4} m, draft {:.3} m, trim {:.3} m\n",
-        ship.name, rc.name, calm.gm_m, calm.draft_m, calm.trim_m
+        "{} — condition {:?}, wave λ = {wave_length_m:.3} m, H = {wave_height_m:.3} m, {} (ship balanced, free trim)\n  calm water: GM {:.4} m, draft {:.3} m, trim {:.3} m\n",
+        ship.name,
+        rc.name,
+        if wave.smith {
+            "linear wave pressure with the Smith effect (GM = slope of GZ)"
+        } else {
+            "hydrostatic pressure below the profile"
+        },
+        calm.gm_m,
+        calm.draft_m,
+        calm.trim_m
     );
     let stdout = match *crest {
         CrestChoice::At(x) => {
@@ -98,10 +121,15 @@ pub fn run(
                 })?
             } else {
                 let mut s = head;
+                let how = if g.kb_m.is_nan() {
+                    "slope of GZ".to_string()
+                } else {
+                    format!("KB {:.4} + BM {:.4} − KG", g.kb_m, g.bm_m)
+                };
                 let _ = writeln!(
                     s,
-                    "  crest at {x:.3} m from AP: GM {:.4} m (KB {:.4} + BM {:.4} − KG), draft {:.3} m, trim {:.3} m",
-                    g.gm_m, g.kb_m, g.bm_m, g.draft_m, g.trim_m
+                    "  crest at {x:.3} m from AP: GM {:.4} m ({how}), draft {:.3} m, trim {:.3} m",
+                    g.gm_m, g.draft_m, g.trim_m
                 );
                 let _ = writeln!(
                     s,
@@ -151,11 +179,11 @@ pub fn run(
                 for c in &sweep.crests {
                     let _ = writeln!(
                         s,
-                        "{:>14.3} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4}",
+                        "{:>14.3} {:>9.4} {:>9} {:>9} {:>9.4} {:>9.4}",
                         c.crest_from_ap_m.unwrap_or(f64::NAN),
                         c.gm_m,
-                        c.kb_m,
-                        c.bm_m,
+                        dash(c.kb_m),
+                        dash(c.bm_m),
                         c.draft_m,
                         c.trim_m
                     );
@@ -172,4 +200,13 @@ pub fn run(
         }
     };
     Ok(Outcome::success(stdout + "\n", warnings))
+}
+
+/// A length to 4 decimals, or "—" when it has no meaning (NaN).
+fn dash(v: f64) -> String {
+    if v.is_nan() {
+        "—".into()
+    } else {
+        format!("{v:.4}")
+    }
 }

@@ -50,12 +50,16 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             wave_height_m,
             crest,
             heels_deg,
+            smith,
             json,
         } => gz_wave::run(
             &ship,
             &condition,
-            wave_length_m,
-            wave_height_m,
+            &gz_wave::WaveArgs {
+                length_m: wave_length_m,
+                height_m: wave_height_m,
+                smith,
+            },
             &crest,
             &heels_deg,
             json,
