@@ -196,7 +196,10 @@ impl<'a> HeaveRollPitch<'a> {
         LongitudinalWave {
             length_m: w.length_m,
             height_m: w.height_m,
-            crest_x_m: w.crest_at_start_from_ap_m + w.crest_velocity_m_s * t + (gr.x - upright_gx),
+            // Reduced to one wave length: the same surface, small phases.
+            crest_x_m: (w.crest_at_start_from_ap_m + w.crest_velocity_m_s * t)
+                .rem_euclid(w.length_m)
+                + (gr.x - upright_gx),
         }
     }
 

@@ -15,7 +15,7 @@
 use super::integrals::PreparedHull;
 use super::pose::FloatingPosition;
 use super::wave::LongitudinalWave;
-use super::wave_cut::{cut_triangles, rule7_points, Phase, Surface, RULE7};
+use super::wave_cut::{cut_triangles, Phase, Surface, RULE7};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -68,7 +68,7 @@ fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 /// Meshes with more triangles than this are integrated in fixed chunks in parallel; the chunk
 /// sums are added in chunk order, so the result does not depend on thread scheduling.
 const PARALLEL_MIN_TRIANGLES: usize = 3000;
-const CHUNK_TRIANGLES: usize = 1024;
+const CHUNK_TRIANGLES: usize = 512;
 
 impl PreparedHull {
     /// Loads of the pressure `model` of `wave` on the hull at `pos`.
@@ -96,7 +96,7 @@ impl PreparedHull {
         }
         use rayon::prelude::*;
         let mut verts = Vec::with_capacity(self.vertices().len());
-        self.wave_vertices(pos, &s, &mut verts);
+        self.wave_vertices(pos, &s, &mut verts, true);
         let parts: Vec<LoadSums> = tris
             .par_chunks(CHUNK_TRIANGLES)
             .map(|chunk| {
@@ -155,18 +155,26 @@ impl LoadSums {
             *pr = -(a[2] * a[k] + b[2] * b[k] + c[2] * c[k] + sr[2] * sr[k]) / 12.0;
         }
         if s.amp != 0.0 {
-            let pts = rule7_points(a, b, c);
-            let zeta = s.zeta_rule7(&pts.map(|p| p[0]), [a[0], b[0], c[0]], phase);
-            for ((&(_, _, w), p), e) in RULE7.iter().zip(&pts).zip(zeta) {
+            // Σ_q w_q·p_q·r_q = Σ_i r_i·m_i with m_i = Σ_q w_q·λ_qi·p_q (r is linear).
+            let xs = RULE7.map(|(l1, l2, _)| l1 * a[0] + l2 * b[0] + (1.0 - l1 - l2) * c[0]);
+            let zeta = s.zeta_rule7(&xs, [a[0], b[0], c[0]], phase);
+            let mut mi = [0.0f64; 3];
+            for (&(l1, l2, w), e) in RULE7.iter().zip(zeta) {
                 let pe = match model {
                     FkPressure::Hydrostatic => e,
-                    FkPressure::Linear => e * (s.k * (p[2] - e)).exp(),
+                    FkPressure::Linear => {
+                        let z = l1 * a[2] + l2 * b[2] + (1.0 - l1 - l2) * c[2];
+                        e * (s.k * (z - e)).exp()
+                    }
                 };
                 let we = w * pe;
-                p_mean += we;
-                for k in 0..3 {
-                    pr_mean[k] += we * p[k];
-                }
+                mi[0] += l1 * we;
+                mi[1] += l2 * we;
+                mi[2] += (1.0 - l1 - l2) * we;
+            }
+            p_mean += mi[0] + mi[1] + mi[2];
+            for k in 0..3 {
+                pr_mean[k] += mi[0] * a[k] + mi[1] * b[k] + mi[2] * c[k];
             }
         }
         let mr = cross(&pr_mean, &n);

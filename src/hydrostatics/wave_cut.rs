@@ -9,6 +9,7 @@
 
 use super::integrals::PreparedHull;
 use super::pose::FloatingPosition;
+use crate::numeric::trig::sin_cos;
 use std::cell::RefCell;
 
 /// Radon's 7-point rule on a triangle: barycentric (λ₁, λ₂) and weights (sum 1), degree 5.
@@ -43,7 +44,7 @@ const SERIES_LIMIT: f64 = 0.3;
 impl Surface {
     #[inline]
     pub fn zeta(&self, x: f64) -> f64 {
-        self.amp * (self.k * (x - self.x_c)).cos()
+        self.amp * sin_cos(self.k * (x - self.x_c)).1
     }
 
     /// ζ at the seven [`RULE7`] points `xs` of the triangle with vertex abscissae `corners`
@@ -66,7 +67,7 @@ impl Surface {
         }
         let (s, c) = match phase {
             Some(p) => (p.sin_cos[0], p.sin_cos[1]),
-            None => (self.k * (x0 - self.x_c)).sin_cos(),
+            None => sin_cos(self.k * (x0 - self.x_c)),
         };
         let (s, c) = (self.amp * s, self.amp * c);
         const C2: f64 = 1.0 / 2.0;
@@ -121,27 +122,35 @@ thread_local! {
 }
 
 impl PreparedHull {
-    /// The vertices at `pos` under the surface `s`, into `out`.
+    /// The vertices at `pos` under the surface `s`, into `out` (in parallel when `parallel`;
+    /// the same values either way).
     pub(super) fn wave_vertices(
         &self,
         pos: &FloatingPosition,
         s: &Surface,
         out: &mut Vec<WaveVertex>,
+        parallel: bool,
     ) {
         let r = pos.rotation();
         let d = pos.depth_m;
-        out.clear();
-        out.extend(self.vertices().iter().map(|v| {
+        let vertex = |v: &[f64; 3]| {
             let x = r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2];
             let y = r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2];
             let z = r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d;
-            let (sn, cs) = (s.k * (x - s.x_c)).sin_cos();
+            let (sn, cs) = sin_cos(s.k * (x - s.x_c));
             WaveVertex {
                 p: [x, y, z],
                 h: z - s.amp * cs,
                 sin_cos: [sn, cs],
             }
-        }));
+        };
+        if parallel {
+            use rayon::prelude::*;
+            self.vertices().par_iter().map(vertex).collect_into_vec(out);
+        } else {
+            out.clear();
+            out.extend(self.vertices().iter().map(vertex));
+        }
     }
 
     /// Cuts the hull at `pos` by the surface `s`: calls `wet(a, b, c, phase)` for every wetted
@@ -155,7 +164,7 @@ impl PreparedHull {
     {
         CUT_SCRATCH.with(|cell| {
             let mut verts = cell.borrow_mut();
-            self.wave_vertices(pos, s, &mut verts);
+            self.wave_vertices(pos, s, &mut verts, false);
             cut_triangles(self.triangle_indices(), &verts, s, line, wet);
         });
     }

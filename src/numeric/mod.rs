@@ -4,6 +4,7 @@
 pub mod pchip;
 pub mod roots;
 pub mod table;
+pub mod trig;
 
 pub use pchip::ShapePreservingCubic;
 pub use roots::{brent, RootError};
