@@ -2,8 +2,9 @@
 //!
 //! The pipeline, one folder per stage: [`geometry`] (mesh, STL, offsets, validation) →
 //! [`hydrostatics`] (exact clipped integrals, equilibrium, GZ) → [`rules`] (criterion kinds,
-//! rule sets, the weather criterion) → [`dynamics`] (waves, roll model, damping, integrators)
-//! → [`paramroll`] (GM/GZ in waves, SGISC levels, Mathieu) → [`report`].
+//! rule sets, the weather criterion) → [`dynamics`] (waves, roll model, damping, integrators,
+//! the 3-DOF heave–roll–pitch model) → [`paramroll`] (GM/GZ in waves, SGISC levels, Mathieu,
+//! the direct 3-DOF route) → [`report`].
 //!
 //! # Conventions (the only place they are written)
 //!

@@ -11,6 +11,9 @@
 //! * [`wind`] — Davenport gust spectrum and realisations.
 //! * [`sway_roll`] — the 2-DOF sway–roll cross-flow model.
 //! * [`scenarios`] — gust after roll-back, beam-sea response, irregular beam seas.
+//! * [`heave_roll_pitch`] — the 3-DOF model with pressure-integrated loads on the
+//!   instantaneous wetted hull (the direct parametric-roll route).
+//! * [`radiation`] — heave–pitch added mass and damping by strip theory (Lewis sections).
 
 pub mod damping;
 pub mod decay;

@@ -38,7 +38,6 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
 
-/// Knots to m/s.
 use super::screen::KNOT_M_S;
 
 #[derive(Debug, Error)]

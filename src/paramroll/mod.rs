@@ -1,5 +1,6 @@
 //! Parametric roll: SGISC Level 1 and Level 2 (sgisc.md §1–2), the Mathieu equation and its
-//! Ince–Strutt chart (§6), the averaging method (§2.5) and a time-domain onset map.
+//! Ince–Strutt chart (§6), the averaging method (§2.5), a time-domain onset map, and the direct
+//! 3-DOF route ([`direct`]) beside the 1-DOF model.
 //!
 //! The rule numbers are data (`rules/sgisc-parametric-roll.toml`, [`rules`]). Hull quantities
 //! come through the traits in [`level1`] ([`level1::WaterplaneSource`],
