@@ -95,14 +95,17 @@ impl PreparedHull {
             return acc.finish();
         }
         use rayon::prelude::*;
-        let mut verts = Vec::with_capacity(self.vertices().len());
-        self.wave_vertices(pos, &s, &mut verts, true);
-        let parts: Vec<LoadSums> = tris
-            .par_chunks(CHUNK_TRIANGLES)
+        // One parallel pass: each chunk moves its own vertices (shared ones twice) and cuts
+        // its triangles; the chunk sums are added in chunk order.
+        let parts: Vec<LoadSums> = self
+            .triangle_chunks(CHUNK_TRIANGLES)
+            .par_iter()
             .map(|chunk| {
+                let mut verts = Vec::with_capacity(chunk.vertices.len());
+                self.wave_vertices(pos, &s, &mut verts, Some(&chunk.vertices));
                 let mut acc = LoadSums::default();
                 cut_triangles(
-                    chunk,
+                    &chunk.triangles,
                     &verts,
                     &s,
                     |_| {},

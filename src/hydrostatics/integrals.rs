@@ -27,6 +27,8 @@ pub struct PreparedHull {
     vertices: Vec<[f64; 3]>,
     triangles: Vec<[u32; 3]>,
     pub reference: Point3<f64>,
+    /// Fixed chunks of triangles with their own vertex lists, for the parallel wave cut.
+    chunks: std::sync::OnceLock<Vec<super::wave_cut::TriangleChunk>>,
 }
 
 /// Integrals of the wetted hull in the earth frame of one floating position. Earth X, Y are
@@ -104,6 +106,7 @@ impl PreparedHull {
             vertices,
             triangles: mesh.triangles.clone(),
             reference,
+            chunks: std::sync::OnceLock::new(),
         }
     }
 
@@ -118,6 +121,13 @@ impl PreparedHull {
 
     pub(super) fn triangle_indices(&self) -> &[[u32; 3]] {
         &self.triangles
+    }
+
+    /// The triangles in consecutive chunks of `chunk` (built once; every later call must pass
+    /// the same size), each with the vertices it uses renumbered locally.
+    pub(super) fn triangle_chunks(&self, chunk: usize) -> &[super::wave_cut::TriangleChunk] {
+        self.chunks
+            .get_or_init(|| super::wave_cut::TriangleChunk::split(&self.triangles, chunk))
     }
 
     pub fn triangle_count(&self) -> usize {

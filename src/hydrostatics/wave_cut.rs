@@ -116,20 +116,55 @@ pub(super) struct Phase {
     pub sin_cos: [f64; 2],
 }
 
+/// A chunk of triangles that can be cut on its own: the global indices of the vertices it
+/// uses, and its triangles indexing that local list.
+#[derive(Debug, Clone)]
+pub(super) struct TriangleChunk {
+    pub vertices: Vec<u32>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+impl TriangleChunk {
+    /// Consecutive chunks of `size` triangles (the last may be shorter).
+    pub fn split(tris: &[[u32; 3]], size: usize) -> Vec<Self> {
+        tris.chunks(size.max(1))
+            .map(|part| {
+                let mut local = std::collections::HashMap::new();
+                let mut vertices = Vec::new();
+                let triangles = part
+                    .iter()
+                    .map(|t| {
+                        t.map(|g| {
+                            *local.entry(g).or_insert_with(|| {
+                                vertices.push(g);
+                                (vertices.len() - 1) as u32
+                            })
+                        })
+                    })
+                    .collect();
+                Self {
+                    vertices,
+                    triangles,
+                }
+            })
+            .collect()
+    }
+}
+
 thread_local! {
     /// Vertices in the earth frame, reused between calls.
     static CUT_SCRATCH: RefCell<Vec<WaveVertex>> = const { RefCell::new(Vec::new()) };
 }
 
 impl PreparedHull {
-    /// The vertices at `pos` under the surface `s`, into `out` (in parallel when `parallel`;
-    /// the same values either way).
+    /// The vertices at `pos` under the surface `s`, into `out`; only those listed in `subset`
+    /// (global indices, in that order) when given.
     pub(super) fn wave_vertices(
         &self,
         pos: &FloatingPosition,
         s: &Surface,
         out: &mut Vec<WaveVertex>,
-        parallel: bool,
+        subset: Option<&[u32]>,
     ) {
         let r = pos.rotation();
         let d = pos.depth_m;
@@ -144,12 +179,11 @@ impl PreparedHull {
                 sin_cos: [sn, cs],
             }
         };
-        if parallel {
-            use rayon::prelude::*;
-            self.vertices().par_iter().map(vertex).collect_into_vec(out);
-        } else {
-            out.clear();
-            out.extend(self.vertices().iter().map(vertex));
+        out.clear();
+        let all = self.vertices();
+        match subset {
+            Some(ids) => out.extend(ids.iter().map(|&g| vertex(&all[g as usize]))),
+            None => out.extend(all.iter().map(vertex)),
         }
     }
 
@@ -164,7 +198,7 @@ impl PreparedHull {
     {
         CUT_SCRATCH.with(|cell| {
             let mut verts = cell.borrow_mut();
-            self.wave_vertices(pos, s, &mut verts, false);
+            self.wave_vertices(pos, s, &mut verts, None);
             cut_triangles(self.triangle_indices(), &verts, s, line, wet);
         });
     }
