@@ -1,28 +1,10 @@
 //! The commands as a user runs them: output keys, values on the analytic box barge, exit
 //! codes, and clear errors for bad input (exit code 2, never a number).
 
+mod common;
+
+use common::{intact, json, stderr, stdout};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn intact(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_intact"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn json(o: &Output) -> serde_json::Value {
-    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| panic!("not JSON ({e}): {}", stdout(o)))
-}
 
 /// A scratch folder holding a copy of the box barge with `edit` applied to its ship file.
 fn box_variant(tag: &str, edit: impl Fn(String) -> String, stl: Option<String>) -> PathBuf {

@@ -1,38 +1,9 @@
 //! `intact paramroll` and `intact gz-wave` end to end on the sample ships (issue 5).
 
+mod common;
+
+use common::{intact, json, num, ship};
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn ship(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("ships")
-        .join(name)
-        .join("ship.toml")
-}
-
-fn intact(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_intact"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn json(o: &Output) -> Value {
-    serde_json::from_slice(&o.stdout).unwrap_or_else(|e| {
-        panic!(
-            "not JSON ({e}): {}\nstderr: {}",
-            String::from_utf8_lossy(&o.stdout),
-            String::from_utf8_lossy(&o.stderr)
-        )
-    })
-}
-
-fn num(v: &Value, k: &str) -> f64 {
-    v.get(k)
-        .and_then(Value::as_f64)
-        .unwrap_or_else(|| panic!("{k} missing in {v}"))
-}
 
 /// S175 (flared containership) at its design condition: every contract key is present, the
 /// GM in the wave is larger with the trough amidships than with the crest amidships (flare

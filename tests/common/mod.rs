@@ -13,12 +13,23 @@ pub fn ship(name: &str) -> PathBuf {
         .join("ship.toml")
 }
 
-/// Runs the `intact` binary.
+/// Runs the `intact` binary from the project folder (relative paths are the project's).
 pub fn intact(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_intact"))
         .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .expect("runs")
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
 /// Standard output parsed as JSON (panics with both streams otherwise).
