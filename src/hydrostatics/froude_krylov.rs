@@ -68,7 +68,6 @@ fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
 /// Meshes with more triangles than this are integrated in fixed chunks in parallel; the chunk
 /// sums are added in chunk order, so the result does not depend on thread scheduling.
 const PARALLEL_MIN_TRIANGLES: usize = 3000;
-const CHUNK_TRIANGLES: usize = 512;
 
 impl PreparedHull {
     /// Loads of the pressure `model` of `wave` on the hull at `pos`.
@@ -98,7 +97,7 @@ impl PreparedHull {
         // One parallel pass: each chunk moves its own vertices (shared ones twice) and cuts
         // its triangles; the chunk sums are added in chunk order.
         let parts: Vec<LoadSums> = self
-            .triangle_chunks(CHUNK_TRIANGLES)
+            .triangle_chunks()
             .par_iter()
             .map(|chunk| {
                 let mut verts = Vec::with_capacity(chunk.vertices.len());

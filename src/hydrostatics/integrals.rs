@@ -123,11 +123,12 @@ impl PreparedHull {
         &self.triangles
     }
 
-    /// The triangles in consecutive chunks of `chunk` (built once; every later call must pass
-    /// the same size), each with the vertices it uses renumbered locally.
-    pub(super) fn triangle_chunks(&self, chunk: usize) -> &[super::wave_cut::TriangleChunk] {
-        self.chunks
-            .get_or_init(|| super::wave_cut::TriangleChunk::split(&self.triangles, chunk))
+    /// The triangles in consecutive chunks of [`super::wave_cut::CHUNK_TRIANGLES`] (built
+    /// once), each with the vertices it uses renumbered locally.
+    pub(super) fn triangle_chunks(&self) -> &[super::wave_cut::TriangleChunk] {
+        self.chunks.get_or_init(|| {
+            super::wave_cut::TriangleChunk::split(&self.triangles, super::wave_cut::CHUNK_TRIANGLES)
+        })
     }
 
     pub fn triangle_count(&self) -> usize {

@@ -116,6 +116,9 @@ pub(super) struct Phase {
     pub sin_cos: [f64; 2],
 }
 
+/// Triangles per chunk of the parallel wave cut (fixed, so sums do not depend on threads).
+pub(super) const CHUNK_TRIANGLES: usize = 512;
+
 /// A chunk of triangles that can be cut on its own: the global indices of the vertices it
 /// uses, and its triangles indexing that local list.
 #[derive(Debug, Clone)]

@@ -688,7 +688,7 @@ mod tests {
     /// amidships (its agreement with the pressure-integrated 3-DOF restoring is checked in
     /// `tests/direct_3dof.rs`).
     #[test]
-    fn smith_effect_gm_is_the_gz_slope_and_shrinks_the_swing() {
+    fn smith_effect_gm_is_the_gz_slope_and_changes_the_swing() {
         let (l, b, t, d) = (100.0, 10.0, 6.25, 10.0);
         let hull = HullModel::new(&wigley(l, b, t, d, 50, 16), l, b, d);
         let pos = FloatingPosition::upright(t);
