@@ -241,6 +241,16 @@ pub enum DampingArgs {
         /// Model scale factor λ (1 = full scale); times scale with √λ.
         #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         scale: f64,
+        /// Start of the part of the record to analyse, s (record time).
+        #[arg(long, allow_negative_numbers = true)]
+        from: Option<f64>,
+        /// End of the part of the record to analyse, s (record time).
+        #[arg(long, allow_negative_numbers = true)]
+        to: Option<f64>,
+        /// Half-periods departing from the median by more than this fraction are not free
+        /// decay and are left out.
+        #[arg(long, default_value_t = 0.10, allow_negative_numbers = true)]
+        half_period_tolerance: f64,
         #[arg(long)]
         json: bool,
     },

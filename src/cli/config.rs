@@ -2,7 +2,7 @@
 
 use super::args::{CommandArgs, DampingArgs};
 use crate::assessment::weather_sim::WeatherSimOptions;
-use crate::dynamics::decay::AngleUnit;
+use crate::dynamics::decay::{AngleUnit, DecayOptions};
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -158,6 +158,7 @@ pub enum Command {
         phi_column: String,
         unit: AngleUnit,
         scale: f64,
+        options: DecayOptions,
         json: bool,
     },
 }
@@ -424,6 +425,9 @@ impl Command {
                         phi_column,
                         unit,
                         scale,
+                        from,
+                        to,
+                        half_period_tolerance,
                         json,
                     },
             } => {
@@ -439,12 +443,43 @@ impl Command {
                         extra: " of at least 1 (1 = full scale)",
                     });
                 }
+                for (flag, v) in [("from", from), ("to", to)] {
+                    if let Some(v) = v.filter(|v| !v.is_finite()) {
+                        return Err(ConfigError::BadNumber {
+                            flag,
+                            value: v,
+                            extra: " of seconds",
+                        });
+                    }
+                }
+                if let (Some(a), Some(b)) = (from, to) {
+                    if a >= b {
+                        return Err(ConfigError::BadNumber {
+                            flag: "to",
+                            value: b,
+                            extra: " after --from",
+                        });
+                    }
+                }
+                if !(half_period_tolerance > 0.0 && half_period_tolerance < 1.0) {
+                    return Err(ConfigError::BadNumber {
+                        flag: "half-period-tolerance",
+                        value: half_period_tolerance,
+                        extra: " in (0, 1)",
+                    });
+                }
                 Command::DampingFit {
                     decay,
                     time_column,
                     phi_column,
                     unit,
                     scale,
+                    options: DecayOptions {
+                        from_s: from,
+                        to_s: to,
+                        max_half_period_deviation: half_period_tolerance,
+                        ..DecayOptions::default()
+                    },
                     json,
                 }
             }

@@ -13,8 +13,19 @@
 //!   ζ(φ_m) = ζ1 + (4/(3π))·(b2/I)·φ_m (φ_m in rad), fitted by least squares; then
 //!   b1/I = 2 ζ1 ω0 (1/s) and b2/I (1/rad, scale-free), I the total roll inertia;
 //! * periods: damped period from a least-squares line through the extreme times
-//!   (slope T_d/2); natural period T0 = T_d·√(1 − ζ̄²); full scale = model × √scale.
+//!   (slope T_d/2, one common slope over the runs of accepted half-periods); natural period
+//!   T0 = T_d·√(1 − ζ̄²); full scale = model × √scale.
+//!
+//! Only free decay is used:
+//! * an optional time window (`from_s`, `to_s`, inside the record) cuts the record first;
+//! * a half-period (extreme to extreme) that departs from the median half-period by more
+//!   than `max_half_period_deviation` (default 10 %) is not free decay (the model touched,
+//!   the carriage stopping, the record's end) and is rejected with both amplitudes it bounds;
+//!   decrements are taken only across two accepted, consecutive half-periods;
+//! * the fit warns when it is unphysical (b2 < 0, ζ1 < 0, a ζ outside (0, 1)) or rests on
+//!   fewer than [`FEW_DECREMENTS`] decrements.
 
+use crate::numeric::least_squares_line;
 use serde::Serialize;
 use std::f64::consts::PI;
 use std::path::Path;
@@ -60,7 +71,27 @@ pub enum DecayError {
     TooShort(usize),
     #[error("scale factor {0} must be finite and ≥ 1 (1 = full scale)")]
     BadScale(f64),
+    #[error("time window {from_s} … {to_s} s: {reason} (the record runs {start_s} … {end_s} s)")]
+    BadWindow {
+        from_s: f64,
+        to_s: f64,
+        start_s: f64,
+        end_s: f64,
+        reason: &'static str,
+    },
+    #[error("half-period tolerance {0} must be a fraction in (0, 1)")]
+    BadTolerance(f64),
+    #[error("only {accepted} of {total} half-periods lie within {tolerance_percent} % of the median {median_s:.4} s and no two consecutive ones remain: the record is not free decay (choose its free part with --from/--to)")]
+    TooFewFreeCycles {
+        accepted: usize,
+        total: usize,
+        tolerance_percent: f64,
+        median_s: f64,
+    },
 }
+
+/// Fewer decrements than this make a fit weak (warned).
+pub const FEW_DECREMENTS: usize = 5;
 
 /// Angle unit of the heel column.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -166,15 +197,38 @@ pub struct DecayOptions {
     pub min_amplitude_deg: f64,
     /// Extremes skipped after the largest one (the release is not a free extreme).
     pub skip_after_release: usize,
+    /// A half-period departing from the median by more than this fraction is rejected.
+    pub max_half_period_deviation: f64,
+    /// Time window in record time, s (either end open).
+    pub from_s: Option<f64>,
+    pub to_s: Option<f64>,
 }
+
+/// Default half-period tolerance: 10 % of the median. The roll period of a ship hardly
+/// changes with amplitude (a few per cent at 20°–30° on a hardening or softening GZ), while
+/// a disturbed half-cycle is typically off by tens of per cent.
+pub const DEFAULT_HALF_PERIOD_TOLERANCE: f64 = 0.10;
 
 impl Default for DecayOptions {
     fn default() -> Self {
         Self {
             min_amplitude_deg: 0.5,
             skip_after_release: 1,
+            max_half_period_deviation: DEFAULT_HALF_PERIOD_TOLERANCE,
+            from_s: None,
+            to_s: None,
         }
     }
+}
+
+/// A half-period left out of the fit.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RejectedHalfPeriod {
+    /// Times of the two extremes (record time), s.
+    pub from_s: f64,
+    pub to_s: f64,
+    /// (half-period − median)/median.
+    pub deviation: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -207,9 +261,17 @@ pub struct DecayFit {
     pub b1_per_inertia_1_s: f64,
     /// b2/I (1/rad), the same at every scale.
     pub b2_per_inertia: f64,
-    /// Extremes used (record time), offset of the record, deg.
+    /// Extremes found (record time), offset of the record, deg.
     pub peaks: Vec<Peak>,
     pub offset_deg: f64,
+    /// The time range analysed (record time), s.
+    pub window_s: [f64; 2],
+    /// Median half-period of the extremes (record time), s, and the tolerance applied.
+    pub median_half_period_s: f64,
+    pub max_half_period_deviation: f64,
+    pub rejected_half_periods: Vec<RejectedHalfPeriod>,
+    /// Why the fit may not be trusted (unphysical, weak, cycles rejected).
+    pub warnings: Vec<String>,
 }
 
 impl DecayFit {
@@ -236,7 +298,11 @@ pub fn fit_decay_with(
     if !(scale_factor.is_finite() && scale_factor >= 1.0) {
         return Err(DecayError::BadScale(scale_factor));
     }
-    let (t, p) = (&record.time_s, &record.phi_rad);
+    let tol = opt.max_half_period_deviation;
+    if !(tol > 0.0 && tol < 1.0) {
+        return Err(DecayError::BadTolerance(tol));
+    }
+    let (t, p) = window(record, opt)?;
     if t.len() < 10 {
         return Err(DecayError::TooShort(t.len()));
     }
@@ -287,58 +353,99 @@ pub fn fit_decay_with(
             }
         })
         .collect();
-    // Damped period: least squares t_n = t0 + n T_d/2.
-    let n = peaks.len() as f64;
-    let (sx, sy) = (
-        (0..peaks.len()).map(|k| k as f64).sum::<f64>(),
-        peaks.iter().map(|q| q.time_s).sum::<f64>(),
-    );
-    let sxx = (0..peaks.len()).map(|k| (k * k) as f64).sum::<f64>();
-    let sxy = peaks
+
+    // Free half-periods: within `tol` of the median.
+    let half: Vec<f64> = peaks
+        .windows(2)
+        .map(|w| w[1].time_s - w[0].time_s)
+        .collect();
+    let median = median(&half);
+    let accepted: Vec<bool> = half
+        .iter()
+        .map(|h| ((h - median) / median).abs() <= tol)
+        .collect();
+    let rejected: Vec<RejectedHalfPeriod> = half
         .iter()
         .enumerate()
-        .map(|(k, q)| k as f64 * q.time_s)
-        .sum::<f64>();
-    let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    let period_model = 2.0 * slope;
-    // Amplitudes, decrements.
-    let h: Vec<f64> = peaks
-        .windows(2)
-        .map(|w| 0.5 * (w[0].heel_deg - w[1].heel_deg).abs())
+        .filter(|(k, _)| !accepted[*k])
+        .map(|(k, h)| RejectedHalfPeriod {
+            from_s: peaks[k].time_s,
+            to_s: peaks[k + 1].time_s,
+            deviation: (h - median) / median,
+        })
         .collect();
-    let mut zeta_pts = Vec::with_capacity(h.len());
-    let mut bertin = Vec::with_capacity(h.len());
-    for w in h.windows(2) {
-        let d = (w[0] / w[1]).ln();
-        let m = 0.5 * (w[0] + w[1]);
+
+    // Damped period: t_n = t0,run + n T_d/2 with one slope over the runs of accepted
+    // half-periods (each run its own intercept).
+    let (mut num, mut den) = (0.0, 0.0);
+    let mut k = 0;
+    while k < half.len() {
+        if !accepted[k] {
+            k += 1;
+            continue;
+        }
+        let start = k;
+        while k < half.len() && accepted[k] {
+            k += 1;
+        }
+        // Extremes start..=k bound the accepted half-periods start..k.
+        let run = &peaks[start..=k];
+        let n = run.len() as f64;
+        let (sx, sy) = (
+            (0..run.len()).map(|j| j as f64).sum::<f64>(),
+            run.iter().map(|q| q.time_s).sum::<f64>(),
+        );
+        let sxx = (0..run.len()).map(|j| (j * j) as f64).sum::<f64>();
+        let sxy = run
+            .iter()
+            .enumerate()
+            .map(|(j, q)| j as f64 * q.time_s)
+            .sum::<f64>();
+        num += n * sxy - sx * sy;
+        den += n * sxx - sx * sx;
+    }
+    // Amplitudes of accepted half-periods; decrements across two consecutive ones.
+    let mut zeta_pts = Vec::with_capacity(half.len());
+    let mut bertin = Vec::with_capacity(half.len());
+    for k in 0..half.len().saturating_sub(1) {
+        if !(accepted[k] && accepted[k + 1]) {
+            continue;
+        }
+        let h0 = 0.5 * (peaks[k].heel_deg - peaks[k + 1].heel_deg).abs();
+        let h1 = 0.5 * (peaks[k + 1].heel_deg - peaks[k + 2].heel_deg).abs();
+        let d = (h0 / h1).ln();
+        let m = 0.5 * (h0 + h1);
         zeta_pts.push(ZetaPoint {
             amplitude_deg: m,
             zeta: d / (PI * PI + d * d).sqrt(),
         });
         bertin.push(super::damping::BertinPoint {
             amplitude_deg: m,
-            n_per_deg: (w[0] - w[1]) / (m * m),
+            n_per_deg: (h0 - h1) / (m * m),
         });
     }
+    if zeta_pts.is_empty() || den <= 0.0 {
+        return Err(DecayError::TooFewFreeCycles {
+            accepted: accepted.iter().filter(|a| **a).count(),
+            total: half.len(),
+            tolerance_percent: 100.0 * tol,
+            median_s: median,
+        });
+    }
+    let period_model = 2.0 * num / den;
     // ζ = ζ1 + c φ (φ in rad).
-    let k = zeta_pts.len() as f64;
-    let (sx, sy) = zeta_pts.iter().fold((0.0, 0.0), |a, z| {
-        (a.0 + z.amplitude_deg.to_radians(), a.1 + z.zeta)
-    });
-    let (sxx, sxy) = zeta_pts.iter().fold((0.0, 0.0), |a, z| {
-        let x = z.amplitude_deg.to_radians();
-        (a.0 + x * x, a.1 + x * z.zeta)
-    });
-    let det = k * sxx - sx * sx;
-    let (zeta1, c) = if det.abs() > 1e-300 {
-        ((sy * sxx - sx * sxy) / det, (k * sxy - sx * sy) / det)
-    } else {
-        (sy / k, 0.0)
-    };
-    let zeta_mean = sy / k;
+    let pts: Vec<(f64, f64)> = zeta_pts
+        .iter()
+        .map(|z| (z.amplitude_deg.to_radians(), z.zeta))
+        .collect();
+    let line = least_squares_line(&pts).expect("at least one decrement");
+    let (zeta1, c) = (line.intercept, line.slope);
+    let zeta_mean = pts.iter().map(|q| q.1).sum::<f64>() / pts.len() as f64;
     let natural_model = period_model * (1.0 - zeta_mean * zeta_mean).sqrt();
     let omega0_model = 2.0 * PI / natural_model;
     let root = scale_factor.sqrt();
+    let b2_per_inertia = 3.0 * PI / 4.0 * c;
+    let warnings = fit_warnings(&zeta_pts, zeta1, b2_per_inertia, &rejected, median, tol);
     Ok(DecayFit {
         scale_factor,
         period_model_s: period_model,
@@ -348,10 +455,116 @@ pub fn fit_decay_with(
         bertin_n_vs_amplitude: bertin,
         zeta1,
         b1_per_inertia_1_s: 2.0 * zeta1 * omega0_model / root,
-        b2_per_inertia: 3.0 * PI / 4.0 * c,
+        b2_per_inertia,
         peaks,
         offset_deg: offset.to_degrees(),
+        window_s: [t[0], t[t.len() - 1]],
+        median_half_period_s: median,
+        max_half_period_deviation: tol,
+        rejected_half_periods: rejected,
+        warnings,
     })
+}
+
+/// The samples inside the options' time window (the whole record without one).
+fn window<'a>(
+    record: &'a DecayRecord,
+    opt: &DecayOptions,
+) -> Result<(&'a [f64], &'a [f64]), DecayError> {
+    let (t, p) = (&record.time_s[..], &record.phi_rad[..]);
+    if opt.from_s.is_none() && opt.to_s.is_none() {
+        return Ok((t, p));
+    }
+    let (start, end) = match (t.first(), t.last()) {
+        (Some(a), Some(b)) => (*a, *b),
+        _ => return Err(DecayError::TooShort(0)),
+    };
+    let (from, to) = (opt.from_s.unwrap_or(start), opt.to_s.unwrap_or(end));
+    let bad = |reason| {
+        Err(DecayError::BadWindow {
+            from_s: from,
+            to_s: to,
+            start_s: start,
+            end_s: end,
+            reason,
+        })
+    };
+    if !(from.is_finite() && to.is_finite()) {
+        return bad("the ends must be finite");
+    }
+    if from >= to {
+        return bad("--from must be before --to");
+    }
+    if from < start || to > end {
+        return bad("the window must lie inside the record");
+    }
+    let lo = t.partition_point(|&x| x < from);
+    let hi = t.partition_point(|&x| x <= to);
+    Ok((&t[lo..hi], &p[lo..hi]))
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    if n % 2 == 1 {
+        s[n / 2]
+    } else {
+        0.5 * (s[n / 2 - 1] + s[n / 2])
+    }
+}
+
+fn fit_warnings(
+    zeta: &[ZetaPoint],
+    zeta1: f64,
+    b2_per_inertia: f64,
+    rejected: &[RejectedHalfPeriod],
+    median: f64,
+    tol: f64,
+) -> Vec<String> {
+    let mut w = Vec::new();
+    if !rejected.is_empty() {
+        let list = rejected
+            .iter()
+            .map(|r| {
+                format!(
+                    "{:.2}–{:.2} s ({:+.0} %)",
+                    r.from_s,
+                    r.to_s,
+                    100.0 * r.deviation
+                )
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        w.push(format!(
+            "{} half-period(s) depart more than {:.0} % from the median {median:.4} s and are not used (not free decay): {list}",
+            rejected.len(),
+            100.0 * tol
+        ));
+    }
+    if b2_per_inertia < 0.0 {
+        w.push(format!(
+            "unphysical fit: b2/I = {b2_per_inertia:.5} 1/rad < 0 (ζ falls with amplitude); part of the record is probably not free decay: choose the free part with --from/--to"
+        ));
+    }
+    if zeta1 < 0.0 {
+        w.push(format!(
+            "unphysical fit: ζ1 = {zeta1:.5} < 0 (the linear part); the decrements are too scattered or the record is not free decay"
+        ));
+    }
+    if let Some(z) = zeta.iter().find(|z| !(z.zeta > 0.0 && z.zeta < 1.0)) {
+        w.push(format!(
+            "unphysical decrement: ζ = {:.5} at {:.3}° lies outside (0, 1) (the amplitude grew or fell by more than critical damping allows)",
+            z.zeta, z.amplitude_deg
+        ));
+    }
+    if zeta.len() < FEW_DECREMENTS {
+        w.push(format!(
+            "only {} decrement(s): too few cycles for a reliable fit of ζ against amplitude",
+            zeta.len()
+        ));
+    }
+    w
 }
 
 /// Vertex of the least-squares parabola through samples i−w..=i+w (in range); the sample
@@ -442,32 +655,161 @@ mod tests {
         assert!((fit.offset_deg - 0.2).abs() < 0.2);
     }
 
-    #[test]
-    fn rk4_linear_quadratic_decay_recovers_b1_b2() {
-        // Per unit inertia: φ̈ + b1 φ̇ + b2 φ̇|φ̇| + ω0² φ = 0.
-        let w0 = 2.0 * PI / 2.5;
-        let (b1, b2) = (2.0 * 0.01 * w0, 0.08);
+    /// Free decay of φ̈ + b1 φ̇ + b2 φ̇|φ̇| + ω0² φ = 0 (per unit inertia) from rest at 20°,
+    /// RK4 with step `dt` (well below the period: the integration error is negligible).
+    fn lin_quad_decay(w0: f64, b1: f64, b2: f64, dt: f64, n: usize) -> DecayRecord {
         let mut f = |_t: f64, y: &Vector2<f64>| {
             Vector2::new(y[1], -b1 * y[1] - b2 * y[1] * y[1].abs() - w0 * w0 * y[0])
         };
-        let dt = 0.005;
         let mut y = Vector2::new(20f64.to_radians(), 0.0);
         let mut rec = DecayRecord {
             time_s: vec![],
             phi_rad: vec![],
         };
-        for k in 0..16_000 {
+        for k in 0..n {
             rec.time_s.push(k as f64 * dt);
             rec.phi_rad.push(y[0]);
             y = rk4_step(&mut f, k as f64 * dt, &y, dt);
         }
+        rec
+    }
+
+    /// Tolerance of the recovered b1/I and b2/I: 5 %. The fit rests on equivalent
+    /// linearisation (the quadratic term's energy per half cycle at the mean amplitude), exact
+    /// only as the damping goes to zero; at ζ ≈ 0.01–0.04 its error is about 1 %.
+    const B_TOLERANCE: f64 = 0.05;
+
+    #[test]
+    fn rk4_linear_quadratic_decay_recovers_b1_b2() {
+        let w0 = 2.0 * PI / 2.5;
+        let (b1, b2) = (2.0 * 0.01 * w0, 0.08);
+        let rec = lin_quad_decay(w0, b1, b2, 0.005, 16_000);
         let fit = fit_decay(&rec, 1.0).unwrap();
         eprintln!(
             "b1 {} vs {b1}, b2 {} vs {b2}",
             fit.b1_per_inertia_1_s, fit.b2_per_inertia
         );
-        assert!((fit.b1_per_inertia_1_s / b1 - 1.0).abs() < 0.05);
-        assert!((fit.b2_per_inertia / b2 - 1.0).abs() < 0.05);
+        assert!((fit.b1_per_inertia_1_s / b1 - 1.0).abs() < B_TOLERANCE);
+        assert!((fit.b2_per_inertia / b2 - 1.0).abs() < B_TOLERANCE);
+        assert!(fit.rejected_half_periods.is_empty() && fit.warnings.is_empty());
+    }
+
+    /// The same analytic decay with a disturbed end appended (the carriage stopping: the model
+    /// is swung through three fast, strongly damped half-cycles and held; the last one never
+    /// crosses back, so two disturbed half-periods reach the fit). Used whole, its short
+    /// half-periods give large decrements at the smallest amplitudes, so ζ seems to fall with
+    /// amplitude: b2 < 0 and ζ1 too high. The median rule rejects them and recovers b1, b2.
+    #[test]
+    fn a_spurious_tail_is_rejected_and_b1_b2_are_recovered() {
+        let w0 = 2.0 * PI / 2.5;
+        let (b1, b2) = (2.0 * 0.01 * w0, 0.08);
+        let dt = 0.005;
+        let mut rec = lin_quad_decay(w0, b1, b2, dt, 8_000);
+        // Cut at the last extreme of the clean part (φ̇ changes sign there).
+        let p = &rec.phi_rad;
+        let cut = (1..p.len() - 1)
+            .rev()
+            .find(|&i| (p[i] - p[i - 1]) * (p[i + 1] - p[i]) <= 0.0)
+            .unwrap();
+        rec.time_s.truncate(cut + 1);
+        rec.phi_rad.truncate(cut + 1);
+        let (t_c, e_c) = (rec.time_s[cut], rec.phi_rad[cut]);
+        assert!(e_c.abs().to_degrees() > 2.0, "{}", e_c.to_degrees());
+        let half = 0.6 * PI / w0; // 60 % of the free half-period
+        let decay_rate = 2f64.ln() / half; // amplitude halves every disturbed half-cycle
+        for k in 1..=((3.0 * half + 5.0) / dt) as usize {
+            let s = (k as f64 * dt).min(3.0 * half);
+            rec.time_s.push(t_c + k as f64 * dt);
+            rec.phi_rad
+                .push(e_c * (-decay_rate * s).exp() * (PI * s / half).cos());
+        }
+        let whole = DecayOptions {
+            max_half_period_deviation: 0.99,
+            ..DecayOptions::default()
+        };
+        let bad = fit_decay_with(&rec, 1.0, &whole).unwrap();
+        eprintln!(
+            "whole record: ζ1 {} (true {}), b2 {}",
+            bad.zeta1,
+            b1 / (2.0 * w0),
+            bad.b2_per_inertia
+        );
+        assert!(bad.b2_per_inertia < 0.0 && bad.zeta1 > 1.2 * b1 / (2.0 * w0));
+        assert!(bad
+            .warnings
+            .iter()
+            .any(|w| w.starts_with("unphysical fit: b2/I")));
+        let fit = fit_decay(&rec, 1.0).unwrap();
+        assert_eq!(
+            fit.rejected_half_periods.len(),
+            2,
+            "{:?}",
+            fit.rejected_half_periods
+        );
+        for r in &fit.rejected_half_periods {
+            // (The refined extreme at the splice sits a few hundredths of a second early: its
+            // parabola spans the kink.)
+            assert!(
+                r.from_s > t_c - 0.1 && (r.deviation + 0.4).abs() < 0.05,
+                "{r:?}"
+            );
+        }
+        assert!((fit.b1_per_inertia_1_s / b1 - 1.0).abs() < B_TOLERANCE);
+        assert!((fit.b2_per_inertia / b2 - 1.0).abs() < B_TOLERANCE);
+        let td = 2.0 * PI / w0;
+        assert!((fit.period_model_s / td - 1.0).abs() < 0.01);
+        assert!(fit.warnings.len() == 1 && fit.warnings[0].contains("not free decay"));
+    }
+
+    #[test]
+    fn a_time_window_selects_the_free_part_and_must_lie_inside_the_record() {
+        let w0 = 2.0 * PI / 2.5;
+        let (b1, b2) = (2.0 * 0.01 * w0, 0.08);
+        let rec = lin_quad_decay(w0, b1, b2, 0.005, 16_000);
+        let opt = |from, to| DecayOptions {
+            from_s: from,
+            to_s: to,
+            ..DecayOptions::default()
+        };
+        // The first 40 s alone recover the same damping (it is one law throughout).
+        let fit = fit_decay_with(&rec, 1.0, &opt(None, Some(40.0))).unwrap();
+        assert!(fit.window_s[1] <= 40.0 && fit.peaks.last().unwrap().time_s < 40.0);
+        assert!((fit.b1_per_inertia_1_s / b1 - 1.0).abs() < B_TOLERANCE);
+        assert!((fit.b2_per_inertia / b2 - 1.0).abs() < B_TOLERANCE);
+        for (from, to) in [
+            (Some(-1.0), None),
+            (None, Some(100.0)),
+            (Some(30.0), Some(20.0)),
+        ] {
+            assert!(matches!(
+                fit_decay_with(&rec, 1.0, &opt(from, to)),
+                Err(DecayError::BadWindow { .. })
+            ));
+        }
+        // A window over two half-cycles: too few extremes.
+        assert!(matches!(
+            fit_decay_with(&rec, 1.0, &opt(Some(10.0), Some(12.6))),
+            Err(DecayError::TooFewPeaks { .. })
+        ));
+    }
+
+    #[test]
+    fn few_cycles_are_warned() {
+        let w0 = 2.0 * PI / 2.5;
+        let rec = lin_quad_decay(w0, 2.0 * 0.01 * w0, 0.08, 0.005, 16_000);
+        // Release at t = 0, skip one extreme, then five extremes: four half-periods, three
+        // decrements.
+        let fit = fit_decay_with(
+            &rec,
+            1.0,
+            &DecayOptions {
+                to_s: Some(7.6),
+                ..DecayOptions::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(fit.zeta_vs_amplitude.len(), 3, "{:?}", fit.peaks);
+        assert!(fit.warnings.iter().any(|w| w.contains("too few cycles")));
     }
 
     #[test]
@@ -495,7 +837,10 @@ mod tests {
         // → δ = 0.0136, ζ ≈ 0.0043: the damping is clearly amplitude dependent (quadratic part).
         let zl = fit.zeta_vs_amplitude.last().unwrap();
         assert!(zl.amplitude_deg < 4.2 && (zl.zeta - 0.0045).abs() < 0.001);
-        assert!(fit.b2_per_inertia > 0.0);
+        // The clean record is free decay throughout: nothing rejected, b2 ≥ 0, no warning.
+        // (The data set publishes no ζ to compare with; the decrements above are the check.)
+        assert!(fit.b2_per_inertia > 0.0 && fit.zeta1 > 0.0);
+        assert!(fit.rejected_half_periods.is_empty() && fit.warnings.is_empty());
         // Consistency with the run's particulars (full scale, run_21337_parameters.csv):
         // dry inertia alone, T = 2π kxx/√(g GM) = 2π·23.2/√(9.81·5.73) = 19.44 s; the measured
         // T0 ≈ 20.99 s implies added inertia a44/I_xx = (20.99/19.44)² − 1 ≈ 0.17, inside the

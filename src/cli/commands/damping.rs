@@ -1,8 +1,11 @@
 //! `intact damping fit`: period, ζ(φ), Bertin N(φ) and b1/b2 from a free roll-decay record
-//! (dynamics::decay::fit_decay; sgisc.md §5.2, is-code-2008.md §3.3 step 1).
+//! (dynamics::decay::fit_decay_with; sgisc.md §5.2, is-code-2008.md §3.3 step 1), only from
+//! its free half-cycles, with the ship-file `[damping]` table it gives. The fit's warnings
+//! (unphysical, weak, half-periods rejected) go to standard error; exit 0 unless the input
+//! is bad.
 
 use crate::cli::Outcome;
-use crate::dynamics::decay::{fit_decay, read_decay_csv, AngleUnit, DecayFit};
+use crate::dynamics::decay::{fit_decay_with, read_decay_csv, AngleUnit, DecayFit, DecayOptions};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -12,27 +15,51 @@ pub fn run(
     phi_column: &str,
     unit: AngleUnit,
     scale: f64,
+    options: &DecayOptions,
     json: bool,
 ) -> anyhow::Result<Outcome> {
     // The error's message already names its cause: print it once, not as a chain.
     let rec =
         read_decay_csv(decay, time_column, phi_column, unit).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let fit = fit_decay(&rec, scale).map_err(|e| anyhow::anyhow!("{}: {e}", decay.display()))?;
+    let fit = fit_decay_with(&rec, scale, options)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", decay.display()))?;
     let stdout = if json {
         serde_json::to_string_pretty(&fit)? + "\n"
     } else {
         text(decay, &fit)
     };
-    Ok(Outcome::success(stdout, vec![]))
+    Ok(Outcome::success(stdout, fit.warnings.clone()))
+}
+
+/// The `[damping]` table for the ship file, when the fit is physical (b1, b2 ≥ 0).
+pub fn ship_file_table(file: &Path, f: &DecayFit) -> Option<String> {
+    if !(f.b1_per_inertia_1_s >= 0.0 && f.b2_per_inertia >= 0.0) {
+        return None;
+    }
+    let name = file.file_name().map_or_else(
+        || file.display().to_string(),
+        |n| n.to_string_lossy().into(),
+    );
+    Some(format!(
+        "[damping]\nb1_per_inertia_1_s = {:.6e}\nb2_per_inertia = {:.6e}\nsource = \"free decay {}, scale 1:{}, {:.2}–{:.2} s\"\n",
+        f.b1_per_inertia_1_s,
+        f.b2_per_inertia,
+        name.replace('"', "'"),
+        f.scale_factor,
+        f.window_s[0],
+        f.window_s[1]
+    ))
 }
 
 pub fn text(file: &Path, f: &DecayFit) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{}: free roll decay, scale 1:{}",
+        "{}: free roll decay, scale 1:{}, analysed {:.2}–{:.2} s",
         file.display(),
-        f.scale_factor
+        f.scale_factor,
+        f.window_s[0],
+        f.window_s[1]
     );
     let _ = writeln!(
         s,
@@ -41,9 +68,12 @@ pub fn text(file: &Path, f: &DecayFit) -> String {
     );
     let _ = writeln!(
         s,
-        "{} extremes used, offset {:.4}°",
+        "{} extremes, offset {:.4}°; median half-period {:.4} s, {} half-period(s) beyond ±{:.0} % rejected",
         f.peaks.len(),
-        f.offset_deg
+        f.offset_deg,
+        f.median_half_period_s,
+        f.rejected_half_periods.len(),
+        100.0 * f.max_half_period_deviation
     );
     let _ = writeln!(
         s,
@@ -62,5 +92,17 @@ pub fn text(file: &Path, f: &DecayFit) -> String {
         "ζ(φ) = ζ1 + (4/(3π))(b2/I)·φ: ζ1 = {:.5}; b1/I = {:.5e} 1/s (full scale), b2/I = {:.5} 1/rad",
         f.zeta1, f.b1_per_inertia_1_s, f.b2_per_inertia
     );
+    match ship_file_table(file, f) {
+        Some(t) => {
+            let _ = writeln!(s, "For the ship file ([damping], or [condition.damping]):");
+            s.push_str(&t);
+        }
+        None => {
+            let _ = writeln!(
+                s,
+                "No ship-file [damping] table: the fit is unphysical (see the warnings)."
+            );
+        }
+    }
     s
 }

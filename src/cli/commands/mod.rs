@@ -144,8 +144,17 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             phi_column,
             unit,
             scale,
+            options,
             json,
-        } => damping::run(&decay, &time_column, &phi_column, unit, scale, json),
+        } => damping::run(
+            &decay,
+            &time_column,
+            &phi_column,
+            unit,
+            scale,
+            &options,
+            json,
+        ),
     }
 }
 
