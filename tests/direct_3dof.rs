@@ -162,7 +162,9 @@ fn roll3dof_sweep_is_reproducible() {
     assert_eq!(a.stdout, b.stdout);
     let text = String::from_utf8_lossy(&a.stdout);
     assert!(
-        text.contains("3-DOF amplitude") && text.lines().count() == 4,
+        text.contains("3-DOF amplitude")
+            && text.contains("roll damping: simplified Ikeda")
+            && text.lines().count() == 5,
         "{text}"
     );
 }

@@ -2,8 +2,9 @@
 
 mod common;
 
-use common::{intact, json, num, ship};
+use common::{intact, json, num, ship, stdout};
 use serde_json::Value;
+use std::path::{Path, PathBuf};
 
 /// S175 (flared containership) at its design condition: every contract key is present, the
 /// GM in the wave is larger with the trough amidships than with the crest amidships (flare
@@ -35,7 +36,21 @@ fn s175_screening_runs_and_is_plausible() {
     for k in ["c1", "c2", "r_pr0", "r_pr1"] {
         num(l2, k);
     }
-    assert!(l2["vulnerable"].is_boolean());
+    // The typed verdict: with Ikeda damping (inside its box) both checks are assessed, and
+    // the exit code follows the condition's verdict.
+    let verdict = &v["verdict"];
+    assert_eq!(verdict["damping"]["source"], "simplified_ikeda");
+    assert_eq!(verdict["damping"]["assumed"], false);
+    for c in ["c1", "c2"] {
+        let st = verdict["level2"][c]["verdict"]["status"].as_str().unwrap();
+        assert!(st == "vulnerable" || st == "not_vulnerable", "{c}: {st}");
+    }
+    let overall = verdict["overall"]["status"].as_str().unwrap();
+    assert_eq!(
+        code == 0,
+        overall == "not_vulnerable",
+        "exit {code}, {overall}"
+    );
     assert_eq!(l2["c1_cases"].as_array().unwrap().len(), 16);
     assert_eq!(l2["c2_cases"].as_array().unwrap().len(), 7);
     let td = &v["time_domain"];
@@ -113,6 +128,209 @@ fn box_barge_method_a_is_zero_and_missing_speed_is_reported() {
         .unwrap()
         .contains("service speed"));
     assert_eq!(v["time_domain"]["evaluated"], Value::Bool(false));
+    // Level 2 is not assessed (no speed), never "not vulnerable"; the condition passes by
+    // Level 1, which decides it.
+    let verdict = &v["verdict"];
+    assert_eq!(verdict["level2"]["verdict"]["status"], "not_assessed");
+    for c in ["c1", "c2"] {
+        assert_eq!(verdict["level2"][c]["verdict"]["status"], "not_assessed");
+        assert!(verdict["level2"][c]["value"].is_null());
+    }
+    assert_eq!(verdict["level1"]["status"], "not_vulnerable");
+    assert_eq!(verdict["overall"]["status"], "not_vulnerable");
+    assert_eq!(verdict["decided_by"], "level1");
+    // Cb = Cm = 1 is outside the Ikeda box: the damping is assumed and says so.
+    assert_eq!(verdict["damping"]["assumed"], true);
+    assert!(verdict["damping"]["text"]
+        .as_str()
+        .unwrap()
+        .starts_with("ASSUMED"));
+}
+
+/// The box with a service speed and a given ζ: Level 2 runs (the derived Cm = A_M/(B·T) of a
+/// box is 1 up to round-off, which must not be refused as bad input). A wall-sided box keeps
+/// its GM in waves to second order, so C1 = C2 = 0 (sgisc.md §7.2): not vulnerable.
+#[test]
+fn box_barge_with_speed_and_damping_is_assessed_not_vulnerable() {
+    let dir = temp_dir("box-speed");
+    let text = std::fs::read_to_string(ship("box-barge"))
+        .unwrap()
+        .replace(
+            "mesh = \"box.stl\"",
+            &format!(
+                "mesh = {:?}",
+                ship("box-barge")
+                    .parent()
+                    .unwrap()
+                    .join("box.stl")
+                    .display()
+                    .to_string()
+            ),
+        )
+        .replace(
+            "sharp_bilge = true",
+            "sharp_bilge = true\nservice_speed_kn = 12.0",
+        )
+        .replace("kg = 6.0", "kg = 6.0\nroll_damping_ratio = 0.04");
+    let path = dir.join("ship.toml");
+    std::fs::write(&path, text).unwrap();
+    let o = intact(&[
+        "paramroll",
+        path.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v = json(&o);
+    let l2 = &v["verdict"]["level2"];
+    assert_eq!(
+        (num(&l2["c1"], "value"), num(&l2["c2"], "value")),
+        (0.0, 0.0)
+    );
+    assert_eq!(l2["verdict"]["status"], "not_vulnerable");
+    assert_eq!(v["verdict"]["damping"]["source"], "condition_ratio");
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("intact-pr-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The DTMB 5415 mesh in the shared reference data (beside the project, or beside the folder
+/// of work trees), or `None` with a message.
+fn dtmb_stl() -> Option<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let found = ["../shared/data", "../../shared/data"]
+        .iter()
+        .map(|r| root.join(r).join("dtmb5415/dtmb5415.stl"))
+        .find(|p| p.exists());
+    if found.is_none() {
+        eprintln!("skipping: the DTMB 5415 mesh (shared reference data) is not present");
+    }
+    found
+}
+
+/// A DTMB 5415 ship file in a temporary folder: published Lpp 142 m, B 19.06 m, depth
+/// 12.47 m, T 6.15 m, 30 kn; LCG at the even-keel LCB at 6.15 m (70.28 m); bilge keels
+/// ASSUMED 2 × 34 m × 0.6 m; KG and extra condition lines as given.
+fn dtmb_ship(stl: &Path, tag: &str, kg: f64, extra: &str) -> PathBuf {
+    let dir = temp_dir(tag);
+    let text = format!(
+        r#"name = "DTMB 5415"
+[hull]
+mesh = {stl:?}
+units = "m"
+[particulars]
+lpp = 142.0
+breadth = 19.06
+depth = 12.47
+bilge_keel_area_m2 = 40.8    # ASSUMED: 2 x 34 m x 0.6 m
+bilge_keel_length_m = 34.0
+bilge_keel_breadth_m = 0.6
+sharp_bilge = false
+service_speed_kn = 30.0
+[[condition]]
+name = "design"
+draft = 6.15
+kg = {kg}
+lcg = 70.28
+{extra}
+"#,
+        stl = stl.display().to_string()
+    );
+    let path = dir.join("ship.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+fn paramroll_json(ship: &Path) -> (i32, Value, String) {
+    let o = intact(&[
+        "paramroll",
+        ship.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--json",
+    ]);
+    let code = o.status.code().unwrap();
+    assert!(
+        code == 0 || code == 1,
+        "exit {code}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let t = intact(&["paramroll", ship.to_str().unwrap(), "--condition", "design"]);
+    assert_eq!(t.status.code(), Some(code));
+    (code, json(&o), stdout(&t))
+}
+
+/// DTMB 5415 at its published KG: Cm = 0.81 lies outside the simplified Ikeda box, so the
+/// damping is ASSUMED — labelled so, C2 computed with it only for information (not
+/// assessed) — and the service speed of the ship file is used (the time domain runs).
+/// Level 1 passes, so the condition is not vulnerable (exit 0), decided by Level 1.
+#[test]
+fn dtmb_assumed_damping_never_gives_a_c2_verdict() {
+    let Some(stl) = dtmb_stl() else { return };
+    let (code, v, text) = paramroll_json(&dtmb_ship(&stl, "dtmb-design", 7.55, ""));
+    let verdict = &v["verdict"];
+    assert_eq!(verdict["damping"]["source"], "assumed");
+    assert_eq!(verdict["damping"]["assumed"], true);
+    assert!(verdict["damping"]["reason"]
+        .as_str()
+        .unwrap()
+        .contains("Cm"));
+    let c2 = &verdict["level2"]["c2"];
+    assert_eq!(c2["verdict"]["status"], "not_assessed", "{c2}");
+    assert!(c2["value"].is_number());
+    assert_eq!(v["time_domain"]["evaluated"], true, "{}", v["time_domain"]);
+    assert_eq!(v["time_domain"]["damping_assumed"], true);
+    assert_eq!(verdict["level1"]["status"], "not_vulnerable");
+    assert_eq!((code, &verdict["decided_by"]), (0, &Value::from("level1")));
+    assert!(!text.contains("needs the service speed"), "{text}");
+    assert!(
+        text.contains("NOT ASSESSED") && text.contains("Roll damping: ASSUMED"),
+        "{text}"
+    );
+}
+
+/// DTMB 5415 with KG 9.2 m (GM ≈ 0.3 m): Level 1 and C1 find it vulnerable and C2 rests on an
+/// assumed damping, so Level 2 is not assessed and the exit code is 1. With a measured ζ(φ)
+/// table in the ship file C2 is assessed; more damping than the assumed ζ = 0.05 cannot
+/// raise C2 (the averaging-method amplitude falls as damping grows).
+#[test]
+fn dtmb_not_assessed_exits_1_and_measured_damping_decides_c2() {
+    let Some(stl) = dtmb_stl() else { return };
+    let (code, v, text) = paramroll_json(&dtmb_ship(&stl, "dtmb-high-kg", 9.2, ""));
+    let verdict = &v["verdict"];
+    assert_eq!(verdict["level1"]["status"], "vulnerable");
+    assert_eq!(verdict["level2"]["c1"]["verdict"]["status"], "vulnerable");
+    assert_eq!(verdict["level2"]["verdict"]["status"], "not_assessed");
+    assert_eq!(verdict["overall"]["status"], "not_assessed");
+    assert_eq!(code, 1);
+    assert!(text.contains("Verdict: NOT ASSESSED"), "{text}");
+    let c2_assumed = num(&verdict["level2"]["c2"], "value");
+
+    let table =
+        "[condition.damping]\nzeta_table = [[5.0, 0.07], [25.0, 0.10]]\nsource = \"test table\"";
+    let (code, v, _) = paramroll_json(&dtmb_ship(&stl, "dtmb-measured", 9.2, table));
+    let verdict = &v["verdict"];
+    assert_eq!(verdict["damping"]["source"], "measured");
+    assert_eq!(verdict["damping"]["assumed"], false);
+    let c2 = &verdict["level2"]["c2"];
+    let status = c2["verdict"]["status"].as_str().unwrap();
+    assert!(status == "vulnerable" || status == "not_vulnerable", "{c2}");
+    let c2_measured = num(c2, "value");
+    assert!(c2_measured <= c2_assumed, "{c2_measured} vs {c2_assumed}");
+    assert_eq!(
+        status == "not_vulnerable",
+        c2_measured <= num(c2, "threshold")
+    );
+    assert_eq!(code == 0, verdict["overall"]["status"] == "not_vulnerable");
 }
 
 #[test]

@@ -146,7 +146,7 @@ fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
             (f(&undamped, &["gust", "classical_max_heel_deg"]) - reference).abs() < 0.01,
             "{sample}: the reported classical angle is the energy balance"
         );
-        assert_eq!(undamped["model"]["damping_source"], "condition");
+        assert_eq!(undamped["model"]["damping"]["source"], "condition_ratio");
         assert!(
             undamped["beam_sea"].is_null(),
             "no steady resonance undamped"
@@ -185,12 +185,18 @@ fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
                     > f(&damped, &["model", "kg_fluid_m"]) + 3.0
             );
             assert!(sway < max1 - 0.05, "sway–roll {sway} vs 1-DOF {max1}");
-            assert_eq!(damped["model"]["damping_source"], "ikeda");
+            assert_eq!(damped["model"]["damping"]["source"], "simplified_ikeda");
+            assert_eq!(damped["model"]["damping"]["assumed"], false);
         } else {
-            // Cb = Cm = 1 lies outside the simplified Ikeda box: linear ζ = 0.05, with a warning.
-            assert_eq!(damped["model"]["damping_source"], "fallback");
+            // Cb = Cm = 1 lies outside the simplified Ikeda box: linear ζ = 0.05 ASSUMED, said
+            // in the model, the summary's damping record and the warnings.
+            assert_eq!(damped["model"]["damping"]["source"], "assumed");
+            assert_eq!(damped["damping"]["assumed"], true);
             let w = damped["warnings"].to_string();
-            assert!(w.contains("Cb") && w.contains("0.05"), "{w}");
+            assert!(
+                w.contains("Cb") && w.contains("0.05") && w.contains("ASSUMED"),
+                "{w}"
+            );
         }
         for key in ["roll_amplitude_deg", "rollback_deg", "rule_rollback_deg"] {
             assert!(damped["beam_sea"][key].is_number(), "{key}");
@@ -307,6 +313,109 @@ fn damping_fit_gives_the_kvlcc2_record_period() {
         text.contains("full scale") && text.contains("N (1/deg)"),
         "{text}"
     );
+}
+
+/// A measured decay used everywhere: the `[damping]` table `damping fit` prints for the
+/// KVLCC2 record, pasted into a ship file, is what `weather-sim`, `paramroll` and `roll3dof`
+/// use, reported as measured. The dimensional b1, b2 of the roll model are the per-inertia
+/// values times the model's inertia; paramroll's (α, γ) match ζ_eq(φ) = (b1/I)/(2ω) +
+/// (4/(3π))(b2/I)φ at 10° and 25° (sgisc.md §2.5), computed here from the fit.
+#[test]
+fn the_fitted_damping_table_is_used_by_every_command() {
+    let csv = root().join("tests/data/kvlcc2/model_test_21337.csv");
+    let c = csv.to_str().unwrap();
+    let t = run(&["damping", "fit", c, "--scale", "68"]);
+    assert_eq!(t.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&t.stdout).into_owned();
+    let table = &text[text.find("\n[damping]\n").expect("a [damping] table") + 1..];
+    let fit: Value =
+        serde_json::from_slice(&run(&["damping", "fit", c, "--scale", "68", "--json"]).stdout)
+            .unwrap();
+    let (b1i, b2i) = (
+        f(&fit, &["b1_per_inertia_1_s"]),
+        f(&fit, &["b2_per_inertia"]),
+    );
+    assert!(b1i > 0.0 && b2i > 0.0);
+    let dir = tmp_dir("measured");
+    let ship = ship_copy("s175", None, &dir);
+    let mut s = std::fs::read_to_string(&ship).unwrap();
+    s.push_str(table);
+    std::fs::write(&ship, s).unwrap();
+
+    let v = sim_json(&ship, &[]);
+    let m = &v["model"];
+    assert_eq!(m["damping"]["source"], "measured");
+    assert_eq!(m["damping"]["measured"]["scope"], "ship");
+    assert_eq!(m["damping"]["measured"]["form"], "linear_quadratic");
+    assert_eq!(m["damping"]["assumed"], false);
+    assert_eq!(v["damping"], m["damping"]);
+    // The table carries 7 significant digits.
+    let inertia = f(m, &["inertia_kgm2"]);
+    assert!((f(m, &["b1_nms"]) / (b1i * inertia) - 1.0).abs() < 1e-6);
+    assert!((f(m, &["b2_nms2"]) / (b2i * inertia) - 1.0).abs() < 1e-6);
+    assert!(v["gust"]["damping"]
+        .as_str()
+        .unwrap()
+        .starts_with("measured"));
+
+    let o = run(&[
+        "paramroll",
+        ship.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--json",
+    ]);
+    let code = o.status.code().unwrap();
+    assert!(
+        code == 0 || code == 1,
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let p: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(p["verdict"]["damping"]["source"], "measured");
+    let st = p["verdict"]["level2"]["c2"]["verdict"]["status"]
+        .as_str()
+        .unwrap();
+    assert!(st == "vulnerable" || st == "not_vulnerable", "{st}");
+    let w = 2.0 * std::f64::consts::PI / f(&p, &["level2", "roll_period_s"]);
+    let zeta =
+        |deg: f64| b1i / (2.0 * w) + 4.0 / (3.0 * std::f64::consts::PI) * b2i * deg.to_radians();
+    let (p1, p2) = (10f64.to_radians(), 25f64.to_radians());
+    let gamma = 2.0 * w * (zeta(25.0) - zeta(10.0)) / (0.75 * w * w * (p2 * p2 - p1 * p1));
+    let alpha = w * zeta(10.0) - 0.375 * gamma * w * w * p1 * p1;
+    for case in p["level2"]["c2_cases"].as_array().unwrap() {
+        // Measured at zero speed: the same (α, γ) at every speed.
+        assert!(
+            (f(case, &["alpha_per_s"]) / alpha - 1.0).abs() < 1e-6,
+            "{case}"
+        );
+        assert!((f(case, &["gamma_s"]) / gamma - 1.0).abs() < 1e-6, "{case}");
+    }
+
+    let o = run(&[
+        "roll3dof",
+        ship.to_str().unwrap(),
+        "--condition",
+        "design",
+        "--speed",
+        "8",
+        "--heading",
+        "head",
+        "--wave-height",
+        "5.25",
+        "--periods",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(r["damping_source"]["source"], "measured");
+    assert!((f(&r, &["roll_damping", "alpha_per_s"]) / alpha - 1.0).abs() < 1e-6);
 }
 
 #[test]

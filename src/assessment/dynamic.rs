@@ -71,6 +71,8 @@ pub struct WeatherSimSummary {
     pub irregular: Option<IrregularSummary>,
     /// One sentence: which is more conservative for this ship and by how much.
     pub comparison: String,
+    /// The roll damping the simulation used and where it came from (`assumed` flag).
+    pub damping: crate::dynamics::damping_policy::ResolvedDamping,
     pub warnings: Vec<String>,
 }
 
@@ -110,10 +112,12 @@ pub struct InceStruttSummary {
     pub operating_points: Vec<OperatingPoint>,
 }
 
-/// Parametric-roll screening (issue 5). `level1`, `level2` and `time_domain` hold the
-/// stages' own serialised results.
+/// Parametric-roll screening (issue 5). `verdict` is the typed outcome (Level 1, Level 2 with
+/// C1 and C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain`
+/// hold the stages' own serialised results.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ParamRollSummary {
+    pub verdict: crate::paramroll::verdict::ParamRollVerdict,
     pub level1: serde_json::Value,
     pub level2: serde_json::Value,
     pub time_domain: serde_json::Value,

@@ -5,10 +5,9 @@
 //! Choices, all reported in the output:
 //! * **Inertia** from the natural roll period T (the condition's `roll_period_s`, else the
 //!   IS Code 2.3.4 T = 2CB/√GM the rule computed): I + a44 = Δ g GM (T/2π)².
-//! * **Damping**: the condition's `roll_damping_ratio` (0 = undamped) overrides; otherwise the
-//!   simplified Ikeda method (sgisc.md §5.1) at zero speed, ω = ω0, fitted to b1 + b2 over
-//!   5–30°, when every input lies in its validity box; else ζ = 0.05 (sgisc.md §5.2) with a
-//!   warning saying why.
+//! * **Damping** by the one policy of `dynamics::damping_policy` (given ζ, measured
+//!   `[damping]`, simplified Ikeda at zero speed fitted to b1 + b2 over 5–30°, else an
+//!   ASSUMED ζ = 0.05 with a warning saying why), reduced with the model's inertia and ω0.
 //! * **Sway–roll wind force**: the steady couple keeps the rule's moment,
 //!   F (z_w − z_r) = Δ g lw2, with z_w = T + the windage centroid above the waterline and the
 //!   water's reaction at z_r = 0.65 T [5.33–5.34]; so F = Δ g lw2 / (z_w − z_r). Before the
@@ -27,8 +26,10 @@ use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
     BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, TimeHistory, WeatherSimSummary,
 };
-use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint, Damping};
-use crate::dynamics::ikeda::{fit_linear_quadratic, simplified_ikeda, IkedaInput};
+use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint};
+use crate::dynamics::damping_policy::{
+    resolve_roll_damping, DampingInputs, DampingSource, ResolvedDamping,
+};
 use crate::dynamics::restoring::{Restoring, RestoringError};
 use crate::dynamics::roll::{RollError, RollModel, Stop};
 use crate::dynamics::scenarios::{
@@ -47,8 +48,6 @@ use thiserror::Error;
 
 /// Seed of the irregular realisations when none is given (the IS Code's year).
 pub const DEFAULT_SEED: u64 = 2008;
-/// Linear damping ratio used when Ikeda cannot be applied (sgisc.md §5.2).
-pub const FALLBACK_ZETA: f64 = 0.05;
 /// Frequencies of Circ.1200 §4.5 (ω/ω0).
 pub const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
 /// Irregular sea: significant height (m) and mean wind (m/s), see the module doc.
@@ -56,9 +55,6 @@ pub const IRREGULAR_HS_M: f64 = 9.0;
 pub const MEAN_WIND_M_S: f64 = 26.0;
 /// Cross-flow drag coefficient of the sway–roll model (on L·T).
 pub const SWAY_DRAG_COEFFICIENT: f64 = 1.0;
-/// Kinematic viscosity of sea water at 15 °C, m²/s (ITTC 7.5-02-01-03).
-const NU_SEA_M2_S: f64 = 1.188_31e-6;
-const IKEDA_AMPLITUDES_DEG: [f64; 6] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
 
 #[derive(Debug, Error)]
 pub enum WeatherSimError {
@@ -126,9 +122,10 @@ pub struct RollModelInfo {
     /// `measured` (the condition's roll_period_s) or `formula` (IS Code 2.3.4).
     pub period_source: String,
     pub inertia_kgm2: f64,
-    /// `condition` (roll_damping_ratio), `ikeda` or `fallback`.
-    pub damping_source: &'static str,
-    pub damping: String,
+    /// The damping policy's choice and where it came from (`assumed` when assumed).
+    pub damping: ResolvedDamping,
+    /// The damping as the model uses it: the policy's sentence and the reduced b1, b2.
+    pub damping_text: String,
     pub b1_nms: f64,
     pub b2_nms2: f64,
     /// Equivalent linear ratio at 10° amplitude (b1 and b2 together).
@@ -178,6 +175,7 @@ struct Classical {
     upright: Hydrostatics,
     curve: crate::hydrostatics::GzCurve,
     kg_fluid_m: f64,
+    kg_solid_m: f64,
     warnings: Vec<String>,
 }
 
@@ -195,114 +193,9 @@ fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical
         upright: r.upright,
         curve: r.curve,
         kg_fluid_m: rc.kg_fluid_m,
+        kg_solid_m: rc.kg_solid_m,
         warnings,
     })
-}
-
-struct DampingChoice {
-    damping: Damping,
-    source: &'static str,
-    text: String,
-    warning: Option<String>,
-}
-
-/// Damping per the module doc: condition override, else Ikeda in its box, else ζ = 0.05.
-fn choose_damping(
-    ship: &Ship,
-    cond: &Condition,
-    up: &Hydrostatics,
-    kg_m: f64,
-    gm_m: f64,
-    omega0: f64,
-) -> DampingChoice {
-    if let Some(z) = cond.roll_damping_ratio {
-        let (damping, text) = if z == 0.0 {
-            (
-                Damping::None,
-                "undamped (roll_damping_ratio = 0 in the condition)".to_string(),
-            )
-        } else {
-            (
-                Damping::LinearRatio { zeta: z },
-                format!("linear ζ = {z} (roll_damping_ratio in the condition)"),
-            )
-        };
-        return DampingChoice {
-            damping,
-            source: "condition",
-            text,
-            warning: None,
-        };
-    }
-    let fallback = |why: String| DampingChoice {
-        damping: Damping::LinearRatio {
-            zeta: FALLBACK_ZETA,
-        },
-        source: "fallback",
-        text: format!("linear ζ = {FALLBACK_ZETA} (simplified Ikeda not applicable: {why})"),
-        warning: Some(format!(
-            "roll damping: simplified Ikeda not applicable ({why}); linear ζ = {FALLBACK_ZETA} used"
-        )),
-    };
-    let p = &ship.particulars;
-    let (bk_b, bk_l) = match (p.bilge_keel_breadth_m, p.bilge_keel_length_m) {
-        (Some(b), Some(l)) => (b, l),
-        _ if p.bilge_keel_area_m2 > 0.0 => {
-            return fallback(
-                "bilge keels are given only as an area; Ikeda needs bilge_keel_length_m and \
-                 bilge_keel_breadth_m"
-                    .into(),
-            )
-        }
-        _ => (0.0, 0.0),
-    };
-    let inp = IkedaInput {
-        lpp_m: p.lpp_m,
-        beam_m: p.breadth_m,
-        draft_m: 0.5 * (up.draft_aft_m + up.draft_fwd_m),
-        cb: up.cb,
-        cm: up.cm,
-        kg_m,
-        gm_m,
-        phi_a_deg: 10.0,
-        omega_rad_s: omega0,
-        bk_breadth_m: bk_b,
-        bk_length_m: bk_l,
-        speed_m_s: 0.0,
-        rho_kg_m3: cond.water_density_t_m3 * 1000.0,
-        nu_m2_s: NU_SEA_M2_S,
-    };
-    let at10 = match simplified_ikeda(&inp) {
-        Ok(r) => r,
-        Err(e) => return fallback(e.to_string()),
-    };
-    if !at10.violations.is_empty() {
-        let why = at10
-            .violations
-            .iter()
-            .map(|v| {
-                format!(
-                    "{} = {:.3} outside [{}, {}]",
-                    v.parameter, v.value, v.lo, v.hi
-                )
-            })
-            .collect::<Vec<_>>()
-            .join(", ");
-        return fallback(why);
-    }
-    match fit_linear_quadratic(&inp, &IKEDA_AMPLITUDES_DEG) {
-        Ok(k) => DampingChoice {
-            text: format!(
-                "simplified Ikeda (zero speed, fitted over 5–30°): b1 = {:.4e} N·m·s, \
-                 b2 = {:.4e} N·m·s², ζ at 10° = {:.4}",
-                k.b1, k.b2, at10.zeta
-            ),
-            damping: Damping::Ikeda(k),
-            source: "ikeda",
-            warning: None,
-        },
-        Err(e) => fallback(e.to_string()),
-    }
 }
 
 fn need(
@@ -397,8 +290,19 @@ pub fn weather_sim(
         })?;
     let gm = restoring.gm_m;
     let omega0 = 2.0 * PI / period;
-    let choice = choose_damping(ship, cond, &c.upright, c.kg_fluid_m, gm, omega0);
-    warnings.extend(choice.warning.clone());
+    let damping = resolve_roll_damping(&DampingInputs {
+        particulars: &ship.particulars,
+        condition: cond,
+        draft_m: c.upright.draft_m,
+        cb: c.upright.cb,
+        cm: c.upright.cm,
+        kg_solid_m: c.kg_solid_m,
+        gm_m: gm,
+        omega0_rad_s: omega0,
+    });
+    if damping.assumed {
+        warnings.push(format!("roll damping: {}", damping.text));
+    }
     let roll_err = |source| WeatherSimError::Roll {
         condition: name.into(),
         source,
@@ -407,9 +311,23 @@ pub fn weather_sim(
         c.upright.displacement_t,
         period,
         restoring,
-        choice.damping.clone(),
+        damping.roll_model(),
     )
     .map_err(roll_err)?;
+    let lq = model.lin_quad;
+    let damping_text = match &damping.source {
+        DampingSource::SimplifiedIkeda { .. } | DampingSource::Measured { .. } => format!(
+            "{}; as modelled: b1 = {:.4e} N·m·s, b2 = {:.4e} N·m·s²{}",
+            damping.text,
+            lq.b1,
+            lq.b2,
+            match damping.source {
+                DampingSource::SimplifiedIkeda { .. } => " (zero speed, fitted over 5–30°)",
+                _ => "",
+            }
+        ),
+        _ => damping.text.clone(),
+    };
     let scen = |scenario: &'static str| {
         move |source| WeatherSimError::Scenario {
             condition: name.to_string(),
@@ -450,12 +368,11 @@ pub fn weather_sim(
         .map_err(scen("sway–roll gust"))?;
     warnings.extend(stop_warning("gust", &g1));
     warnings.extend(stop_warning("sway–roll gust", &g2));
-    let gust = summary_of(&g1, phi_dyn, phi2, phir, &choice.text);
-    let sway_roll = summary_of(&g2, phi_dyn, phi2, phir, &choice.text);
+    let gust = summary_of(&g1, phi_dyn, phi2, phir, &damping_text);
+    let sway_roll = summary_of(&g2, phi_dyn, phi2, phir, &damping_text);
 
     // Scenario 3: resonant beam seas.
     let steepness = circ1200_steepness(period);
-    let lq = model.lin_quad;
     let mut beam_capsized = Vec::new();
     let (beam_sea, peak_ratio, n_three) = if lq.b1 == 0.0 && lq.b2 == 0.0 {
         warnings.push(
@@ -591,8 +508,8 @@ pub fn weather_sim(
         natural_period_s: period,
         period_source: d.roll_period_source.unwrap_or("formula").to_string(),
         inertia_kgm2: model.inertia_kgm2,
-        damping_source: choice.source,
-        damping: choice.text.clone(),
+        damping: damping.clone(),
+        damping_text,
         b1_nms: lq.b1,
         b2_nms2: lq.b2,
         zeta_at_10_deg: lq.b1 / (2.0 * model.inertia_kgm2 * model.omega0())
@@ -612,6 +529,7 @@ pub fn weather_sim(
             beam_sea,
             irregular: Some(irregular),
             comparison,
+            damping,
             warnings,
         },
         details: ScenarioDetails {
@@ -736,44 +654,40 @@ mod tests {
         assert!(s.contains("capsizes at t = 12.5 s"), "{s}");
     }
 
+    /// The policy as the simulation resolves it: S175 by Ikeda (its b1, b2 the fit over
+    /// 5–30°), the box (Cb = Cm = 1, outside the regression's box) ASSUMED and labelled so in
+    /// the model, the gust summaries and the warnings.
     #[test]
-    fn damping_choice_follows_override_then_ikeda_box() {
-        let s175 = ship("s175");
-        let up = |s: &Ship| {
-            let hull = hull_model(s);
-            let c = &s.conditions[0];
-            let rc = resolve(s, &hull, c).unwrap();
-            crate::hydrostatics::condition::condition_upright(&hull, c, &rc)
-                .unwrap()
-                .0
+    fn damping_follows_the_policy_and_is_labelled() {
+        let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
+        let opt = WeatherSimOptions {
+            realisations: 1,
+            duration_s: 60.0,
+            seed: 1,
         };
-        let c = s175.conditions[0].clone();
-        let h = up(&s175);
-        let k = choose_damping(&s175, &c, &h, 9.55, 1.0, 0.34);
-        assert_eq!(k.source, "ikeda", "{}", k.text);
-        assert!(matches!(k.damping, Damping::Ikeda(_)) && k.warning.is_none());
-        let mut undamped = c.clone();
-        undamped.roll_damping_ratio = Some(0.0);
-        assert_eq!(
-            choose_damping(&s175, &undamped, &h, 9.55, 1.0, 0.34).damping,
-            Damping::None
+        let o = weather_sim(&ship("s175"), &rules, "design", &opt).unwrap();
+        let DampingSource::SimplifiedIkeda { fit, .. } = &o.model.damping.source else {
+            panic!("{:?}", o.model.damping)
+        };
+        assert_eq!((fit.b1, fit.b2), (o.model.b1_nms, o.model.b2_nms2));
+        assert!(!o.model.damping.assumed && o.summary.damping == o.model.damping);
+        let o = weather_sim(&ship("box-barge"), &rules, "design", &opt).unwrap();
+        let d = &o.model.damping;
+        assert!(
+            d.assumed && d.text.contains("Cb = 1.000 outside"),
+            "{}",
+            d.text
         );
-        // Bilge keels known only by area: Ikeda would omit their (dominant) term.
-        let mut no_dims = s175.clone();
-        no_dims.particulars.bilge_keel_length_m = None;
-        let k = choose_damping(&no_dims, &c, &h, 9.55, 1.0, 0.34);
-        assert_eq!(k.source, "fallback");
-        assert!(k.warning.unwrap().contains("only as an area"));
-        // The box (Cb = Cm = 1) is outside the regression's box.
-        let bx = ship("box-barge");
-        let k = choose_damping(&bx, &bx.conditions[0], &up(&bx), 6.0, 3.17, 0.66);
         assert_eq!(
-            k.damping,
-            Damping::LinearRatio {
-                zeta: FALLBACK_ZETA
-            }
+            o.model.b1_nms,
+            2.0 * 0.05 * o.model.inertia_kgm2 * 2.0 * PI / o.model.natural_period_s
         );
-        assert!(k.text.contains("Cb = 1.000 outside"), "{}", k.text);
+        assert!(o.summary.gust.unwrap().damping.starts_with("ASSUMED"));
+        assert!(o
+            .summary
+            .warnings
+            .iter()
+            .any(|w| w.starts_with("roll damping: ASSUMED")));
     }
 
     /// Undamped box barge: the simulated gust closes the energy balance of the engine's curve

@@ -68,6 +68,16 @@ pub enum Damping {
         table: Vec<BertinPoint>,
     },
     Ikeda(IkedaDamping),
+    /// Per unit total inertia I: b1 = (b1/I)·I, b2 = (b2/I)·I (a measured decay).
+    PerInertia {
+        b1_per_inertia_1_s: f64,
+        b2_per_inertia: f64,
+    },
+    /// ζ(φ) = ζ1 + (4/(3π))(b2/I)φ: b1 = 2 ζ1 I ω0, b2 = (b2/I)·I (a measured ζ table).
+    ZetaLine {
+        zeta1: f64,
+        b2_per_inertia: f64,
+    },
 }
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -167,6 +177,20 @@ impl Damping {
             Damping::Ikeda(k) => LinQuad {
                 b1: non_negative("Ikeda b1", k.b1)?,
                 b2: non_negative("Ikeda b2", k.b2)?,
+            },
+            Damping::PerInertia {
+                b1_per_inertia_1_s,
+                b2_per_inertia,
+            } => LinQuad {
+                b1: non_negative("b1/I", *b1_per_inertia_1_s)? * inertia,
+                b2: non_negative("b2/I", *b2_per_inertia)? * inertia,
+            },
+            Damping::ZetaLine {
+                zeta1,
+                b2_per_inertia,
+            } => LinQuad {
+                b1: 2.0 * non_negative("zeta1", *zeta1)? * inertia * omega0,
+                b2: non_negative("b2/I", *b2_per_inertia)? * inertia,
             },
         })
     }

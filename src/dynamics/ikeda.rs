@@ -9,9 +9,10 @@
 //! Non-dimensional forms: B̂ = B44/(ρ V B²)·√(B/(2g)), ω̂ = ω·√(B/(2g)), V = Cb·L·B·d.
 //! B44 is the equivalent linear coefficient at amplitude φa (moment = B44·φ̇).
 //! The validity box (sgisc.md §5.1) is checked and every violation is reported; inputs are
-//! never clamped.
+//! never clamped (a derived value at a bound within round-off counts as inside).
 
 use super::damping::IkedaDamping;
+use crate::numeric::within_round_off;
 use crate::G_M_S2;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -126,8 +127,9 @@ pub fn simplified_ikeda(inp: &IkedaInput) -> Result<IkedaResult, IkedaError> {
     let x4 = 1.0 - ogd;
 
     let mut violations = Vec::new();
+    // The inputs are derived from the hull: a value at a bound by round-off is inside.
     let mut range = |parameter, value: f64, lo, hi| {
-        if !(value >= lo && value <= hi) {
+        if within_round_off(value, lo, hi).is_none() {
             violations.push(Violation {
                 parameter,
                 value,

@@ -4,6 +4,8 @@
 //! * [`integrate`] — fixed-step RK4 on nalgebra vectors.
 //! * [`restoring`] — GZ(φ) from a `GzCurve` (never extrapolated) or a closure.
 //! * [`damping`] — damping models reduced to b1·φ̇ + b2·φ̇|φ̇| (Bertin's N, ζ, Ikeda).
+//! * [`damping_policy`] — the one policy choosing a condition's damping (given, measured,
+//!   Ikeda, assumed) and recording where it came from.
 //! * [`ikeda`] — simplified Ikeda roll damping with its validity report.
 //! * [`roll`] — the 1-DOF roll model, capsize detection.
 //! * [`decay`] — free-decay records: peaks, ζ(φ), Bertin N(φ), b1/b2.
@@ -16,6 +18,7 @@
 //! * [`radiation`] — heave–pitch added mass and damping by strip theory (Lewis sections).
 
 pub mod damping;
+pub mod damping_policy;
 pub mod decay;
 pub mod heave_roll_pitch;
 pub mod ikeda;

@@ -19,8 +19,9 @@ use super::onset::{
     crest_velocity, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
 };
-use super::roll_data::{DampingSource, RollData};
+use super::roll_data::RollData;
 use crate::assessment::dynamic::TimeHistory;
+use crate::dynamics::damping_policy::ResolvedDamping;
 use crate::dynamics::heave_roll_pitch::{
     HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, ThreeDofError,
     TravellingWave,
@@ -118,7 +119,8 @@ pub struct DirectComparison {
     pub mass: MassProperties,
     pub radiation: Radiation,
     pub roll_damping: RollDampingCoefficients,
-    pub damping_source: DampingSource,
+    /// The damping policy's choice and where it came from (`assumed` flag).
+    pub damping_source: ResolvedDamping,
     pub three_dof: ThreeDofSummary,
     pub one_dof: RunSummary,
     /// Roll histories (sampled alike) and the 3-DOF heave (m) and pitch (deg).
@@ -182,7 +184,7 @@ pub struct DirectSetup {
     pub gm_m: f64,
     pub roll_period_s: f64,
     pub damping: RollDamping,
-    pub damping_source: DampingSource,
+    pub damping_source: ResolvedDamping,
     pub mass: MassProperties,
     pub radiation: Radiation,
     pub wave: TravellingWave,
@@ -217,11 +219,10 @@ impl DirectSetup {
         let speed_m_s = case.speed_kn * KNOT_M_S;
         let damping = roll
             .coefficients(speed_m_s)
-            .map_err(&not_evaluable)?
-            .ok_or_else(|| match &roll.damping {
-                DampingSource::Unavailable { reason } => not_evaluable(reason.clone()),
-                _ => not_evaluable("no roll damping".into()),
-            })?;
+            .map_err(|e| not_evaluable(format!("roll damping: {e}")))?;
+        if roll.damping.assumed {
+            warnings.push(format!("roll damping: {}", roll.damping.text));
+        }
         warnings.push(format!(
             "roll period T_φ = {:.2} s from the {}",
             roll.period_s, roll.period_source

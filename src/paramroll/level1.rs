@@ -3,6 +3,7 @@
 //! Hull quantities come through [`WaterplaneSource`] and [`WaveStability`].
 
 use super::rules::{Level1Rules, RprTable};
+use crate::numeric::within_round_off;
 use serde::Serialize;
 use thiserror::Error;
 
@@ -143,14 +144,17 @@ pub struct Rpr {
 pub fn r_pr(hull: &HullForm, t: &RprTable) -> Result<Rpr, Level1Error> {
     positive("length_m", hull.length_m)?;
     positive("breadth_m", hull.breadth_m)?;
-    let cm = hull.midship_coefficient;
-    if !(cm > 0.0 && cm <= 1.0) {
-        return Err(Level1Error::BadInput {
-            name: "midship_coefficient",
-            value: cm,
-            reason: "must lie in (0, 1]",
-        });
-    }
+    // Cm is derived from the hull: round-off beyond 1 is taken as 1 (numeric::derived).
+    let cm = match within_round_off(hull.midship_coefficient, 0.0, 1.0) {
+        Some(cm) if cm > 0.0 => cm,
+        _ => {
+            return Err(Level1Error::BadInput {
+                name: "midship_coefficient",
+                value: hull.midship_coefficient,
+                reason: "must lie in (0, 1]",
+            })
+        }
+    };
     if !hull.bilge_keel_area_m2.is_finite() || hull.bilge_keel_area_m2 < 0.0 {
         return Err(Level1Error::BadInput {
             name: "bilge_keel_area_m2",
@@ -294,7 +298,9 @@ pub fn waterplane_precondition(
     Ok(WaterplanePrecondition {
         value,
         required: rules.waterplane_method_min_ratio,
-        met: value >= rules.waterplane_method_min_ratio,
+        // A wall-sided hull gives exactly the ratio 1: round-off must not decide the method.
+        met: value
+            >= rules.waterplane_method_min_ratio * (1.0 - crate::numeric::derived::ROUND_OFF),
         volume_at_depth_m3: at_depth.volume_m3,
     })
 }
@@ -569,6 +575,27 @@ pub(crate) mod tests {
         assert_eq!(rpr_at(0.98, 80.0), rpr_at(0.98, 200.0));
         assert!((rpr_at(0.98, 200.0) - 1.87).abs() < 1e-12);
         assert!(rpr_at(0.98, 79.0) < rpr_at(0.98, 80.0));
+    }
+
+    /// A box's Cm computed as A_M/(B·T) can come out as 1.0000000000000002: round-off in a
+    /// derived coefficient, taken as Cm = 1 (R_PR of the full-section band), while a Cm
+    /// clearly above 1 is still refused.
+    #[test]
+    fn round_off_in_the_derived_midship_coefficient_is_tolerated() {
+        let one_plus = 1.0 + f64::EPSILON;
+        assert_eq!(one_plus, 1.0000000000000002);
+        assert_eq!(rpr_at(one_plus, 40.0), rpr_at(1.0, 40.0));
+        assert!((rpr_at(1.0, 40.0) - (0.17 + 0.425 * 2.0)).abs() < 1e-12);
+        let hull = |cm| HullForm {
+            length_m: 100.0,
+            breadth_m: 20.0,
+            midship_coefficient: cm,
+            bilge_keel_area_m2: 0.0,
+            sharp_bilge: false,
+        };
+        for bad in [1.01, 0.0, f64::NAN] {
+            assert!(r_pr(&hull(bad), &rules().level1.r_pr).is_err(), "{bad}");
+        }
     }
 
     #[test]

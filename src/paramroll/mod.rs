@@ -4,7 +4,8 @@
 //!
 //! The rule numbers are data (`rules/sgisc-parametric-roll.toml`, [`rules`]). Hull quantities
 //! come through the traits in [`level1`] ([`level1::WaterplaneSource`],
-//! [`level1::WaveStability`]), which the hydrostatics engine implements.
+//! [`level1::WaveStability`]), which the hydrostatics engine implements. The outcome is
+//! typed ([`verdict`]): not vulnerable, vulnerable, or not assessed with the reason.
 
 pub mod averaging;
 pub mod direct;
@@ -19,3 +20,4 @@ pub mod roll_data;
 pub mod rules;
 pub mod screen;
 pub mod spectrum;
+pub mod verdict;

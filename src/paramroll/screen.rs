@@ -8,10 +8,12 @@
 //!   Level 2 and the time domain are not evaluated (reason given);
 //! * roll period T_φ: the condition's `roll_period_s`, else the IS Code 2008 Part A 2.3.4
 //!   formula T = 2·C·B/√GM, C = 0.373 + 0.023·B/d − 0.043·L_wl/100 (sgisc.md §2.2, M);
-//! * damping: the condition's `roll_damping_ratio` (it overrides estimates, ship file docs),
-//!   else simplified Ikeda when every input lies in its validity box at zero and service
-//!   speed, converted to (α, γ) by matching B44_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and
-//!   25° (sgisc.md §2.5); else C2 and the time domain "cannot be evaluated" (reason given);
+//! * damping: the one policy of `dynamics::damping_policy` (given ζ, measured `[damping]`,
+//!   simplified Ikeda with its speed terms, else an ASSUMED ζ), converted to (α, γ) by
+//!   matching B_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and 25° (sgisc.md §2.5,
+//!   [`super::roll_data::alpha_gamma`]). C2 computed with an assumed damping is shown for
+//!   information and is *not assessed*; the time domain and the chart use it, labelled;
+//! * verdicts: typed ([`super::verdict`]); C1 and C2 not assessed without a service speed;
 //! * d_full: the deepest upright draft over the ship's conditions (no ship-file key exists);
 //! * R_PR uses the bilge-keel area only (sgisc.md §1.1), not the bar keel.
 
@@ -29,12 +31,13 @@ use super::onset::{
     simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
 };
-pub use super::roll_data::DampingSource;
 use super::roll_data::RollData;
 use super::rules::ParamRollRules;
+use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use crate::assessment::dynamic::{
     CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
 };
+use crate::dynamics::damping_policy::ASSUMED_ZETA;
 use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };
@@ -47,8 +50,6 @@ use thiserror::Error;
 
 /// Knots to m/s.
 pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
-/// Kinematic viscosity of sea water at 15 °C (ITTC 7.5-02-01-03), m²/s, for Ikeda friction.
-pub const SEA_WATER_NU_M2_S: f64 = 1.188_31e-6;
 
 #[derive(Debug, Error)]
 pub enum ScreenError {
@@ -212,9 +213,10 @@ pub fn screen(
     let speed_kn = cond.service_speed_or(p.service_speed_kn);
     let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
     let period_s = roll.period_s;
-    if let DampingSource::Unavailable { reason } = &roll.damping {
+    if roll.damping.assumed {
         warnings.push(format!(
-            "roll damping: {reason}; C2 and the time domain cannot be evaluated"
+            "roll damping: {}; C2 computed with it is for information only (not assessed), the time domain and the Ince–Strutt chart use it",
+            roll.damping.text
         ));
     }
 
@@ -223,13 +225,20 @@ pub fn screen(
         let heels: Vec<f64> = (0..=90).map(f64::from).collect();
         condition_gz(&hull, cond, &rc, &heels, true)?.0.curve
     };
-    let level2 = match speed_kn {
+    let (level2, level2_verdict) = match speed_kn {
         None => {
-            warnings.push("no service_speed_kn in the condition or [particulars]: Level 2 and the time domain cannot be evaluated".into());
-            json!({"evaluated": false, "reason": "no service speed (service_speed_kn)"})
+            warnings.push("no service_speed_kn in the condition or [particulars]: Level 2 and the time domain are not assessed".into());
+            let reason = "no service speed (service_speed_kn in the condition or [particulars])";
+            let v = not_assessed_level2(rules, reason);
+            (
+                json!({"evaluated": false, "reason": reason, "verdict": v.verdict}),
+                v,
+            )
         }
         Some(vs_kn) => level2_json(&hw, &form, gm, &roll, vs_kn * KNOT_M_S, &calm_gz, rules)?,
     };
+    let level1_verdict = Vulnerability::from_vulnerable(gov.vulnerable);
+    let verdict = ParamRollVerdict::new(level1_verdict, level2_verdict, roll.damping.clone());
 
     // Time domain, Mathieu chart and history.
     let omega_phi = 2.0 * PI / period_s;
@@ -254,91 +263,102 @@ pub fn screen(
             });
         }
     }
-    let zeta_chart = match roll.coefficients(speed_kn.unwrap_or(0.0) * KNOT_M_S) {
-        Ok(Some(d)) => d.alpha_per_s / omega_phi,
-        _ => 0.0,
-    };
-    if let (Some(vs_kn), Ok(Some(_))) = (speed_kn, roll.coefficients(0.0)) {
-        let mut tables = Vec::new();
-        for f in &td.height_fractions_of_length {
-            tables.push(GzWaveTable::from_wave_stability(
-                &hw,
-                l,
-                l,
-                f * l,
-                td.crest_count,
-                td.heels_deg.clone(),
-            )?);
+    let chart_damping = roll.coefficients(speed_kn.unwrap_or(0.0) * KNOT_M_S);
+    let zeta_chart = match &chart_damping {
+        Ok(d) => d.alpha_per_s / omega_phi,
+        Err(e) => {
+            warnings.push(format!("Ince–Strutt chart drawn undamped (ζ = 0): {e}"));
+            0.0
         }
-        let mut runs: Vec<OnsetRun> = Vec::new();
-        for heading in [Heading::Head, Heading::Following] {
-            for t in &tables {
-                for sf in &td.speed_fractions {
-                    let v = sf * vs_kn * KNOT_M_S;
-                    let d = roll
-                        .coefficients(v)
-                        .map_err(|m| ScreenError::Onset(OnsetError::Table(m)))?
-                        .expect("damping checked above");
-                    let ship_roll = RollParameters {
-                        gm_m: gm,
-                        roll_period_s: period_s,
-                        alpha_per_s: d.alpha_per_s,
-                        gamma_s: d.gamma_s,
-                    };
-                    let r = simulate_onset(t, &ship_roll, v, heading, &td.onset)?;
-                    onset_points.push(OnsetPoint {
-                        heading: heading_name(heading).into(),
-                        speed_kn: sf * vs_kn,
-                        wave_height_m: t.wave_height_m,
-                        roll_amplitude_deg: run_amplitude(&r),
-                        onset_periods: r.onset_encounter_periods,
-                    });
-                    runs.push(r);
+    };
+    // The damping at every speed of the onset map, or why the time domain cannot run.
+    let td_damping: Result<Vec<RollDamping>, String> = match speed_kn {
+        None => Err("needs the service speed (service_speed_kn)".into()),
+        Some(vs_kn) => td
+            .speed_fractions
+            .iter()
+            .map(|sf| roll.coefficients(sf * vs_kn * KNOT_M_S))
+            .collect(),
+    };
+    match (speed_kn, &td_damping) {
+        (Some(vs_kn), Ok(dampings)) => {
+            let mut tables = Vec::new();
+            for f in &td.height_fractions_of_length {
+                tables.push(GzWaveTable::from_wave_stability(
+                    &hw,
+                    l,
+                    l,
+                    f * l,
+                    td.crest_count,
+                    td.heels_deg.clone(),
+                )?);
+            }
+            let mut runs: Vec<(OnsetRun, RollDamping)> = Vec::new();
+            for heading in [Heading::Head, Heading::Following] {
+                for t in &tables {
+                    for (sf, d) in td.speed_fractions.iter().zip(dampings) {
+                        let v = sf * vs_kn * KNOT_M_S;
+                        let ship_roll = RollParameters {
+                            gm_m: gm,
+                            roll_period_s: period_s,
+                            alpha_per_s: d.alpha_per_s,
+                            gamma_s: d.gamma_s,
+                        };
+                        let r = simulate_onset(t, &ship_roll, v, heading, &td.onset)?;
+                        onset_points.push(OnsetPoint {
+                            heading: heading_name(heading).into(),
+                            speed_kn: sf * vs_kn,
+                            wave_height_m: t.wave_height_m,
+                            roll_amplitude_deg: run_amplitude(&r),
+                            onset_periods: r.onset_encounter_periods,
+                        });
+                        runs.push((r, *d));
+                    }
                 }
             }
-        }
-        let worst = runs
-            .iter()
-            .max_by(|a, b| run_amplitude(a).total_cmp(&run_amplitude(b)))
-            .cloned();
-        if let Some(w) = &worst {
-            let t = tables
+            let worst = runs
                 .iter()
-                .find(|t| t.wave_height_m == w.wave_height_m)
-                .expect("run from a table");
-            let d = roll
-                .coefficients(w.speed_m_s)
-                .ok()
-                .flatten()
-                .expect("checked");
-            let ship_roll = RollParameters {
-                gm_m: gm,
-                roll_period_s: period_s,
-                alpha_per_s: d.alpha_per_s,
-                gamma_s: d.gamma_s,
-            };
-            history = roll_history(t, &ship_roll, w, &td.onset)?;
-            time_domain = json!({
-                "evaluated": true,
-                "speed_kn": w.speed_m_s / KNOT_M_S,
-                "heading": heading_name(w.heading),
-                "wave_height_m": w.wave_height_m,
-                "wave_length_m": l,
-                "roll_amplitude_deg": run_amplitude(w),
-                "left_gz_table": w.left_table_at_s.is_some(),
-                "onset_periods": w.onset_encounter_periods,
-                "roll_period_s": period_s,
-                "settings": {
-                    "initial_roll_deg": td.onset.initial_roll_deg,
-                    "onset_threshold_deg": td.onset.onset_threshold_deg,
-                    "encounter_periods": td.onset.encounter_periods,
-                    "gz_table_max_heel_deg": t.max_heel_deg(),
-                },
-                "runs": runs,
-            });
+                .max_by(|a, b| run_amplitude(&a.0).total_cmp(&run_amplitude(&b.0)))
+                .cloned();
+            if let Some((w, d)) = &worst {
+                let t = tables
+                    .iter()
+                    .find(|t| t.wave_height_m == w.wave_height_m)
+                    .expect("run from a table");
+                let ship_roll = RollParameters {
+                    gm_m: gm,
+                    roll_period_s: period_s,
+                    alpha_per_s: d.alpha_per_s,
+                    gamma_s: d.gamma_s,
+                };
+                history = roll_history(t, &ship_roll, w, &td.onset)?;
+                let runs: Vec<&OnsetRun> = runs.iter().map(|r| &r.0).collect();
+                time_domain = json!({
+                    "evaluated": true,
+                    "speed_kn": w.speed_m_s / KNOT_M_S,
+                    "heading": heading_name(w.heading),
+                    "wave_height_m": w.wave_height_m,
+                    "wave_length_m": l,
+                    "roll_amplitude_deg": run_amplitude(w),
+                    "left_gz_table": w.left_table_at_s.is_some(),
+                    "onset_periods": w.onset_encounter_periods,
+                    "roll_period_s": period_s,
+                    "damping": roll.damping.text,
+                    "damping_assumed": roll.damping.assumed,
+                    "settings": {
+                        "initial_roll_deg": td.onset.initial_roll_deg,
+                        "onset_threshold_deg": td.onset.onset_threshold_deg,
+                        "encounter_periods": td.onset.encounter_periods,
+                        "gz_table_max_heel_deg": t.max_heel_deg(),
+                    },
+                    "runs": runs,
+                });
+            }
         }
-    } else {
-        time_domain = json!({"evaluated": false, "reason": "needs the service speed and roll damping (see warnings)"});
+        (_, Err(reason)) => {
+            time_domain = json!({"evaluated": false, "reason": reason});
+        }
+        (None, Ok(_)) => unreachable!("no speed gives Err above"),
     }
 
     let ratios: Vec<f64> = (0..=50).map(|i| 0.5 + 0.05 * i as f64).collect();
@@ -349,8 +369,8 @@ pub fn screen(
         .iter()
         .filter_map(|b| b.h_min.map(|h| [b.frequency_ratio, h]))
         .collect();
-    if zeta_chart == 0.0 {
-        warnings.push("Ince–Strutt chart drawn undamped (ζ = 0): no damping available".into());
+    if zeta_chart == 0.0 && chart_damping.is_ok() {
+        warnings.push("Ince–Strutt chart drawn undamped (ζ = 0 at the service speed)".into());
     }
 
     let mut unconfirmed = vec![format!(
@@ -376,6 +396,7 @@ pub fn screen(
     ));
 
     Ok(ParamRollSummary {
+        verdict,
         level1,
         level2,
         time_domain,
@@ -415,9 +436,6 @@ fn c2_speed_cases(rules: &ParamRollRules) -> Vec<(Heading, f64)> {
     v
 }
 
-/// Whether simplified Ikeda may be used: inputs inside its validity box at zero and service
-/// speed, and bilge-keel dimensions given when there are bilge keels.
-
 #[derive(Serialize)]
 struct C2CaseJson {
     heading: Heading,
@@ -432,6 +450,36 @@ struct C2CaseJson {
     exceeding_sea_states: usize,
 }
 
+fn check_verdict(
+    t: &super::rules::NamedThreshold,
+    check: &str,
+    value: Option<f64>,
+    verdict: Vulnerability,
+) -> CheckVerdict {
+    CheckVerdict {
+        check: check.into(),
+        value,
+        threshold_name: t.name.clone(),
+        threshold: t.value,
+        verdict,
+    }
+}
+
+/// Level 2 with neither check assessed, for `reason`.
+fn not_assessed_level2(rules: &ParamRollRules, reason: &str) -> Level2Verdict {
+    let l2 = &rules.level2;
+    let na = || Vulnerability::NotAssessed {
+        reason: reason.into(),
+    };
+    Level2Verdict::combine(
+        check_verdict(&l2.c1_threshold, "C1", None, na()),
+        check_verdict(&l2.c2_threshold, "C2", None, na()),
+    )
+}
+
+/// Level 2 at service speed `vs` (m/s): its JSON and its typed verdict. C1 needs no damping;
+/// C2 is not assessed when the damping cannot be reduced to (α, γ) at one of its speeds, and
+/// is computed for information but not assessed when the damping is assumed.
 fn level2_json(
     hw: &HullInWaves,
     form: &HullForm,
@@ -440,17 +488,17 @@ fn level2_json(
     vs: f64,
     calm_gz: &crate::hydrostatics::GzCurve,
     rules: &ParamRollRules,
-) -> Result<Value, ScreenError> {
+) -> Result<(Value, Level2Verdict), ScreenError> {
     let l2 = &rules.level2;
     let thresholds = json!([
         {"check": "C1", "name": l2.c1_threshold.name, "value": l2.c1_threshold.value},
         {"check": "C2", "name": l2.c2_threshold.name, "value": l2.c2_threshold.value},
     ]);
-    let closure = |q: &DampingQuery| -> Result<RollDamping, String> {
-        roll.coefficients(q.speed_m_s)?
-            .ok_or_else(|| "no damping".to_string())
-    };
-    let available = matches!(roll.coefficients(0.0), Ok(Some(_)));
+    let closure =
+        |q: &DampingQuery| -> Result<RollDamping, String> { roll.coefficients(q.speed_m_s) };
+    let damping_error = c2_speed_cases(rules)
+        .iter()
+        .find_map(|(_, k)| roll.coefficients(k * vs).err());
     let input = Level2Input {
         hull: *form,
         gm_m: gm,
@@ -459,26 +507,63 @@ fn level2_json(
         calm_gz,
         damping: RollDampingInput::Closure(&closure),
     };
-    if !available {
+    let c1_verdict = |c1: f64| {
+        check_verdict(
+            &l2.c1_threshold,
+            "C1",
+            Some(c1),
+            Vulnerability::from_vulnerable(c1 > l2.c1_threshold.value),
+        )
+    };
+    if let Some(why) = damping_error {
         // C1 needs no damping: evaluate it alone.
         let rpr = super::level1::r_pr(form, &rules.level1.r_pr)?;
         let cases = c1_cases(&input, rules, rpr.value, hw)?;
         let c1: f64 = cases.iter().map(|c| c.weight * c.c).sum();
-        let pass_c1 = c1 <= l2.c1_threshold.value;
-        return Ok(json!({
+        let reason = format!("roll damping: {why}");
+        let verdict = Level2Verdict::combine(
+            c1_verdict(c1),
+            check_verdict(
+                &l2.c2_threshold,
+                "C2",
+                None,
+                Vulnerability::NotAssessed {
+                    reason: reason.clone(),
+                },
+            ),
+        );
+        let json = json!({
             "c1": c1,
             "c2": null,
-            "c2_reason": "roll damping unavailable (see warnings)",
+            "c2_reason": reason,
             "r_pr0": l2.c1_threshold.value,
             "r_pr1": l2.c2_threshold.value,
             "thresholds": thresholds,
-            "vulnerable": if pass_c1 { json!(false) } else { Value::Null },
+            "verdict": verdict.verdict,
             "r_pr": rpr.value,
+            "service_speed_kn": vs / KNOT_M_S,
+            "roll_period_s": roll.period_s,
+            "damping": roll.damping.text,
             "c1_cases": cases,
             "c2_cases": [],
-        }));
+        });
+        return Ok((json, verdict));
     }
     let r: Level2Result = assess_level2(&input, rules, hw)?;
+    let c2_status = if roll.damping.assumed {
+        Vulnerability::NotAssessed {
+            reason: format!(
+                "roll damping is ASSUMED (ζ = {ASSUMED_ZETA}), not given, measured or computed: C2 = {:.4} with it is for information only",
+                r.c2
+            ),
+        }
+    } else {
+        Vulnerability::from_vulnerable(r.c2 > r.c2_threshold.value)
+    };
+    let verdict = Level2Verdict::combine(
+        c1_verdict(r.c1),
+        check_verdict(&r.c2_threshold, "C2", Some(r.c2), c2_status),
+    );
     let cases: Vec<C2CaseJson> = r
         .c2_cases
         .iter()
@@ -497,24 +582,25 @@ fn level2_json(
             exceeding_sea_states: c.outcomes.iter().filter(|o| o.c > 0.0).count(),
         })
         .collect();
-    Ok(json!({
+    let json = json!({
         "c1": r.c1,
         "c2": r.c2,
         "r_pr0": r.c1_threshold.value,
         "r_pr1": r.c2_threshold.value,
         "thresholds": thresholds,
-        "vulnerable": r.vulnerable,
+        "verdict": verdict.verdict,
         "r_pr": r.r_pr.value,
         "service_speed_kn": vs / KNOT_M_S,
         "roll_period_s": roll.period_s,
-        "damping": roll.damping,
+        "damping": roll.damping.text,
         "gz_fit": r.gz_fit,
         "c2_wave_length_m": r.c2_wave_length_m,
         "c2_gm_table": r.c2_gm_table,
         "c2_height_clamped_count": r.c2_height_clamped_count,
         "c1_cases": r.c1_cases,
         "c2_cases": cases,
-    }))
+    });
+    Ok((json, verdict))
 }
 
 /// The roll history of one run (same equation and table as [`simulate_onset`]), sampled

@@ -3,7 +3,19 @@
 //! Not physics results: the curves are closed forms chosen to look like real ones.
 
 use crate::assessment::dynamic::*;
+use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+use crate::paramroll::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use serde_json::json;
+
+/// Demo damping: a given linear ζ = 0.05.
+fn demo_damping() -> ResolvedDamping {
+    ResolvedDamping {
+        source: DampingSource::ConditionRatio { zeta: 0.05 },
+        assumed: false,
+        text: "demo: linear ζ = 0.05".into(),
+        omega0_rad_s: std::f64::consts::TAU / 14.0,
+    }
+}
 
 fn damped(t_end: f64, mean: f64, amp: f64, period: f64, zeta: f64) -> TimeHistory {
     let w = std::f64::consts::TAU / period;
@@ -72,6 +84,7 @@ pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
             wind_speed_m_s: 26.0,
         }),
         comparison: "demo: the classical criterion is more conservative for this ship: its roll-back angle exceeds the simulated one by 2.3°.".into(),
+        damping: demo_damping(),
         warnings: vec!["demo values, not a simulation".into()],
     }
 }
@@ -107,7 +120,19 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
             onset_periods: (s < 2 && h > 2).then_some(12.0),
         })
         .collect();
+    let check = |name: &str, value: f64, threshold: f64| CheckVerdict {
+        check: name.into(),
+        value: Some(value),
+        threshold_name: format!("demo {name} threshold"),
+        threshold,
+        verdict: Vulnerability::from_vulnerable(value > threshold),
+    };
     ParamRollSummary {
+        verdict: ParamRollVerdict::new(
+            Vulnerability::Vulnerable,
+            Level2Verdict::combine(check("C1", 0.071, 0.06), check("C2", 0.023, 0.025)),
+            demo_damping(),
+        ),
         level1: json!({"pass": false, "delta_gm_over_gm": 0.62, "limit": 0.49}),
         level2: json!({"c1": 0.071, "c2": 0.023, "r_pr0": 0.06, "pass": true}),
         time_domain: json!({"max_roll_deg": 22.4, "duration_s": 600.0}),

@@ -4,6 +4,7 @@
 use super::charts::{paramroll as pr, weather_sim as ws};
 use super::view::{anchor, f, kv, pass_word, ChartView, Kv};
 use crate::assessment::dynamic::{GustSummary, ParamRollSummary, WeatherSimSummary};
+use crate::paramroll::verdict::{CheckVerdict, ParamRollVerdict};
 use serde_json::Value;
 
 pub struct SimView {
@@ -13,6 +14,8 @@ pub struct SimView {
 }
 
 pub struct ParamView {
+    /// The typed verdict: Level 1, C1, C2, Level 2, the condition, the damping it rests on.
+    pub verdict: Vec<Kv>,
     pub level1: Vec<Kv>,
     pub level2: Vec<Kv>,
     pub time_domain: Vec<Kv>,
@@ -43,7 +46,14 @@ fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
 pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) -> SimView {
     let id = |k: &str| format!("{k}-{}", anchor(cond));
     let mut charts = vec![];
-    let mut rows = vec![];
+    let mut rows = vec![kv(
+        if s.damping.assumed {
+            "roll damping (ASSUMED)"
+        } else {
+            "roll damping"
+        },
+        s.damping.text.clone(),
+    )];
     if let Some(g) = &s.gust {
         charts.push(
             ws::gust_chart(&id("gust"), "Gust roll history (rolled back, then gust)", g).into(),
@@ -202,11 +212,48 @@ pub fn paramroll_view(cond: &str, p: &ParamRollSummary) -> ParamView {
         );
     }
     ParamView {
+        verdict: verdict_rows(&p.verdict),
         level1: flatten(&p.level1),
         level2: flatten(&p.level2),
         time_domain: flatten(&p.time_domain),
         charts,
     }
+}
+
+/// The typed parametric-roll verdict as rows.
+pub fn verdict_rows(v: &ParamRollVerdict) -> Vec<Kv> {
+    let check = |c: &CheckVerdict| {
+        let value = c.value.map_or("—".into(), sig4);
+        kv(
+            &format!("Level 2 {} (≤ {})", c.check, sig4(c.threshold)),
+            format!("{value} → {}", c.verdict.words()),
+        )
+    };
+    vec![
+        kv("Level 1", v.level1.words()),
+        check(&v.level2.c1),
+        check(&v.level2.c2),
+        kv("Level 2", v.level2.verdict.words()),
+        kv(
+            "parametric roll (condition)",
+            format!(
+                "{} (decided by {})",
+                v.overall.words(),
+                match v.decided_by {
+                    crate::paramroll::verdict::DecidedBy::Level1 => "Level 1",
+                    crate::paramroll::verdict::DecidedBy::Level2 => "Level 2",
+                }
+            ),
+        ),
+        kv(
+            if v.damping.assumed {
+                "roll damping (ASSUMED)"
+            } else {
+                "roll damping"
+            },
+            v.damping.text.clone(),
+        ),
+    ]
 }
 
 #[cfg(test)]

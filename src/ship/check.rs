@@ -5,6 +5,7 @@
 use super::check_condition::check_condition;
 use super::check_features::{check_deck_edge, check_openings, check_profile};
 use super::ctx::{Ctx, Rule};
+use super::damping::{check_damping, DampingScope};
 use super::error::ShipError;
 use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
 use super::particulars::Particulars;
@@ -42,6 +43,16 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             ));
         }
         conditions.push(c);
+    }
+    // The ship's [damping] serves every condition that gives none of its own.
+    if let Some(d) = &raw.damping {
+        let ship_damping = check_damping(&cx, d, DampingScope::Ship, None)?;
+        for c in conditions
+            .iter_mut()
+            .filter(|c| c.damping.is_none() && c.roll_damping_ratio.is_none())
+        {
+            c.damping = Some(ship_damping.clone());
+        }
     }
     let openings = check_openings(&cx, &raw.opening, &particulars)?;
     for o in &openings {

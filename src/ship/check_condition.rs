@@ -2,6 +2,7 @@
 
 use super::condition::{Condition, Loading};
 use super::ctx::{Ctx, Rule};
+use super::damping::{check_damping, DampingScope};
 use super::error::ShipError;
 use super::particulars::Particulars;
 use super::raw::RawCondition;
@@ -124,6 +125,24 @@ pub(super) fn check_condition(
             ))
         }
     };
+    let roll_damping_ratio = cx.opt(
+        &k("roll_damping_ratio"),
+        c,
+        &r.roll_damping_ratio,
+        Within(0.0, 0.999),
+    )?;
+    let damping = match (&r.damping, &r.roll_damping_ratio) {
+        (Some(_), Some(z)) => {
+            return Err(cx.err(
+                &k("damping"),
+                c,
+                Some(z.span()),
+                "give roll_damping_ratio or [condition.damping], not both",
+            ))
+        }
+        (Some(d), None) => Some(check_damping(cx, d, DampingScope::Condition, c)?),
+        (None, _) => None,
+    };
     Ok(Condition {
         loading,
         kg_m,
@@ -140,12 +159,7 @@ pub(super) fn check_condition(
             .unwrap_or(0.0),
         windage,
         roll_period_s: cx.opt(&k("roll_period_s"), c, &r.roll_period_s, Positive)?,
-        roll_damping_ratio: cx.opt(
-            &k("roll_damping_ratio"),
-            c,
-            &r.roll_damping_ratio,
-            Within(0.0, 0.999),
-        )?,
+        roll_damping_ratio,
         service_speed_kn: cx.opt(&k("service_speed_kn"), c, &r.service_speed_kn, NonNegative)?,
         passenger_crowding_moment_tm: cx.opt(
             &k("passenger_crowding_moment_tm"),
@@ -153,6 +167,7 @@ pub(super) fn check_condition(
             &r.passenger_crowding_moment_tm,
             NonNegative,
         )?,
+        damping,
         name,
     })
 }

@@ -1,5 +1,6 @@
 //! A loading condition (`[[condition]]` table).
 
+use super::damping::MeasuredDamping;
 use super::windage::Windage;
 use serde::Serialize;
 
@@ -38,6 +39,9 @@ pub struct Condition {
     /// Heeling moment from passengers crowding to one side, t·m (IS Code Part A 3.1.2.5);
     /// a magnitude: the rules apply it towards the worse side.
     pub passenger_crowding_moment_tm: Option<f64>,
+    /// Measured roll damping: the condition's `[condition.damping]`, else the ship's
+    /// `[damping]` (absent when the condition gives `roll_damping_ratio`).
+    pub damping: Option<MeasuredDamping>,
 }
 
 impl Condition {
@@ -74,6 +78,7 @@ mod tests {
             roll_damping_ratio: None,
             service_speed_kn: None,
             passenger_crowding_moment_tm: None,
+            damping: None,
         };
         // 2500 t·m / 10 000 t = 0.25 m rise of G.
         assert!((c.kg_fluid_m(10_000.0) - 6.25).abs() < 1e-12);

@@ -24,12 +24,18 @@
 //!   starboard is its mirror image.
 //! * `[windage] profile = [[x, z], …]` — lateral windage polygon, closed implicitly; the area and
 //!   centroid above any waterline come from [`windage_above_waterline`].
+//! * `[damping]` (whole ship) and `[condition.damping]` (one condition) — measured roll
+//!   damping, `b1_per_inertia_1_s` + `b2_per_inertia` or `zeta_table`, optional `source`
+//!   ([`damping`] has the rules). Precedence of a condition's damping: its `roll_damping_ratio`
+//!   or `[condition.damping]` (not both), then the ship's `[damping]`, then simplified Ikeda,
+//!   then an assumed ζ (`dynamics::damping_policy`).
 
 mod check;
 mod check_condition;
 mod check_features;
 pub mod condition;
 mod ctx;
+pub mod damping;
 pub mod error;
 pub mod load;
 pub mod opening;
@@ -40,6 +46,7 @@ pub mod span;
 pub mod windage;
 
 pub use condition::{Condition, Loading};
+pub use damping::{DampingScope, MeasuredDamping, MeasuredForm, ZetaRow};
 pub use error::ShipError;
 pub use load::{load_ship, read_hull, Hull, RawHull, Ship};
 pub use opening::{deck_edge_both_sides, Opening};
@@ -47,6 +54,8 @@ pub use parse::{parse_ship_str, HullSource, HullSpec, LengthUnit, ShipFile};
 pub use particulars::Particulars;
 pub use windage::{condition_windage, windage_above_waterline, Windage};
 
+#[cfg(test)]
+mod tests_damping;
 #[cfg(test)]
 mod tests_load;
 #[cfg(test)]

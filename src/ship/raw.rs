@@ -18,6 +18,7 @@ pub(super) struct RawShip {
     pub opening: Vec<RawOpening>,
     pub deck_edge: Option<RawDeckEdge>,
     pub windage: Option<RawWindage>,
+    pub damping: Option<S<RawDamping>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -62,6 +63,7 @@ pub(super) struct RawCondition {
     pub roll_damping_ratio: Option<S<f64>>,
     pub service_speed_kn: Option<S<f64>>,
     pub passenger_crowding_moment_tm: Option<S<f64>>,
+    pub damping: Option<S<RawDamping>>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -86,4 +88,15 @@ pub(super) struct RawDeckEdge {
 pub(super) struct RawWindage {
     /// Checked for 2 numbers per point in `check.rs`.
     pub profile: S<Vec<Vec<f64>>>,
+}
+
+/// `[damping]` / `[condition.damping]`; checked in `damping.rs`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawDamping {
+    pub b1_per_inertia_1_s: Option<S<f64>>,
+    pub b2_per_inertia: Option<S<f64>>,
+    /// Rows checked for 2 numbers each.
+    pub zeta_table: Option<S<Vec<Vec<f64>>>>,
+    pub source: Option<S<String>>,
 }

@@ -1,10 +1,12 @@
 //! `intact paramroll`: parametric-roll screening of one condition (issue 5; sgisc.md §1, §2,
 //! §6): Level 1 (both methods), Level 2 (C1, C2), the time-domain onset map, the Ince–Strutt
-//! chart with the operating points. Exit 1 when Level 2 finds the condition vulnerable.
+//! chart with the operating points. The exit code comes from the typed verdict
+//! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
 use crate::cli::{Outcome, Status};
 use crate::paramroll::rules::ParamRollRules;
 use crate::paramroll::screen::{screen, TimeDomainSettings};
+use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
 use crate::ship::load_ship;
 use serde_json::Value;
 use std::fmt::Write;
@@ -24,7 +26,6 @@ pub fn run(
     let s = screen(&ship, condition, &rules, &TimeDomainSettings::default())?;
     let mut warnings = ship.warnings.clone();
     warnings.extend(s.warnings.iter().cloned());
-    let vulnerable = s.level2.get("vulnerable") == Some(&Value::Bool(true));
     let stdout = if json {
         serde_json::to_string_pretty(&s)?
     } else {
@@ -78,15 +79,23 @@ pub fn run(
             );
         }
         let l2 = &s.level2;
-        let _ = writeln!(
-            t,
-            "Level 2: C1 {} (≤ {}), C2 {} (≤ {}) → {}",
-            num(l2, "c1"),
-            num(l2, "r_pr0"),
-            num(l2, "c2"),
-            num(l2, "r_pr1"),
-            flag(l2, "vulnerable")
-        );
+        let v = &s.verdict;
+        let check = |c: &CheckVerdict| {
+            let value = c.value.map_or("—".to_string(), |x| format!("{x:.4}"));
+            let info = match (c.value, &c.verdict) {
+                (Some(_), Vulnerability::NotAssessed { .. }) => ", information only",
+                _ => "",
+            };
+            format!(
+                "{} {value} (≤ {:.4}{info}) → {}",
+                c.check,
+                c.threshold,
+                c.verdict.words()
+            )
+        };
+        let _ = writeln!(t, "Level 2: {}", check(&v.level2.c1));
+        let _ = writeln!(t, "         {}", check(&v.level2.c2));
+        let _ = writeln!(t, "  → Level 2 {}", v.level2.verdict.words());
         if let Some(Value::Array(cases)) = l2.get("c2_cases") {
             for c in cases {
                 let _ = writeln!(
@@ -126,6 +135,16 @@ pub fn run(
                 p.label, p.frequency_ratio, p.h
             );
         }
+        let _ = writeln!(t, "Roll damping: {}", v.damping.text);
+        let _ = writeln!(
+            t,
+            "Verdict: {} (decided by {})",
+            v.overall.words(),
+            match v.decided_by {
+                crate::paramroll::verdict::DecidedBy::Level1 => "Level 1",
+                crate::paramroll::verdict::DecidedBy::Level2 => "Level 2",
+            }
+        );
         let _ = writeln!(t, "Unconfirmed:");
         for u in &s.unconfirmed {
             let _ = writeln!(t, "  - {u}");
@@ -135,10 +154,9 @@ pub fn run(
     Ok(Outcome {
         stdout: stdout + "\n",
         warnings,
-        status: if vulnerable {
-            Status::CriterionFailed
-        } else {
-            Status::Success
+        status: match s.verdict.overall.exit_code() {
+            0 => Status::Success,
+            _ => Status::CriterionFailed,
         },
     })
 }

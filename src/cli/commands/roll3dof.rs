@@ -67,6 +67,11 @@ fn detail(d: &DirectComparison, name: &str) -> String {
         d.roll_period_s,
         d.gm_m
     );
+    let _ = writeln!(
+        t,
+        "roll damping: {} (α {:.4e} 1/s, γ {:.4e} s)",
+        d.damping_source.text, d.roll_damping.alpha_per_s, d.roll_damping.gamma_s
+    );
     let _ = writeln!(t, "3-DOF (heave, roll, pitch): {}", line(&d.three_dof.roll));
     let _ = writeln!(
         t,
@@ -89,6 +94,7 @@ fn table(runs: &[DirectComparison], name: &str) -> String {
             "{name} — direct 3-DOF and 1-DOF roll, condition {:?}: {:?} seas, λ = {:.2} m, H = {:.3} m, T_φ = {:.2} s",
             d.condition, d.case.heading, d.case.wave_length_m, d.case.wave_height_m, d.roll_period_s
         );
+        let _ = writeln!(t, "roll damping: {}", d.damping_source.text);
     }
     let _ = writeln!(
         t,

@@ -104,7 +104,12 @@ pub fn text(o: &WeatherSimOutput) -> String {
     let _ = writeln!(
         s,
         "roll model: Δ {:.1} t, GM {:.3} m, T {:.2} s ({}), I+a44 {:.4e} kg·m²\n  damping: {}",
-        m.displacement_t, m.gm_m, m.natural_period_s, m.period_source, m.inertia_kgm2, m.damping
+        m.displacement_t,
+        m.gm_m,
+        m.natural_period_s,
+        m.period_source,
+        m.inertia_kgm2,
+        m.damping_text
     );
     let _ = writeln!(s, "\ngust from the roll-back angle (lw2 constant):");
     if let Some(g) = &o.summary.gust {
