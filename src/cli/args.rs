@@ -149,8 +149,9 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
-    /// Parametric-roll screening (SGISC Level 1 and 2, time-domain onset, Mathieu chart);
-    /// exit 1 when the condition is vulnerable at Level 2.
+    /// Parametric-roll screening (SGISC Level 1 and 2, time-domain onset, Mathieu chart).
+    /// Exit 0 not vulnerable (at Level 1, or at Level 2 by C1 or C2), 1 vulnerable or not
+    /// assessed (e.g. no service speed, or C2 resting on an assumed damping), 2 bad input.
     Paramroll {
         ship: PathBuf,
         #[arg(long)]

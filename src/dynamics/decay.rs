@@ -54,6 +54,12 @@ pub enum DecayError {
         column: String,
         text: String,
     },
+    #[error("{file}:{line}: column '{column}': the value is not a finite number")]
+    NotFinite {
+        file: String,
+        line: usize,
+        column: String,
+    },
     #[error("{file}:{line}: time {time} does not increase")]
     TimeNotIncreasing {
         file: String,
@@ -71,7 +77,9 @@ pub enum DecayError {
     TooShort(usize),
     #[error("scale factor {0} must be finite and ≥ 1 (1 = full scale)")]
     BadScale(f64),
-    #[error("time window {from_s} … {to_s} s: {reason} (the record runs {start_s} … {end_s} s)")]
+    #[error(
+        "time window {from_s} … {to_s} s: {reason} (the record runs {start_s:.3} … {end_s:.3} s)"
+    )]
     BadWindow {
         from_s: f64,
         to_s: f64,
@@ -160,15 +168,21 @@ pub fn parse_decay_csv(
         let fields: Vec<&str> = line.split(',').collect();
         let get = |k: usize, name: &str| -> Result<f64, DecayError> {
             let t = fields.get(k).map(|s| s.trim()).unwrap_or("");
-            t.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or(DecayError::BadNumber {
+            match t.parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                // Named without echoing the token: output never shows a non-finite number.
+                Ok(_) => Err(DecayError::NotFinite {
+                    file: file.into(),
+                    line: i + 1,
+                    column: name.into(),
+                }),
+                Err(_) => Err(DecayError::BadNumber {
                     file: file.into(),
                     line: i + 1,
                     column: name.into(),
                     text: t.into(),
-                })
+                }),
+            }
         };
         let t = get(it, time_col)?;
         let p = get(ip, phi_col)?;
@@ -864,6 +878,17 @@ mod tests {
             e.to_string().contains("x.csv:3") && e.to_string().contains("abc"),
             "{e}"
         );
+        // A non-finite value is named by line and column without echoing it.
+        let e = parse_decay_csv(
+            "time,phi\n0,0.1\n0.1,NaN\n",
+            "x.csv",
+            "time",
+            "phi",
+            AngleUnit::Rad,
+        )
+        .unwrap_err();
+        assert!(matches!(e, DecayError::NotFinite { line: 3, .. }), "{e}");
+        assert!(!e.to_string().to_lowercase().contains("nan"), "{e}");
         let e =
             parse_decay_csv("t,phi\n0,0.1\n", "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
         assert!(matches!(e, DecayError::MissingColumn { .. }));

@@ -83,6 +83,9 @@ impl Level2Verdict {
         let verdict = match (&c1.verdict, &c2.verdict) {
             (NotVulnerable, _) | (_, NotVulnerable) => NotVulnerable,
             (Vulnerable, Vulnerable) => Vulnerable,
+            (NotAssessed { reason: r1 }, NotAssessed { reason: r2 }) if r1 == r2 => {
+                NotAssessed { reason: r1.clone() }
+            }
             (a, b) => NotAssessed {
                 reason: [(&c1.check, a), (&c2.check, b)]
                     .iter()
@@ -166,7 +169,11 @@ mod tests {
             na("C1 VULNERABLE; C2 not assessed: roll damping ASSUMED")
         );
         assert_eq!(v.exit_code(), 1);
-        assert!(matches!(l2(na("a"), na("b")), NotAssessed { .. }));
+        assert_eq!(
+            l2(na("a"), na("b")),
+            na("C1 not assessed: a; C2 not assessed: b")
+        );
+        assert_eq!(l2(na("no speed"), na("no speed")), na("no speed"));
         assert_eq!(NotVulnerable.exit_code(), 0);
         assert_eq!(Vulnerable.exit_code(), 1);
     }

@@ -219,7 +219,7 @@ fn zeta_table(
     let line = least_squares_line(&pts).expect("two rows or more");
     if line.intercept < 0.0 || line.slope < 0.0 {
         return fail(format!(
-            "its least-squares line ζ = {:.5} + {:.5}·φ (φ in rad) has a negative {}: the linear + quadratic model needs ζ1 ≥ 0 and ζ non-decreasing with amplitude; check the rows or give b1/b2",
+            "its least-squares line ζ = {:.5} {:+.5}·φ (φ in rad) has a negative {}: the linear + quadratic model needs ζ1 ≥ 0 and ζ non-decreasing with amplitude; check the rows or give b1/b2",
             line.intercept,
             line.slope,
             if line.slope < 0.0 { "slope (ζ falls with amplitude)" } else { "linear part ζ1" }
