@@ -23,6 +23,8 @@ pub enum ConfigError {
         value: f64,
         extra: &'static str,
     },
+    #[error("--from {from} s must be before --to {to} s")]
+    WindowOrder { from: f64, to: f64 },
     #[error("give one of --condition NAME, --draft T or --drafts FROM:TO:STEP")]
     HydrostaticsMode,
     #[error("--realisations must be a whole number from 1 to {max} (got {value})")]
@@ -452,13 +454,9 @@ impl Command {
                         });
                     }
                 }
-                if let (Some(a), Some(b)) = (from, to) {
-                    if a >= b {
-                        return Err(ConfigError::BadNumber {
-                            flag: "to",
-                            value: b,
-                            extra: " after --from",
-                        });
+                if let (Some(from), Some(to)) = (from, to) {
+                    if from >= to {
+                        return Err(ConfigError::WindowOrder { from, to });
                     }
                 }
                 if !(half_period_tolerance > 0.0 && half_period_tolerance < 1.0) {
