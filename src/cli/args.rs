@@ -149,8 +149,9 @@ pub enum CommandArgs {
         #[arg(long)]
         json: bool,
     },
-    /// Parametric-roll screening (SGISC Level 1 and 2, time-domain onset, Mathieu chart);
-    /// exit 1 when the condition is vulnerable at Level 2.
+    /// Parametric-roll screening (SGISC Level 1 and 2, time-domain onset, Mathieu chart).
+    /// Exit 0 not vulnerable (at Level 1, or at Level 2 by C1 or C2), 1 vulnerable or not
+    /// assessed (e.g. no service speed, or C2 resting on an assumed damping), 2 bad input.
     Paramroll {
         ship: PathBuf,
         #[arg(long)]
@@ -241,6 +242,16 @@ pub enum DampingArgs {
         /// Model scale factor λ (1 = full scale); times scale with √λ.
         #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
         scale: f64,
+        /// Start of the part of the record to analyse, s (record time).
+        #[arg(long, allow_negative_numbers = true)]
+        from: Option<f64>,
+        /// End of the part of the record to analyse, s (record time).
+        #[arg(long, allow_negative_numbers = true)]
+        to: Option<f64>,
+        /// Half-periods departing from the median by more than this fraction are not free
+        /// decay and are left out.
+        #[arg(long, default_value_t = 0.10, allow_negative_numbers = true)]
+        half_period_tolerance: f64,
         #[arg(long)]
         json: bool,
     },
