@@ -39,6 +39,7 @@ pub mod paramroll;
 pub mod report;
 pub mod rules;
 pub mod ship;
+pub mod snippet;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).
 pub const G_M_S2: f64 = 9.81;

@@ -23,8 +23,7 @@ fn main() -> ExitCode {
             ExitCode::from(out.status.code())
         }
         Err(e) => {
-            // Every error type of the library writes its causes into its own message.
-            eprintln!("error: {e}");
+            eprintln!("error: {}", intact::cli::error_chain_text(&e));
             ExitCode::from(2)
         }
     }

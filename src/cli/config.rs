@@ -14,9 +14,12 @@ pub enum ConfigError {
     TooMany {
         flag: &'static str,
         value: String,
-        count: usize,
+        /// The count as a whole number, or in powers of ten when it is very large.
+        count: String,
         max: usize,
     },
+    #[error("--{flag} {value:?}: STEP is too small for the numbers FROM and TO (consecutive values are equal)")]
+    StepBelowResolution { flag: &'static str, value: String },
     #[error("--{flag} must be a finite number{extra} (got {value})")]
     BadNumber {
         flag: &'static str,
@@ -516,22 +519,49 @@ pub fn range(flag: &'static str, s: &str, max: usize) -> Result<Vec<f64>, Config
     if !(a.is_finite() && b.is_finite() && st.is_finite()) || st <= 0.0 || b < a {
         return Err(bad());
     }
-    let n = ((b - a) / st + 1e-9).floor() as usize + 1;
-    if n > max {
+    // Counted in floating point: a tiny STEP gives a count beyond every integer type.
+    let steps = ((b - a) / st + 1e-9).floor();
+    if steps >= max as f64 {
         return Err(ConfigError::TooMany {
             flag,
             value: s.to_string(),
-            count: n,
+            count: count_text(steps + 1.0),
             max,
         });
     }
+    let n = steps as usize + 1;
     let mut v: Vec<f64> = (0..n).map(|i| a + st * i as f64).collect();
     if (b - v[n - 1]).abs() > 1e-9 * st.max(1.0) {
         v.push(b);
     } else {
         v[n - 1] = b;
     }
+    if v.len() > max {
+        return Err(ConfigError::TooMany {
+            flag,
+            value: s.to_string(),
+            count: v.len().to_string(),
+            max,
+        });
+    }
+    if v.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(ConfigError::StepBelowResolution {
+            flag,
+            value: s.to_string(),
+        });
+    }
     Ok(v)
+}
+
+/// A count for a message: whole below 10¹⁵, else in powers of ten (never "inf").
+fn count_text(n: f64) -> String {
+    if n < 1e15 {
+        format!("{n:.0}")
+    } else if n.is_finite() {
+        format!("{n:.1e}")
+    } else {
+        "more than 10^308".into()
+    }
 }
 
 #[cfg(test)]
@@ -560,6 +590,34 @@ mod tests {
         assert!(matches!(
             range("heels", "0:1000:0.001", 100),
             Err(ConfigError::TooMany { .. })
+        ));
+    }
+
+    #[test]
+    fn steps_too_small_to_count_are_refused_without_overflow() {
+        for s in [
+            "0:90:1e-20",
+            "0:1e308:1e-308",
+            "-1e308:1e308:1e-300",
+            "0:90:5e-324",
+        ] {
+            match range("heels", s, 3601) {
+                Err(ConfigError::TooMany { count, .. }) => {
+                    assert!(!count.contains("inf") && !count.contains("NaN"), "{count}")
+                }
+                other => panic!("{s}: {other:?}"),
+            }
+        }
+        // exactly the limit is accepted, one more is not (TO is always included)
+        assert_eq!(range("heels", "0:100:1", 101).unwrap().len(), 101);
+        assert!(range("heels", "0:100.5:1", 101).is_err());
+        assert!(matches!(
+            range("heels", "1e16:1e16:1", 10),
+            Ok(v) if v == vec![1e16]
+        ));
+        assert!(matches!(
+            range("heels", "1e16:1.0000000000000004e16:1", 10),
+            Err(ConfigError::StepBelowResolution { .. })
         ));
     }
 }

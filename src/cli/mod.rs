@@ -5,6 +5,7 @@
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod write;
 
 pub use args::Cli;
 
@@ -47,8 +48,59 @@ impl Outcome {
     }
 }
 
+/// The message of an error and of every cause below it, joined by ": ". A cause whose text
+/// the message above it already contains (a `thiserror` message that writes its source) is
+/// not repeated.
+pub fn error_chain_text(e: &anyhow::Error) -> String {
+    let mut text = e.to_string();
+    for cause in e.chain().skip(1) {
+        let c = cause.to_string();
+        if !c.is_empty() && !text.contains(&c) {
+            text.push_str(": ");
+            text.push_str(&c);
+        }
+    }
+    text
+}
+
 /// Runs a parsed command line. An `Err` is bad input or a failed calculation (exit code 2).
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     let cmd = config::Command::from_args(cli.command)?;
     commands::run(cmd)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::error_chain_text;
+    use std::io::{Error, ErrorKind};
+
+    #[test]
+    fn the_chain_names_every_cause_once() {
+        let e = anyhow::Error::new(Error::new(ErrorKind::NotFound, "no such file"))
+            .context("writing the report to r.html");
+        assert_eq!(
+            error_chain_text(&e),
+            "writing the report to r.html: no such file"
+        );
+        // a library error whose message already writes its source: not repeated
+        let r = crate::rules::RuleError::Io {
+            path: "x.toml".into(),
+            source: Error::new(ErrorKind::NotFound, "no such file"),
+        };
+        let text = error_chain_text(&anyhow::Error::new(r).context("loading the rules"));
+        assert_eq!(
+            text,
+            "loading the rules: x.toml: cannot read rule file: no such file"
+        );
+        // a library error that leaves its source out of its message: appended
+        let w = crate::cli::write::WriteError {
+            what: "the report",
+            path: "d/r.html".into(),
+            cause: Error::new(ErrorKind::NotFound, "the folder d does not exist"),
+        };
+        assert_eq!(
+            error_chain_text(&anyhow::Error::new(w)),
+            "cannot write the report to d/r.html: the folder d does not exist"
+        );
+    }
 }

@@ -30,13 +30,16 @@ pub enum DecayError {
     },
     #[error("{file}: no header line")]
     NoHeader { file: String },
+    /// `header` describes the first line without quoting it unless it looks like column
+    /// names (see `snippet`).
     #[error("{file}: column '{column}' not in the header ({header})")]
     MissingColumn {
         file: String,
         column: String,
         header: String,
     },
-    #[error("{file}:{line}: column '{column}': '{text}' is not a finite number")]
+    /// `text` is the field, already quoted and cut by `snippet::quote_token`.
+    #[error("{file}:{line}: column '{column}': {text} is not a finite number")]
     BadNumber {
         file: String,
         line: usize,
@@ -114,10 +117,10 @@ pub fn parse_decay_csv(
         names
             .iter()
             .position(|n| *n == c)
-            .ok_or(DecayError::MissingColumn {
+            .ok_or_else(|| DecayError::MissingColumn {
                 file: file.into(),
                 column: c.into(),
-                header: header.into(),
+                header: describe_header(&names),
             })
     };
     let (it, ip) = (col(time_col)?, col(phi_col)?);
@@ -136,7 +139,7 @@ pub fn parse_decay_csv(
                     file: file.into(),
                     line: i + 1,
                     column: name.into(),
-                    text: t.into(),
+                    text: crate::snippet::quote_token(t),
                 })
         };
         let t = get(it, time_col)?;
@@ -157,6 +160,25 @@ pub fn parse_decay_csv(
         });
     }
     Ok(rec)
+}
+
+/// The header's names when every one looks like a column name (letters, digits and
+/// `_ - . ( ) [ ] / ° %`, at most 32 characters, at most 64 columns); otherwise only how many
+/// fields the line has, so the first line of a file of another kind is not echoed.
+fn describe_header(names: &[&str]) -> String {
+    let looks_like_a_name = |n: &&str| {
+        (1..=32).contains(&n.chars().count())
+            && n.chars()
+                .all(|c| c.is_alphanumeric() || "_-.()[]/°%".contains(c))
+    };
+    if names.len() <= 64 && names.iter().all(looks_like_a_name) {
+        format!("columns: {}", names.join(", "))
+    } else {
+        format!(
+            "the first line, {} comma-separated field(s), is not a row of column names",
+            names.len()
+        )
+    }
 }
 
 /// Options of [`fit_decay_with`].
@@ -522,6 +544,15 @@ mod tests {
         let e =
             parse_decay_csv("t,phi\n0,0.1\n", "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
         assert!(matches!(e, DecayError::MissingColumn { .. }));
+        assert!(e.to_string().contains("columns: t, phi"), "{e}");
+        // the first line of a file of another kind is not echoed
+        for other in [
+            "name = \"secret hull\"\n",
+            "secret words, more secret words\n",
+        ] {
+            let e = parse_decay_csv(other, "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
+            assert!(!e.to_string().contains("secret"), "{e}");
+        }
         let e = parse_decay_csv(
             "time,phi\n0,0.1\n0,0.2\n",
             "x.csv",

@@ -36,6 +36,9 @@ pub enum GeometryError {
         path: PathBuf,
         source: std::io::Error,
     },
+    /// Beyond a size limit of the reader (decompressed bytes, triangles).
+    #[error("{}: {message}", path.display())]
+    TooLarge { path: PathBuf, message: String },
     #[error("{}:{line}: ASCII STL: {message}", path.display())]
     StlParse {
         path: PathBuf,

@@ -14,6 +14,8 @@ pub mod validate;
 
 pub use error::{GeometryError, MeshDefect, Xyz};
 pub use mesh::Mesh;
-pub use offsets::{hull_from_stations, read_offsets, OffsetsHull, OffsetsOptions, Station};
-pub use stl::{parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
+pub use offsets::{
+    hull_from_stations, parse_offsets_str, read_offsets, OffsetsHull, OffsetsOptions, Station,
+};
+pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
 pub use validate::{inspect, validate, MeshReport, ValidationHints};

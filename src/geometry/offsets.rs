@@ -69,13 +69,23 @@ pub fn read_offsets(path: &Path, opts: &OffsetsOptions) -> Result<OffsetsHull, G
         path: path.to_path_buf(),
         source,
     })?;
+    parse_offsets_str(&text, opts, path)
+}
+
+/// As [`read_offsets`] on the file's text; `path_for_errors` only labels messages.
+pub fn parse_offsets_str(
+    text: &str,
+    opts: &OffsetsOptions,
+    path_for_errors: &Path,
+) -> Result<OffsetsHull, GeometryError> {
+    let path = path_for_errors;
     if !(opts.unit_scale.is_finite() && opts.unit_scale > 0.0) {
         return Err(GeometryError::Offsets {
             path: path.to_path_buf(),
             message: format!("unit scale {} is not a positive number", opts.unit_scale),
         });
     }
-    let stations = parse_offsets(&text, opts.unit_scale, path)?;
+    let stations = parse_offsets(text, opts.unit_scale, path)?;
     build(stations, opts).map_err(|e| match e {
         BuildError::Message(message) => GeometryError::Offsets {
             path: path.to_path_buf(),

@@ -5,6 +5,7 @@ use std::path::Path;
 
 use super::error::GeometryError;
 use super::offsets::Station;
+use crate::snippet::quote_token;
 
 /// Parses the `x,y,z` table into stations (values scaled to metres).
 pub(crate) fn parse_offsets(
@@ -30,9 +31,14 @@ pub(crate) fn parse_offsets(
     };
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
     if cols != ["x", "y", "z"] {
+        // Not yet known to be an offsets table: its content is not quoted (see `snippet`).
         return Err(err(
             hline,
-            format!("expected the header \"x,y,z\", found \"{header}\""),
+            format!(
+                "the first line is not the header \"x,y,z\" (it has {} comma-separated \
+                 field(s)): not an offsets table",
+                cols.len()
+            ),
         ));
     }
     let mut stations: Vec<Station> = Vec::new();
@@ -43,10 +49,7 @@ pub(crate) fn parse_offsets(
         if fields.len() != 3 {
             return Err(err(
                 lineno,
-                format!(
-                    "expected 3 columns x,y,z, found {} in \"{line}\"",
-                    fields.len()
-                ),
+                format!("expected 3 columns x,y,z, found {}", fields.len()),
             ));
         }
         let mut v = [0.0; 3];
@@ -58,7 +61,7 @@ pub(crate) fn parse_offsets(
                 .ok_or_else(|| {
                     err(
                         lineno,
-                        format!("{name} = \"{}\" is not a number", fields[k]),
+                        format!("{name} = {} is not a number", quote_token(fields[k])),
                     )
                 })?;
         }
@@ -135,6 +138,7 @@ mod tests {
             ("x,y,z\n0,1,1\n0,1,0\n", 3, "keel to deck"),
             ("x,y,z\n5,1,0\n5,1,1\n\n2,1,0\n", 5, "increasing x"),
             ("x,y,z\n", 1, "no points"),
+            ("name = \"secret\"\n", 1, "not the header"),
         ];
         for (k, (text, line, what)) in cases.iter().enumerate() {
             let p = write_tmp(&format!("bad{k}.csv"), text);
@@ -146,6 +150,7 @@ mod tests {
                 }) => {
                     assert_eq!((l, path), (*line, p.clone()), "{message}");
                     assert!(message.contains(what), "{message}");
+                    assert!(!message.contains("secret"), "{message}");
                 }
                 other => panic!("case {k}: {other:?}"),
             }

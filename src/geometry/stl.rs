@@ -14,34 +14,107 @@ use nalgebra::Point3;
 use super::builder::MeshBuilder;
 use super::error::GeometryError;
 use super::mesh::Mesh;
+use crate::snippet::quote_token;
+
+/// Largest STL content read, in bytes (after decompression): 256 MiB, about a million
+/// triangles in ASCII or five million in binary. A `.gz` that expands beyond it is refused
+/// while it is being decompressed, so a small file cannot fill the memory.
+pub const MAX_STL_BYTES: u64 = 256 << 20;
+/// Most triangles read from one STL file.
+pub const MAX_STL_TRIANGLES: usize = 5_000_000;
 
 /// Reads an STL file (ASCII or binary; gunzipped first when the name ends in `.gz`).
 pub fn read_stl(path: &Path) -> Result<Mesh, GeometryError> {
-    let raw = std::fs::read(path).map_err(|source| GeometryError::Io {
+    let io = |source| GeometryError::Io {
         path: path.to_path_buf(),
         source,
-    })?;
-    let is_gz = path
+    };
+    let size = std::fs::metadata(path).map_err(io)?.len();
+    if size > MAX_STL_BYTES {
+        return Err(too_large(path, format!("the file is {size} bytes")));
+    }
+    let raw = std::fs::read(path).map_err(io)?;
+    decode_stl(&raw, path)
+}
+
+/// Parses an STL file's bytes as read from disk: gunzipped first (within [`MAX_STL_BYTES`])
+/// when `path_for_errors` ends in `.gz`; the path only labels messages otherwise.
+pub fn decode_stl(raw: &[u8], path_for_errors: &Path) -> Result<Mesh, GeometryError> {
+    let is_gz = path_for_errors
         .file_name()
         .and_then(|n| n.to_str())
         .is_some_and(|n| n.to_ascii_lowercase().ends_with(".gz"));
-    if is_gz {
-        let mut bytes = Vec::with_capacity(raw.len() * 6);
-        flate2::read::MultiGzDecoder::new(raw.as_slice())
-            .read_to_end(&mut bytes)
-            .map_err(|source| GeometryError::Gzip {
-                path: path.to_path_buf(),
-                source,
-            })?;
-        parse_stl_bytes(&bytes, path)
+    if !is_gz {
+        return parse_stl_bytes(raw, path_for_errors);
+    }
+    let bytes = gunzip_within(raw, MAX_STL_BYTES, path_for_errors)?;
+    parse_stl_bytes(&bytes, path_for_errors)
+}
+
+/// Decompresses gzip members, refusing output beyond `limit` bytes as soon as it is reached.
+fn gunzip_within(raw: &[u8], limit: u64, path: &Path) -> Result<Vec<u8>, GeometryError> {
+    let mut bytes = Vec::with_capacity((raw.len().saturating_mul(6)).min(limit as usize));
+    flate2::read::MultiGzDecoder::new(raw)
+        .take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|source| GeometryError::Gzip {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    if bytes.len() as u64 > limit {
+        return Err(GeometryError::TooLarge {
+            path: path.to_path_buf(),
+            message: format!(
+                "the {} compressed bytes decompress to more than the {} an STL may hold \
+                 (MAX_STL_BYTES)",
+                raw.len(),
+                size_text(limit)
+            ),
+        });
+    }
+    Ok(bytes)
+}
+
+fn size_text(bytes: u64) -> String {
+    if bytes >= 1 << 20 {
+        format!("{} MiB", bytes >> 20)
     } else {
-        parse_stl_bytes(&raw, path)
+        format!("{bytes} bytes")
+    }
+}
+
+fn too_large(path: &Path, what: String) -> GeometryError {
+    GeometryError::TooLarge {
+        path: path.to_path_buf(),
+        message: format!(
+            "{what}, more than the {} an STL may hold (MAX_STL_BYTES)",
+            size_text(MAX_STL_BYTES)
+        ),
+    }
+}
+
+fn too_many_triangles(path: &Path, n: u64) -> GeometryError {
+    GeometryError::TooLarge {
+        path: path.to_path_buf(),
+        message: format!(
+            "{n} triangles, more than the {MAX_STL_TRIANGLES} an STL may hold \
+             (MAX_STL_TRIANGLES)"
+        ),
     }
 }
 
 /// Parses STL content already in memory; `path_for_errors` only labels messages.
 pub fn parse_stl_bytes(bytes: &[u8], path_for_errors: &Path) -> Result<Mesh, GeometryError> {
+    if bytes.len() as u64 > MAX_STL_BYTES {
+        return Err(too_large(
+            path_for_errors,
+            format!("the content is {} bytes", bytes.len()),
+        ));
+    }
     if let Some(n) = binary_count(bytes) {
+        if n > MAX_STL_TRIANGLES {
+            return Err(too_many_triangles(path_for_errors, n as u64));
+        }
         return parse_binary(bytes, n, path_for_errors);
     }
     let starts_solid = {
@@ -134,6 +207,7 @@ fn parse_ascii(bytes: &[u8], path: &Path) -> Result<Mesh, GeometryError> {
     let mut corners = [0u32; 3];
     let mut facet_line = 0;
     let mut last_line = 0;
+    let mut triangles = 0usize;
     for (lineno, line) in text.lines().enumerate() {
         let lineno = lineno + 1;
         last_line = lineno;
@@ -142,7 +216,7 @@ fn parse_ascii(bytes: &[u8], path: &Path) -> Result<Mesh, GeometryError> {
         let expect = |what: &str| {
             err(
                 lineno,
-                format!("expected {what}, found \"{}\"", line.trim()),
+                format!("expected {what}, found {}", quote_token(word)),
             )
         };
         match (state, word) {
@@ -189,6 +263,10 @@ fn parse_ascii(bytes: &[u8], path: &Path) -> Result<Mesh, GeometryError> {
             }
             (State::InLoop(_), _) => return Err(expect("\"vertex x y z\" or \"endloop\"")),
             (State::LoopDone, "endfacet") => {
+                triangles += 1;
+                if triangles > MAX_STL_TRIANGLES {
+                    return Err(too_many_triangles(path, triangles as u64));
+                }
                 b.push_raw(corners);
                 state = State::InSolid;
             }
@@ -212,10 +290,10 @@ fn parse_xyz<'a>(words: &mut impl Iterator<Item = &'a str>) -> Result<[f64; 3], 
             .ok_or_else(|| format!("expected 3 numbers, found {k}"))?;
         *slot = w
             .parse::<f64>()
-            .map_err(|_| format!("\"{w}\" is not a number"))?;
+            .map_err(|_| format!("{} is not a number", quote_token(w)))?;
     }
     if let Some(extra) = words.next() {
-        return Err(format!("unexpected \"{extra}\" after 3 numbers"));
+        return Err(format!("unexpected {} after 3 numbers", quote_token(extra)));
     }
     Ok(v)
 }
@@ -416,6 +494,19 @@ mod tests {
         let missing = read_stl(&dir.join("missing.stl")).unwrap_err();
         assert!(missing.to_string().contains("missing.stl"), "{missing}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_gzip_bomb_is_stopped_at_the_limit() {
+        let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+        enc.write_all(&vec![0u8; 1 << 20]).unwrap();
+        let bomb = enc.finish().unwrap();
+        assert!(bomb.len() < 4096, "{}", bomb.len());
+        let e = gunzip_within(&bomb, 1000, p()).unwrap_err();
+        assert!(matches!(e, GeometryError::TooLarge { .. }), "{e}");
+        assert!(e.to_string().contains("more than the 1000 bytes"), "{e}");
+        // within the limit it decompresses whole
+        assert_eq!(gunzip_within(&bomb, 1 << 20, p()).unwrap().len(), 1 << 20);
     }
 
     /// Reference hulls from /work/shared/data (not part of the project): run with

@@ -2,7 +2,9 @@
 //! or verdict changed, sorted by margin change (largest loss first). Reads the JSON as data,
 //! so files written by an older build of the same schema version compare too.
 
+use crate::snippet::quote_token;
 use serde_json::Value;
+use std::collections::{HashMap, HashSet};
 use std::path::Path;
 
 #[derive(Debug, thiserror::Error)]
@@ -77,12 +79,29 @@ impl Comparison {
 
 /// Reads an assessment JSON file.
 pub fn read(path: &Path) -> Result<Value, CompareError> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|e| CompareError::Bad {
+        file: file.clone(),
+        what: format!("cannot read: {e}"),
+    })?;
+    parse(&bytes, &file)
+}
+
+/// Parses an assessment JSON document from bytes; `file` names it in errors. A file that is
+/// not UTF-8 JSON is refused without quoting it (serde_json's messages give line and column
+/// only).
+pub fn parse(bytes: &[u8], file: &str) -> Result<Value, CompareError> {
     let bad = |what: String| CompareError::Bad {
-        file: path.display().to_string(),
+        file: file.to_string(),
         what,
     };
-    let text = std::fs::read_to_string(path).map_err(|e| bad(format!("cannot read: {e}")))?;
-    let v: Value = serde_json::from_str(&text).map_err(|e| bad(format!("not JSON: {e}")))?;
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        bad(format!(
+            "not JSON: not UTF-8 text (byte {})",
+            e.valid_up_to() + 1
+        ))
+    })?;
+    let v: Value = serde_json::from_str(text).map_err(|e| bad(format!("not JSON: {e}")))?;
     if v.get("schema_version").and_then(Value::as_u64).is_none() {
         return Err(bad(
             "no schema_version: not an `intact assess --json` result".into(),
@@ -94,7 +113,10 @@ pub fn read(path: &Path) -> Result<Value, CompareError> {
     Ok(v)
 }
 
-type Keyed = Vec<((String, String), (String, Side))>;
+/// A criterion's key: (condition name, criterion id).
+type Key = (String, String);
+/// Criteria in file order, with their unit.
+type Keyed = Vec<(Key, (String, Side))>;
 
 fn criteria(file: &str, v: &Value) -> Result<Keyed, CompareError> {
     let bad = |what: String| CompareError::Bad {
@@ -102,6 +124,7 @@ fn criteria(file: &str, v: &Value) -> Result<Keyed, CompareError> {
         what,
     };
     let mut out = vec![];
+    let mut seen: HashMap<Key, usize> = HashMap::new();
     for (i, c) in v["conditions"].as_array().into_iter().flatten().enumerate() {
         let name = c["name"]
             .as_str()
@@ -110,9 +133,13 @@ fn criteria(file: &str, v: &Value) -> Result<Keyed, CompareError> {
             let id = cr["id"]
                 .as_str()
                 .ok_or_else(|| bad(format!("conditions[{i}].criteria[{j}] has no id")))?;
-            let pass = cr["pass"]
-                .as_bool()
-                .ok_or_else(|| bad(format!("{name} / {id}: no boolean pass")))?;
+            let pass = cr["pass"].as_bool().ok_or_else(|| {
+                bad(format!(
+                    "{} / {}: no boolean pass",
+                    quote_token(name),
+                    quote_token(id)
+                ))
+            })?;
             let side = Side {
                 value: cr["value"].as_f64(),
                 margin: cr["margin"].as_f64(),
@@ -121,7 +148,16 @@ fn criteria(file: &str, v: &Value) -> Result<Keyed, CompareError> {
                 status: cr["verdict"]["status"].as_str().unwrap_or("?").into(),
             };
             let unit = cr["unit"].as_str().unwrap_or("").to_string();
-            out.push(((name.to_string(), id.to_string()), (unit, side)));
+            let key = (name.to_string(), id.to_string());
+            if let Some(first) = seen.insert(key.clone(), i) {
+                return Err(bad(format!(
+                    "criterion {} of condition {} appears twice (conditions[{first}] and \
+                     conditions[{i}]): the comparison would be ambiguous",
+                    quote_token(id),
+                    quote_token(name)
+                )));
+            }
+            out.push((key, (unit, side)));
         }
     }
     Ok(out)
@@ -158,13 +194,13 @@ pub fn compare(
     }
     let o = criteria(old_name, old)?;
     let n = criteria(new_name, new)?;
+    // One hash look-up per criterion: linear in the number of criteria.
+    let new_by_key: HashMap<&Key, &Side> = n.iter().map(|(k, (_, s))| (k, s)).collect();
+    let old_keys: HashSet<&Key> = o.iter().map(|(k, _)| k).collect();
     let mut changes = vec![];
     let mut unchanged = 0;
     for (key, (unit, os)) in &o {
-        let ns = n
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, (_, s))| s.clone());
+        let ns = new_by_key.get(key).map(|s| (*s).clone());
         let changed = ns.as_ref().is_none_or(|ns| {
             !same(os.value, ns.value) || os.pass != ns.pass || os.status != ns.status
         });
@@ -180,7 +216,7 @@ pub fn compare(
             unchanged += 1;
         }
     }
-    for (key, (unit, ns)) in n.iter().filter(|(k, _)| !o.iter().any(|(ok, _)| ok == k)) {
+    for (key, (unit, ns)) in n.iter().filter(|(k, _)| !old_keys.contains(k)) {
         changes.push(Change {
             condition: key.0.clone(),
             id: key.1.clone(),
@@ -231,6 +267,40 @@ mod tests {
     fn identical_files_have_no_changes() {
         let c = compare(&doc(0.3, true), &doc(0.3, true), "a", "b").unwrap();
         assert!(c.changes.is_empty() && !c.any_newly_failed());
+    }
+
+    #[test]
+    fn added_removed_and_duplicated_criteria() {
+        let a = doc(0.3, true);
+        let mut b = doc(0.3, true);
+        b["conditions"][0]["criteria"][1]["id"] = json!("area-2");
+        let c = compare(&a, &b, "a", "b").unwrap();
+        // `area` removed (a lost pass), `area-2` added
+        assert_eq!(c.changes.len(), 2);
+        assert_eq!(c.unchanged, 1);
+        assert!(c.any_newly_failed());
+        let ids: Vec<&str> = c.changes.iter().map(|x| x.id.as_str()).collect();
+        assert_eq!(ids, ["area", "area-2"]);
+        let mut d = doc(0.3, true);
+        d["conditions"][0]["criteria"][1]["id"] = json!("gm");
+        let e = compare(&a, &d, "a", "d").unwrap_err().to_string();
+        assert!(e.contains("appears twice") && e.starts_with("d:"), "{e}");
+    }
+
+    #[test]
+    fn binary_and_non_json_files_are_refused_without_quoting_them() {
+        for bytes in [
+            &b"\x89PNG\r\n\x1a\n\0\0secret"[..],
+            b"secret text, not JSON",
+        ] {
+            let e = parse(bytes, "f.json").unwrap_err().to_string();
+            assert!(
+                e.starts_with("f.json: not JSON") && !e.contains("secret"),
+                "{e}"
+            );
+        }
+        assert!(parse(b"{\"conditions\": []}", "f.json").is_err());
+        assert!(parse(b"{\"schema_version\": 1, \"conditions\": []}", "f.json").is_ok());
     }
 
     #[test]

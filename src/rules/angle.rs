@@ -1,7 +1,11 @@
 //! Angle expressions in rule files: a number of degrees, a named angle of the condition
 //! (`flooding`, `deck_edge`, `vanishing`, `max_gz`), `min(...)`, `max(...)`, `+ - * /` and
 //! parentheses, e.g. `"min(40, flooding)"` (IS Code 2008 Part A 2.2.1) or
-//! `"min(16, 0.8 * deck_edge)"` (Part A 2.3.1.2). Parsed once when the rule file is loaded.
+//! `"min(16, 0.8 * deck_edge)"` (Part A 2.3.1.2). Parsed once when the rule file is loaded,
+//! at most [`MAX_EXPR_CHARS`] characters and [`MAX_NESTING`] levels of parentheses and
+//! functions; [`AngleExpr::bounds_deg`] then bounds its value over every ship by interval
+//! arithmetic on the named angles' ranges, so that a limit that can never be met, or a value
+//! that can be undefined, is refused at load.
 
 use std::fmt;
 
@@ -57,6 +61,23 @@ pub enum AngleEvalError {
     NotANumber(String),
 }
 
+/// Longest expression text, in characters.
+pub const MAX_EXPR_CHARS: usize = 256;
+/// Deepest nesting of parentheses, `min(...)`/`max(...)` and unary minus.
+pub const MAX_NESTING: usize = 16;
+/// Heels a rule may name, in degrees: the assessment's GZ curve reaches 90°.
+pub const RULE_HEEL_RANGE_DEG: [f64; 2] = [0.0, 90.0];
+
+/// The range of an expression's value over every ship, in degrees (`+∞` when it can rest on
+/// an absent down-flooding or vanishing angle).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleBounds {
+    pub lo_deg: f64,
+    pub hi_deg: f64,
+    /// No named angle: `lo_deg == hi_deg` is the value.
+    pub constant: bool,
+}
+
 /// Why an expression text is not valid.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("bad angle expression `{text}` at character {position}: {message}")]
@@ -100,10 +121,21 @@ impl AngleExpr {
 
     /// Parses an expression; numbers are degrees.
     pub fn parse(text: &str) -> Result<Self, AngleParseError> {
+        let n = text.chars().count();
+        if n > MAX_EXPR_CHARS {
+            return Err(AngleParseError {
+                text: text.chars().take(24).collect::<String>() + "…",
+                position: MAX_EXPR_CHARS + 1,
+                message: format!(
+                    "the expression is {n} characters long, more than the {MAX_EXPR_CHARS} allowed"
+                ),
+            });
+        }
         let mut p = Parser {
             text,
             chars: text.char_indices().collect(),
             pos: 0,
+            depth: 0,
         };
         let node = p.expr()?;
         p.skip_ws();
@@ -119,6 +151,19 @@ impl AngleExpr {
     /// The expression's text as written in the rule file.
     pub fn text(&self) -> &str {
         &self.text
+    }
+
+    /// The range of the value over every ship: the named angles range over
+    /// [`RULE_HEEL_RANGE_DEG`], down-flooding and vanishing angles up to `+∞` (absent). An
+    /// expression that can be undefined (a division by a value that can be zero, `∞ − ∞`,
+    /// `0 × ∞`) or infinite without resting on an absent angle is an error.
+    pub fn bounds_deg(&self) -> Result<AngleBounds, String> {
+        let r = bounds(&self.node)?;
+        Ok(AngleBounds {
+            lo_deg: r.lo,
+            hi_deg: r.hi,
+            constant: !has_name(&self.node),
+        })
     }
 
     /// Value in degrees (may be +∞ when it rests on an absent down-flooding angle).
@@ -166,10 +211,155 @@ fn eval(n: &Node, ctx: &AngleContext) -> Result<f64, AngleEvalError> {
     })
 }
 
+/// An interval of values, endpoints may be infinite.
+#[derive(Debug, Clone, Copy)]
+struct Interval {
+    lo: f64,
+    hi: f64,
+}
+
+impl Interval {
+    fn point(v: f64) -> Self {
+        Self { lo: v, hi: v }
+    }
+    fn contains(self, v: f64) -> bool {
+        self.lo <= v && v <= self.hi
+    }
+    fn infinite(self) -> bool {
+        self.lo.is_infinite() || self.hi.is_infinite()
+    }
+}
+
+fn has_name(n: &Node) -> bool {
+    match n {
+        Node::Deg(_) => false,
+        Node::Name(_) => true,
+        Node::Neg(a) => has_name(a),
+        Node::Bin(_, a, b) => has_name(a) || has_name(b),
+        Node::Min(v) | Node::Max(v) => v.iter().any(has_name),
+    }
+}
+
+fn bounds(n: &Node) -> Result<Interval, String> {
+    let [lo, hi] = RULE_HEEL_RANGE_DEG;
+    Ok(match n {
+        Node::Deg(v) => Interval::point(*v),
+        Node::Name(AngleName::Flooding | AngleName::Vanishing) => Interval {
+            lo,
+            hi: f64::INFINITY,
+        },
+        Node::Name(AngleName::DeckEdge | AngleName::MaxGz) => Interval { lo, hi },
+        Node::Neg(a) => {
+            let a = bounds(a)?;
+            Interval {
+                lo: -a.hi,
+                hi: -a.lo,
+            }
+        }
+        Node::Bin(op, a, b) => {
+            let (a, b) = (bounds(a)?, bounds(b)?);
+            let b = if *op == '-' {
+                Interval {
+                    lo: -b.hi,
+                    hi: -b.lo,
+                }
+            } else {
+                b
+            };
+            match op {
+                '+' | '-' => {
+                    if (a.hi == f64::INFINITY && b.lo == f64::NEG_INFINITY)
+                        || (a.lo == f64::NEG_INFINITY && b.hi == f64::INFINITY)
+                    {
+                        return Err("it can be ∞ − ∞ (undefined) when an angle is absent".into());
+                    }
+                    Interval {
+                        lo: a.lo + b.lo,
+                        hi: a.hi + b.hi,
+                    }
+                }
+                '*' => {
+                    if (a.contains(0.0) && b.infinite()) || (b.contains(0.0) && a.infinite()) {
+                        return Err("it can be 0 × ∞ (undefined) when an angle is absent".into());
+                    }
+                    corners(a, b, |x, y| x * y)
+                }
+                _ => {
+                    if b.contains(0.0) {
+                        return Err(if b.lo == b.hi {
+                            "it divides by zero".to_string()
+                        } else {
+                            format!(
+                                "it divides by a value that can be zero (between {} and {})",
+                                deg_text(b.lo),
+                                deg_text(b.hi)
+                            )
+                        });
+                    }
+                    if a.infinite() && b.infinite() {
+                        return Err("it can be ∞ / ∞ (undefined) when an angle is absent".into());
+                    }
+                    corners(a, b, |x, y| x / y)
+                }
+            }
+        }
+        Node::Min(args) | Node::Max(args) => {
+            let is_min = matches!(n, Node::Min(_));
+            let mut r: Option<Interval> = None;
+            for a in args {
+                let a = bounds(a)?;
+                r = Some(match r {
+                    None => a,
+                    Some(r) if is_min => Interval {
+                        lo: r.lo.min(a.lo),
+                        hi: r.hi.min(a.hi),
+                    },
+                    Some(r) => Interval {
+                        lo: r.lo.max(a.lo),
+                        hi: r.hi.max(a.hi),
+                    },
+                });
+            }
+            r.unwrap_or(Interval::point(0.0))
+        }
+    })
+    .and_then(|r| {
+        // Only an absent angle may make a value infinite; a constant part that overflows may not.
+        let from_names = has_name(n);
+        if r.lo.is_nan() || r.hi.is_nan() || (!from_names && r.infinite()) {
+            Err("it does not give a finite number of degrees".into())
+        } else {
+            Ok(r)
+        }
+    })
+}
+
+/// The range of `f` over two intervals, from their end points (monotone in each argument).
+fn corners(a: Interval, b: Interval, f: impl Fn(f64, f64) -> f64) -> Interval {
+    let v = [f(a.lo, b.lo), f(a.lo, b.hi), f(a.hi, b.lo), f(a.hi, b.hi)];
+    Interval {
+        lo: v.iter().copied().fold(f64::INFINITY, f64::min),
+        hi: v.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    }
+}
+
+/// An angle for a message: `{v}°`, or "no upper bound" words instead of printing infinity.
+pub fn deg_text(v: f64) -> String {
+    if v == f64::INFINITY {
+        "unbounded".into()
+    } else if v == f64::NEG_INFINITY {
+        "unbounded below".into()
+    } else {
+        format!("{v}°")
+    }
+}
+
 struct Parser<'a> {
     text: &'a str,
     chars: Vec<(usize, char)>,
     pos: usize,
+    /// Current nesting of parentheses, functions and unary minus.
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -220,6 +410,19 @@ impl Parser<'_> {
     }
 
     fn factor(&mut self) -> Result<Node, AngleParseError> {
+        // `depth` counts the factors being read: the outermost one is not nested.
+        self.depth += 1;
+        if self.depth > MAX_NESTING + 1 {
+            return Err(self.error(&format!(
+                "nested more than {MAX_NESTING} levels deep (parentheses, min/max, unary minus)"
+            )));
+        }
+        let r = self.factor_inner();
+        self.depth -= 1;
+        r
+    }
+
+    fn factor_inner(&mut self) -> Result<Node, AngleParseError> {
         match self.peek() {
             None => Err(self.error("expected a number, an angle name, min(...) or max(...)")),
             Some('-') => {
@@ -346,6 +549,64 @@ mod tests {
             .eval_deg(&c)
             .unwrap_err();
         assert_eq!(e, AngleEvalError::Unavailable(AngleName::DeckEdge));
+    }
+
+    #[test]
+    fn nesting_and_length_are_bounded() {
+        let ok = format!("{}30{}", "(".repeat(MAX_NESTING), ")".repeat(MAX_NESTING));
+        assert_eq!(ev(&ok, &ctx()), 30.0);
+        let deep = format!(
+            "{}30{}",
+            "(".repeat(MAX_NESTING + 1),
+            ")".repeat(MAX_NESTING + 1)
+        );
+        let e = AngleExpr::parse(&deep).unwrap_err();
+        assert!(e.message.contains("nested more than 16"), "{e}");
+        // far deeper than any stack: refused before recursing
+        let bomb = format!("{}30", "min(".repeat(100_000));
+        assert!(AngleExpr::parse(&bomb)
+            .unwrap_err()
+            .message
+            .contains("characters long"));
+        let bomb = "-".repeat(200) + "1";
+        assert!(AngleExpr::parse(&bomb)
+            .unwrap_err()
+            .message
+            .contains("nested"));
+        // a long flat sum within the length limit evaluates
+        let sum = vec!["1"; 128].join("+");
+        assert_eq!(ev(&sum, &ctx()), 128.0);
+    }
+
+    fn bounds(s: &str) -> Result<AngleBounds, String> {
+        AngleExpr::parse(s).unwrap().bounds_deg()
+    }
+
+    #[test]
+    fn bounds_over_every_ship() {
+        let b = bounds("min(40, flooding)").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg, b.constant), (0.0, 40.0, false));
+        let b = bounds("min(16, 0.8 * deck_edge)").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg), (0.0, 16.0));
+        let b = bounds("max(max_gz, 25) - 2*(1+1.5)").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg), (20.0, 85.0));
+        let b = bounds("flooding + 10").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg), (10.0, f64::INFINITY));
+        let b = bounds("-10 / 4").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg, b.constant), (-2.5, -2.5, true));
+        let b = bounds("deck_edge / -2").unwrap();
+        assert_eq!((b.lo_deg, b.hi_deg), (-45.0, 0.0));
+        for bad in [
+            "30 / 0",
+            "30 / (deck_edge - 10)",
+            "flooding - vanishing",
+            "0 * vanishing",
+            "flooding / vanishing",
+            "1e300 * 1e300",
+            "30 / (0 * 5)",
+        ] {
+            assert!(bounds(bad).is_err(), "{bad}");
+        }
     }
 
     #[test]

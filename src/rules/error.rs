@@ -62,6 +62,20 @@ pub enum RuleError {
         line: usize,
         included: PathBuf,
     },
+    #[error("{}:{line}: `{}` would be included {depth} files deep, more than the {max} allowed", path.display(), included.display())]
+    IncludeTooDeep {
+        path: PathBuf,
+        line: usize,
+        included: PathBuf,
+        depth: usize,
+        max: usize,
+    },
+    #[error("{}:{line}: `{}` is listed twice in `include`", path.display(), included.display())]
+    IncludedTwice {
+        path: PathBuf,
+        line: usize,
+        included: PathBuf,
+    },
     #[error("{}: the rule set defines no criteria", path.display())]
     NoCriteria { path: PathBuf },
 }

@@ -2,7 +2,10 @@
 //! `include = [...]` of other rule files (paths relative to the including file), and
 //! `[[criterion]]` tables `{ id, title, kind, reference, <the kind's keys> }`. Unknown keys or
 //! kinds, missing or ill-typed values are refused with the file and line; a rule set is
-//! either read whole or not at all.
+//! either read whole or not at all. Every file is read once: a file reached again through
+//! another include (two rule sets that both include the general criteria) adds nothing the
+//! second time; a file that includes itself, directly or not, is an error, and so is a chain
+//! of includes deeper than [`MAX_INCLUDE_DEPTH`].
 //!
 //! ```toml
 //! name = "My class rules"
@@ -33,7 +36,9 @@
 use super::error::RuleError;
 use super::kinds::{CriterionKind, KINDS};
 use super::source::{read_source, Params, RawTable, Source};
+use crate::snippet::bounded_message;
 use serde::Deserialize;
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
@@ -97,11 +102,22 @@ struct RawFile {
     criterion: Vec<Spanned<RawTable>>,
 }
 
+/// Deepest chain of included files below the top file.
+pub const MAX_INCLUDE_DEPTH: usize = 16;
+
+/// The state of one load: which files are being read, which are read whole.
+#[derive(Default)]
+struct Reading {
+    /// Canonical paths of the files being read, the top file first.
+    stack: Vec<PathBuf>,
+    /// Canonical paths of the files read whole.
+    done: HashSet<PathBuf>,
+}
+
 /// Reads a rule set file and everything it includes.
 pub fn load_rule_set(path: &Path) -> Result<RuleSet, RuleError> {
     let src = read_source(path)?;
-    let mut stack = Vec::new();
-    let set = read(src, &mut stack)?;
+    let set = read(src, &mut Reading::default())?;
     check_not_empty(set, path)
 }
 
@@ -111,8 +127,7 @@ pub fn parse_rule_set_str(text: &str, path_for_errors: &Path) -> Result<RuleSet,
         path: path_for_errors.to_path_buf(),
         text: text.to_string(),
     };
-    let mut stack = Vec::new();
-    let set = read(src, &mut stack)?;
+    let set = read(src, &mut Reading::default())?;
     check_not_empty(set, path_for_errors)
 }
 
@@ -129,17 +144,18 @@ fn canonical(path: &Path) -> PathBuf {
     std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
-fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
+fn read(src: Source, reading: &mut Reading) -> Result<RuleSet, RuleError> {
     let raw: RawFile = toml::from_str(&src.text).map_err(|e| {
         let (line, column) = e.span().map(|s| src.line_col(s.start)).unwrap_or((1, 1));
         RuleError::Syntax {
             path: src.path.clone(),
             line,
             column,
-            message: e.message().to_string(),
+            message: bounded_message(e.message()),
         }
     })?;
-    stack.push(canonical(&src.path));
+    let me = canonical(&src.path);
+    reading.stack.push(me.clone());
     let mut set = RuleSet {
         name: raw.name,
         instrument: raw.instrument,
@@ -148,14 +164,35 @@ fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
         source_files: vec![src.path.clone()],
     };
     let base = src.path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let mut listed: HashSet<PathBuf> = HashSet::new();
     for inc in &raw.include {
         let line = src.line(inc.span().start);
         let inc_path = base.join(inc.get_ref());
-        if stack.contains(&canonical(&inc_path)) {
+        let inc_canonical = canonical(&inc_path);
+        if !listed.insert(inc_canonical.clone()) {
+            return Err(RuleError::IncludedTwice {
+                path: src.path.clone(),
+                line,
+                included: inc_path,
+            });
+        }
+        if reading.stack.contains(&inc_canonical) {
             return Err(RuleError::IncludeCycle {
                 path: src.path.clone(),
                 line,
                 included: inc_path,
+            });
+        }
+        if reading.done.contains(&inc_canonical) {
+            continue;
+        }
+        if reading.stack.len() > MAX_INCLUDE_DEPTH {
+            return Err(RuleError::IncludeTooDeep {
+                path: src.path.clone(),
+                line,
+                included: inc_path,
+                depth: reading.stack.len(),
+                max: MAX_INCLUDE_DEPTH,
             });
         }
         let inc_src = read_source(&inc_path).map_err(|e| match e {
@@ -168,7 +205,7 @@ fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
             },
             other => other,
         })?;
-        let sub = read(inc_src, stack)?;
+        let sub = read(inc_src, reading)?;
         for p in sub.paragraphs {
             if !set.paragraphs.contains(&p) {
                 set.paragraphs.push(p);
@@ -182,7 +219,8 @@ fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
     for table in &raw.criterion {
         push_unique(&mut set.criteria, criterion(&src, table)?)?;
     }
-    stack.pop();
+    reading.stack.pop();
+    reading.done.insert(me);
     Ok(set)
 }
 

@@ -303,3 +303,173 @@ max_heel_deg = 10
     .unwrap_err();
     assert!(e.to_string().contains("constant, cos"), "{e}");
 }
+
+/// A one-criterion rule file of `kind` with these keys.
+fn one(kind: &str, keys: &str) -> String {
+    format!(
+        "name = \"t\"\ninstrument = \"i\"\n\n[[criterion]]\nid = \"X\"\ntitle = \"x\"\nkind = \"{kind}\"\nreference = \"r\"\n{keys}\n"
+    )
+}
+
+#[test]
+fn mistakes_that_can_be_seen_at_load_are_refused_with_their_line() {
+    // (kind, keys, line of the bad key, key, fragment of the message)
+    let cases = [
+        ("area", "from_deg = 0\nto_deg = -30\nmin_mrad = 0.05", 10, "to_deg", "outside 0° to 90°"),
+        ("area", "from_deg = 40\nto_deg = 30\nmin_mrad = 0.05", 10, "to_deg", "interval is empty"),
+        ("area", "from_deg = 30\nto_deg = 30\nmin_mrad = 0.05", 10, "to_deg", "interval is empty"),
+        ("area", "from_deg = 0\nto_deg = 400\nmin_mrad = 0.05", 10, "to_deg", "400° lies outside"),
+        ("area", "from_deg = 0\nto_deg = \"30 / 0\"\nmin_mrad = 0.05", 10, "to_deg", "divides by zero"),
+        ("area", "from_deg = 0\nto_deg = \"30 / (flooding - 30)\"\nmin_mrad = 0.05", 10, "to_deg", "can be zero"),
+        ("area", "from_deg = 0\nto_deg = \"flooding - vanishing\"\nmin_mrad = 0.05", 10, "to_deg", "∞ − ∞"),
+        ("area", "from_deg = 0\nto_deg = \"0 * flooding\"\nmin_mrad = 0.05", 10, "to_deg", "0 × ∞"),
+        ("area", "from_deg = 0\nto_deg = \"max(100, flooding)\"\nmin_mrad = 0.05", 10, "to_deg", "for every ship"),
+        ("area", "from_deg = 50\nto_deg = \"min(40, flooding)\"\nmin_mrad = 0.05", 10, "to_deg", "interval is empty"),
+        ("area", "from_deg = 0\nto_deg = \"1e308 * 10\"\nmin_mrad = 0.05", 10, "to_deg", "finite"),
+        ("area", "from_deg = 0\nto_deg = \"min(40, floding)\"\nmin_mrad = 0.05", 10, "to_deg", "unknown name"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad = -0.05", 11, "min_mrad", "negative"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad = inf", 11, "min_mrad", "finite"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad = nan", 11, "min_mrad", "finite"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad = \"0.05\"", 11, "min_mrad", "expected a number"),
+        ("area", "from_deg = 0\nto_deg = [30]\nmin_mrad = 0.05", 10, "to_deg", "found array"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad_table = [[15, 0.07], [120, 0.055]]\nmin_mrad_against_deg = \"max_gz\"", 11, "min_mrad_table", "row 2"),
+        ("area", "from_deg = 0\nto_deg = 30\nmin_mrad_table = [[15, -0.07]]\nmin_mrad_against_deg = \"max_gz\"", 11, "min_mrad_table", "at least zero"),
+        ("gz_at_or_beyond", "from_deg = 30\nto_deg = 20\nmin_m = 0.2", 10, "to_deg", "interval is empty"),
+        ("gz_at_or_beyond", "from_deg = 30\nmin_m = -0.2", 10, "min_m", "negative"),
+        ("initial_gm", "min_m = -inf", 9, "min_m", "finite"),
+        ("angle_of_max_gz", "min_deg = 95", 9, "min_deg", "outside"),
+        ("max_steady_heel", "max_deg = \"-deck_edge - 1\"", 9, "max_deg", "for every ship"),
+    ];
+    for (kind, keys, line, key, what) in cases {
+        let text = one(kind, keys);
+        match parse(&text) {
+            Err(RuleError::BadValue {
+                line: l,
+                key: k,
+                message,
+                ..
+            }) => {
+                assert_eq!((l, k.as_str()), (line, key), "{keys}: {message}");
+                assert!(message.contains(what), "{keys}: {message}");
+                for w in [" inf", "NaN"] {
+                    assert!(!message.contains(w), "{keys}: {message}");
+                }
+            }
+            other => panic!("{kind} {keys:?}: {other:?}"),
+        }
+    }
+    // a limit that depends on the ship stays: φf below 30° fails when evaluated (IS Code)
+    assert!(parse(&one(
+        "area",
+        "from_deg = 30\nto_deg = \"min(40, flooding)\"\nmin_mrad = 0.03"
+    ))
+    .is_ok());
+    assert!(parse(&one(
+        "area",
+        "from_deg = 0\nto_deg = \"flooding - 5\"\nmin_mrad = 0"
+    ))
+    .is_ok());
+    // missing key, by the table header's line
+    let e = parse(&one("area", "from_deg = 0\nmin_mrad = 0.05")).unwrap_err();
+    assert!(
+        matches!(&e, RuleError::MissingKey { line: 4, key, .. } if key == "to_deg"),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn weather_tables_need_positive_factors() {
+    let text = std::fs::read_to_string(rules_dir().join("is2008-weather.toml")).unwrap();
+    let line = text.lines().position(|l| l.starts_with("s_table")).unwrap() + 1;
+    let bad = text.replacen("s_table = [", "s_table = [[4, -0.1], ", 1);
+    let e = parse(&bad).unwrap_err();
+    assert!(
+        matches!(&e, RuleError::BadValue { key, line: l, message, .. }
+            if key == "s_table" && *l == line && message.contains("positive")),
+        "{e:?}"
+    );
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("intact-rules-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn criterion_toml(id: &str) -> String {
+    format!("[[criterion]]\nid = \"{id}\"\ntitle = \"gm\"\nkind = \"initial_gm\"\nreference = \"r\"\nmin_m = 0.15\n")
+}
+
+#[test]
+fn a_diamond_of_includes_reads_each_file_once() {
+    // level k has files a_k and b_k, each including a_{k+1} and b_{k+1}: 2^14 paths from a0
+    // to the bottom through 29 files, each read once
+    let d = scratch("diamond");
+    let levels = 15;
+    for k in 0..levels {
+        for side in ["a", "b"] {
+            let inc = if k + 1 < levels {
+                format!("include = [\"a{}.toml\", \"b{}.toml\"]\n", k + 1, k + 1)
+            } else {
+                String::new()
+            };
+            std::fs::write(
+                d.join(format!("{side}{k}.toml")),
+                format!(
+                    "name = \"{side}{k}\"\ninstrument = \"i\"\nparagraphs = [\"p{k}\"]\n{inc}\n{}",
+                    criterion_toml(&format!("{side}{k}"))
+                ),
+            )
+            .unwrap();
+        }
+    }
+    let s = load_rule_set(&d.join("a0.toml")).unwrap();
+    // a0 and every file below it once: 1 + 2·14 files
+    assert_eq!(s.criteria.len(), 1 + 2 * (levels - 1));
+    assert_eq!(s.source_files.len(), 1 + 2 * (levels - 1));
+    // included files first, in include order, depth first: a14 is the first criterion
+    assert_eq!(s.criteria[0].id, format!("a{}", levels - 1));
+    assert_eq!(s.criteria.last().unwrap().id, "a0");
+    std::fs::remove_dir_all(&d).ok();
+}
+
+#[test]
+fn too_deep_and_doubly_listed_includes_are_refused() {
+    let d = scratch("deep");
+    let n = MAX_INCLUDE_DEPTH + 2;
+    for k in 0..n {
+        let inc = if k + 1 < n {
+            format!("include = [\"f{}.toml\"]\n", k + 1)
+        } else {
+            String::new()
+        };
+        std::fs::write(
+            d.join(format!("f{k}.toml")),
+            format!(
+                "name = \"f\"\ninstrument = \"i\"\n{inc}\n{}",
+                criterion_toml(&format!("f{k}"))
+            ),
+        )
+        .unwrap();
+    }
+    // f1 reaches f17: 16 deep, the limit
+    assert!(load_rule_set(&d.join("f1.toml")).is_ok());
+    let e = load_rule_set(&d.join("f0.toml")).unwrap_err();
+    assert!(
+        matches!(&e, RuleError::IncludeTooDeep { depth: 17, .. }),
+        "{e:?}"
+    );
+    assert!(e.to_string().contains("f16.toml:3"), "{e}");
+    std::fs::write(
+        d.join("twice.toml"),
+        "name = \"t\"\ninstrument = \"i\"\ninclude = [\"f16.toml\", \"./f16.toml\"]\n",
+    )
+    .unwrap();
+    let e = load_rule_set(&d.join("twice.toml")).unwrap_err();
+    assert!(
+        matches!(&e, RuleError::IncludedTwice { line: 3, .. }),
+        "{e:?}"
+    );
+    std::fs::remove_dir_all(&d).ok();
+}

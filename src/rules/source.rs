@@ -1,7 +1,7 @@
 //! A rule file's text and path, and the spanned TOML tables read from it: byte spans become
 //! line numbers and key-level errors, so a bad value is reported where it is written.
 
-use super::angle::AngleExpr;
+use super::angle::{deg_text, AngleExpr, RULE_HEEL_RANGE_DEG};
 use super::error::RuleError;
 use crate::numeric::LinearTable;
 use std::collections::BTreeMap;
@@ -143,7 +143,11 @@ impl<'a> Params<'a> {
         if n.is_finite() {
             Ok(n)
         } else {
-            Err(self.bad(key, v, format!("{n} is not a finite number")))
+            Err(self.bad(
+                key,
+                v,
+                "must be a finite number (infinite and not-a-number values are refused)".into(),
+            ))
         }
     }
 
@@ -184,27 +188,104 @@ impl<'a> Params<'a> {
         Ok([lo, hi])
     }
 
-    /// An angle: a number of degrees or an expression string (see `angle.rs`).
+    /// An angle: a number of degrees or an expression string (see `angle.rs`), that can lie
+    /// within [`RULE_HEEL_RANGE_DEG`] for some ship.
     pub fn opt_angle(&self, key: &str) -> Result<Option<AngleExpr>, RuleError> {
         let Some((_, v)) = self.entry(key) else {
             return Ok(None);
         };
-        match v.get_ref() {
-            toml::Value::String(s) => AngleExpr::parse(s)
-                .map(Some)
-                .map_err(|e| self.bad(key, v, e.to_string())),
-            toml::Value::Integer(_) | toml::Value::Float(_) => Ok(Some(AngleExpr::degrees(
-                self.number_of(key, v, v.get_ref())?,
-            ))),
-            other => Err(self.bad(
+        let expr = match v.get_ref() {
+            toml::Value::String(s) => {
+                AngleExpr::parse(s).map_err(|e| self.bad(key, v, e.to_string()))?
+            }
+            toml::Value::Integer(_) | toml::Value::Float(_) => {
+                AngleExpr::degrees(self.number_of(key, v, v.get_ref())?)
+            }
+            other => {
+                return Err(self.bad(
+                    key,
+                    v,
+                    format!(
+                        "an angle must be a number of degrees or an expression string such as \
+                         \"min(40, flooding)\", found {}",
+                        other.type_str()
+                    ),
+                ))
+            }
+        };
+        let b = expr
+            .bounds_deg()
+            .map_err(|m| self.bad(key, v, format!("`{expr}` cannot be used: {m}")))?;
+        let [lo, hi] = RULE_HEEL_RANGE_DEG;
+        if b.constant && !(lo..=hi).contains(&b.lo_deg) {
+            return Err(self.bad(
                 key,
                 v,
                 format!(
-                    "an angle must be a number of degrees or an expression string such as \
-                     \"min(40, flooding)\", found {}",
-                    other.type_str()
+                    "{}° lies outside {lo}° to {hi}°, the heels a rule may refer to",
+                    b.lo_deg
                 ),
-            )),
+            ));
+        }
+        if b.hi_deg < lo || b.lo_deg > hi {
+            return Err(self.bad(
+                key,
+                v,
+                format!(
+                    "`{expr}` lies between {} and {} for every ship, outside {lo}° to {hi}°, \
+                     the heels a rule may refer to",
+                    deg_text(b.lo_deg),
+                    deg_text(b.hi_deg)
+                ),
+            ));
+        }
+        Ok(Some(expr))
+    }
+
+    /// Refuses an upper angle that lies below the lower one for every ship, or an interval
+    /// of two equal constants (empty).
+    pub fn check_order(
+        &self,
+        from_key: &str,
+        from: &AngleExpr,
+        to_key: &str,
+        to: &AngleExpr,
+    ) -> Result<(), RuleError> {
+        let (Ok(f), Ok(t)) = (from.bounds_deg(), to.bounds_deg()) else {
+            return Ok(());
+        };
+        let message = if t.hi_deg < f.lo_deg && f.constant && t.constant {
+            format!(
+                "{to_key} = {}° is below {from_key} = {}°: the interval is empty",
+                t.lo_deg, f.lo_deg
+            )
+        } else if t.hi_deg < f.lo_deg {
+            format!(
+                "{to_key} = `{to}` (at most {}) is below {from_key} = `{from}` (at least {}) \
+                 for every ship: the interval is empty",
+                deg_text(t.hi_deg),
+                deg_text(f.lo_deg)
+            )
+        } else if f.constant && t.constant && t.lo_deg == f.lo_deg {
+            format!(
+                "{to_key} equals {from_key} ({}°): the interval is empty",
+                f.lo_deg
+            )
+        } else {
+            return Ok(());
+        };
+        let (_, v) = self.entry(to_key).expect("present");
+        Err(self.bad(to_key, v, message))
+    }
+
+    /// A number that must be ≥ 0 (a minimum area, lever or GM).
+    pub fn non_negative(&self, key: &str) -> Result<f64, RuleError> {
+        let x = self.f64(key)?;
+        if x >= 0.0 {
+            Ok(x)
+        } else {
+            let (_, v) = self.entry(key).expect("present");
+            Err(self.bad(key, v, format!("must not be negative, found {x}")))
         }
     }
 
@@ -236,6 +317,44 @@ impl<'a> Params<'a> {
             }
         }
         LinearTable::new(args, values).map_err(|e| self.bad(key, v, e.to_string()))
+    }
+}
+
+impl Params<'_> {
+    /// [`Params::table`] with every argument within `args` and every value at least
+    /// `min_value`.
+    pub fn table_within(
+        &self,
+        key: &str,
+        args: [f64; 2],
+        min_value: f64,
+    ) -> Result<LinearTable, RuleError> {
+        let t = self.table(key)?;
+        let (_, v) = self.entry(key).expect("present");
+        for (row, (a, y)) in t.args().iter().zip(t.values()).enumerate() {
+            if !(args[0]..=args[1]).contains(a) {
+                let message = if args[1] == f64::MAX {
+                    format!("row {}: argument {a} is below {}", row + 1, args[0])
+                } else {
+                    format!(
+                        "row {}: argument {a} lies outside {} to {}",
+                        row + 1,
+                        args[0],
+                        args[1]
+                    )
+                };
+                return Err(self.bad(key, v, message));
+            }
+            if *y < min_value {
+                let want = if min_value > 0.0 {
+                    "positive"
+                } else {
+                    "at least zero"
+                };
+                return Err(self.bad(key, v, format!("row {}: value {y} must be {want}", row + 1)));
+            }
+        }
+        Ok(t)
     }
 }
 

@@ -38,11 +38,13 @@ pub(crate) fn lookup(table: &LinearTable, argument: f64) -> TableLookup {
 
 impl RollTables {
     pub(crate) fn from_params(p: &Params) -> Result<Self, RuleError> {
+        // Every argument (B/d, CB, Ak ratio, T) is non-negative, every factor positive.
+        let factors = |key| p.table_within(key, [0.0, f64::MAX], f64::MIN_POSITIVE);
         Ok(Self {
-            x1: p.table("x1_table")?,
-            x2: p.table("x2_table")?,
-            k: p.table("k_table")?,
-            s: p.table("s_table")?,
+            x1: factors("x1_table")?,
+            x2: factors("x2_table")?,
+            k: factors("k_table")?,
+            s: factors("s_table")?,
         })
     }
 }

@@ -99,6 +99,6 @@ fn toml_error(text: &str, path: &Path, e: &toml::de::Error) -> ShipError {
         path: path.to_path_buf(),
         at: at.map(|(lc, _)| lc),
         key: at.and_then(|(_, off)| key_path_at(text, off)),
-        message: e.message().trim_end().to_string(),
+        message: crate::snippet::bounded_message(e.message()),
     }
 }

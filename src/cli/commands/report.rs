@@ -5,11 +5,11 @@ use super::assess;
 use crate::assessment::kg_limit::{kg_limits, KgLimits};
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
+use crate::cli::write::write_atomically;
 use crate::cli::{Outcome, Status};
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::{load_rule_set, RuleSet};
 use crate::ship::{load_ship, Ship};
-use anyhow::Context;
 use std::path::Path;
 use std::time::Instant;
 
@@ -48,8 +48,7 @@ fn write_report(a: &Assessment, kg: Option<KgLimits>, out: &Path) -> anyhow::Res
     let t = Instant::now();
     let html = render(a, &x)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
-    std::fs::write(out, &html)
-        .with_context(|| format!("writing the report to {}", out.display()))?;
+    write_atomically(out, html.as_bytes(), "the report")?;
     Ok(format!(
         "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n",
         out.display(),

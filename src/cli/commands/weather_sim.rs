@@ -5,10 +5,10 @@
 use super::opt;
 use crate::assessment::dynamic::GustSummary;
 use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
+use crate::cli::write::write_atomically;
 use crate::cli::Outcome;
 use crate::rules::load_rule_set;
 use crate::ship::load_ship;
-use anyhow::Context;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -24,8 +24,7 @@ pub fn run(
     let rules = load_rule_set(rules_path)?;
     let out = weather_sim(&ship, &rules, condition, options)?;
     if let Some(path) = timeseries {
-        std::fs::write(path, timeseries_csv(&out))
-            .with_context(|| format!("cannot write the time series to {}", path.display()))?;
+        write_atomically(path, timeseries_csv(&out).as_bytes(), "the time series")?;
     }
     let stdout = if json {
         serde_json::to_string_pretty(&out)? + "\n"

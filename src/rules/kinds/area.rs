@@ -5,7 +5,7 @@
 
 use super::{check_in_curve, eval_angle};
 use crate::numeric::LinearTable;
-use crate::rules::angle::AngleExpr;
+use crate::rules::angle::{AngleExpr, RULE_HEEL_RANGE_DEG};
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
 use crate::rules::result::{Outcome, Verdict};
@@ -43,7 +43,7 @@ pub struct AreaRule {
 
 impl AreaRule {
     pub(crate) fn parse(p: &Params) -> Result<Self, RuleError> {
-        Ok(Self {
+        let rule = Self {
             from_deg: p.angle("from_deg")?,
             to_deg: p.angle("to_deg")?,
             min_mrad: if p.has("min_mrad") || !p.has("min_mrad_table") {
@@ -60,14 +60,16 @@ impl AreaRule {
                         });
                     }
                 }
-                RequiredArea::Fixed(p.f64("min_mrad")?)
+                RequiredArea::Fixed(p.non_negative("min_mrad")?)
             } else {
                 RequiredArea::Table {
                     against_deg: p.angle("min_mrad_against_deg")?,
-                    table: p.table("min_mrad_table")?,
+                    table: p.table_within("min_mrad_table", RULE_HEEL_RANGE_DEG, 0.0)?,
                 }
             },
-        })
+        };
+        p.check_order("from_deg", &rule.from_deg, "to_deg", &rule.to_deg)?;
+        Ok(rule)
     }
 
     pub fn evaluate(&self, input: &AssessmentInput) -> Outcome {

@@ -24,11 +24,15 @@ pub struct GzAtOrBeyondRule {
 
 impl GzAtOrBeyondRule {
     pub(crate) fn parse(p: &Params) -> Result<Self, RuleError> {
-        Ok(Self {
+        let rule = Self {
             from_deg: p.angle("from_deg")?,
             to_deg: p.opt_angle("to_deg")?,
-            min_m: p.f64("min_m")?,
-        })
+            min_m: p.non_negative("min_m")?,
+        };
+        if let Some(to) = &rule.to_deg {
+            p.check_order("from_deg", &rule.from_deg, "to_deg", to)?;
+        }
+        Ok(rule)
     }
 
     pub fn evaluate(&self, input: &AssessmentInput) -> Outcome {

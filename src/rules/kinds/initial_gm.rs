@@ -18,7 +18,7 @@ pub struct InitialGmRule {
 impl InitialGmRule {
     pub(crate) fn parse(p: &Params) -> Result<Self, RuleError> {
         Ok(Self {
-            min_m: p.f64("min_m")?,
+            min_m: p.non_negative("min_m")?,
         })
     }
 
