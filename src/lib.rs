@@ -36,6 +36,7 @@ pub mod geometry;
 pub mod hydrostatics;
 pub mod numeric;
 pub mod paramroll;
+pub mod read_limit;
 pub mod report;
 pub mod rules;
 pub mod ship;

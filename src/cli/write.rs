@@ -25,22 +25,7 @@ pub fn write_atomically(path: &Path, bytes: &[u8], what: &'static str) -> Result
         path: path.to_path_buf(),
         cause,
     };
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    if !folder.is_dir() {
-        return Err(fail(std::io::Error::new(
-            std::io::ErrorKind::NotFound,
-            format!("the folder {} does not exist", folder.display()),
-        )));
-    }
-    if path.is_dir() {
-        return Err(fail(std::io::Error::new(
-            std::io::ErrorKind::IsADirectory,
-            format!("{} is a folder", path.display()),
-        )));
-    }
+    let folder = check_target(path, what)?;
     let mut builder = tempfile::Builder::new();
     builder.prefix(".intact-").suffix(".part");
     #[cfg(unix)]
@@ -55,6 +40,33 @@ pub fn write_atomically(path: &Path, bytes: &[u8], what: &'static str) -> Result
     // On failure the temporary file is dropped, which deletes it.
     tmp.persist(path).map_err(|e| fail(plain(e.error)))?;
     Ok(())
+}
+
+/// Refuses a target whose folder does not exist or that is a folder, before any work is done
+/// for it; returns the folder.
+pub fn check_target<'a>(path: &'a Path, what: &'static str) -> Result<&'a Path, WriteError> {
+    let fail = |kind, message: String| WriteError {
+        what,
+        path: path.to_path_buf(),
+        cause: std::io::Error::new(kind, message),
+    };
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !folder.is_dir() {
+        return Err(fail(
+            std::io::ErrorKind::NotFound,
+            format!("the folder {} does not exist", folder.display()),
+        ));
+    }
+    if path.is_dir() {
+        return Err(fail(
+            std::io::ErrorKind::IsADirectory,
+            format!("{} is a folder", path.display()),
+        ));
+    }
+    Ok(folder)
 }
 
 /// The I/O error without the temporary file's name that `tempfile` adds to some messages.

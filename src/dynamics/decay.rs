@@ -87,10 +87,12 @@ pub fn read_decay_csv(
     unit: AngleUnit,
 ) -> Result<DecayRecord, DecayError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| DecayError::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TABLE_BYTES).map_err(
+        |source| DecayError::Io {
+            file: file.clone(),
+            source,
+        },
+    )?;
     parse_decay_csv(&text, &file, time_col, phi_col, unit)
 }
 

@@ -65,10 +65,12 @@ pub struct OffsetsHull {
 /// Reads an offsets file and builds the closed hull; lengths in the file are multiplied by
 /// `opts.unit_scale`.
 pub fn read_offsets(path: &Path, opts: &OffsetsOptions) -> Result<OffsetsHull, GeometryError> {
-    let text = std::fs::read_to_string(path).map_err(|source| GeometryError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TABLE_BYTES).map_err(
+        |source| GeometryError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
+    )?;
     parse_offsets_str(&text, opts, path)
 }
 

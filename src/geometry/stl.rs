@@ -33,7 +33,8 @@ pub fn read_stl(path: &Path) -> Result<Mesh, GeometryError> {
     if size > MAX_STL_BYTES {
         return Err(too_large(path, format!("the file is {size} bytes")));
     }
-    let raw = std::fs::read(path).map_err(io)?;
+    // Bounded as well: a device or a growing file has no size to check beforehand.
+    let raw = crate::read_limit::read_bytes(path, MAX_STL_BYTES).map_err(io)?;
     decode_stl(&raw, path)
 }
 

@@ -149,10 +149,12 @@ impl ParamRollRules {
     /// Reads and validates a rule file.
     pub fn load(path: &Path) -> Result<Self, RulesError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| RulesError::Io {
-            file: file.clone(),
-            source,
-        })?;
+        let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TOML_BYTES).map_err(
+            |source| RulesError::Io {
+                file: file.clone(),
+                source,
+            },
+        )?;
         Self::from_toml_str(&text, &file)
     }
 

@@ -80,10 +80,13 @@ impl Comparison {
 /// Reads an assessment JSON file.
 pub fn read(path: &Path) -> Result<Value, CompareError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| CompareError::Bad {
-        file: file.clone(),
-        what: format!("cannot read: {e}"),
-    })?;
+    let bytes =
+        crate::read_limit::read_bytes(path, crate::read_limit::MAX_TABLE_BYTES).map_err(|e| {
+            CompareError::Bad {
+                file: file.clone(),
+                what: format!("cannot read: {e}"),
+            }
+        })?;
     parse(&bytes, &file)
 }
 

@@ -21,6 +21,8 @@ pub use evaluate::assess;
 pub use input::AssessmentInput;
 pub use kinds::{CriterionKind, KINDS};
 pub use result::{ConditionAssessment, CriterionResult, Outcome, Verdict};
-pub use ruleset::{load_rule_set, parse_rule_set_str, Criterion, RuleSet};
+pub use ruleset::{
+    load_rule_set, parse_rule_set_str, parse_rule_set_with, Criterion, IncludeLoader, RuleSet,
+};
 pub use weather::{WeatherDetails, WeatherEvaluation, WeatherRule};
 pub use windage::{LeverReference, WindageInput};

@@ -105,30 +105,60 @@ struct RawFile {
 /// Deepest chain of included files below the top file.
 pub const MAX_INCLUDE_DEPTH: usize = 16;
 
+/// Reads an included file's text (the file system, or a stand-in for tests and fuzzing).
+pub type IncludeLoader<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+
 /// The state of one load: which files are being read, which are read whole.
-#[derive(Default)]
-struct Reading {
+struct Reading<'a> {
     /// Canonical paths of the files being read, the top file first.
     stack: Vec<PathBuf>,
     /// Canonical paths of the files read whole.
     done: HashSet<PathBuf>,
+    load: IncludeLoader<'a>,
+}
+
+fn from_disk(path: &Path) -> std::io::Result<String> {
+    read_source(path).map(|s| s.text).map_err(|e| match e {
+        RuleError::Io { source, .. } => source,
+        other => std::io::Error::other(other.to_string()),
+    })
 }
 
 /// Reads a rule set file and everything it includes.
 pub fn load_rule_set(path: &Path) -> Result<RuleSet, RuleError> {
     let src = read_source(path)?;
-    let set = read(src, &mut Reading::default())?;
-    check_not_empty(set, path)
+    read_set(src, &from_disk)
 }
 
-/// Parses rule-set text; `path_for_errors` names it in errors and anchors relative includes.
+/// Parses rule-set text; `path_for_errors` names it in errors and anchors relative includes,
+/// which are read from disk.
 pub fn parse_rule_set_str(text: &str, path_for_errors: &Path) -> Result<RuleSet, RuleError> {
+    parse_rule_set_with(text, path_for_errors, &from_disk)
+}
+
+/// As [`parse_rule_set_str`], included files read by `load` (given the included path joined
+/// to the including file's folder).
+pub fn parse_rule_set_with(
+    text: &str,
+    path_for_errors: &Path,
+    load: IncludeLoader,
+) -> Result<RuleSet, RuleError> {
     let src = Source {
         path: path_for_errors.to_path_buf(),
         text: text.to_string(),
     };
-    let set = read(src, &mut Reading::default())?;
-    check_not_empty(set, path_for_errors)
+    read_set(src, load)
+}
+
+fn read_set(src: Source, load: IncludeLoader) -> Result<RuleSet, RuleError> {
+    let path = src.path.clone();
+    let mut reading = Reading {
+        stack: Vec::new(),
+        done: HashSet::new(),
+        load,
+    };
+    let set = read(src, &mut reading)?;
+    check_not_empty(set, &path)
 }
 
 fn check_not_empty(set: RuleSet, path: &Path) -> Result<RuleSet, RuleError> {
@@ -144,7 +174,7 @@ fn canonical(path: &Path) -> PathBuf {
     std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
-fn read(src: Source, reading: &mut Reading) -> Result<RuleSet, RuleError> {
+fn read(src: Source, reading: &mut Reading<'_>) -> Result<RuleSet, RuleError> {
     let raw: RawFile = toml::from_str(&src.text).map_err(|e| {
         let (line, column) = e.span().map(|s| src.line_col(s.start)).unwrap_or((1, 1));
         RuleError::Syntax {
@@ -195,16 +225,17 @@ fn read(src: Source, reading: &mut Reading) -> Result<RuleSet, RuleError> {
                 max: MAX_INCLUDE_DEPTH,
             });
         }
-        let inc_src = read_source(&inc_path).map_err(|e| match e {
-            RuleError::Io { source, .. } => RuleError::BadValue {
-                path: src.path.clone(),
-                line,
-                key: "include".into(),
-                context: "rule set".into(),
-                message: format!("cannot read `{}`: {source}", inc_path.display()),
-            },
-            other => other,
+        let text = (reading.load)(&inc_path).map_err(|source| RuleError::BadValue {
+            path: src.path.clone(),
+            line,
+            key: "include".into(),
+            context: "rule set".into(),
+            message: format!("cannot read `{}`: {source}", inc_path.display()),
         })?;
+        let inc_src = Source {
+            path: inc_path.clone(),
+            text,
+        };
         let sub = read(inc_src, reading)?;
         for p in sub.paragraphs {
             if !set.paragraphs.contains(&p) {

@@ -360,10 +360,12 @@ impl Params<'_> {
 
 /// Reads a file into a [`Source`].
 pub(crate) fn read_source(path: &Path) -> Result<Source, RuleError> {
-    let text = std::fs::read_to_string(path).map_err(|source| RuleError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TOML_BYTES).map_err(
+        |source| RuleError::Io {
+            path: path.to_path_buf(),
+            source,
+        },
+    )?;
     Ok(Source {
         path: path.to_path_buf(),
         text,

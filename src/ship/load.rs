@@ -110,10 +110,12 @@ impl RawHull {
 
 /// Reads the ship file at `path` and its hull geometry, without validating the mesh.
 pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
-    let text = std::fs::read_to_string(path).map_err(|source| ShipError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
+    let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TOML_BYTES).map_err(
+        |source| ShipError::Read {
+            path: path.to_path_buf(),
+            source,
+        },
+    )?;
     let file = parse_ship_str(&text, path)?;
     let source = file.hull.source.resolved(path);
     let hull_path = source.path().to_path_buf();

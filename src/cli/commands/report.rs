@@ -5,7 +5,7 @@ use super::assess;
 use crate::assessment::kg_limit::{kg_limits, KgLimits};
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
-use crate::cli::write::write_atomically;
+use crate::cli::write::{check_target, write_atomically};
 use crate::cli::{Outcome, Status};
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::{load_rule_set, RuleSet};
@@ -71,6 +71,7 @@ pub fn run(
     out: &Path,
     k: &KgDrafts,
 ) -> anyhow::Result<Outcome> {
+    check_target(out, "the report")?;
     let ship = load_ship(ship_path)?;
     let rules = load_rule_set(rules_path)?;
     for n in names {
@@ -97,6 +98,7 @@ pub fn assess_with_html(
     json: bool,
     out: &Path,
 ) -> anyhow::Result<Outcome> {
+    check_target(out, "the report")?;
     let ship = load_ship(ship_path)?;
     let rules = load_rule_set(rules_path)?;
     let names: Vec<String> = match condition {

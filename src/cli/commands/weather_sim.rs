@@ -5,7 +5,7 @@
 use super::opt;
 use crate::assessment::dynamic::GustSummary;
 use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
-use crate::cli::write::write_atomically;
+use crate::cli::write::{check_target, write_atomically};
 use crate::cli::Outcome;
 use crate::rules::load_rule_set;
 use crate::ship::load_ship;
@@ -20,6 +20,9 @@ pub fn run(
     timeseries: Option<&Path>,
     json: bool,
 ) -> anyhow::Result<Outcome> {
+    if let Some(path) = timeseries {
+        check_target(path, "the time series")?;
+    }
     let ship = load_ship(ship_path)?;
     let rules = load_rule_set(rules_path)?;
     let out = weather_sim(&ship, &rules, condition, options)?;
