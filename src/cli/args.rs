@@ -24,7 +24,7 @@ pub enum CommandArgs {
         #[arg(long, allow_hyphen_values = true)]
         trim: Option<f64>,
         /// Table over drafts, FROM:TO:STEP in metres.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         drafts: Option<String>,
         /// Water density, t/m³ (with --draft/--drafts; a condition gives its own).
         #[arg(long)]
@@ -50,7 +50,7 @@ pub enum CommandArgs {
     Kn {
         ship: PathBuf,
         /// Displacements FROM:TO:STEP in tonnes.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         displacements: String,
         #[arg(long, default_value = "0:90:5", allow_hyphen_values = true)]
         heels: String,
@@ -90,7 +90,12 @@ pub enum CommandArgs {
         out: PathBuf,
         /// Drafts FROM:TO:STEP (m) of the limiting-KG curve (default: 0.6·d to
         /// min(1.1·d, D − 0.5) of the first condition, 11 drafts).
-        #[arg(long, value_name = "FROM:TO:STEP", conflicts_with = "no_kg_limit")]
+        #[arg(
+            long,
+            value_name = "FROM:TO:STEP",
+            conflicts_with = "no_kg_limit",
+            allow_hyphen_values = true
+        )]
         kg_drafts: Option<String>,
         /// Leave the limiting-KG curve out.
         #[arg(long)]
@@ -105,7 +110,7 @@ pub enum CommandArgs {
         #[arg(long)]
         rules: Option<PathBuf>,
         /// Drafts FROM:TO:STEP at Lpp/2, m.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         drafts: String,
         /// Trim in metres (T_fwd − T_aft); even keel by default.
         #[arg(long, allow_hyphen_values = true)]
@@ -169,7 +174,7 @@ pub enum CommandArgs {
         #[arg(long)]
         condition: String,
         /// Ship speed in knots, or a sweep FROM:TO:STEP (at most 41 speeds, run in parallel).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         speed: String,
         #[arg(long, value_enum)]
         heading: HeadingArg,

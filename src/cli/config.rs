@@ -20,7 +20,21 @@ pub enum ConfigError {
     },
     #[error("--{flag} {value:?}: STEP is too small for the numbers FROM and TO (consecutive values are equal)")]
     StepBelowResolution { flag: &'static str, value: String },
-    #[error("--{flag} must be a finite number{extra} (got {value})")]
+    #[error("--heels {value:?}: heels must lie within -180° to 180°")]
+    HeelOutOfRange { value: String },
+    #[error("--{flag} {value:?}: every value must be above zero")]
+    NotPositive { flag: &'static str, value: String },
+    #[error(
+        "the wave steepness H/λ = {} (H = {} m, λ = {} m) is above 1/7, the steepest regular \
+         wave (it would break)",
+        number_text(*.steepness), number_text(*.height_m), number_text(*.length_m)
+    )]
+    TooSteep {
+        height_m: f64,
+        length_m: f64,
+        steepness: f64,
+    },
+    #[error("--{flag} must be a finite number{extra} (got {})", number_text(*.value))]
     BadNumber {
         flag: &'static str,
         value: f64,
@@ -272,6 +286,7 @@ impl Command {
                     (None, Some(n)) => return Err(ConfigError::BadCrestCount(n)),
                     _ => return Err(ConfigError::CrestMode),
                 };
+                check_steepness(wave_height_m, wave_length_m)?;
                 let heels_deg = heel_range(&heels)?;
                 Command::GzWave {
                     ship,
@@ -296,12 +311,21 @@ impl Command {
                 json,
             } => {
                 let speeds_kn = range("speed", &speed, 41)?;
-                if let Some(v) = speeds_kn.iter().find(|v| **v < 0.0) {
+                if let Some(v) = speeds_kn
+                    .iter()
+                    .find(|v| !(0.0..=MAX_SPEED_KN).contains(*v))
+                {
                     return Err(ConfigError::BadNumber {
                         flag: "speed",
                         value: *v,
-                        extra: " ≥ 0",
+                        extra: " from 0 to 100 kn",
                     });
+                }
+                if let Some(l) = wave_length {
+                    check_steepness(
+                        finite("wave-height", wave_height, true)?,
+                        finite("wave-length", l, true)?,
+                    )?;
                 }
                 if !(10..=100_000).contains(&periods) {
                     return Err(ConfigError::BadPeriods(periods));
@@ -455,6 +479,35 @@ impl Command {
     }
 }
 
+/// A number for a message: powers of ten when very large or small, words when not finite.
+fn number_text(v: f64) -> String {
+    if v.is_nan() {
+        "not a number".into()
+    } else if v.is_infinite() {
+        "an infinite value".into()
+    } else if v != 0.0 && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Fastest ship speed accepted, kn.
+const MAX_SPEED_KN: f64 = 100.0;
+
+/// A regular wave steeper than H/λ = 1/7 breaks (Michell's limit, H/λ ≈ 0.142).
+fn check_steepness(height_m: f64, length_m: f64) -> Result<(), ConfigError> {
+    let steepness = height_m / length_m;
+    if steepness > 1.0 / 7.0 {
+        return Err(ConfigError::TooSteep {
+            height_m,
+            length_m,
+            steepness,
+        });
+    }
+    Ok(())
+}
+
 fn density_or_default(d: Option<f64>) -> Result<f64, ConfigError> {
     match d {
         None => Ok(DEFAULT_DENSITY),
@@ -481,8 +534,7 @@ fn finite(flag: &'static str, v: f64, positive: bool) -> Result<f64, ConfigError
 fn heel_range(s: &str) -> Result<Vec<f64>, ConfigError> {
     let v = range("heels", s, 3601)?;
     if v.iter().any(|h| h.abs() > 180.0) {
-        return Err(ConfigError::BadRange {
-            flag: "heels",
+        return Err(ConfigError::HeelOutOfRange {
             value: s.to_string(),
         });
     }
@@ -492,7 +544,7 @@ fn heel_range(s: &str) -> Result<Vec<f64>, ConfigError> {
 fn positive_range(flag: &'static str, s: &str) -> Result<Vec<f64>, ConfigError> {
     let v = range(flag, s, 10_000)?;
     if v.iter().any(|x| *x <= 0.0) {
-        return Err(ConfigError::BadRange {
+        return Err(ConfigError::NotPositive {
             flag,
             value: s.to_string(),
         });
@@ -618,6 +670,24 @@ mod tests {
         assert!(matches!(
             range("heels", "1e16:1.0000000000000004e16:1", 10),
             Err(ConfigError::StepBelowResolution { .. })
+        ));
+    }
+
+    #[test]
+    fn heels_positive_ranges_and_wave_steepness() {
+        assert!(matches!(
+            heel_range("0:200:1"),
+            Err(ConfigError::HeelOutOfRange { .. })
+        ));
+        assert!(matches!(
+            positive_range("drafts", "-1:5:1"),
+            Err(ConfigError::NotPositive { .. })
+        ));
+        // H/λ = 1/7 is the limit itself; above it the wave breaks
+        assert!(check_steepness(10.0, 70.0).is_ok());
+        assert!(matches!(
+            check_steepness(10.0, 69.9),
+            Err(ConfigError::TooSteep { .. })
         ));
     }
 }
