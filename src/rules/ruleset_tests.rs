@@ -369,6 +369,12 @@ fn mistakes_that_can_be_seen_at_load_are_refused_with_their_line() {
         "from_deg = 0\nto_deg = \"flooding - 5\"\nmin_mrad = 0"
     ))
     .is_ok());
+    // GZ read at one heel is a point, not an empty interval
+    assert!(parse(&one(
+        "gz_at_or_beyond",
+        "from_deg = 30\nto_deg = 30\nmin_m = 0.2"
+    ))
+    .is_ok());
     // missing key, by the table header's line
     let e = parse(&one("area", "from_deg = 0\nmin_mrad = 0.05")).unwrap_err();
     assert!(

@@ -242,14 +242,15 @@ impl<'a> Params<'a> {
         Ok(Some(expr))
     }
 
-    /// Refuses an upper angle that lies below the lower one for every ship, or an interval
-    /// of two equal constants (empty).
+    /// Refuses an upper angle that lies below the lower one for every ship, and, unless
+    /// `point_allowed` (a GZ read at one heel), two equal constants (an empty interval).
     pub fn check_order(
         &self,
         from_key: &str,
         from: &AngleExpr,
         to_key: &str,
         to: &AngleExpr,
+        point_allowed: bool,
     ) -> Result<(), RuleError> {
         let (Ok(f), Ok(t)) = (from.bounds_deg(), to.bounds_deg()) else {
             return Ok(());
@@ -266,7 +267,7 @@ impl<'a> Params<'a> {
                 deg_text(t.hi_deg),
                 deg_text(f.lo_deg)
             )
-        } else if f.constant && t.constant && t.lo_deg == f.lo_deg {
+        } else if !point_allowed && f.constant && t.constant && t.lo_deg == f.lo_deg {
             format!(
                 "{to_key} equals {from_key} ({}°): the interval is empty",
                 f.lo_deg

@@ -68,7 +68,7 @@ impl AreaRule {
                 }
             },
         };
-        p.check_order("from_deg", &rule.from_deg, "to_deg", &rule.to_deg)?;
+        p.check_order("from_deg", &rule.from_deg, "to_deg", &rule.to_deg, false)?;
         Ok(rule)
     }
 

@@ -30,7 +30,7 @@ impl GzAtOrBeyondRule {
             min_m: p.non_negative("min_m")?,
         };
         if let Some(to) = &rule.to_deg {
-            p.check_order("from_deg", &rule.from_deg, "to_deg", to)?;
+            p.check_order("from_deg", &rule.from_deg, "to_deg", to, true)?;
         }
         Ok(rule)
     }
