@@ -6,6 +6,9 @@
 //! the 3-DOF heave–roll–pitch model) → [`paramroll`] (GM/GZ in waves, SGISC levels, Mathieu,
 //! the direct 3-DOF route) → [`report`].
 //!
+//! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
+//! (what an error message may quote of a file).
+//!
 //! # Conventions (the only place they are written)
 //!
 //! * **Units**: SI throughout — metres, tonnes (t) for mass and displacement, t/m³ for
