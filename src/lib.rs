@@ -6,6 +6,9 @@
 //! the 3-DOF heave–roll–pitch model) → [`paramroll`] (GM/GZ in waves, SGISC levels, Mathieu,
 //! the direct 3-DOF route) → [`report`].
 //!
+//! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
+//! (what an error message may quote of a file).
+//!
 //! # Conventions (the only place they are written)
 //!
 //! * **Units**: SI throughout — metres, tonnes (t) for mass and displacement, t/m³ for
@@ -36,9 +39,11 @@ pub mod geometry;
 pub mod hydrostatics;
 pub mod numeric;
 pub mod paramroll;
+pub mod read_limit;
 pub mod report;
 pub mod rules;
 pub mod ship;
+pub mod snippet;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).
 pub const G_M_S2: f64 = 9.81;

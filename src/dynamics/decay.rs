@@ -41,13 +41,16 @@ pub enum DecayError {
     },
     #[error("{file}: no header line")]
     NoHeader { file: String },
+    /// `header` describes the first line without quoting it unless it looks like column
+    /// names (see `snippet`).
     #[error("{file}: column '{column}' not in the header ({header})")]
     MissingColumn {
         file: String,
         column: String,
         header: String,
     },
-    #[error("{file}:{line}: column '{column}': '{text}' is not a finite number")]
+    /// `text` is the field, already quoted and cut by `snippet::quote_token`.
+    #[error("{file}:{line}: column '{column}': {text} is not a finite number")]
     BadNumber {
         file: String,
         line: usize,
@@ -123,10 +126,12 @@ pub fn read_decay_csv(
     unit: AngleUnit,
 ) -> Result<DecayRecord, DecayError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| DecayError::Io {
-        file: file.clone(),
-        source,
-    })?;
+    let text = crate::read_limit::read_text(path, crate::read_limit::MAX_TABLE_BYTES).map_err(
+        |source| DecayError::Io {
+            file: file.clone(),
+            source,
+        },
+    )?;
     parse_decay_csv(&text, &file, time_col, phi_col, unit)
 }
 
@@ -153,10 +158,10 @@ pub fn parse_decay_csv(
         names
             .iter()
             .position(|n| *n == c)
-            .ok_or(DecayError::MissingColumn {
+            .ok_or_else(|| DecayError::MissingColumn {
                 file: file.into(),
                 column: c.into(),
-                header: header.into(),
+                header: describe_header(&names),
             })
     };
     let (it, ip) = (col(time_col)?, col(phi_col)?);
@@ -180,7 +185,7 @@ pub fn parse_decay_csv(
                     file: file.into(),
                     line: i + 1,
                     column: name.into(),
-                    text: t.into(),
+                    text: crate::snippet::quote_token(t),
                 }),
             }
         };
@@ -202,6 +207,25 @@ pub fn parse_decay_csv(
         });
     }
     Ok(rec)
+}
+
+/// The header's names when every one looks like a column name (letters, digits and
+/// `_ - . ( ) [ ] / ° %`, at most 32 characters, at most 64 columns); otherwise only how many
+/// fields the line has, so the first line of a file of another kind is not echoed.
+fn describe_header(names: &[&str]) -> String {
+    let looks_like_a_name = |n: &&str| {
+        (1..=32).contains(&n.chars().count())
+            && n.chars()
+                .all(|c| c.is_alphanumeric() || "_-.()[]/°%".contains(c))
+    };
+    if names.len() <= 64 && names.iter().all(looks_like_a_name) {
+        format!("columns: {}", names.join(", "))
+    } else {
+        format!(
+            "the first line, {} comma-separated field(s), is not a row of column names",
+            names.len()
+        )
+    }
 }
 
 /// Options of [`fit_decay_with`].
@@ -892,6 +916,15 @@ mod tests {
         let e =
             parse_decay_csv("t,phi\n0,0.1\n", "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
         assert!(matches!(e, DecayError::MissingColumn { .. }));
+        assert!(e.to_string().contains("columns: t, phi"), "{e}");
+        // the first line of a file of another kind is not echoed
+        for other in [
+            "name = \"secret hull\"\n",
+            "secret words, more secret words\n",
+        ] {
+            let e = parse_decay_csv(other, "x.csv", "time", "phi", AngleUnit::Rad).unwrap_err();
+            assert!(!e.to_string().contains("secret"), "{e}");
+        }
         let e = parse_decay_csv(
             "time,phi\n0,0.1\n0,0.2\n",
             "x.csv",

@@ -2,7 +2,10 @@
 //! `include = [...]` of other rule files (paths relative to the including file), and
 //! `[[criterion]]` tables `{ id, title, kind, reference, <the kind's keys> }`. Unknown keys or
 //! kinds, missing or ill-typed values are refused with the file and line; a rule set is
-//! either read whole or not at all.
+//! either read whole or not at all. Every file is read once: a file reached again through
+//! another include (two rule sets that both include the general criteria) adds nothing the
+//! second time; a file that includes itself, directly or not, is an error, and so is a chain
+//! of includes deeper than [`MAX_INCLUDE_DEPTH`].
 //!
 //! ```toml
 //! name = "My class rules"
@@ -33,7 +36,9 @@
 use super::error::RuleError;
 use super::kinds::{CriterionKind, KINDS};
 use super::source::{read_source, Params, RawTable, Source};
+use crate::snippet::bounded_message;
 use serde::Deserialize;
+use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
 
@@ -97,23 +102,63 @@ struct RawFile {
     criterion: Vec<Spanned<RawTable>>,
 }
 
+/// Deepest chain of included files below the top file.
+pub const MAX_INCLUDE_DEPTH: usize = 16;
+
+/// Reads an included file's text (the file system, or a stand-in for tests and fuzzing).
+pub type IncludeLoader<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+
+/// The state of one load: which files are being read, which are read whole.
+struct Reading<'a> {
+    /// Canonical paths of the files being read, the top file first.
+    stack: Vec<PathBuf>,
+    /// Canonical paths of the files read whole.
+    done: HashSet<PathBuf>,
+    load: IncludeLoader<'a>,
+}
+
+fn from_disk(path: &Path) -> std::io::Result<String> {
+    read_source(path).map(|s| s.text).map_err(|e| match e {
+        RuleError::Io { source, .. } => source,
+        other => std::io::Error::other(other.to_string()),
+    })
+}
+
 /// Reads a rule set file and everything it includes.
 pub fn load_rule_set(path: &Path) -> Result<RuleSet, RuleError> {
     let src = read_source(path)?;
-    let mut stack = Vec::new();
-    let set = read(src, &mut stack)?;
-    check_not_empty(set, path)
+    read_set(src, &from_disk)
 }
 
-/// Parses rule-set text; `path_for_errors` names it in errors and anchors relative includes.
+/// Parses rule-set text; `path_for_errors` names it in errors and anchors relative includes,
+/// which are read from disk.
 pub fn parse_rule_set_str(text: &str, path_for_errors: &Path) -> Result<RuleSet, RuleError> {
+    parse_rule_set_with(text, path_for_errors, &from_disk)
+}
+
+/// As [`parse_rule_set_str`], included files read by `load` (given the included path joined
+/// to the including file's folder).
+pub fn parse_rule_set_with(
+    text: &str,
+    path_for_errors: &Path,
+    load: IncludeLoader,
+) -> Result<RuleSet, RuleError> {
     let src = Source {
         path: path_for_errors.to_path_buf(),
         text: text.to_string(),
     };
-    let mut stack = Vec::new();
-    let set = read(src, &mut stack)?;
-    check_not_empty(set, path_for_errors)
+    read_set(src, load)
+}
+
+fn read_set(src: Source, load: IncludeLoader) -> Result<RuleSet, RuleError> {
+    let path = src.path.clone();
+    let mut reading = Reading {
+        stack: Vec::new(),
+        done: HashSet::new(),
+        load,
+    };
+    let set = read(src, &mut reading)?;
+    check_not_empty(set, &path)
 }
 
 fn check_not_empty(set: RuleSet, path: &Path) -> Result<RuleSet, RuleError> {
@@ -129,17 +174,18 @@ fn canonical(path: &Path) -> PathBuf {
     std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
-fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
+fn read(src: Source, reading: &mut Reading<'_>) -> Result<RuleSet, RuleError> {
     let raw: RawFile = toml::from_str(&src.text).map_err(|e| {
         let (line, column) = e.span().map(|s| src.line_col(s.start)).unwrap_or((1, 1));
         RuleError::Syntax {
             path: src.path.clone(),
             line,
             column,
-            message: e.message().to_string(),
+            message: bounded_message(e.message()),
         }
     })?;
-    stack.push(canonical(&src.path));
+    let me = canonical(&src.path);
+    reading.stack.push(me.clone());
     let mut set = RuleSet {
         name: raw.name,
         instrument: raw.instrument,
@@ -148,27 +194,49 @@ fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
         source_files: vec![src.path.clone()],
     };
     let base = src.path.parent().unwrap_or(Path::new("")).to_path_buf();
+    let mut listed: HashSet<PathBuf> = HashSet::new();
     for inc in &raw.include {
         let line = src.line(inc.span().start);
         let inc_path = base.join(inc.get_ref());
-        if stack.contains(&canonical(&inc_path)) {
+        let inc_canonical = canonical(&inc_path);
+        if !listed.insert(inc_canonical.clone()) {
+            return Err(RuleError::IncludedTwice {
+                path: src.path.clone(),
+                line,
+                included: inc_path,
+            });
+        }
+        if reading.stack.contains(&inc_canonical) {
             return Err(RuleError::IncludeCycle {
                 path: src.path.clone(),
                 line,
                 included: inc_path,
             });
         }
-        let inc_src = read_source(&inc_path).map_err(|e| match e {
-            RuleError::Io { source, .. } => RuleError::BadValue {
+        if reading.done.contains(&inc_canonical) {
+            continue;
+        }
+        if reading.stack.len() > MAX_INCLUDE_DEPTH {
+            return Err(RuleError::IncludeTooDeep {
                 path: src.path.clone(),
                 line,
-                key: "include".into(),
-                context: "rule set".into(),
-                message: format!("cannot read `{}`: {source}", inc_path.display()),
-            },
-            other => other,
+                included: inc_path,
+                depth: reading.stack.len(),
+                max: MAX_INCLUDE_DEPTH,
+            });
+        }
+        let text = (reading.load)(&inc_path).map_err(|source| RuleError::BadValue {
+            path: src.path.clone(),
+            line,
+            key: "include".into(),
+            context: "rule set".into(),
+            message: format!("cannot read `{}`: {source}", inc_path.display()),
         })?;
-        let sub = read(inc_src, stack)?;
+        let inc_src = Source {
+            path: inc_path.clone(),
+            text,
+        };
+        let sub = read(inc_src, reading)?;
         for p in sub.paragraphs {
             if !set.paragraphs.contains(&p) {
                 set.paragraphs.push(p);
@@ -182,7 +250,8 @@ fn read(src: Source, stack: &mut Vec<PathBuf>) -> Result<RuleSet, RuleError> {
     for table in &raw.criterion {
         push_unique(&mut set.criteria, criterion(&src, table)?)?;
     }
-    stack.pop();
+    reading.stack.pop();
+    reading.done.insert(me);
     Ok(set)
 }
 
