@@ -52,6 +52,7 @@ fn case(
         displacement_t: rho * i.volume_m3,
         water_density_t_m3: rho,
         gravity: Point3::new(b.x, 0.0, kg),
+        deck_immersion_allowed: false,
     };
     (hull, loading)
 }

@@ -118,6 +118,12 @@ fn gz_json_keys_and_wall_sided_values() {
         "angle_vanishing_deg",
         "deck_edge_immersion_deg",
         "downflooding_deg",
+        "max_gz_status",
+        "angle_vanishing_status",
+        "deck_edge_immersion_status",
+        "downflooding_status",
+        "angle_of_loll_deg",
+        "loll_status",
         "area_0_30_mrad",
         "area_0_40_mrad",
         "area_30_40_mrad",
@@ -138,6 +144,14 @@ fn gz_json_keys_and_wall_sided_values() {
         (v["deck_edge_immersion_deg"].as_f64().unwrap() - 0.5f64.atan().to_degrees()).abs() < 1e-5
     );
     assert!(v["downflooding_deg"].is_null());
+    // Every absent value says why: no openings, vanishing beyond 60°, stable upright.
+    assert_eq!(v["downflooding_status"], "no_openings");
+    assert_eq!(v["angle_vanishing_status"], "beyond_range");
+    assert!(v["angle_vanishing_deg"].is_null());
+    assert_eq!(v["deck_edge_immersion_status"], "found");
+    assert_eq!(v["loll_status"], "stable_upright");
+    assert!(v["angle_of_loll_deg"].is_null());
+    assert_eq!(v["max_gz_status"], "found");
 }
 
 #[test]

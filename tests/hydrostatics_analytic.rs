@@ -39,6 +39,7 @@ fn cylinder_gz_is_r_minus_kg_sin_phi_and_converges() {
                 displacement_t: v,
                 water_density_t_m3: 1.0,
                 gravity: Point3::new(0.5 * len, 0.0, kg),
+                deck_immersion_allowed: false,
             };
             let res = gz_curve(&hull, &loading, &options(heels.clone())).unwrap();
             for (h, gz) in res.curve.heel_deg.iter().zip(&res.curve.gz_m) {
@@ -103,6 +104,7 @@ fn curve_of(mesh: &Mesh, lpp: f64, g: Point3<f64>) -> Vec<f64> {
         displacement_t: v,
         water_density_t_m3: 1.025,
         gravity: g,
+        deck_immersion_allowed: false,
     };
     let heels: Vec<f64> = (-30..=80).step_by(5).map(|h| h as f64).collect();
     gz_curve(&hull, &loading, &options(heels))

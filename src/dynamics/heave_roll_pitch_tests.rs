@@ -41,6 +41,7 @@ fn rest(hull: &HullModel, m: &HeaveRollPitch) -> State3 {
         displacement_t: RHO * L * B * T / 1000.0,
         water_density_t_m3: RHO / 1000.0,
         gravity: Point3::new(0.5 * L, 0.0, KG),
+        deck_immersion_allowed: false,
     };
     m.state_at(&upright_equilibrium(hull, &loading).unwrap().position)
 }

@@ -132,4 +132,6 @@ pub enum MeshDefect {
     ZeroVolume { volume_m3: f64 },
     #[error("the size looks wrong: {message}")]
     WrongScale { message: String },
+    #[error("the hull does not match the ship's particulars: {message}")]
+    ExtentsMismatch { message: String },
 }

@@ -1,6 +1,7 @@
 //! Mesh checks before any hydrostatics (physics.md §2): closed, edge-manifold,
 //! consistently and outwardly oriented, positive volume, no degenerate triangles,
-//! and a size that matches the ship's particulars (millimetres given as metres).
+//! and a size that matches the ship's particulars (millimetres given as metres), and
+//! extents that match them to a few per cent ([`extent_check`]).
 
 use std::fmt;
 
@@ -19,6 +20,32 @@ const SCALE_FACTOR_LIMIT: f64 = 50.0;
 const MAX_PLAUSIBLE_SIZE_M: f64 = 2000.0;
 /// Without particulars, a hull whose largest extent is below this is taken as too small.
 const MIN_PLAUSIBLE_SIZE_M: f64 = 0.002;
+
+/// Extents against the particulars (fractions of Lpp, B or D). A real hull may extend beyond
+/// its particulars, one-sidedly: overall length beyond the perpendiculars (overhangs, bulb,
+/// transom aft of the AP), flare beyond the waterline breadth, sheer, forecastle and
+/// bulwarks above the moulded depth at the ends, sonar domes and bulbs below the baseline.
+/// It may not fall short of them.
+pub mod tolerance {
+    /// The hull must reach both perpendiculars, x = 0 and x = Lpp, to within this × Lpp.
+    pub const PERPENDICULARS: f64 = 0.02;
+    /// Overhang accepted beyond each perpendicular, × Lpp (the DTMB 5415 has 7 % forward).
+    pub const OVERHANG: f64 = 0.25;
+    /// Greatest breadth of the mesh (its y extent), × B: at least this …
+    pub const BREADTH_MIN: f64 = 0.97;
+    /// … and at most this (flare above the waterline: the DTMB 5415 has 8 % over B_WL).
+    pub const BREADTH_MAX: f64 = 1.15;
+    /// The centreplane must lie at y = 0: |y_max + y_min|/2 at most this × B.
+    pub const CENTRELINE: f64 = 0.01;
+    /// The keel at the baseline: lowest z at most this × D above z = 0 …
+    pub const KEEL_ABOVE: f64 = 0.03;
+    /// … and at most this × D below it (domes and bulbs; the DTMB 5415's is at −0.24 D).
+    pub const KEEL_BELOW: f64 = 0.5;
+    /// Highest z at least this × D (the hull reaches its moulded depth) …
+    pub const TOP_MIN: f64 = 0.97;
+    /// … and at most this × D (sheer, forecastle, bulwarks: the DTMB 5415 reaches 1.3 D).
+    pub const TOP_MAX: f64 = 2.5;
+}
 
 /// Particulars from the ship file, used only for the unit-mistake check.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -60,6 +87,8 @@ pub struct MeshReport {
     #[serde(serialize_with = "serialize_bounds")]
     pub bounds: Bounds,
     pub size_warning: Option<String>,
+    /// Extents that do not match the particulars ([`extent_check`]).
+    pub extent_warning: Option<String>,
     pub sample_open_edge: Option<EdgeSample>,
     pub sample_non_manifold_edge: Option<EdgeSample>,
     pub sample_inconsistent_edge: Option<EdgeSample>,
@@ -200,6 +229,11 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
     } else {
         size_check(&bounds, hints)
     };
+    let extent_warning = if mesh.triangles.is_empty() || size_warning.is_some() {
+        None
+    } else {
+        extent_check(&bounds, hints)
+    };
     MeshReport {
         vertices: nv,
         triangles: mesh.triangles.len(),
@@ -214,6 +248,7 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
         surface_area_m2: area,
         bounds,
         size_warning,
+        extent_warning,
         sample_open_edge: s_open,
         sample_non_manifold_edge: s_nonman,
         sample_inconsistent_edge: s_incons,
@@ -266,9 +301,120 @@ fn size_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
     None
 }
 
+/// The hull against its particulars (tolerances in [`tolerance`]): it must span 0 … Lpp in x,
+/// B in y about the centreplane and the baseline to D in z, and may exceed them only as a
+/// real hull does. `None` when they match or no particulars are given.
+pub fn extent_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
+    use tolerance::*;
+    let (lo, hi) = (bounds.min, bounds.max);
+    let valid = |v: Option<f64>| v.filter(|e| e.is_finite() && *e > 0.0);
+    if let (Some(l), Some(b), Some(d)) = (
+        valid(hints.expected_length_m),
+        valid(hints.expected_breadth_m),
+        valid(hints.expected_depth_m),
+    ) {
+        // One factor in every direction: a scaled mesh rather than a mismatch of one extent.
+        let size = bounds.size();
+        let r = [size.x / l, size.y / b, size.z / d];
+        let (rmin, rmax) = (
+            r.iter().copied().fold(f64::INFINITY, f64::min),
+            r.iter().copied().fold(0.0, f64::max),
+        );
+        if (rmin > 1.0 + OVERHANG || rmax < BREADTH_MIN) && rmax < 1.3 * rmin {
+            return Some(format!(
+                "the mesh is {:.2} times the size of its particulars in every direction \
+                 ({:.3} × {:.3} × {:.3} m for Lpp {l} × B {b} × D {d} m): is it to scale?",
+                (r[0] * r[1] * r[2]).cbrt(),
+                size.x,
+                size.y,
+                size.z
+            ));
+        }
+    }
+    if let Some(l) = valid(hints.expected_length_m) {
+        if lo.x > PERPENDICULARS * l {
+            return Some(format!(
+                "the hull starts at x = {:.3} m, forward of the aft perpendicular (x = 0): it \
+                 must reach both perpendiculars to within {:.0} % of Lpp = {l:.3} m",
+                lo.x,
+                100.0 * PERPENDICULARS
+            ));
+        }
+        if hi.x < (1.0 - PERPENDICULARS) * l {
+            return Some(format!(
+                "the hull ends at x = {:.3} m, short of the forward perpendicular at \
+                 Lpp = {l:.3} m: it must reach both perpendiculars to within {:.0} % of Lpp",
+                hi.x,
+                100.0 * PERPENDICULARS
+            ));
+        }
+        let (aft, fwd) = (-lo.x / l, (hi.x - l) / l);
+        if aft.max(fwd) > OVERHANG {
+            return Some(format!(
+                "the hull extends from x = {:.3} m to {:.3} m, {:.0} % of Lpp = {l:.3} m beyond \
+                 the {} perpendicular (at most {:.0} % is accepted): is the mesh to scale, with \
+                 x from the AP?",
+                lo.x,
+                hi.x,
+                100.0 * aft.max(fwd),
+                if fwd >= aft { "forward" } else { "aft" },
+                100.0 * OVERHANG
+            ));
+        }
+    }
+    if let Some(b) = valid(hints.expected_breadth_m) {
+        let w = hi.y - lo.y;
+        if !(BREADTH_MIN * b..=BREADTH_MAX * b).contains(&w) {
+            return Some(format!(
+                "the hull is {w:.3} m wide (y {:.3} … {:.3} m) but the breadth is {b:.3} m \
+                 ({:.3} B; {BREADTH_MIN} … {BREADTH_MAX} B is accepted, the excess for flare)",
+                lo.y,
+                hi.y,
+                w / b
+            ));
+        }
+        let off = 0.5 * (hi.y + lo.y);
+        if off.abs() > CENTRELINE * b {
+            return Some(format!(
+                "the hull's centreplane is at y = {off:.3} m, not at y = 0 (y {:.3} … {:.3} m): \
+                 the whole hull, both sides, centred on the centreline is needed",
+                lo.y, hi.y
+            ));
+        }
+    }
+    if let Some(d) = valid(hints.expected_depth_m) {
+        if lo.z > KEEL_ABOVE * d {
+            return Some(format!(
+                "the lowest point of the hull is at z = {:.3} m, above the baseline z = 0 by more \
+                 than {:.0} % of the depth {d:.3} m: z must be measured from the baseline",
+                lo.z,
+                100.0 * KEEL_ABOVE
+            ));
+        }
+        if lo.z < -KEEL_BELOW * d {
+            return Some(format!(
+                "the lowest point of the hull is at z = {:.3} m, more than {:.0} % of the depth \
+                 {d:.3} m below the baseline: z must be measured from the baseline",
+                lo.z,
+                100.0 * KEEL_BELOW
+            ));
+        }
+        if !(TOP_MIN * d..=TOP_MAX * d).contains(&hi.z) {
+            return Some(format!(
+                "the highest point of the hull is at z = {:.3} m ({:.3} D) but the depth is \
+                 {d:.3} m ({TOP_MIN} … {TOP_MAX} D is accepted, the excess for sheer and \
+                 forecastle)",
+                hi.z,
+                hi.z / d
+            ));
+        }
+    }
+    None
+}
+
 /// Checks `mesh` and returns its report, or the first defect in this order: empty, bad index,
 /// non-finite vertex, degenerate triangles, open edges, non-manifold edges, inconsistent
-/// orientation, non-positive volume (inward normals), wrong scale.
+/// orientation, non-positive volume (inward normals), wrong scale, extents that do not match the particulars.
 pub fn validate(mesh: &Mesh, hints: &ValidationHints) -> Result<MeshReport, MeshDefect> {
     let r = inspect(mesh, hints);
     if r.triangles == 0 {
@@ -340,6 +486,11 @@ pub fn validate(mesh: &Mesh, hints: &ValidationHints) -> Result<MeshReport, Mesh
     }
     if let Some(message) = &r.size_warning {
         return Err(MeshDefect::WrongScale {
+            message: message.clone(),
+        });
+    }
+    if let Some(message) = &r.extent_warning {
+        return Err(MeshDefect::ExtentsMismatch {
             message: message.clone(),
         });
     }
@@ -445,6 +596,9 @@ impl fmt::Display for MeshReport {
             line(f, "zero volume: the surface encloses nothing".to_string())?;
         }
         if let Some(w) = &self.size_warning {
+            line(f, w.clone())?;
+        }
+        if let Some(w) = &self.extent_warning {
             line(f, w.clone())?;
         }
         if ok && self.triangles > 0 {

@@ -5,6 +5,7 @@ use super::equilibrium::EquilibriumError;
 use super::gz::{gz_curve, upright_equilibrium, FloodPoint, GzError, GzOptions, GzResult, Loading};
 use super::model::HullModel;
 use super::pose::FloatingPosition;
+use super::pose_check::{check_upright, PoseDefect};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use crate::ship::{self, deck_edge_both_sides, Condition, Ship};
 use nalgebra::Point3;
@@ -21,6 +22,13 @@ pub enum ConditionError {
     },
     #[error("condition {condition:?}: the draft {draft_m} m gives no immersed volume")]
     EmptyDraft { condition: String, draft_m: f64 },
+    #[error("condition {condition:?}: draft {draft_m} m with trim {trim_m} m puts the waterline outside the hull: {defect}")]
+    DraftOutsideHull {
+        condition: String,
+        draft_m: f64,
+        trim_m: f64,
+        defect: PoseDefect,
+    },
 }
 
 /// The engine's view of a condition.
@@ -75,13 +83,22 @@ pub fn resolve(
         ship::Loading::Displacement { displacement_t } => displacement_t,
         ship::Loading::Draft { draft_m, trim_m } => {
             let pos = FloatingPosition::from_draft(draft_m, trim_m, hull.lpp_m);
-            let v = hull.prepared.integrate(&pos).volume_m3;
+            let ints = hull.prepared.integrate(&pos);
+            let v = ints.volume_m3;
             if v <= 0.0 {
                 return Err(ConditionError::EmptyDraft {
                     condition: cond.name.clone(),
                     draft_m,
                 });
             }
+            check_upright(hull, &pos, &ints, cond.deck_immersion_allowed).map_err(|defect| {
+                ConditionError::DraftOutsideHull {
+                    condition: cond.name.clone(),
+                    draft_m,
+                    trim_m,
+                    defect,
+                }
+            })?;
             v * cond.water_density_t_m3
         }
     };
@@ -116,6 +133,7 @@ pub fn resolve(
             displacement_t,
             water_density_t_m3: cond.water_density_t_m3,
             gravity: Point3::new(cond.lcg_m, cond.tcg_m, kg_fluid_m),
+            deck_immersion_allowed: cond.deck_immersion_allowed,
         },
         kg_solid_m: cond.kg_m,
         kg_fluid_m,

@@ -9,8 +9,105 @@ pub const INTERPOLATION_RULE: &str =
     "shape-preserving piecewise cubic Hermite through the computed points \
 (three-point slopes, Fritsch-Carlson limited); areas are its exact integrals";
 
+/// Whether the angle of vanishing stability was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VanishingStatus {
+    /// GZ returns to zero beyond its maximum within the computed heels.
+    Found,
+    /// GZ is still positive at the last computed heel.
+    BeyondRange,
+    /// GZ is nowhere positive at positive heels: there is no range of stability.
+    NoPositiveGz,
+}
+
+/// Whether the maximum of GZ was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MaxGzStatus {
+    /// A maximum inside the computed heels.
+    Found,
+    /// GZ is largest at the last computed heel (still rising there).
+    AtEndOfRange,
+    /// GZ is nowhere positive at positive heels (the value is the largest, ≤ 0).
+    NoPositiveGz,
+    /// The curve has no heel ≥ 0 (the value is not a number).
+    NoPositiveHeels,
+}
+
+/// Whether a point (deck edge, opening) reaches the water within the computed heels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ImmersionStatus {
+    /// Reaches the water at the given heel.
+    Found,
+    /// Already at or below the water upright (the angle is 0).
+    ImmersedUpright,
+    /// Still above the water at the last computed heel.
+    NotReached,
+    /// The ship has no deck-edge line (nor mesh points at the moulded depth).
+    NoDeckEdge,
+    /// The ship has no unprotected openings.
+    NoOpenings,
+}
+
+/// The upright state: stable, lolling, or capsizing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LollStatus {
+    /// GM > 0 (or GZ positive from the first heel): the ship is stable upright, no loll.
+    StableUpright,
+    /// GM ≤ 0 with positive GZ further out: the ship lolls to `angle_of_loll_deg`.
+    Loll,
+    /// GM ≤ 0 and GZ nowhere positive at positive heels: the ship capsizes upright.
+    CapsizesUpright,
+}
+
+impl VanishingStatus {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Found => "found",
+            Self::BeyondRange => "beyond the computed range (GZ still positive at its end)",
+            Self::NoPositiveGz => "none: GZ is nowhere positive (capsizes upright)",
+        }
+    }
+}
+
+impl MaxGzStatus {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Found => "found",
+            Self::AtEndOfRange => "at the end of the computed range (GZ still rising)",
+            Self::NoPositiveGz => "GZ is nowhere positive (capsizes upright)",
+            Self::NoPositiveHeels => "not computed: the curve has no heel ≥ 0°",
+        }
+    }
+}
+
+impl ImmersionStatus {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::Found => "found",
+            Self::ImmersedUpright => "already immersed upright",
+            Self::NotReached => "not reached within the computed range",
+            Self::NoDeckEdge => "not evaluated: no deck-edge line",
+            Self::NoOpenings => "none: the ship has no unprotected openings",
+        }
+    }
+}
+
+impl LollStatus {
+    pub fn describe(self) -> &'static str {
+        match self {
+            Self::StableUpright => "none (stable upright)",
+            Self::Loll => "loll (GM ≤ 0)",
+            Self::CapsizesUpright => "capsizes upright: GM ≤ 0 and GZ nowhere positive",
+        }
+    }
+}
+
 /// A GZ curve and the angles and areas read from it. Angles in degrees, levers in metres,
-/// areas in metre·radians.
+/// areas in metre·radians. Every value that can be absent has a status beside it.
 #[derive(Debug, Clone, Serialize)]
 pub struct GzCurve {
     pub heel_deg: Vec<f64>,
@@ -23,17 +120,28 @@ pub struct GzCurve {
     /// KG used (free-surface corrected), m above baseline.
     pub kg_m: f64,
     pub displacement_t: f64,
+    /// Largest GZ at heels ≥ 0 (not a number when `max_gz_status` is `no_positive_heels`).
     pub max_gz_m: f64,
     pub angle_max_gz_deg: f64,
-    /// First heel above the maximum where GZ returns to zero; `None` beyond the range.
+    pub max_gz_status: MaxGzStatus,
+    /// First heel above the maximum where GZ returns to zero; `None` as `angle_vanishing_status` says.
     pub angle_vanishing_deg: Option<f64>,
-    /// First positive heel at which the deck edge reaches the water; `None` if not reached.
+    pub angle_vanishing_status: VanishingStatus,
+    /// First positive heel at which the deck edge reaches the water; `None` as the status says.
     pub deck_edge_immersion_deg: Option<f64>,
-    /// First positive heel at which an unprotected opening reaches the water;
-    /// `None` when the ship has no openings or none immerses in the range.
+    pub deck_edge_immersion_status: ImmersionStatus,
+    /// First positive heel at which an unprotected opening reaches the water; `None` as
+    /// `downflooding_status` says.
     pub downflooding_deg: Option<f64>,
+    pub downflooding_status: ImmersionStatus,
     /// Name of the opening that sets `downflooding_deg`.
     pub downflooding_opening: Option<String>,
+    /// First positive heel where GZ turns positive when GM ≤ 0; `None` as `loll_status` says.
+    pub angle_of_loll_deg: Option<f64>,
+    pub loll_status: LollStatus,
+    /// Heel the angles of this curve are measured from: 0, or the angle of loll on the copy
+    /// the criteria read (see [`GzCurve::measured_from`]).
+    pub angles_from_deg: f64,
     pub area_0_30_mrad: Option<f64>,
     pub area_0_40_mrad: Option<f64>,
     pub area_30_40_mrad: Option<f64>,
@@ -79,10 +187,17 @@ impl GzCurve {
             displacement_t,
             max_gz_m: f64::NAN,
             angle_max_gz_deg: f64::NAN,
+            max_gz_status: MaxGzStatus::NoPositiveHeels,
             angle_vanishing_deg: None,
+            angle_vanishing_status: VanishingStatus::BeyondRange,
             deck_edge_immersion_deg: None,
+            deck_edge_immersion_status: ImmersionStatus::NoDeckEdge,
             downflooding_deg: None,
+            downflooding_status: ImmersionStatus::NoOpenings,
             downflooding_opening: None,
+            angle_of_loll_deg: None,
+            loll_status: LollStatus::StableUpright,
+            angles_from_deg: 0.0,
             area_0_30_mrad: None,
             area_0_40_mrad: None,
             area_30_40_mrad: None,
@@ -113,10 +228,122 @@ impl GzCurve {
             self.angle_max_gz_deg = a;
             self.max_gz_m = g;
             self.angle_vanishing_deg = self.first_crossing(a, 0.0, false);
+            self.max_gz_status = if !self.has_positive_gz() {
+                MaxGzStatus::NoPositiveGz
+            } else if imax + 1 == self.heel_deg.len() {
+                MaxGzStatus::AtEndOfRange
+            } else {
+                MaxGzStatus::Found
+            };
+        } else {
+            self.max_gz_status = MaxGzStatus::NoPositiveHeels;
         }
+        self.set_vanishing_status();
+        let loll = self.loll_bracket().map(|(lo, hi)| {
+            crate::numeric::brent(|h| self.gz_at_deg(h).unwrap_or(f64::NAN), lo, hi, 1e-10)
+                .map(|r| r.x)
+                .unwrap_or(hi)
+        });
+        self.set_loll(loll);
         self.area_0_30_mrad = self.area_mrad(0.0, 30.0);
         self.area_0_40_mrad = self.area_mrad(0.0, 40.0);
         self.area_30_40_mrad = self.area_mrad(30.0, 40.0);
+    }
+
+    /// Whether any computed GZ at a heel > 0 is positive.
+    pub fn has_positive_gz(&self) -> bool {
+        self.heel_deg
+            .iter()
+            .zip(&self.gz_m)
+            .any(|(h, g)| *h > 0.0 && *g > 0.0)
+    }
+
+    /// Sets the vanishing status from `angle_vanishing_deg` and the sign of GZ.
+    pub fn set_vanishing_status(&mut self) {
+        self.angle_vanishing_status = if !self.has_positive_gz() {
+            self.angle_vanishing_deg = None;
+            VanishingStatus::NoPositiveGz
+        } else if self.angle_vanishing_deg.is_some() {
+            VanishingStatus::Found
+        } else {
+            VanishingStatus::BeyondRange
+        };
+    }
+
+    /// When the upright is not stable (GM ≤ 0, or not a number), the computed heels that
+    /// bracket the first turn of GZ from ≤ 0 to > 0 at positive heels; `None` when GM > 0,
+    /// when GZ is positive from the first heel (stable after all) or nowhere positive.
+    pub fn loll_bracket(&self) -> Option<(f64, f64)> {
+        if self.gm_m > 0.0 {
+            return None;
+        }
+        let first = self.heel_deg.iter().position(|h| *h > 0.0)?;
+        let i = (first..self.heel_deg.len()).find(|&i| self.gz_m[i] > 0.0)?;
+        let hi = self.heel_deg[i];
+        let lo = if i > first {
+            self.heel_deg[i - 1]
+        } else if self.gm_m < 0.0 {
+            // Between upright and the first heel: GZ ≈ GM·φ < 0 just off upright.
+            1e-6 * hi
+        } else {
+            return None;
+        };
+        Some((lo, hi))
+    }
+
+    /// Sets the loll angle and status: `angle` is the refined turn of GZ found in
+    /// [`Self::loll_bracket`], if any.
+    pub fn set_loll(&mut self, angle: Option<f64>) {
+        let unstable = self.gm_m.is_nan() || self.gm_m <= 0.0;
+        (self.loll_status, self.angle_of_loll_deg) = if unstable && !self.has_positive_gz() {
+            (LollStatus::CapsizesUpright, None)
+        } else if let (true, Some(a)) = (unstable, angle) {
+            (LollStatus::Loll, Some(a))
+        } else {
+            (LollStatus::StableUpright, None)
+        };
+    }
+
+    /// The curve as the criteria read it for a ship at loll: heels and every angle measured
+    /// from `from_deg` (GZ(ψ) = GZ(ψ + from_deg)); areas between the shifted limits. Angles
+    /// that lie below `from_deg` (deck edge or opening already in the water at the loll angle)
+    /// become 0 with status `immersed_upright`.
+    pub fn measured_from(&self, from_deg: f64) -> GzCurve {
+        let heels: Vec<f64> = self.heel_deg.iter().map(|h| h - from_deg).collect();
+        let mut c = GzCurve::from_samples(
+            heels,
+            self.gz_m.clone(),
+            self.gm_m,
+            self.kg_m,
+            self.displacement_t,
+        )
+        .expect("a valid curve shifted stays valid");
+        let shift = |a: f64| a - from_deg;
+        c.kn_m = self.kn_m.clone();
+        c.draft_m = self.draft_m.clone();
+        c.trim_m = self.trim_m.clone();
+        c.max_gz_m = self.max_gz_m;
+        c.angle_max_gz_deg = shift(self.angle_max_gz_deg);
+        c.max_gz_status = self.max_gz_status;
+        c.angle_vanishing_deg = self.angle_vanishing_deg.map(shift);
+        c.angle_vanishing_status = self.angle_vanishing_status;
+        let rebase = |a: Option<f64>, s: ImmersionStatus| match a {
+            Some(a) if a <= from_deg => (Some(0.0), ImmersionStatus::ImmersedUpright),
+            Some(a) => (Some(a - from_deg), s),
+            None => (None, s),
+        };
+        (c.deck_edge_immersion_deg, c.deck_edge_immersion_status) = rebase(
+            self.deck_edge_immersion_deg,
+            self.deck_edge_immersion_status,
+        );
+        (c.downflooding_deg, c.downflooding_status) =
+            rebase(self.downflooding_deg, self.downflooding_status);
+        c.downflooding_opening = self.downflooding_opening.clone();
+        c.angle_of_loll_deg = self.angle_of_loll_deg;
+        c.loll_status = self.loll_status;
+        c.free_trim = self.free_trim;
+        c.angles_from_deg = self.angles_from_deg + from_deg;
+        c
     }
 
     fn refine_max(&self, i: usize) -> (f64, f64) {

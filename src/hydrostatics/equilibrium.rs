@@ -1,6 +1,8 @@
 //! Equilibrium in sinkage and trim at a given heel (physics.md §3): displacement held and
 //! B on the vertical through G in the longitudinal plane, by Newton's method with the exact
-//! waterplane derivatives.
+//! waterplane derivatives. At held trim only the sinkage is unknown and the bracketed solve
+//! of [`super::sinkage`] is used; a free-trim Newton that fails falls back to the nested
+//! solve there (sinkage exact at every trim, trim by Brent's method).
 //!
 //! With f₁ = V − V_t and f₂ = ∫(X − X_G) dV (earth frame), a sinkage δd and a bow-down
 //! rotation δθ about the reference point give the Jacobian
@@ -9,8 +11,10 @@
 
 use super::integrals::{PreparedHull, WettedIntegrals};
 use super::pose::FloatingPosition;
+use super::pose_check::PoseDefect;
+pub use super::reach::OutOfReach;
+use super::sinkage::{solve_sinkage, solve_trim_nested};
 use super::water::Water;
-use crate::numeric::brent;
 use nalgebra::Point3;
 use thiserror::Error;
 
@@ -62,6 +66,12 @@ pub enum EquilibriumError {
     NonPositive { volume_m3: f64 },
     #[error("at heel {heel_deg:.3}° the hull leaves the water or submerges completely during the solution")]
     LostWaterplane { heel_deg: f64 },
+    #[error("the balance at heel {heel_deg:.3}° leaves the hull: {defect}")]
+    OutsideHull { heel_deg: f64, defect: PoseDefect },
+    #[error("even keel, this displacement already leaves the hull: {defect}")]
+    EvenKeelOutsideHull { defect: PoseDefect },
+    #[error("{0}")]
+    LcgOutOfReach(Box<OutOfReach>),
 }
 
 /// Tolerances and limits of the Newton solution.
@@ -126,6 +136,21 @@ pub fn solve_at_heel(
     mode: TrimMode,
     guess: FloatingPosition,
 ) -> Result<Equilibrium, EquilibriumError> {
+    match mode {
+        TrimMode::Fixed { trim_rad } => solve_sinkage(p, heel_rad, trim_rad, guess.depth_m),
+        TrimMode::Free => newton_free(p, heel_rad, guess).or_else(|e| match e {
+            EquilibriumError::NonPositive { .. } | EquilibriumError::CannotCarry { .. } => Err(e),
+            _ => solve_trim_nested(p, heel_rad, FloatingPosition { heel_rad, ..guess }, None),
+        }),
+    }
+}
+
+/// Newton's method in sinkage and trim, with backtracking on the residual norm.
+fn newton_free(
+    p: &Problem,
+    heel_rad: f64,
+    guess: FloatingPosition,
+) -> Result<Equilibrium, EquilibriumError> {
     let (hull, target, settings, length_m, water) =
         (p.hull, p.target, p.settings, p.length_m, p.water);
     if target.volume_m3.is_nan() || target.volume_m3 <= 0.0 {
@@ -134,30 +159,21 @@ pub fn solve_at_heel(
         });
     }
     let mut pos = FloatingPosition { heel_rad, ..guess };
-    if let TrimMode::Fixed { trim_rad } = mode {
-        pos.trim_rad = trim_rad;
-    }
     let mut ints = hull.integrate_in(&pos, water);
     let mut res = residual(hull, &pos, target, &ints, length_m);
     let mut lost = 0;
     for it in 0..=settings.max_iterations {
         let lever = res.f2 / ints.volume_m3.max(f64::MIN_POSITIVE);
-        let lever_ok =
-            matches!(mode, TrimMode::Fixed { .. }) || lever.abs() <= settings.lever_tol_m;
         if ints.volume_m3 > 0.0
             && res.f1.abs() <= settings.volume_rel_tol * target.volume_m3
-            && lever_ok
+            && lever.abs() <= settings.lever_tol_m
         {
             return Ok(Equilibrium {
                 position: pos,
                 integrals: ints,
                 iterations: it,
                 residual_volume_m3: res.f1,
-                residual_lever_m: if matches!(mode, TrimMode::Free) {
-                    lever
-                } else {
-                    0.0
-                },
+                residual_lever_m: lever,
             });
         }
         if it == settings.max_iterations {
@@ -178,27 +194,24 @@ pub fn solve_at_heel(
             res = residual(hull, &pos, target, &ints, length_m);
             continue;
         }
-        let (mut dd, mut dt) = match mode {
-            TrimMode::Fixed { .. } => (-res.f1 / aw, 0.0),
-            TrimMode::Free => {
-                let g = pos.placement(hull.reference).to_earth(&target.gravity);
-                let b = ints.centroid();
-                let sx = ints.waterplane_moment[0];
-                let ixx = ints.waterplane_second[0];
-                let v = ints.volume_m3;
-                let j11 = aw;
-                let j12 = sx;
-                let j21 = sx - g.x * aw;
-                let j22 = ixx - g.x * sx + v * (b.z - g.z);
-                let det = j11 * j22 - j12 * j21;
-                if det.abs() < f64::MIN_POSITIVE || !det.is_finite() {
-                    (-res.f1 / aw, 0.0)
-                } else {
-                    (
-                        (-res.f1 * j22 + res.f2 * j12) / det,
-                        (-j11 * res.f2 + j21 * res.f1) / det,
-                    )
-                }
+        let (mut dd, mut dt) = {
+            let g = pos.placement(hull.reference).to_earth(&target.gravity);
+            let b = ints.centroid();
+            let sx = ints.waterplane_moment[0];
+            let ixx = ints.waterplane_second[0];
+            let v = ints.volume_m3;
+            let j11 = aw;
+            let j12 = sx;
+            let j21 = sx - g.x * aw;
+            let j22 = ixx - g.x * sx + v * (b.z - g.z);
+            let det = j11 * j22 - j12 * j21;
+            if det.abs() < f64::MIN_POSITIVE || !det.is_finite() {
+                (-res.f1 / aw, 0.0)
+            } else {
+                (
+                    (-res.f1 * j22 + res.f2 * j12) / det,
+                    (-j11 * res.f2 + j21 * res.f1) / det,
+                )
             }
         };
         let scale = (settings.max_depth_step_m / dd.abs().max(f64::MIN_POSITIVE))
@@ -238,57 +251,21 @@ pub fn solve_at_heel(
     })
 }
 
-/// Upright (zero heel) equilibrium from rest: first the even-keel sinkage by Brent's method
-/// on the volume, then Newton in sinkage and trim.
+/// Upright (zero heel) equilibrium from rest: first the sinkage at the start trim (even keel
+/// for free trim) by the bracketed solve, from the middle of `z_range` (the hull's lowest and
+/// highest z), then sinkage and trim.
 pub fn solve_upright(
     p: &Problem,
     mode: TrimMode,
     z_range: (f64, f64),
 ) -> Result<Equilibrium, EquilibriumError> {
-    let (hull, target, water) = (p.hull, p.target, p.water);
-    if target.volume_m3.is_nan() || target.volume_m3 <= 0.0 {
-        return Err(EquilibriumError::NonPositive {
-            volume_m3: target.volume_m3,
-        });
-    }
     let start_trim = match mode {
         TrimMode::Fixed { trim_rad } => trim_rad,
         TrimMode::Free => 0.0,
     };
-    let (zlo, zhi) = z_range;
-    let span = zhi - zlo;
-    let vol_at = |d: f64| {
-        hull.integrate_in(
-            &FloatingPosition {
-                heel_rad: 0.0,
-                trim_rad: start_trim,
-                depth_m: d,
-            },
-            water,
-        )
-        .volume_m3
-    };
-    // The depth range that takes the hull from dry to fully immersed (with margin for trim).
-    let (lo, hi) = (zlo - 0.5 * span, zhi + 0.5 * span);
-    let capacity = vol_at(hi);
-    if target.volume_m3 >= capacity * (1.0 - 1e-12) {
-        return Err(EquilibriumError::CannotCarry {
-            needed_m3: target.volume_m3,
-            capacity_m3: capacity,
-        });
+    let start = solve_sinkage(p, 0.0, start_trim, 0.5 * (z_range.0 + z_range.1))?;
+    match mode {
+        TrimMode::Fixed { .. } => Ok(start),
+        TrimMode::Free => solve_at_heel(p, 0.0, mode, start.position),
     }
-    let d0 = brent(
-        |d| vol_at(d) - target.volume_m3,
-        lo,
-        hi,
-        1e-6 * span.max(1e-3),
-    )
-    .map(|r| r.x)
-    .unwrap_or(0.5 * (lo + hi));
-    let guess = FloatingPosition {
-        heel_rad: 0.0,
-        trim_rad: start_trim,
-        depth_m: d0,
-    };
-    solve_at_heel(p, 0.0, mode, guess)
 }

@@ -7,13 +7,14 @@
 //! angles that end the curve (maximum, vanishing, deck-edge immersion, down-flooding) are
 //! refined on the engine itself, not read off the grid.
 
-use super::curve::GzCurve;
+use super::curve::{GzCurve, ImmersionStatus};
 use super::equilibrium::{
     solve_at_heel, solve_upright, Equilibrium, EquilibriumError, Problem, SolverSettings, Target,
     TrimMode,
 };
 use super::model::HullModel;
 use super::pose::FloatingPosition;
+use super::pose_check::check_floating;
 use super::upright::{hydrostatics_at, Hydrostatics};
 use super::water::Water;
 use crate::numeric::brent;
@@ -28,6 +29,9 @@ pub struct Loading {
     pub water_density_t_m3: f64,
     /// Centre of gravity with the free-surface-corrected height (KG fluid).
     pub gravity: Point3<f64>,
+    /// The condition intends the deck to be under water at an end when upright (the
+    /// upright balance is then not refused for it; [`super::pose_check`]).
+    pub deck_immersion_allowed: bool,
 }
 
 /// A named point that floods the hull when it reaches the water (IS Code 2.3 φf).
@@ -109,7 +113,10 @@ impl Solver<'_> {
             length_m: self.hull.lpp_m,
             water: &self.water,
         };
-        solve_at_heel(&p, heel_deg.to_radians(), mode, guess)
+        let e = solve_at_heel(&p, heel_deg.to_radians(), mode, guess)?;
+        check_floating(self.hull, &e.position, &e.integrals)
+            .map_err(|defect| EquilibriumError::OutsideHull { heel_deg, defect })?;
+        Ok(e)
     }
 
     fn gz(&self, e: &Equilibrium) -> f64 {
@@ -197,7 +204,10 @@ pub fn upright_equilibrium(
     upright_equilibrium_in(hull, loading, &Water::Calm)
 }
 
-/// Upright equilibrium (free trim) of a loading condition in `water`.
+/// Upright equilibrium (free trim) of a loading condition in `water`, checked against the
+/// hull ([`super::pose_check`]): in calm water the waterline must stay inside the hull at
+/// both perpendiculars ([`super::reach`] says how far an LCG outside reach lies); in a wave
+/// the ship must still float lengthwise on a waterplane.
 pub fn upright_equilibrium_in(
     hull: &HullModel,
     loading: &Loading,
@@ -207,11 +217,19 @@ pub fn upright_equilibrium_in(
         volume_m3: loading.displacement_t / loading.water_density_t_m3,
         gravity: loading.gravity,
     };
+    if target.volume_m3.is_nan() || target.volume_m3 <= 0.0 {
+        return Err(EquilibriumError::NonPositive {
+            volume_m3: target.volume_m3,
+        });
+    }
     if target.volume_m3 >= hull.capacity_m3 {
         return Err(EquilibriumError::CannotCarry {
             needed_m3: target.volume_m3,
             capacity_m3: hull.capacity_m3,
         });
+    }
+    if let Water::Calm = water {
+        return super::reach::upright_in_hull(hull, &target, loading.deck_immersion_allowed);
     }
     let settings = SolverSettings::for_length(hull.lpp_m);
     let p = Problem {
@@ -221,7 +239,14 @@ pub fn upright_equilibrium_in(
         length_m: hull.lpp_m,
         water,
     };
-    solve_upright(&p, TrimMode::Free, hull.z_range_m)
+    let e = solve_upright(&p, TrimMode::Free, hull.z_range_m)?;
+    check_floating(hull, &e.position, &e.integrals).map_err(|defect| {
+        EquilibriumError::OutsideHull {
+            heel_deg: 0.0,
+            defect,
+        }
+    })?;
+    Ok(e)
 }
 
 /// Computes the GZ curve of `loading` at `opts.heels_deg`.
@@ -352,7 +377,8 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
     let first_pos = heels.iter().position(|h| *h >= 0.0);
 
     // Maximum GZ: successive parabolic interpolation on the engine through the largest
-    // computed point and its neighbours, kept inside their bracket.
+    // computed point and its neighbours, kept inside their bracket. The status set by the
+    // curve from its points (found / at the end / no positive GZ / no positive heels) holds.
     if let Some(i0) = first_pos {
         let imax = (i0..heels.len())
             .max_by(|a, b| curve.gz_m[*a].partial_cmp(&curve.gz_m[*b]).unwrap())
@@ -434,10 +460,33 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
     // Vanishing stability: first GZ root beyond the maximum.
     let gz = curve.gz_m.clone();
     curve.angle_vanishing_deg = refine_root(curve.angle_max_gz_deg, &gz, &|e| solver.gz(e));
+    curve.set_vanishing_status();
 
+    // Loll: GM ≤ 0 and GZ turning positive further out, refined on the engine.
+    let loll = curve.loll_bracket().map(|(lo, hi)| {
+        brent(
+            |h| at(h).map(|e| solver.gz(&e)).unwrap_or(f64::NAN),
+            lo,
+            hi,
+            1e-6,
+        )
+        .map(|r| r.x)
+        .unwrap_or(hi)
+    });
+    curve.set_loll(loll);
+
+    let status = |a: Option<f64>| match a {
+        Some(0.0) => ImmersionStatus::ImmersedUpright,
+        Some(_) => ImmersionStatus::Found,
+        None => ImmersionStatus::NotReached,
+    };
     // Deck edge: lowest deck point reaches the water.
     if !opts.deck_points.is_empty() {
         curve.deck_edge_immersion_deg = immersion(&opts.deck_points);
+        curve.deck_edge_immersion_status = status(curve.deck_edge_immersion_deg);
+    } else {
+        curve.deck_edge_immersion_deg = None;
+        curve.deck_edge_immersion_status = ImmersionStatus::NoDeckEdge;
     }
 
     // Down-flooding: the first opening to reach the water at a positive heel.
@@ -453,6 +502,11 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
         curve.downflooding_deg = Some(a);
         curve.downflooding_opening = Some(n);
     }
+    curve.downflooding_status = if opts.openings.is_empty() {
+        ImmersionStatus::NoOpenings
+    } else {
+        status(curve.downflooding_deg)
+    };
 }
 
 #[cfg(test)]
@@ -471,6 +525,7 @@ mod tests {
             displacement_t: L * B * T,
             water_density_t_m3: 1.0,
             gravity: Point3::new(50.0, tcg, KG),
+            deck_immersion_allowed: false,
         }
     }
 

@@ -8,6 +8,9 @@ pub mod gz;
 pub mod integrals;
 pub mod model;
 pub mod pose;
+pub mod pose_check;
+pub mod reach;
+pub mod sinkage;
 pub mod table;
 #[cfg(test)]
 pub(crate) mod testing;

@@ -17,6 +17,19 @@ pub struct HullModel {
     pub z_range_m: (f64, f64),
     /// Enclosed volume of the closed mesh, m³.
     pub capacity_m3: f64,
+    /// Top of the hull (highest point of its transverse section) at the AP and at the FP,
+    /// m above the baseline: the deck a waterline may not rise above at the ends.
+    pub deck_at_ends_m: EndHeights,
+    /// Diagonal of the hull's cross-section box, √(y extent² + z extent²), m: the most a
+    /// section can extend vertically at any heel.
+    pub section_diagonal_m: f64,
+}
+
+/// A height at each perpendicular, m above the baseline.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndHeights {
+    pub aft_m: f64,
+    pub fwd_m: f64,
 }
 
 /// The immersed part of a transverse section at body `x_m` (calm water plane).
@@ -53,8 +66,20 @@ impl HullModel {
     pub fn new(mesh: &Mesh, lpp_m: f64, breadth_m: f64, depth_m: f64) -> Self {
         let reference = Point3::new(0.5 * lpp_m, 0.0, 0.0);
         let b = mesh.bounds().expect("validated mesh has vertices");
+        let prepared = PreparedHull::new(mesh, reference);
+        // The section just inside the hull when a perpendicular lies at (or beyond) its end.
+        let inside = 1e-6 * (b.max.x - b.min.x);
+        let top = |x: f64| {
+            let x = x.clamp(b.min.x + inside, b.max.x - inside);
+            section_top(&prepared, x - reference.x).unwrap_or(depth_m)
+        };
         Self {
-            prepared: PreparedHull::new(mesh, reference),
+            deck_at_ends_m: EndHeights {
+                aft_m: top(0.0),
+                fwd_m: top(lpp_m),
+            },
+            section_diagonal_m: (b.max.y - b.min.y).hypot(b.max.z - b.min.z),
+            prepared,
             lpp_m,
             breadth_m,
             depth_m,
@@ -167,6 +192,23 @@ impl HullModel {
             draft_m: depth,
         }
     }
+}
+
+/// Highest z (relative to the reference point, which lies on the baseline) of the hull's
+/// transverse section at relative x `xs`; `None` when no triangle crosses it.
+fn section_top(hull: &PreparedHull, xs: f64) -> Option<f64> {
+    let mut top: Option<f64> = None;
+    for c in hull.corners() {
+        let v = [[c[0], c[2]], [c[3], c[5]], [c[6], c[8]]];
+        for k in 0..3 {
+            let (a, b) = (v[k], v[(k + 1) % 3]);
+            if (a[0] >= xs) != (b[0] >= xs) {
+                let z = a[1] + (xs - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+                top = Some(top.map_or(z, |t: f64| t.max(z)));
+            }
+        }
+    }
+    top
 }
 
 impl PreparedHull {

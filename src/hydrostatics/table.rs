@@ -5,6 +5,7 @@ use super::equilibrium::{solve_upright, Problem, SolverSettings, Target, TrimMod
 use super::gz::{gz_curve, GzError, GzOptions, Loading};
 use super::model::HullModel;
 use super::pose::FloatingPosition;
+use super::pose_check::{check_upright, PoseDefect};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use super::water::Water;
 use nalgebra::Point3;
@@ -25,10 +26,27 @@ pub enum TableError {
         displacement_t: f64,
         source: GzError,
     },
+    #[error(
+        "draft {draft_m} m with trim {trim_m} m puts the waterline outside the hull: {defect}"
+    )]
+    WaterlineOutsideHull {
+        draft_m: f64,
+        trim_m: f64,
+        defect: PoseDefect,
+    },
     #[error("even-keel LCB at displacement {displacement_t} t: {message}")]
     Lcb {
         displacement_t: f64,
         message: String,
+    },
+    #[error(
+        "displacement {displacement_t} t floats even keel at a draft of {draft_m:.3} m, beyond \
+         the deepest draft of the hull: {defect}"
+    )]
+    BeyondDeepestDraft {
+        displacement_t: f64,
+        draft_m: f64,
+        defect: PoseDefect,
     },
 }
 
@@ -48,14 +66,21 @@ pub fn hydrostatic_table(
             deck_m: deck,
         });
     }
-    Ok(drafts_m
+    drafts_m
         .par_iter()
         .map(|&d| {
             let pos = FloatingPosition::from_draft(d, trim_m, hull.lpp_m);
             let ints = hull.prepared.integrate(&pos);
-            hydrostatics_at(hull, &pos, &ints, density_t_m3, kg_fluid_m)
+            check_upright(hull, &pos, &ints, false).map_err(|defect| {
+                TableError::WaterlineOutsideHull {
+                    draft_m: d,
+                    trim_m,
+                    defect,
+                }
+            })?;
+            Ok(hydrostatics_at(hull, &pos, &ints, density_t_m3, kg_fluid_m))
         })
-        .collect())
+        .collect()
 }
 
 /// KN cross curves: for each displacement, KN(φ) with G at the keel (KG = 0) and free trim.
@@ -63,13 +88,27 @@ pub fn hydrostatic_table(
 pub struct KnTable {
     pub heel_deg: Vec<f64>,
     pub rows: Vec<KnRow>,
+    /// Where the LCG of each row comes from ([`LCG_DEFAULT_POLICY`] or a given LCG).
     pub lcg_basis: &'static str,
+    /// How trim is treated at heel.
+    pub trim_at_heel: &'static str,
+    /// Height of G used for KN, m above the baseline (the keel: KN = GZ at KG = 0).
+    pub kg_m: f64,
 }
+
+/// The booklet convention used when no LCG is given.
+pub const LCG_DEFAULT_POLICY: &str =
+    "LCG = the even-keel LCB at each displacement (the ship floats level upright)";
+/// The policy stated when an LCG is given.
+pub const LCG_GIVEN_POLICY: &str = "LCG given, the same at every displacement";
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct KnRow {
     pub displacement_t: f64,
     pub lcg_m: f64,
+    /// Upright free-trim draft at Lpp/2 and trim (T_fwd − T_aft) of the row, m.
+    pub draft_m: f64,
+    pub trim_m: f64,
     pub kn_m: Vec<f64>,
 }
 
@@ -105,6 +144,16 @@ pub fn kn_cross_curves(
                             displacement_t: disp,
                             message: e.to_string(),
                         })?;
+                    check_upright(hull, &e.position, &e.integrals, false).map_err(|defect| {
+                        TableError::BeyondDeepestDraft {
+                            displacement_t: disp,
+                            draft_m: e
+                                .position
+                                .placement(hull.reference())
+                                .draft_at(0.5 * hull.lpp_m),
+                            defect,
+                        }
+                    })?;
                     e.position
                         .placement(hull.reference())
                         .to_body(&e.integrals.centroid())
@@ -115,6 +164,7 @@ pub fn kn_cross_curves(
                 displacement_t: disp,
                 water_density_t_m3: density_t_m3,
                 gravity: Point3::new(lcg, 0.0, 0.0),
+                deck_immersion_allowed: false,
             };
             let opts = GzOptions {
                 heels_deg: heels_deg.to_vec(),
@@ -131,6 +181,8 @@ pub fn kn_cross_curves(
             Ok(KnRow {
                 displacement_t: disp,
                 lcg_m: lcg,
+                draft_m: r.upright.draft_m,
+                trim_m: r.upright.trim_m,
                 kn_m: r.curve.gz_m,
             })
         })
@@ -142,10 +194,12 @@ pub fn kn_cross_curves(
         heel_deg,
         rows,
         lcg_basis: if lcg_m.is_some() {
-            "given LCG"
+            LCG_GIVEN_POLICY
         } else {
-            "LCG = even-keel LCB at each displacement"
+            LCG_DEFAULT_POLICY
         },
+        trim_at_heel: "free: sinkage and trim solved at every heel (G on the vertical through B)",
+        kg_m: 0.0,
     })
 }
 

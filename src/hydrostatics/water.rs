@@ -22,6 +22,16 @@ pub enum Water {
     WaveSmith(LongitudinalWave),
 }
 
+impl Water {
+    /// Highest elevation of the surface above Z = 0, m.
+    pub fn max_elevation_m(&self) -> f64 {
+        match self {
+            Water::Calm => 0.0,
+            Water::Wave(w) | Water::WaveSmith(w) => 0.5 * w.height_m,
+        }
+    }
+}
+
 impl PreparedHull {
     /// Integrals of the hull below the free surface `water`.
     pub fn integrate_in(&self, pos: &FloatingPosition, water: &Water) -> WettedIntegrals {

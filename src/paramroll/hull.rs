@@ -474,6 +474,7 @@ mod tests {
             displacement_t: 1.025 * L * B * T,
             water_density_t_m3: 1.025,
             gravity: Point3::new(0.5 * L, 0.0, KG),
+            deck_immersion_allowed: false,
         }
     }
 
@@ -554,6 +555,7 @@ mod tests {
                 displacement_t: 4.0 / 9.0 * l * b * t,
                 water_density_t_m3: 1.0,
                 gravity: Point3::new(0.5 * l, 0.0, 3.5),
+                deck_immersion_allowed: false,
             },
         )
         .unwrap()
@@ -642,6 +644,7 @@ mod tests {
                 displacement_t: vol,
                 water_density_t_m3: 1.0,
                 gravity: Point3::new(0.5 * l, 0.0, 3.5),
+                deck_immersion_allowed: false,
             },
         )
         .unwrap();
@@ -698,6 +701,7 @@ mod tests {
             displacement_t: 1.025 * i.volume_m3,
             water_density_t_m3: 1.025,
             gravity: Point3::new(cb.x, 0.0, 3.0),
+            deck_immersion_allowed: false,
         };
         let hyd = HullInWaves::new(&hull, loading.clone()).unwrap();
         let mut smith = hyd.clone();

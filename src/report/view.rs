@@ -5,6 +5,7 @@ use super::charts::{gz, kg, weather};
 use super::dynamic_view::{paramroll_view, weather_sim_view, ParamView, SimView};
 use super::Extras;
 use crate::assessment::{Assessment, ConditionResult};
+use crate::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
 use crate::rules::{CriterionResult, Verdict};
 
 pub struct Kv {
@@ -110,6 +111,15 @@ pub fn f(v: Option<f64>, digits: usize) -> String {
     }
 }
 
+/// A value with its status beside it unless it is a plain finding.
+fn with_status(v: Option<f64>, found: bool, status: &str) -> String {
+    match v {
+        Some(_) if found => f(v, 1),
+        Some(_) => format!("{} ({status})", f(v, 1)),
+        None => format!("— ({status})"),
+    }
+}
+
 /// Result word with symbol (readable in black and white) and a CSS class.
 pub fn verdict(v: &Verdict) -> (&'static str, &'static str) {
     match v {
@@ -206,24 +216,52 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
                 f(Some(h.mct_tm_per_cm), 1)
             ),
         ),
-        kv(
-            "max GZ [m] at [deg]",
-            format!(
+        kv("max GZ [m] at [deg]", {
+            let at = format!(
                 "{} at {}",
                 f(Some(c.gz.max_gz_m), 3),
                 f(Some(c.gz.angle_max_gz_deg), 1)
+            );
+            match c.gz.max_gz_status {
+                MaxGzStatus::Found => at,
+                MaxGzStatus::NoPositiveHeels => format!("— ({})", c.gz.max_gz_status.describe()),
+                s => format!("{at} ({})", s.describe()),
+            }
+        }),
+        kv(
+            "vanishing angle [deg]",
+            with_status(
+                c.gz.angle_vanishing_deg,
+                c.gz.angle_vanishing_status == VanishingStatus::Found,
+                c.gz.angle_vanishing_status.describe(),
             ),
         ),
-        kv("vanishing angle [deg]", f(c.gz.angle_vanishing_deg, 1)),
         kv(
             "deck-edge immersion [deg]",
-            f(c.gz.deck_edge_immersion_deg, 1),
+            with_status(
+                c.gz.deck_edge_immersion_deg,
+                c.gz.deck_edge_immersion_status == ImmersionStatus::Found,
+                c.gz.deck_edge_immersion_status.describe(),
+            ),
         ),
-        kv(
-            "down-flooding [deg]",
+        kv("down-flooding [deg]", {
+            let v = with_status(
+                c.gz.downflooding_deg,
+                c.gz.downflooding_status == ImmersionStatus::Found,
+                c.gz.downflooding_status.describe(),
+            );
             match &c.gz.downflooding_opening {
-                Some(o) => format!("{} ({o})", f(c.gz.downflooding_deg, 1)),
-                None => f(c.gz.downflooding_deg, 1),
+                Some(o) => format!("{v} ({o})"),
+                None => v,
+            }
+        }),
+        kv(
+            "angle of loll [deg]",
+            match (c.gz.loll_status, c.gz.angle_of_loll_deg) {
+                (LollStatus::Loll, Some(a)) => {
+                    format!("{} (criteria measured from it)", f(Some(a), 2))
+                }
+                (s, _) => s.describe().to_string(),
             },
         ),
         kv(

@@ -1,12 +1,74 @@
 //! Assessing one loading condition against a rule set: every criterion is evaluated and
 //! reported; the condition passes only when every criterion passes.
+//!
+//! A ship with GM ≤ 0 that lolls (GZ turns positive at the angle of loll φ_L) is assessed
+//! about its loll angle, the position it actually floats at (the reading of IS Code 2008
+//! Part A 2.2 given with the Code's explanatory notes, MSC.1/Circ.1281): every criterion
+//! reads the curve re-based at φ_L ([`GzCurve::measured_from`]), so areas, the heel of
+//! maximum GZ, "GZ at 30° or more" and the range are measured from φ_L, while the named
+//! angles (flooding, deck edge, vanishing) keep their physical positions; the GM criterion
+//! fails on the upright GM0 ≤ 0. A ship whose GZ is nowhere positive capsizes upright:
+//! every criterion fails with that reason.
+//!
+//! [`GzCurve::measured_from`]: crate::hydrostatics::GzCurve::measured_from
 
 use super::input::AssessmentInput;
-use super::result::{ConditionAssessment, CriterionResult};
+use super::kinds::initial_gm;
+use super::result::{ConditionAssessment, CriterionResult, Verdict};
 use super::ruleset::RuleSet;
+use crate::hydrostatics::curve::LollStatus;
 
-/// Evaluates every criterion of `rules` on `input`.
+/// Evaluates every criterion of `rules` on `input`, about the angle of loll when the ship
+/// lolls and failing every criterion when it capsizes upright (module docs).
 pub fn assess(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
+    let c = input.curve;
+    match (c.loll_status, c.angle_of_loll_deg) {
+        (LollStatus::Loll, Some(loll)) if c.angles_from_deg == 0.0 => {
+            let rebased = c.measured_from(loll);
+            let from = |a: Option<f64>| a.map(|a| (a - loll).max(0.0));
+            let about_loll = AssessmentInput {
+                curve: &rebased,
+                deck_edge_immersion_deg: from(input.deck_edge_immersion_deg),
+                downflooding_deg: from(input.downflooding_deg),
+                ..input.clone()
+            };
+            let mut a = assess_as_given(rules, &about_loll);
+            let note = format!(
+                "GM0 {:.3} m ≤ 0: the ship lolls to {loll:.2}°; the angles of this criterion are \
+                 measured from the angle of loll (MSC.1/Circ.1281)",
+                input.gm0_m
+            );
+            for cr in &mut a.criteria {
+                if cr.kind == initial_gm::KIND && cr.verdict == (Verdict::Fail { reason: None }) {
+                    cr.verdict = Verdict::fail(format!(
+                        "GM0 {:.3} m ≤ 0: the ship is unstable upright and lolls to {loll:.2}°",
+                        input.gm0_m
+                    ));
+                } else {
+                    cr.warnings.push(note.clone());
+                }
+            }
+            a
+        }
+        (LollStatus::CapsizesUpright, _) => {
+            let mut a = assess_as_given(rules, input);
+            let why = format!(
+                "the ship capsizes upright: GM0 {:.3} m ≤ 0 and GZ is nowhere positive",
+                input.gm0_m
+            );
+            for cr in &mut a.criteria {
+                cr.pass = false;
+                cr.verdict = Verdict::fail(why.clone());
+            }
+            a.pass = false;
+            a
+        }
+        _ => assess_as_given(rules, input),
+    }
+}
+
+/// Evaluates every criterion of `rules` on `input` as it is.
+fn assess_as_given(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
     let criteria: Vec<CriterionResult> = rules
         .criteria
         .iter()

@@ -3,6 +3,7 @@
 
 use super::angle::AngleContext;
 use super::windage::WindageInput;
+use crate::hydrostatics::curve::VanishingStatus;
 use crate::hydrostatics::GzCurve;
 
 /// One loading condition as the criteria see it. All GM and KG are free-surface corrected
@@ -52,7 +53,11 @@ impl AssessmentInput<'_> {
         AngleContext {
             flooding_deg: self.downflooding_deg,
             deck_edge_deg: self.deck_edge_immersion_deg,
-            vanishing_deg: self.curve.angle_vanishing_deg,
+            // No positive GZ: no range of stability, the vanishing angle is 0 (not +∞).
+            vanishing_deg: match self.curve.angle_vanishing_status {
+                VanishingStatus::NoPositiveGz => Some(0.0),
+                _ => self.curve.angle_vanishing_deg,
+            },
             max_gz_deg: Some(self.curve.angle_max_gz_deg).filter(|a| a.is_finite()),
         }
     }

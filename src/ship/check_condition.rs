@@ -153,6 +153,7 @@ pub(super) fn check_condition(
             &r.passenger_crowding_moment_tm,
             NonNegative,
         )?,
+        deck_immersion_allowed: r.deck_immersion_allowed.unwrap_or(false),
         name,
     })
 }

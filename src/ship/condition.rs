@@ -38,6 +38,9 @@ pub struct Condition {
     /// Heeling moment from passengers crowding to one side, t·m (IS Code Part A 3.1.2.5);
     /// a magnitude: the rules apply it towards the worse side.
     pub passenger_crowding_moment_tm: Option<f64>,
+    /// The condition intends the deck to be under water at an end when upright
+    /// (`deck_immersion_allowed = true`); otherwise such a balance is refused.
+    pub deck_immersion_allowed: bool,
 }
 
 impl Condition {
@@ -74,6 +77,7 @@ mod tests {
             roll_damping_ratio: None,
             service_speed_kn: None,
             passenger_crowding_moment_tm: None,
+            deck_immersion_allowed: false,
         };
         // 2500 t·m / 10 000 t = 0.25 m rise of G.
         assert!((c.kg_fluid_m(10_000.0) - 6.25).abs() < 1e-12);

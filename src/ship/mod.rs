@@ -17,7 +17,9 @@
 //!   `tcg` (0 if absent, + to port), `water_density` (1.025 t/m³ if absent, 0.9 … 1.1),
 //!   `free_surface_moment` (t·m, 0 if absent); `windage_area_m2` with
 //!   `windage_centroid_above_wl_m` (both or neither, never defaulted); optional `roll_period_s`,
-//!   `roll_damping_ratio`, `service_speed_kn`, `passenger_crowding_moment_tm`.
+//!   `roll_damping_ratio`, `service_speed_kn`, `passenger_crowding_moment_tm`,
+//!   `deck_immersion_allowed` (false if absent: an upright balance with the waterline above
+//!   the top of the hull at a perpendicular is refused unless this says it is intended).
 //! * `[[opening]]` — `name`, `x`, `y`, `z`, `both_sides` (default true: the mirror point
 //!   (x, −y, z) is an opening too).
 //! * `[deck_edge] points = [[x, y, z], …]` — port deck-at-side line, x increasing, y ≥ 0;

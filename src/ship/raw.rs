@@ -62,6 +62,7 @@ pub(super) struct RawCondition {
     pub roll_damping_ratio: Option<S<f64>>,
     pub service_speed_kn: Option<S<f64>>,
     pub passenger_crowding_moment_tm: Option<S<f64>>,
+    pub deck_immersion_allowed: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]

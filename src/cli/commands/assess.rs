@@ -3,6 +3,7 @@
 use super::opt;
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::{Outcome, Status};
+use crate::hydrostatics::curve::LollStatus;
 use crate::rules::{load_rule_set, Verdict};
 use crate::ship::load_ship;
 use std::fmt::Write;
@@ -68,6 +69,23 @@ pub fn text(a: &Assessment) -> String {
             c.gz.gm_m,
             if c.pass { "✓ PASS" } else { "✗ FAIL" }
         );
+        match (c.gz.loll_status, c.gz.angle_of_loll_deg) {
+            (LollStatus::Loll, Some(a)) => {
+                let _ = writeln!(
+                    s,
+                    "  GM {:.3} m ≤ 0: the ship lolls to {a:.2}°; the criteria are measured from the angle of loll",
+                    c.gz.gm_m
+                );
+            }
+            (LollStatus::CapsizesUpright, _) => {
+                let _ = writeln!(
+                    s,
+                    "  GM {:.3} m ≤ 0 and GZ nowhere positive: the ship capsizes upright",
+                    c.gz.gm_m
+                );
+            }
+            _ => {}
+        }
         let _ = writeln!(
             s,
             "  {:<22} {:<46} {:>10} {:>10} {:>10} {:<7} result",

@@ -31,7 +31,7 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
         })? + "\n"
     } else {
         let verdict = match &defect {
-            None => "VALID: closed, manifold, consistently outward, plausible size".to_string(),
+            None => "VALID: closed, manifold, consistently outward, plausible size, extents match the particulars".to_string(),
             Some(d) => format!("REFUSED: {d}"),
         };
         format!("{}\n{report}{verdict}\n", raw.hull_path.display())

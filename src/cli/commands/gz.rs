@@ -3,6 +3,9 @@
 use super::opt;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve};
+use crate::hydrostatics::curve::{
+    GzCurve, ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus,
+};
 use crate::hydrostatics::gz::GzResult;
 use crate::ship::load_ship;
 use serde::Serialize;
@@ -18,11 +21,17 @@ struct GzJson<'a> {
     draft_m: &'a [f64],
     trim_m: &'a [f64],
     gm_m: f64,
-    max_gz_m: f64,
-    angle_max_gz_deg: f64,
+    max_gz_m: Option<f64>,
+    angle_max_gz_deg: Option<f64>,
+    max_gz_status: MaxGzStatus,
     angle_vanishing_deg: Option<f64>,
+    angle_vanishing_status: VanishingStatus,
     deck_edge_immersion_deg: Option<f64>,
+    deck_edge_immersion_status: ImmersionStatus,
     downflooding_deg: Option<f64>,
+    downflooding_status: ImmersionStatus,
+    angle_of_loll_deg: Option<f64>,
+    loll_status: LollStatus,
     area_0_30_mrad: Option<f64>,
     area_0_40_mrad: Option<f64>,
     area_30_40_mrad: Option<f64>,
@@ -51,11 +60,17 @@ pub fn run(
             draft_m: &c.draft_m,
             trim_m: &c.trim_m,
             gm_m: c.gm_m,
-            max_gz_m: c.max_gz_m,
-            angle_max_gz_deg: c.angle_max_gz_deg,
+            max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
+            angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
+            max_gz_status: c.max_gz_status,
             angle_vanishing_deg: c.angle_vanishing_deg,
+            angle_vanishing_status: c.angle_vanishing_status,
             deck_edge_immersion_deg: c.deck_edge_immersion_deg,
+            deck_edge_immersion_status: c.deck_edge_immersion_status,
             downflooding_deg: c.downflooding_deg,
+            downflooding_status: c.downflooding_status,
+            angle_of_loll_deg: c.angle_of_loll_deg,
+            loll_status: c.loll_status,
             area_0_30_mrad: c.area_0_30_mrad,
             area_0_40_mrad: c.area_0_40_mrad,
             area_30_40_mrad: c.area_30_40_mrad,
@@ -88,26 +103,9 @@ fn text(ship: &str, cond: &str, kg: f64, r: &GzResult) -> String {
             p.heel_deg, p.gz_m, c.kn_m[i], p.draft_m, p.trim_m, p.iterations
         );
     }
-    let _ = writeln!(
-        s,
-        "  max GZ                 {:.4} m at {:.2}°",
-        c.max_gz_m, c.angle_max_gz_deg
-    );
-    let _ = writeln!(
-        s,
-        "  angle of vanishing     {} °",
-        opt(c.angle_vanishing_deg, 2)
-    );
-    let _ = writeln!(
-        s,
-        "  deck-edge immersion    {} °",
-        opt(c.deck_edge_immersion_deg, 2)
-    );
-    let fl = match (&c.downflooding_deg, &c.downflooding_opening) {
-        (Some(a), Some(n)) => format!("{a:.2} ° ({n})"),
-        _ => "— (no opening immerses)".into(),
-    };
-    let _ = writeln!(s, "  down-flooding          {fl}");
+    for line in angle_lines(c) {
+        let _ = writeln!(s, "  {line}");
+    }
     let _ = writeln!(
         s,
         "  areas 0–30 / 0–40 / 30–40   {} / {} / {} m·rad",
@@ -122,4 +120,54 @@ fn text(ship: &str, cond: &str, kg: f64, r: &GzResult) -> String {
         r.max_iterations_used
     );
     s
+}
+
+/// The curve's characteristic angles as text, each with its status when it has no value
+/// (shared by `gz` and `gz-wave`; never prints a number that was not computed).
+pub(crate) fn angle_lines(c: &GzCurve) -> Vec<String> {
+    let deg = |v: Option<f64>, why: &str| match v {
+        Some(a) => format!("{a:.2}°"),
+        None => format!("— ({why})"),
+    };
+    let max = match c.max_gz_status {
+        MaxGzStatus::NoPositiveHeels => format!("— ({})", c.max_gz_status.describe()),
+        MaxGzStatus::Found => format!("{:.4} m at {:.2}°", c.max_gz_m, c.angle_max_gz_deg),
+        s => format!(
+            "{:.4} m at {:.2}° ({})",
+            c.max_gz_m,
+            c.angle_max_gz_deg,
+            s.describe()
+        ),
+    };
+    let immersion = |v: Option<f64>, s: ImmersionStatus| match (v, s) {
+        (Some(a), ImmersionStatus::ImmersedUpright) => format!("{a:.2}° ({})", s.describe()),
+        (v, s) => deg(v, s.describe()),
+    };
+    let fl = match (&c.downflooding_deg, &c.downflooding_opening) {
+        (Some(_), Some(n)) => format!(
+            "{} ({n})",
+            immersion(c.downflooding_deg, c.downflooding_status)
+        ),
+        _ => immersion(c.downflooding_deg, c.downflooding_status),
+    };
+    let loll = match (c.loll_status, c.angle_of_loll_deg) {
+        (LollStatus::Loll, Some(a)) => format!(
+            "{a:.2}° (GM {:.4} m ≤ 0: the ship lolls; an assessment measures the criteria from this angle)",
+            c.gm_m
+        ),
+        (s, _) => s.describe().to_string(),
+    };
+    vec![
+        format!("max GZ                 {max}"),
+        format!(
+            "angle of vanishing     {}",
+            deg(c.angle_vanishing_deg, c.angle_vanishing_status.describe())
+        ),
+        format!(
+            "deck-edge immersion    {}",
+            immersion(c.deck_edge_immersion_deg, c.deck_edge_immersion_status)
+        ),
+        format!("down-flooding          {fl}"),
+        format!("angle of loll          {loll}"),
+    ]
 }

@@ -4,10 +4,10 @@
 //! below the wave profile (Froude–Krylov, no Smith effect), or with `--smith` the linear wave
 //! pressure stretched to the surface.
 
-use super::opt;
 use crate::cli::config::CrestChoice;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{hull_model, resolve};
+use crate::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::GzOptions;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
@@ -28,11 +28,17 @@ struct CurveJson<'a> {
     gz_m: &'a [f64],
     draft_m: &'a [f64],
     trim_m: &'a [f64],
-    max_gz_m: f64,
-    angle_max_gz_deg: f64,
+    max_gz_m: Option<f64>,
+    angle_max_gz_deg: Option<f64>,
+    max_gz_status: MaxGzStatus,
     angle_vanishing_deg: Option<f64>,
+    angle_vanishing_status: VanishingStatus,
     deck_edge_immersion_deg: Option<f64>,
+    deck_edge_immersion_status: ImmersionStatus,
     downflooding_deg: Option<f64>,
+    downflooding_status: ImmersionStatus,
+    angle_of_loll_deg: Option<f64>,
+    loll_status: LollStatus,
 }
 
 #[derive(Serialize)]
@@ -113,11 +119,17 @@ pub fn run(
                     gz_m: &c.gz_m,
                     draft_m: &c.draft_m,
                     trim_m: &c.trim_m,
-                    max_gz_m: c.max_gz_m,
-                    angle_max_gz_deg: c.angle_max_gz_deg,
+                    max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
+                    angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
+                    max_gz_status: c.max_gz_status,
                     angle_vanishing_deg: c.angle_vanishing_deg,
+                    angle_vanishing_status: c.angle_vanishing_status,
                     deck_edge_immersion_deg: c.deck_edge_immersion_deg,
+                    deck_edge_immersion_status: c.deck_edge_immersion_status,
                     downflooding_deg: c.downflooding_deg,
+                    downflooding_status: c.downflooding_status,
+                    angle_of_loll_deg: c.angle_of_loll_deg,
+                    loll_status: c.loll_status,
                 })?
             } else {
                 let mut s = head;
@@ -143,9 +155,9 @@ pub fn run(
                         c.heel_deg[i], c.gz_m[i], c.draft_m[i], c.trim_m[i]
                     );
                 }
-                let _ = writeln!(s, "  max GZ {:.4} m at {:.2}°, vanishing {} °, deck edge {} °, down-flooding {} °",
-                    c.max_gz_m, c.angle_max_gz_deg, opt(c.angle_vanishing_deg, 2),
-                    opt(c.deck_edge_immersion_deg, 2), opt(c.downflooding_deg, 2));
+                for line in super::gz::angle_lines(c) {
+                    let _ = writeln!(s, "  {line}");
+                }
                 s
             }
         }

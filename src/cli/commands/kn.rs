@@ -24,16 +24,24 @@ pub fn run(
         let mut s = String::new();
         let _ = writeln!(
             s,
-            "{} — KN cross curves [m], G at the keel, free trim, {}, water {density} t/m³",
-            ship.name, t.lcg_basis
+            "{} — KN cross curves [m], water {density} t/m³\n  G at the keel (KG = {} m); {}; trim at heel {}",
+            ship.name, t.kg_m, t.lcg_basis, t.trim_at_heel
         );
-        let _ = write!(s, "{:>10} {:>8}", "Δ [t]", "LCG [m]");
+        let _ = write!(
+            s,
+            "{:>10} {:>8} {:>8} {:>8}",
+            "Δ [t]", "LCG [m]", "T [m]", "trim [m]"
+        );
         for h in &t.heel_deg {
             let _ = write!(s, " {:>7}", format!("{h}°"));
         }
         let _ = writeln!(s);
         for r in &t.rows {
-            let _ = write!(s, "{:>10.1} {:>8.3}", r.displacement_t, r.lcg_m);
+            let _ = write!(
+                s,
+                "{:>10.1} {:>8.3} {:>8.3} {:>8.3}",
+                r.displacement_t, r.lcg_m, r.draft_m, r.trim_m
+            );
             for k in &r.kn_m {
                 let _ = write!(s, " {k:>7.3}");
             }
