@@ -734,6 +734,90 @@ mod tests {
         ));
     }
 
+    /// A box with the given x, y, z ranges checked against Lpp 100, B 20, D 10.
+    fn extents(x: (f64, f64), y: (f64, f64), z: (f64, f64)) -> Option<String> {
+        let m = box_mesh(x.1 - x.0, y.1 - y.0, z.1 - z.0, 2, 2, 2)
+            .translated(nalgebra::Vector3::new(x.0, 0.5 * (y.0 + y.1), z.0));
+        let b = m.bounds().unwrap();
+        assert!((b.min.x - x.0).abs() < 1e-9 && (b.max.y - y.1).abs() < 1e-9);
+        extent_check(
+            &b,
+            &ValidationHints {
+                expected_length_m: Some(100.0),
+                expected_breadth_m: Some(20.0),
+                expected_depth_m: Some(10.0),
+            },
+        )
+    }
+
+    #[test]
+    fn extents_accept_what_a_real_hull_has_and_refuse_the_rest() {
+        // Exact, and what real hulls have: overhangs, flare, a dome, sheer.
+        assert_eq!(extents((0.0, 100.0), (-10.0, 10.0), (0.0, 10.0)), None);
+        assert_eq!(extents((-20.0, 120.0), (-11.0, 11.0), (-4.0, 15.0)), None);
+        assert_eq!(extents((1.9, 98.1), (-9.8, 9.8), (0.29, 9.71)), None);
+        // Short of a perpendicular, beyond the overhang, too narrow or wide, off centre,
+        // keel off the baseline, top below the depth or far above it, scaled.
+        for (x, y, z, want) in [
+            (
+                (2.5, 100.0),
+                (-10.0, 10.0),
+                (0.0, 10.0),
+                "forward of the aft perpendicular",
+            ),
+            (
+                (0.0, 61.0),
+                (-10.0, 10.0),
+                (0.0, 10.0),
+                "short of the forward perpendicular",
+            ),
+            (
+                (-30.0, 100.0),
+                (-10.0, 10.0),
+                (0.0, 10.0),
+                "beyond the aft perpendicular",
+            ),
+            ((0.0, 100.0), (-9.6, 9.6), (0.0, 10.0), "wide"),
+            ((0.0, 100.0), (-11.6, 11.6), (0.0, 10.0), "wide"),
+            ((0.0, 100.0), (-9.5, 10.5), (0.0, 10.0), "centreplane"),
+            (
+                (0.0, 100.0),
+                (-10.0, 10.0),
+                (20.0, 30.0),
+                "above the baseline",
+            ),
+            (
+                (0.0, 100.0),
+                (-10.0, 10.0),
+                (-6.0, 10.0),
+                "below the baseline",
+            ),
+            ((0.0, 100.0), (-10.0, 10.0), (0.0, 9.6), "highest point"),
+            ((0.0, 100.0), (-10.0, 10.0), (0.0, 26.0), "highest point"),
+            (
+                (0.0, 1000.0),
+                (-100.0, 100.0),
+                (0.0, 100.0),
+                "10.00 times the size",
+            ),
+            ((0.0, 50.0), (-5.0, 5.0), (0.0, 5.0), "0.50 times the size"),
+        ] {
+            let got = extents(x, y, z).unwrap_or_else(|| panic!("{x:?} {y:?} {z:?} accepted"));
+            assert!(got.contains(want), "{x:?} {y:?} {z:?}: {got}");
+        }
+        // validate() refuses it with the defect named.
+        let m =
+            box_mesh(100.0, 20.0, 10.0, 2, 2, 2).translated(nalgebra::Vector3::new(0.0, 0.0, 20.0));
+        let hints = ValidationHints {
+            expected_length_m: Some(100.0),
+            expected_breadth_m: Some(20.0),
+            expected_depth_m: Some(10.0),
+        };
+        let e = validate(&m, &hints).unwrap_err();
+        assert!(matches!(e, MeshDefect::ExtentsMismatch { .. }), "{e}");
+        assert!(inspect(&m, &hints).to_string().contains("DEFECT"));
+    }
+
     #[test]
     fn report_serializes_to_json() {
         let r = validate(&boxm(), &none()).unwrap();

@@ -19,6 +19,8 @@ pub enum VanishingStatus {
     BeyondRange,
     /// GZ is nowhere positive at positive heels: there is no range of stability.
     NoPositiveGz,
+    /// The curve has no heel > 0.
+    NoPositiveHeels,
 }
 
 /// Whether the maximum of GZ was found.
@@ -61,6 +63,8 @@ pub enum LollStatus {
     Loll,
     /// GM ≤ 0 and GZ nowhere positive at positive heels: the ship capsizes upright.
     CapsizesUpright,
+    /// GM ≤ 0 but the curve has no heel > 0 to tell loll from capsize.
+    NoPositiveHeels,
 }
 
 impl VanishingStatus {
@@ -69,6 +73,7 @@ impl VanishingStatus {
             Self::Found => "found",
             Self::BeyondRange => "beyond the computed range (GZ still positive at its end)",
             Self::NoPositiveGz => "none: GZ is nowhere positive (capsizes upright)",
+            Self::NoPositiveHeels => "not computed: the curve has no heel > 0°",
         }
     }
 }
@@ -102,6 +107,7 @@ impl LollStatus {
             Self::StableUpright => "none (stable upright)",
             Self::Loll => "loll (GM ≤ 0)",
             Self::CapsizesUpright => "capsizes upright: GM ≤ 0 and GZ nowhere positive",
+            Self::NoPositiveHeels => "not assessed: GM ≤ 0 and the curve has no heel > 0°",
         }
     }
 }
@@ -250,6 +256,11 @@ impl GzCurve {
         self.area_30_40_mrad = self.area_mrad(30.0, 40.0);
     }
 
+    /// Whether the curve has a heel > 0.
+    pub fn has_positive_heels(&self) -> bool {
+        self.heel_deg.iter().any(|h| *h > 0.0)
+    }
+
     /// Whether any computed GZ at a heel > 0 is positive.
     pub fn has_positive_gz(&self) -> bool {
         self.heel_deg
@@ -260,7 +271,10 @@ impl GzCurve {
 
     /// Sets the vanishing status from `angle_vanishing_deg` and the sign of GZ.
     pub fn set_vanishing_status(&mut self) {
-        self.angle_vanishing_status = if !self.has_positive_gz() {
+        self.angle_vanishing_status = if !self.has_positive_heels() {
+            self.angle_vanishing_deg = None;
+            VanishingStatus::NoPositiveHeels
+        } else if !self.has_positive_gz() {
             self.angle_vanishing_deg = None;
             VanishingStatus::NoPositiveGz
         } else if self.angle_vanishing_deg.is_some() {
@@ -295,7 +309,9 @@ impl GzCurve {
     /// [`Self::loll_bracket`], if any.
     pub fn set_loll(&mut self, angle: Option<f64>) {
         let unstable = self.gm_m.is_nan() || self.gm_m <= 0.0;
-        (self.loll_status, self.angle_of_loll_deg) = if unstable && !self.has_positive_gz() {
+        (self.loll_status, self.angle_of_loll_deg) = if unstable && !self.has_positive_heels() {
+            (LollStatus::NoPositiveHeels, None)
+        } else if unstable && !self.has_positive_gz() {
             (LollStatus::CapsizesUpright, None)
         } else if let (true, Some(a)) = (unstable, angle) {
             (LollStatus::Loll, Some(a))
@@ -457,6 +473,85 @@ mod tests {
         assert!((c.area_0_30_mrad.unwrap() - 0.25).abs() < 1e-6);
         let a040 = (1.0 - 80f64.to_radians().cos()) / 2.0;
         assert!((c.area_0_40_mrad.unwrap() - a040).abs() < 1e-6);
+    }
+
+    /// Wall-sided GZ with GM < 0: loll at tan φ = √(−2GM/BM), found on the interpolant.
+    fn wall_sided(gm: f64, bm: f64, to_deg: i32) -> GzCurve {
+        let heel: Vec<f64> = (0..=to_deg).map(f64::from).collect();
+        let gz = heel
+            .iter()
+            .map(|h| {
+                let p = h.to_radians();
+                p.sin() * (gm + 0.5 * bm * p.tan().powi(2))
+            })
+            .collect();
+        GzCurve::from_samples(heel, gz, gm, 9.5, 10250.0).unwrap()
+    }
+
+    #[test]
+    fn statuses_say_why_a_value_is_absent() {
+        let c = sine_curve();
+        assert_eq!(c.angle_vanishing_status, VanishingStatus::Found);
+        assert_eq!(c.max_gz_status, MaxGzStatus::Found);
+        assert_eq!(c.loll_status, LollStatus::StableUpright);
+        assert_eq!(c.deck_edge_immersion_status, ImmersionStatus::NoDeckEdge);
+        assert_eq!(c.downflooding_status, ImmersionStatus::NoOpenings);
+        // sin 2φ up to 40°: still rising, vanishing beyond the range.
+        let h: Vec<f64> = (0..=40).map(f64::from).collect();
+        let g = h.iter().map(|h| (2.0 * h.to_radians()).sin()).collect();
+        let c = GzCurve::from_samples(h, g, 2.0, 5.0, 1000.0).unwrap();
+        assert_eq!(c.angle_vanishing_status, VanishingStatus::BeyondRange);
+        assert_eq!(c.max_gz_status, MaxGzStatus::AtEndOfRange);
+        assert_eq!(c.angle_vanishing_deg, None);
+        // −sin φ: GZ nowhere positive, GM < 0: capsizes upright, no vanishing angle.
+        let h: Vec<f64> = (0..=90).map(f64::from).collect();
+        let g = h.iter().map(|h| -h.to_radians().sin()).collect();
+        let c = GzCurve::from_samples(h, g, -1.0, 5.0, 1000.0).unwrap();
+        assert_eq!(c.angle_vanishing_status, VanishingStatus::NoPositiveGz);
+        assert_eq!(c.max_gz_status, MaxGzStatus::NoPositiveGz);
+        assert_eq!(c.loll_status, LollStatus::CapsizesUpright);
+        assert_eq!((c.angle_vanishing_deg, c.angle_of_loll_deg), (None, None));
+        // Only negative heels: nothing at positive heels is claimed.
+        let h: Vec<f64> = (-30..=-1).map(f64::from).collect();
+        let g = h.iter().map(|h| h.to_radians().sin()).collect();
+        let c = GzCurve::from_samples(h, g, 1.0, 5.0, 1000.0).unwrap();
+        assert_eq!(c.max_gz_status, MaxGzStatus::NoPositiveHeels);
+        assert!(c.max_gz_m.is_nan());
+        assert_eq!(c.angle_vanishing_status, VanishingStatus::NoPositiveHeels);
+    }
+
+    #[test]
+    fn loll_of_a_wall_sided_curve_and_the_curve_measured_from_it() {
+        let (gm, bm) = (-1.0 / 3.0, 20.0 / 3.0);
+        let c = wall_sided(gm, bm, 60);
+        let phi = (-2.0 * gm / bm).sqrt().atan().to_degrees();
+        assert_eq!(c.loll_status, LollStatus::Loll);
+        assert!(
+            (c.angle_of_loll_deg.unwrap() - phi).abs() < 1e-3,
+            "{:?}",
+            c.angle_of_loll_deg
+        );
+        let mut c = c;
+        c.deck_edge_immersion_deg = Some(10.0);
+        c.deck_edge_immersion_status = ImmersionStatus::Found;
+        let r = c.measured_from(phi);
+        assert_eq!(r.angles_from_deg, phi);
+        assert!((r.heel_deg[0] + phi).abs() < 1e-12);
+        // Areas from the loll angle; the maximum counted from it; GZ unchanged.
+        assert!((r.area_0_30_mrad.unwrap() - c.area_mrad(phi, phi + 30.0).unwrap()).abs() < 1e-12);
+        assert!((r.angle_max_gz_deg - (c.angle_max_gz_deg - phi)).abs() < 1e-12);
+        assert!((r.gz_at_deg(5.0).unwrap() - c.gz_at_deg(phi + 5.0).unwrap()).abs() < 1e-12);
+        // The deck edge was in the water before the loll angle: immersed at the equilibrium.
+        assert_eq!(r.deck_edge_immersion_deg, Some(0.0));
+        assert_eq!(
+            r.deck_edge_immersion_status,
+            ImmersionStatus::ImmersedUpright
+        );
+        // GM > 0: no loll even with the same curve shape beyond.
+        assert_eq!(
+            wall_sided(0.5, bm, 60).loll_status,
+            LollStatus::StableUpright
+        );
     }
 
     #[test]

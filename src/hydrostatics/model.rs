@@ -17,20 +17,18 @@ pub struct HullModel {
     pub z_range_m: (f64, f64),
     /// Enclosed volume of the closed mesh, m³.
     pub capacity_m3: f64,
-    /// Top of the hull (highest point of its transverse section) at the AP and at the FP,
-    /// m above the baseline: the deck a waterline may not rise above at the ends.
-    pub deck_at_ends_m: EndHeights,
+    /// The top of the hull (highest point of its transverse section) along its length,
+    /// `[x from AP, z above the baseline]`, x increasing: at the perpendiculars and at [`DECK_PROFILE_STATIONS`] equal stations over the hull's length.
+    /// An upright waterline may not rise above it (the deck under water).
+    pub deck_profile_m: Vec<[f64; 2]>,
     /// Diagonal of the hull's cross-section box, √(y extent² + z extent²), m: the most a
     /// section can extend vertically at any heel.
     pub section_diagonal_m: f64,
 }
 
-/// A height at each perpendicular, m above the baseline.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EndHeights {
-    pub aft_m: f64,
-    pub fwd_m: f64,
-}
+/// Stations of [`HullModel::deck_profile_m`] over the hull's length (besides the
+/// perpendiculars): enough to find a dip of the sheer, few enough to cost little.
+pub const DECK_PROFILE_STATIONS: usize = 64;
 
 /// The immersed part of a transverse section at body `x_m` (calm water plane).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,11 +71,15 @@ impl HullModel {
             let x = x.clamp(b.min.x + inside, b.max.x - inside);
             section_top(&prepared, x - reference.x).unwrap_or(depth_m)
         };
+        let mut deck_profile_m: Vec<[f64; 2]> = (0..=DECK_PROFILE_STATIONS)
+            .map(|k| b.min.x + (b.max.x - b.min.x) * k as f64 / DECK_PROFILE_STATIONS as f64)
+            .chain([0.0, lpp_m])
+            .filter(|x| (b.min.x..=b.max.x).contains(x))
+            .map(|x| [x, top(x)])
+            .collect();
+        deck_profile_m.sort_by(|a, b| a[0].total_cmp(&b[0]));
         Self {
-            deck_at_ends_m: EndHeights {
-                aft_m: top(0.0),
-                fwd_m: top(lpp_m),
-            },
+            deck_profile_m,
             section_diagonal_m: (b.max.y - b.min.y).hypot(b.max.z - b.min.z),
             prepared,
             lpp_m,

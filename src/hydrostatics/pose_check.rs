@@ -9,10 +9,12 @@
 //!   ship floating lengthwise (the spurious roots of the balance stand the ship on an end).
 //!   Heeled poses may immerse the deck edge, and at deep drafts a whole end: that is what a
 //!   GZ curve is for.
-//! * Upright in calm water, in addition: the waterline at each perpendicular lies between the
-//!   baseline (draft ≥ 0: the keel stays in the water at the ends) and the top of the hull's
-//!   section there (the deck at the end stays dry), unless the condition says the deck may
-//!   immerse at an end. This bounds the trim to what the hull can float at.
+//! * Upright in calm water, in addition: the waterline at each perpendicular lies above the
+//!   baseline (draft ≥ 0: the keel stays in the water at the ends), and nowhere along the
+//!   length above the top of the hull's section (the deck stays dry: checked at the
+//!   perpendiculars and at the stations of [`HullModel::deck_profile_m`], so a dip of the
+//!   sheer counts too), unless the condition says the deck may immerse. This bounds the trim
+//!   to what the hull can float at.
 
 use super::integrals::WettedIntegrals;
 use super::model::HullModel;
@@ -39,6 +41,37 @@ impl fmt::Display for End {
     }
 }
 
+/// A place along the hull.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Station {
+    Ap,
+    Fp,
+    /// x from the AP, m.
+    X(f64),
+}
+
+impl Station {
+    pub fn at(x_m: f64, lpp_m: f64) -> Self {
+        if x_m == 0.0 {
+            Station::Ap
+        } else if x_m == lpp_m {
+            Station::Fp
+        } else {
+            Station::X(x_m)
+        }
+    }
+}
+
+impl fmt::Display for Station {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Station::Ap => f.write_str("the AP"),
+            Station::Fp => f.write_str("the FP"),
+            Station::X(x) => write!(f, "x = {x:.3} m from the AP"),
+        }
+    }
+}
+
 /// Why a solved pose is not a floating position of the hull.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseDefect {
@@ -62,10 +95,14 @@ pub enum PoseDefect {
     )]
     BelowBaseline { end: End, draft_m: f64 },
     #[error(
-        "the waterline at {end} is at {draft_m:.3} m, above the top of the hull there \
-         ({deck_m:.3} m): the deck would be under water at that end"
+        "the waterline at {at} is at {draft_m:.3} m, above the top of the hull there \
+         ({deck_m:.3} m): the deck would be under water"
     )]
-    AboveDeck { end: End, draft_m: f64, deck_m: f64 },
+    AboveDeck {
+        at: Station,
+        draft_m: f64,
+        deck_m: f64,
+    },
 }
 
 /// Drafts at the AP and at the FP (body z of the waterplane on the centreline there).
@@ -124,29 +161,55 @@ pub fn check_upright(
     check_floating(hull, pos, ints)
 }
 
-/// The waterline at both perpendiculars between the baseline and the top of the hull.
+/// Smallest height of the top of the hull above the upright waterline, over the deck
+/// profile, and where (negative: the deck is under water there).
+pub fn deck_margin(hull: &HullModel, pos: &FloatingPosition) -> (f64, Station, f64) {
+    let pl = pos.placement(hull.reference());
+    hull.deck_profile_m
+        .iter()
+        .map(|&[x, top]| {
+            let d = pl.draft_at(x);
+            (top - d, Station::at(x, hull.lpp_m), d)
+        })
+        .fold((f64::INFINITY, Station::Ap, f64::NAN), |m, s| {
+            if s.0 < m.0 || s.0.is_nan() {
+                s
+            } else {
+                m
+            }
+        })
+}
+
+/// The waterline above the baseline at both perpendiculars and below the top of the hull
+/// along the whole length.
 pub fn check_end_drafts(
     hull: &HullModel,
     pos: &FloatingPosition,
     deck_immersion_allowed: bool,
 ) -> Result<(), PoseDefect> {
     let (aft, fwd) = end_drafts(hull, pos);
-    let decks = hull.deck_at_ends_m;
-    for (end, draft_m, deck_m) in [(End::Aft, aft, decks.aft_m), (End::Fwd, fwd, decks.fwd_m)] {
+    let not_finite = || PoseDefect::NotFinite {
+        depth_m: pos.depth_m,
+        trim_rad: pos.trim_rad,
+    };
+    for (end, draft_m) in [(End::Aft, aft), (End::Fwd, fwd)] {
         if !draft_m.is_finite() {
-            return Err(PoseDefect::NotFinite {
-                depth_m: pos.depth_m,
-                trim_rad: pos.trim_rad,
-            });
+            return Err(not_finite());
         }
         if draft_m < -ROUNDING * hull.lpp_m {
             return Err(PoseDefect::BelowBaseline { end, draft_m });
         }
-        if !deck_immersion_allowed && draft_m > deck_m + ROUNDING * hull.lpp_m {
+    }
+    if !deck_immersion_allowed {
+        let (margin, at, draft_m) = deck_margin(hull, pos);
+        if margin.is_nan() {
+            return Err(not_finite());
+        }
+        if margin < -ROUNDING * hull.lpp_m {
             return Err(PoseDefect::AboveDeck {
-                end,
+                at,
                 draft_m,
-                deck_m,
+                deck_m: draft_m + margin,
             });
         }
     }
@@ -165,9 +228,33 @@ mod tests {
     #[test]
     fn deck_heights_at_the_ends_of_a_box_are_its_depth() {
         let h = boxh();
+        assert!(h.deck_profile_m.iter().all(|p| p[1] == 10.0));
+        assert_eq!(h.deck_profile_m.first().unwrap()[0], 0.0);
+        assert_eq!(h.deck_profile_m.last().unwrap()[0], 100.0);
+    }
+
+    /// A deck that dips amidships (the box's deck vertex row at mid-length lowered to 8 m):
+    /// a waterline above the dip is refused there, one below it is not.
+    #[test]
+    fn a_dip_of_the_sheer_amidships_counts() {
+        let mut m = crate::geometry::primitives::box_mesh(100.0, 20.0, 10.0, 4, 2, 2);
+        for v in &mut m.vertices {
+            if v.z == 10.0 && v.x == 50.0 {
+                v.z = 8.0;
+            }
+        }
+        let h = HullModel::new(&m, 100.0, 20.0, 10.0);
+        let pos = FloatingPosition::upright(9.0);
+        let e = check_upright(&h, &pos, &h.prepared.integrate(&pos), false).unwrap_err();
+        assert!(
+            matches!(e, PoseDefect::AboveDeck { at: Station::X(x), deck_m, .. }
+                if (x - 50.0).abs() < 1.0 && deck_m < 8.1),
+            "{e}"
+        );
+        let low = FloatingPosition::upright(7.9);
         assert_eq!(
-            (h.deck_at_ends_m.aft_m, h.deck_at_ends_m.fwd_m),
-            (10.0, 10.0)
+            check_upright(&h, &low, &h.prepared.integrate(&low), false),
+            Ok(())
         );
     }
 
@@ -190,7 +277,10 @@ mod tests {
         ));
         assert!(matches!(
             ok(6.0, 9.0),
-            Err(PoseDefect::AboveDeck { end: End::Fwd, .. })
+            Err(PoseDefect::AboveDeck {
+                at: Station::Fp,
+                ..
+            })
         ));
         let e = ok(5.0, 1e6).unwrap_err();
         assert!(e.to_string().contains("below the baseline"), "{e}");

@@ -15,7 +15,7 @@
 use super::equilibrium::{Equilibrium, EquilibriumError, Problem, SolverSettings, Target};
 use super::model::HullModel;
 use super::pose::FloatingPosition;
-use super::pose_check::{check_upright, end_drafts, End};
+use super::pose_check::{check_upright, deck_margin, end_drafts, End, Station};
 use super::sinkage::{solve_sinkage, solve_trim_nested};
 use super::water::Water;
 use crate::numeric::brent;
@@ -39,8 +39,9 @@ pub struct LcgReach {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
     "LCG {lcg_m:.3} m lies {:.3} m {} of the LCB range the hull can reach at this \
-     displacement: with the waterline inside the hull (between the baseline and the top of \
-     the hull at both perpendiculars) and KG {kg_m:.3} m it balances upright only for LCG \
+     displacement: with the waterline inside the hull (above the baseline at both \
+     perpendiculars, below the top of the hull along its length) and KG {kg_m:.3} m it \
+     balances upright only for LCG \
      {lcg_min_m:.3} … {lcg_max_m:.3} m from AP, at trims {trim_min_m:.3} … {trim_max_m:.3} m; \
      beyond, {}",
     (lcg_m - lcg_max_m).max(lcg_min_m - lcg_m),
@@ -59,20 +60,20 @@ pub struct OutOfReach {
     pub fwd_limit: Limit,
 }
 
-/// The end condition that bounds the trim.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The condition that bounds the trim.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Limit {
     /// The keel at this perpendicular comes out of the water.
     KeelOut(End),
-    /// The top of the hull at this perpendicular reaches the water.
-    DeckUnder(End),
+    /// The top of the hull reaches the water here.
+    DeckUnder(Station),
 }
 
 impl std::fmt::Display for Limit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Limit::KeelOut(e) => write!(f, "the keel at {e} comes out of the water"),
-            Limit::DeckUnder(e) => write!(f, "the deck at {e} goes under water"),
+            Limit::DeckUnder(s) => write!(f, "the deck at {s} goes under water"),
         }
     }
 }
@@ -85,27 +86,39 @@ struct Upright<'a> {
 }
 
 impl Upright<'_> {
-    /// Height the waterline may reach at each end.
-    fn tops(&self) -> (f64, f64) {
+    /// Highest the waterline may reach anywhere.
+    fn top(&self) -> f64 {
         if self.deck_immersion_allowed {
-            (self.hull.z_range_m.1, self.hull.z_range_m.1)
+            self.hull.z_range_m.1
         } else {
-            (
-                self.hull.deck_at_ends_m.aft_m,
-                self.hull.deck_at_ends_m.fwd_m,
-            )
+            self.hull
+                .deck_profile_m
+                .iter()
+                .map(|p| p[1])
+                .fold(self.hull.depth_m, f64::max)
         }
     }
 
-    /// The four end margins at trim θ (≥ 0 inside), with the limit each one stands for.
+    /// The margins at a pose (≥ 0 inside), with the limit each one stands for: the keel at
+    /// each perpendicular, and the deck along the length (or, when the deck may immerse, the
+    /// top of the whole hull at the perpendiculars).
     fn margins(&self, pos: &FloatingPosition) -> [(f64, Limit); 4] {
         let (aft, fwd) = end_drafts(self.hull, pos);
-        let (top_aft, top_fwd) = self.tops();
+        let deck = if self.deck_immersion_allowed {
+            let top = self.hull.z_range_m.1;
+            [
+                (top - aft, Limit::DeckUnder(Station::Ap)),
+                (top - fwd, Limit::DeckUnder(Station::Fp)),
+            ]
+        } else {
+            let (m, at, _) = deck_margin(self.hull, pos);
+            [(m, Limit::DeckUnder(at)), (m, Limit::DeckUnder(at))]
+        };
         [
             (aft, Limit::KeelOut(End::Aft)),
             (fwd, Limit::KeelOut(End::Fwd)),
-            (top_aft - aft, Limit::DeckUnder(End::Aft)),
-            (top_fwd - fwd, Limit::DeckUnder(End::Fwd)),
+            deck[0],
+            deck[1],
         ]
     }
 
@@ -133,8 +146,7 @@ impl Upright<'_> {
         )
         .map_err(|defect| EquilibriumError::EvenKeelOutsideHull { defect })?;
         // Beyond this trim the end drafts differ by more than the hull is high.
-        let (ta, tf) = self.tops();
-        let cap = (1.01 * ta.max(tf) / self.hull.lpp_m).atan();
+        let cap = (1.01 * self.top() / self.hull.lpp_m).atan();
         let min_margin = |trim: f64| -> Result<(f64, Limit), EquilibriumError> {
             let e = at(trim)?;
             Ok(self.margins(&e.position).into_iter().fold(

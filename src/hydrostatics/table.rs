@@ -80,6 +80,9 @@ pub fn hydrostatic_table(
             })?;
             Ok(hydrostatics_at(hull, &pos, &ints, density_t_m3, kg_fluid_m))
         })
+        .collect::<Vec<Result<_, _>>>()
+        // The first failing draft in order, whatever the thread schedule.
+        .into_iter()
         .collect()
 }
 
@@ -186,6 +189,9 @@ pub fn kn_cross_curves(
                 kn_m: r.curve.gz_m,
             })
         })
+        .collect::<Vec<Result<KnRow, TableError>>>()
+        // The first failing displacement in order, whatever the thread schedule.
+        .into_iter()
         .collect::<Result<Vec<_>, TableError>>()?;
     let mut heel_deg = heels_deg.to_vec();
     heel_deg.sort_by(|a, b| a.partial_cmp(b).unwrap());

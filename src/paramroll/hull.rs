@@ -30,6 +30,7 @@ use crate::hydrostatics::gz::{
 };
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
+use crate::hydrostatics::pose_check::check_floating;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
 use crate::hydrostatics::wave::WaveError;
 use rayon::prelude::*;
@@ -138,13 +139,21 @@ impl<'a> HullInWaves<'a> {
             length_m: self.hull.lpp_m,
             water,
         };
-        solve_at_heel(&p, heel_rad, TrimMode::Free, guess).or_else(|e| {
+        let e = solve_at_heel(&p, heel_rad, TrimMode::Free, guess).or_else(|e| {
             if heel_rad == 0.0 {
                 solve_upright(&p, TrimMode::Free, self.hull.z_range_m)
             } else {
                 Err(e)
             }
-        })
+        })?;
+        // A converged balance in a wave is still checked against the hull.
+        check_floating(self.hull, &e.position, &e.integrals).map_err(|defect| {
+            EquilibriumError::OutsideHull {
+                heel_deg: heel_rad.to_degrees(),
+                defect,
+            }
+        })?;
+        Ok(e)
     }
 
     /// Upright balance (free trim, displacement held) in `wave`, from the calm position.
