@@ -161,6 +161,11 @@ impl Upright<'_> {
             ))
         };
         let end = |sign: f64| -> Result<(f64, Limit), EquilibriumError> {
+            // Even keel exactly at a limit (within the rounding the pose check allows).
+            let level = min_margin(0.0)?;
+            if level.0 <= 0.0 {
+                return Ok((0.0, level.1));
+            }
             let mut failure = None;
             let r = brent(
                 |t| match min_margin(sign * t) {

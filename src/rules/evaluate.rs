@@ -3,7 +3,8 @@
 //!
 //! A ship with GM ≤ 0 that lolls (GZ turns positive at the angle of loll φ_L) is assessed
 //! about its loll angle, the position it actually floats at (the reading of IS Code 2008
-//! Part A 2.2 given with the Code's explanatory notes, MSC.1/Circ.1281): every criterion
+//! Part A 2.2 attributed to the Code's explanatory notes, MSC.1/Circ.1281, whose paragraph
+//! is still to be checked against the circular's text): every criterion
 //! reads the curve re-based at φ_L ([`GzCurve::measured_from`]), so areas, the heel of
 //! maximum GZ, "GZ at 30° or more" and the range are measured from φ_L, while the named
 //! angles (flooding, deck edge, vanishing) keep their physical positions; the GM criterion
