@@ -102,24 +102,21 @@ impl Upright<'_> {
     /// The margins at a pose (≥ 0 inside), with the limit each one stands for: the keel at
     /// each perpendicular, and the deck along the length (or, when the deck may immerse, the
     /// top of the whole hull at the perpendiculars).
-    fn margins(&self, pos: &FloatingPosition) -> [(f64, Limit); 4] {
+    fn margins(&self, pos: &FloatingPosition) -> Vec<(f64, Limit)> {
         let (aft, fwd) = end_drafts(self.hull, pos);
-        let deck = if self.deck_immersion_allowed {
-            let top = self.hull.z_range_m.1;
-            [
-                (top - aft, Limit::DeckUnder(Station::Ap)),
-                (top - fwd, Limit::DeckUnder(Station::Fp)),
-            ]
-        } else {
-            let (m, at, _) = deck_margin(self.hull, pos);
-            [(m, Limit::DeckUnder(at)), (m, Limit::DeckUnder(at))]
-        };
-        [
+        let mut m = vec![
             (aft, Limit::KeelOut(End::Aft)),
             (fwd, Limit::KeelOut(End::Fwd)),
-            deck[0],
-            deck[1],
-        ]
+        ];
+        if self.deck_immersion_allowed {
+            let top = self.hull.z_range_m.1;
+            m.push((top - aft, Limit::DeckUnder(Station::Ap)));
+            m.push((top - fwd, Limit::DeckUnder(Station::Fp)));
+        } else {
+            let (d, at, _) = deck_margin(self.hull, pos);
+            m.push((d, Limit::DeckUnder(at)));
+        }
+        m
     }
 
     fn lcg_balanced_m(&self, e: &Equilibrium) -> f64 {

@@ -96,13 +96,18 @@ pub fn solve_sinkage(
             // The bracket has shrunk to rounding: either the presumed end was wrong (the
             // hull cannot carry the volume in this water) or this is the best f64 can do.
             if !hi_seen {
-                let (_, i) = at(hi);
-                if i.volume_m3 < vt {
+                let (pos, i) = at(hi);
+                let f = i.volume_m3 - vt;
+                if f < 0.0 {
                     return Err(EquilibriumError::CannotCarry {
                         needed_m3: vt,
                         capacity_m3: i.volume_m3,
                     });
                 }
+                if best.as_ref().is_none_or(|b| f.abs() < b.0.abs()) {
+                    best = Some((f, pos, i));
+                }
+                hi_seen = true;
             }
             let (f, pos, ints) = best.expect("evaluated");
             if lo_seen && hi_seen && f.abs() <= 1e3 * tol {
