@@ -17,7 +17,18 @@ pub struct HullModel {
     pub z_range_m: (f64, f64),
     /// Enclosed volume of the closed mesh, m³.
     pub capacity_m3: f64,
+    /// The top of the hull (highest point of its transverse section) along its length,
+    /// `[x from AP, z above the baseline]`, x increasing: at the perpendiculars and at [`DECK_PROFILE_STATIONS`] equal stations over the hull's length.
+    /// An upright waterline may not rise above it (the deck under water).
+    pub deck_profile_m: Vec<[f64; 2]>,
+    /// Diagonal of the hull's cross-section box, √(y extent² + z extent²), m: the most a
+    /// section can extend vertically at any heel.
+    pub section_diagonal_m: f64,
 }
+
+/// Stations of [`HullModel::deck_profile_m`] over the hull's length (besides the
+/// perpendiculars): enough to find a dip of the sheer, few enough to cost little.
+pub const DECK_PROFILE_STATIONS: usize = 64;
 
 /// The immersed part of a transverse section at body `x_m` (calm water plane).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,8 +64,24 @@ impl HullModel {
     pub fn new(mesh: &Mesh, lpp_m: f64, breadth_m: f64, depth_m: f64) -> Self {
         let reference = Point3::new(0.5 * lpp_m, 0.0, 0.0);
         let b = mesh.bounds().expect("validated mesh has vertices");
+        let prepared = PreparedHull::new(mesh, reference);
+        // The section just inside the hull when a perpendicular lies at (or beyond) its end.
+        let inside = 1e-6 * (b.max.x - b.min.x);
+        let top = |x: f64| {
+            let x = x.clamp(b.min.x + inside, b.max.x - inside);
+            section_top(&prepared, x - reference.x).unwrap_or(depth_m)
+        };
+        let mut deck_profile_m: Vec<[f64; 2]> = (0..=DECK_PROFILE_STATIONS)
+            .map(|k| b.min.x + (b.max.x - b.min.x) * k as f64 / DECK_PROFILE_STATIONS as f64)
+            .chain([0.0, lpp_m])
+            .filter(|x| (b.min.x..=b.max.x).contains(x))
+            .map(|x| [x, top(x)])
+            .collect();
+        deck_profile_m.sort_by(|a, b| a[0].total_cmp(&b[0]));
         Self {
-            prepared: PreparedHull::new(mesh, reference),
+            deck_profile_m,
+            section_diagonal_m: (b.max.y - b.min.y).hypot(b.max.z - b.min.z),
+            prepared,
             lpp_m,
             breadth_m,
             depth_m,
@@ -167,6 +194,23 @@ impl HullModel {
             draft_m: depth,
         }
     }
+}
+
+/// Highest z (relative to the reference point, which lies on the baseline) of the hull's
+/// transverse section at relative x `xs`; `None` when no triangle crosses it.
+fn section_top(hull: &PreparedHull, xs: f64) -> Option<f64> {
+    let mut top: Option<f64> = None;
+    for c in hull.corners() {
+        let v = [[c[0], c[2]], [c[3], c[5]], [c[6], c[8]]];
+        for k in 0..3 {
+            let (a, b) = (v[k], v[(k + 1) % 3]);
+            if (a[0] >= xs) != (b[0] >= xs) {
+                let z = a[1] + (xs - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+                top = Some(top.map_or(z, |t: f64| t.max(z)));
+            }
+        }
+    }
+    top
 }
 
 impl PreparedHull {

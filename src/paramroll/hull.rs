@@ -30,6 +30,7 @@ use crate::hydrostatics::gz::{
 };
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
+use crate::hydrostatics::pose_check::check_floating;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
 use crate::hydrostatics::wave::WaveError;
 use rayon::prelude::*;
@@ -138,13 +139,21 @@ impl<'a> HullInWaves<'a> {
             length_m: self.hull.lpp_m,
             water,
         };
-        solve_at_heel(&p, heel_rad, TrimMode::Free, guess).or_else(|e| {
+        let e = solve_at_heel(&p, heel_rad, TrimMode::Free, guess).or_else(|e| {
             if heel_rad == 0.0 {
                 solve_upright(&p, TrimMode::Free, self.hull.z_range_m)
             } else {
                 Err(e)
             }
-        })
+        })?;
+        // A converged balance in a wave is still checked against the hull.
+        check_floating(self.hull, &e.position, &e.integrals).map_err(|defect| {
+            EquilibriumError::OutsideHull {
+                heel_deg: heel_rad.to_degrees(),
+                defect,
+            }
+        })?;
+        Ok(e)
     }
 
     /// Upright balance (free trim, displacement held) in `wave`, from the calm position.
@@ -474,6 +483,7 @@ mod tests {
             displacement_t: 1.025 * L * B * T,
             water_density_t_m3: 1.025,
             gravity: Point3::new(0.5 * L, 0.0, KG),
+            deck_immersion_allowed: false,
         }
     }
 
@@ -554,6 +564,7 @@ mod tests {
                 displacement_t: 4.0 / 9.0 * l * b * t,
                 water_density_t_m3: 1.0,
                 gravity: Point3::new(0.5 * l, 0.0, 3.5),
+                deck_immersion_allowed: false,
             },
         )
         .unwrap()
@@ -642,6 +653,7 @@ mod tests {
                 displacement_t: vol,
                 water_density_t_m3: 1.0,
                 gravity: Point3::new(0.5 * l, 0.0, 3.5),
+                deck_immersion_allowed: false,
             },
         )
         .unwrap();
@@ -698,6 +710,7 @@ mod tests {
             displacement_t: 1.025 * i.volume_m3,
             water_density_t_m3: 1.025,
             gravity: Point3::new(cb.x, 0.0, 3.0),
+            deck_immersion_allowed: false,
         };
         let hyd = HullInWaves::new(&hull, loading.clone()).unwrap();
         let mut smith = hyd.clone();

@@ -168,6 +168,7 @@ pub(super) fn check_condition(
             NonNegative,
         )?,
         damping,
+        deck_immersion_allowed: r.deck_immersion_allowed.unwrap_or(false),
         name,
     })
 }

@@ -42,6 +42,9 @@ pub struct Condition {
     /// Measured roll damping: the condition's `[condition.damping]`, else the ship's
     /// `[damping]` (absent when the condition gives `roll_damping_ratio`).
     pub damping: Option<MeasuredDamping>,
+    /// The condition intends the deck to be under water at an end when upright
+    /// (`deck_immersion_allowed = true`); otherwise such a balance is refused.
+    pub deck_immersion_allowed: bool,
 }
 
 impl Condition {
@@ -79,6 +82,7 @@ mod tests {
             service_speed_kn: None,
             passenger_crowding_moment_tm: None,
             damping: None,
+            deck_immersion_allowed: false,
         };
         // 2500 t·m / 10 000 t = 0.25 m rise of G.
         assert!((c.kg_fluid_m(10_000.0) - 6.25).abs() < 1e-12);

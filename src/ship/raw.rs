@@ -64,6 +64,7 @@ pub(super) struct RawCondition {
     pub service_speed_kn: Option<S<f64>>,
     pub passenger_crowding_moment_tm: Option<S<f64>>,
     pub damping: Option<S<RawDamping>>,
+    pub deck_immersion_allowed: Option<bool>,
 }
 
 #[derive(Debug, Deserialize)]
