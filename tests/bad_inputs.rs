@@ -114,14 +114,12 @@ fn run(case_dir: &Path, c: &Case, tmp: &Path) -> Run {
 fn non_finite(text: &str) -> Option<&'static str> {
     let lower = text.to_lowercase();
     ["nan", "inf"].into_iter().find(|w| {
-        lower
-            .match_indices(w)
-            .any(|(i, _)| {
-                let before = lower[..i].chars().next_back();
-                let after = lower[i + w.len()..].chars().next();
-                let is_word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
-                !is_word(before) && (!is_word(after) || lower[i..].starts_with("infinity"))
-            })
+        lower.match_indices(w).any(|(i, _)| {
+            let before = lower[..i].chars().next_back();
+            let after = lower[i + w.len()..].chars().next();
+            let is_word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
+            !is_word(before) && (!is_word(after) || lower[i..].starts_with("infinity"))
+        })
     })
 }
 
@@ -132,9 +130,15 @@ fn check(name: &str, case_dir: &Path) -> Result<(), String> {
     let needs_shared = c.args.iter().any(|a| a.contains("{shared}"));
     if needs_shared && !shared().exists() {
         if std::env::var_os("CI").is_some() {
-            return Err(format!("{name}: the reference data folder {} is missing", shared().display()));
+            return Err(format!(
+                "{name}: the reference data folder {} is missing",
+                shared().display()
+            ));
         }
-        eprintln!("skipping {name}: no reference data at {}", shared().display());
+        eprintln!(
+            "skipping {name}: no reference data at {}",
+            shared().display()
+        );
         return Ok(());
     }
     let tmp = std::env::temp_dir().join(format!("intact-bad-{}-{name}", std::process::id()));
@@ -212,7 +216,13 @@ fn every_bad_input_is_refused_clearly() {
     let failures: Vec<String> = std::thread::scope(|s| {
         let hs: Vec<_> = chunks
             .iter()
-            .map(|ch| s.spawn(move || ch.iter().filter_map(|(n, p)| check(n, p).err()).collect::<Vec<_>>()))
+            .map(|ch| {
+                s.spawn(move || {
+                    ch.iter()
+                        .filter_map(|(n, p)| check(n, p).err())
+                        .collect::<Vec<_>>()
+                })
+            })
             .collect();
         hs.into_iter().flat_map(|h| h.join().unwrap()).collect()
     });
@@ -228,7 +238,10 @@ fn every_bad_input_is_refused_clearly() {
 #[test]
 fn the_corpus_is_large_enough() {
     let n = cases().len();
-    assert!(n >= 60, "only {n} bad-input cases; the corpus must hold at least 60");
+    assert!(
+        n >= 60,
+        "only {n} bad-input cases; the corpus must hold at least 60"
+    );
 }
 
 #[test]

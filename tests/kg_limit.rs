@@ -1,24 +1,29 @@
-//! The limiting-KG curve has the property that defines it: at the returned KG every
-//! criterion passes, and 1 cm above it at least one fails.
+//! The limiting-KG curve agrees with `assess` on every row under every outside-range policy:
+//! at KGmax every criterion passes, 1 cm above it something fails, each judged by the path
+//! `assess` takes (`evaluate_condition`) on a condition built with that KG. Where the row
+//! reports a lowest passing KG, 1 cm below it something fails too; where no KG passes,
+//! `assess` fails at KB, at KMt and between.
 
-use intact::assessment::kg_limit::kg_limits;
-use intact::assessment::{assessment_heels_deg, condition_windage, rule_input};
-use intact::hydrostatics::condition::{condition_gz, hull_model, resolve};
-use intact::rules::{assess, load_rule_set, Verdict};
-use intact::ship::{load_ship, Loading};
+use intact::assessment::evaluate::evaluate_condition;
+use intact::assessment::kg_limit::{kg_limits, KgLimitRow, LimitStatus};
+use intact::hydrostatics::condition::hull_model;
+use intact::rules::{load_rule_set, OutsideRangePolicy, PolicySource, RuleSet};
+use intact::ship::{load_ship, Loading, Ship};
 use std::path::Path;
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// Every criterion met (as the limiting curve counts it) at fluid KG `kg` for a row.
-fn all_met(
-    ship: &intact::ship::Ship,
-    rules: &intact::rules::RuleSet,
-    row: &intact::assessment::kg_limit::KgLimitRow,
-    kg: f64,
-) -> bool {
+fn rules(policy: OutsideRangePolicy) -> RuleSet {
+    let mut r = load_rule_set(&root().join("rules/default.toml")).unwrap();
+    r.set_outside_range(policy);
+    r
+}
+
+/// `assess`'s verdict on the base condition loaded to the row's displacement and LCG with
+/// fluid KG `kg`.
+fn assess_passes(ship: &Ship, rules: &RuleSet, row: &KgLimitRow, kg: f64) -> bool {
     let hull = hull_model(ship);
     let mut c = ship.conditions[0].clone();
     c.loading = Loading::Displacement {
@@ -27,44 +32,104 @@ fn all_met(
     c.lcg_m = row.lcg_m;
     c.roll_period_s = None;
     c.kg_m = kg - c.free_surface_moment_tm / row.displacement_t;
-    let rc = resolve(ship, &hull, &c).unwrap();
-    let (r, _) = condition_gz(&hull, &c, &rc, &assessment_heels_deg(), true).unwrap();
-    let w = condition_windage(ship, &c, &r.upright);
-    let a = assess(
-        rules,
-        &rule_input(ship, &c, &r.curve, &r.upright, rc.kg_fluid_m, w),
-    );
-    a.criteria.iter().all(|x| {
-        x.pass
-            || matches!(x.verdict, Verdict::NeedsAlternativeAssessment { .. })
-                && x.margin.is_some_and(|m| m >= 0.0)
-    })
+    let e = evaluate_condition(ship, &hull, rules, &c).unwrap();
+    assert!((e.resolved.kg_fluid_m - kg).abs() < 1e-9);
+    e.assessment.pass
+}
+
+fn check(ship_file: &str, drafts: &[f64], policy: OutsideRangePolicy) -> Vec<KgLimitRow> {
+    let ship = load_ship(&root().join(ship_file)).unwrap();
+    let rules = rules(policy);
+    let k = kg_limits(&ship, &rules, drafts, 0.0, &ship.conditions[0]).unwrap();
+    assert_eq!(k.outside_range.unwrap().policy, policy);
+    for row in &k.limits {
+        let tag = format!("{ship_file} T {} {policy:?}", row.draft_m);
+        let o = row.outside_range.unwrap();
+        assert_eq!(
+            (o.policy, o.set_by),
+            (policy, PolicySource::CommandLine),
+            "{tag}"
+        );
+        match row.status {
+            LimitStatus::NoPassingKg => {
+                assert!(row.kg_max_m.is_none(), "{tag}");
+                let (kb, kmt) = (row.kb_m, row.kmt_m);
+                for kg in [kb, 0.5 * (kb + kmt), kmt] {
+                    assert!(
+                        !assess_passes(&ship, &rules, row, kg),
+                        "{tag}: passes at {kg}"
+                    );
+                }
+                assert!(row.governing.is_some(), "{tag}");
+            }
+            LimitStatus::Limited | LimitStatus::PassesToKmt => {
+                let kg = row.kg_max_m.unwrap();
+                assert!(
+                    assess_passes(&ship, &rules, row, kg),
+                    "{tag}: fails at KGmax {kg}"
+                );
+                if row.status == LimitStatus::Limited {
+                    assert!(
+                        !assess_passes(&ship, &rules, row, kg + 0.01),
+                        "{tag}: still passes at KGmax + 1 cm = {}",
+                        kg + 0.01
+                    );
+                    assert!(row.governing.is_some(), "{tag}");
+                }
+                if let Some(lo) = row.kg_min_m {
+                    assert!(
+                        assess_passes(&ship, &rules, row, lo),
+                        "{tag}: fails at KGmin {lo}"
+                    );
+                    assert!(
+                        !assess_passes(&ship, &rules, row, lo - 0.01),
+                        "{tag}: passes at KGmin − 1 cm"
+                    );
+                    assert!(row.governing_below.is_some(), "{tag}");
+                }
+                assert!(row.weather_at_limit.is_some(), "{tag}");
+            }
+        }
+        eprintln!(
+            "{tag}: {:?} KGmax {:?} KGmin {:?} governing {:?} ({} evaluations)",
+            row.status, row.kg_max_m, row.kg_min_m, row.governing, row.evaluations
+        );
+    }
+    k.limits
+}
+
+const POLICIES: [OutsideRangePolicy; 3] = [
+    OutsideRangePolicy::Fail,
+    OutsideRangePolicy::Tables,
+    OutsideRangePolicy::Simulated,
+];
+
+#[test]
+fn s175_rows_agree_with_assess_under_every_policy() {
+    for p in POLICIES {
+        let rows = check("ships/s175/ship.toml", &[7.0, 8.0, 9.5], p);
+        if p == OutsideRangePolicy::Fail {
+            // B/d = 25.4/7 = 3.63 ≥ 3.5: the tables never apply at 7 m, so nothing passes.
+            assert_eq!(rows[0].status, LimitStatus::NoPassingKg);
+            // At 9.5 m the tables end where T = 2CB/√GM reaches 20 s (GM ≈ 0.83 m), below
+            // the 10.39 m the clamped tables would give; from below they start at
+            // KG/d − 1 = −0.3, i.e. KG = 0.7 × 9.5 = 6.65 m.
+            let r = &rows[2];
+            assert!(r.kg_max_m.unwrap() < 9.75, "{r:?}");
+            assert_eq!(r.governing.as_deref(), Some("IS2008-A2.3"));
+            assert!((r.kg_min_m.unwrap() - 0.7 * 9.5).abs() < 2e-3, "{r:?}");
+        }
+    }
 }
 
 #[test]
-fn at_the_limit_everything_passes_and_one_centimetre_above_something_fails() {
-    for (ship_file, drafts) in [
-        ("ships/s175/ship.toml", vec![8.0, 9.5]),
-        ("ships/box-barge/ship.toml", vec![4.0, 6.0]),
-    ] {
-        let ship = load_ship(&root().join(ship_file)).unwrap();
-        let rules = load_rule_set(&root().join("rules/default.toml")).unwrap();
-        let k = kg_limits(&ship, &rules, &drafts, 0.0, &ship.conditions[0]).unwrap();
-        for row in &k.limits {
-            let kg = row
-                .kg_max_m
-                .unwrap_or_else(|| panic!("{ship_file} {}: {:?}", row.draft_m, row.note));
-            assert!(
-                all_met(&ship, &rules, row, kg),
-                "{ship_file} T {}: fails at KGmax {kg}",
-                row.draft_m
-            );
-            assert!(
-                !all_met(&ship, &rules, row, kg + 0.01),
-                "{ship_file} T {}: still passes at KGmax + 1 cm",
-                row.draft_m
-            );
-            assert!(row.governing.is_some());
+fn box_and_wigley_rows_agree_with_assess_under_every_policy() {
+    for p in POLICIES {
+        let rows = check("ships/box-barge/ship.toml", &[4.0, 6.0], p);
+        if p == OutsideRangePolicy::Fail {
+            // B/d = 5 at 4 m: outside the tables at every KG.
+            assert_eq!(rows[0].status, LimitStatus::NoPassingKg);
         }
+        check("ships/wigley/ship.toml", &[5.0, 6.25], p);
     }
 }

@@ -126,11 +126,7 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
         }
     }
     // Pass and fail as words and symbols, not only colour.
-    assert!(
-        html.contains("✓ PASS")
-            && html.contains("✗ FAIL")
-            && html.contains("? ALTERNATIVE ASSESSMENT")
-    );
+    assert!(html.contains("✓ PASS") && html.contains("✗ FAIL") && html.contains("✗ NOT ASSESSED"));
     for id in [
         "gust-design",
         "beam-sea-design",

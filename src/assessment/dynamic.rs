@@ -2,6 +2,8 @@
 //! the JSON keys the issues name. The dynamics and parametric-roll stages fill them; the
 //! report draws them. Angles in degrees, times in seconds.
 
+use crate::dynamics::roll::Stop;
+use crate::rules::SimulatedRollBack;
 use serde::Serialize;
 
 /// A sampled time history (for charts).
@@ -11,38 +13,149 @@ pub struct TimeHistory {
     pub heel_deg: Vec<f64>,
 }
 
-/// A gust scenario simulated in the time domain (issue 4, scenarios 1 and 2).
+/// How a simulated run ended.
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum RunEnd {
+    /// Ran for its whole duration.
+    Completed,
+    /// Heel beyond the vanishing angle.
+    Capsized { time_s: f64, heel_deg: f64 },
+    /// Heel beyond the computed GZ curve: not evaluated after `time_s`.
+    LeftGzCurve { time_s: f64, heel_deg: f64 },
+}
+
+impl RunEnd {
+    pub fn from_stop(stop: Option<Stop>) -> Self {
+        match stop {
+            None => Self::Completed,
+            Some(Stop::Capsize { time_s, heel_deg }) => Self::Capsized { time_s, heel_deg },
+            Some(Stop::OutOfRange { time_s, heel_deg }) => Self::LeftGzCurve { time_s, heel_deg },
+        }
+    }
+
+    /// e.g. "capsized at t = 412.0 s (heel 61.3°)".
+    pub fn describe(&self) -> String {
+        match self {
+            Self::Completed => "ran to the end".into(),
+            Self::Capsized { time_s, heel_deg } => {
+                format!("capsized at t = {time_s:.1} s (heel {heel_deg:.1}°)")
+            }
+            Self::LeftGzCurve { time_s, heel_deg } => format!(
+                "left the computed GZ curve at t = {time_s:.1} s (heel {heel_deg:.1}°): not evaluated further"
+            ),
+        }
+    }
+}
+
+/// Whether a derived value was computed, and why not.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum ValueStatus {
+    Computed,
+    NotComputed { reason: String },
+}
+
+impl ValueStatus {
+    pub fn reason(&self) -> Option<&str> {
+        match self {
+            Self::Computed => None,
+            Self::NotComputed { reason } => Some(reason),
+        }
+    }
+}
+
+/// Whether a dynamic stage ran for a condition.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum StageStatus {
+    /// The command did not ask for it (e.g. `assess` without dynamics).
+    NotRequested,
+    Run,
+    /// Asked for, but it could not run.
+    Failed {
+        reason: String,
+    },
+}
+
+/// A gust scenario simulated in the time domain (scenarios 1 and 2).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct GustSummary {
+    /// Largest heel until the run ended (see `end`).
     pub max_heel_deg: f64,
     pub time_of_max_s: f64,
-    /// The classical dynamic-lever angle (where the energy balance closes).
+    /// The classical dynamic-lever angle (where the energy balance closes); see
+    /// `classical_status` when absent.
     pub classical_max_heel_deg: Option<f64>,
+    pub classical_status: ValueStatus,
     pub phi2_deg: f64,
+    /// Completed without capsize and below φ2.
     pub pass: bool,
     /// Time of capsize, when it capsized.
     pub capsize_time_s: Option<f64>,
+    pub end: RunEnd,
     pub start_heel_deg: f64,
     pub damping: String,
     pub history: TimeHistory,
 }
 
+/// One frequency of the regular beam-sea response.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ResponsePoint {
     pub omega_ratio: f64,
-    pub amplitude_deg: f64,
+    /// Steady roll amplitude; `None` when the run stopped (see `status`).
+    pub amplitude_deg: Option<f64>,
+    pub status: ResponseStatus,
+}
+
+#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[serde(tag = "status", rename_all = "snake_case")]
+pub enum ResponseStatus {
+    Steady,
+    /// No steady state within the run's limit: the amplitude of its last period.
+    NotSteady,
+    Capsized {
+        time_s: f64,
+        heel_deg: f64,
+    },
+    LeftGzCurve {
+        time_s: f64,
+        heel_deg: f64,
+    },
+}
+
+impl ResponseStatus {
+    /// The amplitude, or what happened instead (for text).
+    pub fn describe(&self, amplitude_deg: Option<f64>) -> String {
+        let a = amplitude_deg.map_or("—".into(), |a| format!("{a:.2}°"));
+        match self {
+            Self::Steady => format!("amplitude {a}"),
+            Self::NotSteady => format!("amplitude {a} (no steady state)"),
+            Self::Capsized { time_s, .. } => format!("capsized at t = {time_s:.1} s"),
+            Self::LeftGzCurve { time_s, heel_deg } => {
+                format!("left the GZ curve at t = {time_s:.1} s (heel {heel_deg:.1}°)")
+            }
+        }
+    }
 }
 
 /// Resonant beam seas and the simulated roll-back angle (MSC.1/Circ.1200 §4).
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct BeamSeaSummary {
-    /// Peak steady roll amplitude φ1r.
-    pub roll_amplitude_deg: f64,
-    /// Simulated roll-back angle 0.7·φ1r.
-    pub rollback_deg: f64,
+    /// Peak steady roll amplitude φ1r over the frequencies that reached a steady state
+    /// (`None`: none did).
+    pub roll_amplitude_deg: Option<f64>,
+    /// 0.7 × that peak.
+    pub rollback_deg: Option<f64>,
+    /// ω/ω0 of the peak.
+    pub peak_omega_ratio: Option<f64>,
+    /// The simulated roll-back angle as the `simulated` outside-range policy takes it:
+    /// computed only when every frequency reached a steady state.
+    pub simulated_rollback: SimulatedRollBack,
     /// The rule's 109·k·X1·X2·√(r·s).
     pub rule_rollback_deg: f64,
     pub three_step_rollback_deg: Option<f64>,
+    pub three_step_status: ValueStatus,
     pub steepness: f64,
     pub response: Vec<ResponsePoint>,
 }
@@ -53,22 +166,42 @@ pub struct IrregularSummary {
     pub realisations: usize,
     pub duration_s: f64,
     pub seed: u64,
+    /// Largest leeward heel of each realisation until it ended (see `runs`).
     pub max_heel_deg: Vec<f64>,
+    /// How each realisation ended.
+    pub runs: Vec<RunEnd>,
     /// Realisations whose maximum heel exceeded φ2.
     pub exceedances: usize,
+    pub phi2_deg: f64,
     pub capsizes: usize,
+    /// Realisations that left the computed GZ curve.
+    pub left_gz_curve: usize,
     pub hs_m: f64,
     pub t1_s: f64,
     pub wind_speed_m_s: f64,
 }
 
-/// The weather criterion simulated (issue 4).
+/// Where the roll damping of the simulation came from.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct DampingProvenance {
+    /// e.g. `condition`, `ikeda`, `fallback`.
+    pub source: String,
+    /// True when the damping was assumed rather than computed or given.
+    pub assumed: bool,
+    pub description: String,
+}
+
+/// The weather criterion simulated.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct WeatherSimSummary {
     pub gust: Option<GustSummary>,
     pub sway_roll: Option<GustSummary>,
     pub beam_sea: Option<BeamSeaSummary>,
+    pub beam_sea_status: ValueStatus,
     pub irregular: Option<IrregularSummary>,
+    pub damping: DampingProvenance,
+    /// Verdicts of the simulation, beside the rule's (see `findings.rs`).
+    pub findings: Vec<super::findings::DynamicFinding>,
     /// One sentence: which is more conservative for this ship and by how much.
     pub comparison: String,
     pub warnings: Vec<String>,

@@ -1,25 +1,44 @@
 //! Limiting KG curve (SOLAS II-1/5-1, MSC/Circ.920 §3.7): for each draft, the largest
-//! free-surface-corrected KG that meets every criterion of a rule set, and the criterion that
-//! governs there.
+//! free-surface-corrected KG at which every criterion of a rule set passes — exactly as
+//! `assess` judges it, under the same outside-range policy — and the criterion that fails
+//! first above it.
 //!
 //! Exact method: every trial KG re-solves the free-trim equilibrium at every heel (trim
 //! depends on KG once heeled, so GZ = KN − KG·sin φ from one set of cross curves is not
-//! exact with free trim). The bracket [KB, KMt] is narrowed by the Illinois variant of
-//! regula falsi on the smallest relative margin, falling back to bisection, until it is
-//! narrower than 1 mm; the lower end, at which everything passes, is returned.
+//! exact with free trim), and is judged by [`evaluate_condition`], the path `assess` takes.
+//! The passing set need not start at KB (the weather criterion's tables end at
+//! KG/d − 1 = −0.3), so [`SCAN_STEPS`] + 1 KGs from KB to KMt are tried first; the ends of
+//! the highest passing interval are then narrowed by the Illinois variant of regula falsi on
+//! the smallest relative margin (bisection where a margin does not decide) to 1 mm.
 
-use super::{assessment_heels_deg, condition_windage, rule_input};
-use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
+use super::evaluate::evaluate_condition;
+use crate::hydrostatics::condition::{hull_model, ConditionError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::hydrostatics_at;
-use crate::rules::{assess, ConditionAssessment, RuleSet, Verdict};
+use crate::rules::{ConditionAssessment, CriterionResult, OutsideRange, PolicyUse, RuleSet};
 use crate::ship::{Condition, Loading, Ship};
 use rayon::prelude::*;
 use serde::Serialize;
 
 /// Width of the final KG bracket, m.
 pub const KG_TOLERANCE_M: f64 = 1e-3;
+/// Intervals of the first scan from KB to KMt.
+pub const SCAN_STEPS: usize = 12;
+/// Most trial KGs per row.
+const MAX_EVALUATIONS: usize = 120;
+
+/// What a row's limit is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LimitStatus {
+    /// Every criterion passes at `kg_max_m`, something fails 1 mm above it.
+    Limited,
+    /// Every criterion passes up to KMt (GM = 0): not limited by this rule set.
+    PassesToKmt,
+    /// No KG tried from KB to KMt passes (`kg_max_m` is absent).
+    NoPassingKg,
+}
 
 #[derive(Debug, Clone, Serialize)]
 pub struct KgLimitRow {
@@ -27,11 +46,26 @@ pub struct KgLimitRow {
     pub trim_m: f64,
     pub displacement_t: f64,
     pub lcg_m: f64,
-    /// Largest KG (free-surface corrected) meeting every criterion; `None` when even KG = KB fails.
+    /// The KG range searched: KB and KMt at this draft (m).
+    pub kb_m: f64,
+    pub kmt_m: f64,
+    pub status: LimitStatus,
+    /// Largest KG (free-surface corrected) at which every criterion passes.
     pub kg_max_m: Option<f64>,
-    /// Id of the criterion that fails first above `kg_max_m` (or already at KB).
+    /// Lowest KG of the passing interval that ends at `kg_max_m`, when a lower KG fails
+    /// (`None`: the interval reaches down to KB).
+    pub kg_min_m: Option<f64>,
+    /// Id of the criterion that fails first above `kg_max_m` (or, with no passing KG, the
+    /// one closest to passing).
     pub governing: Option<String>,
+    /// Id of the criterion that fails below `kg_min_m`.
+    pub governing_below: Option<String>,
     pub gm_at_limit_m: Option<f64>,
+    /// The weather criterion's outside-range policy and who set it (`None`: no weather
+    /// criterion in the rule set).
+    pub outside_range: Option<OutsideRange>,
+    /// How that policy bore on the weather criterion at `kg_max_m`.
+    pub weather_at_limit: Option<PolicyUse>,
     pub evaluations: usize,
     pub note: Option<String>,
 }
@@ -41,60 +75,56 @@ pub struct KgLimits {
     pub rule_set: String,
     pub based_on_condition: String,
     pub method: &'static str,
+    pub outside_range: Option<OutsideRange>,
     pub limits: Vec<KgLimitRow>,
     pub warnings: Vec<String>,
 }
 
-const METHOD: &str = "free trim re-solved at every heel for every trial KG; Illinois regula falsi / bisection on the \
-smallest relative criterion margin to a 1 mm bracket; LCG = LCB at the given draft and trim";
+const METHOD: &str = "free trim re-solved at every heel for every trial KG, each judged as `assess` judges it \
+(same outside-range policy); 13 KGs from KB to KMt scanned, the ends of the highest passing interval narrowed \
+by Illinois regula falsi / bisection on the smallest relative criterion margin to a 1 mm bracket; \
+LCG = LCB at the given draft and trim";
 
-/// A criterion counts as met for the limiting curve when it passes, or when its margin is
-/// non-negative but the ship lies outside the empirical range of the weather criterion's
-/// tables (the row then says so: the limit rests on an extrapolated φ1).
-fn met(c: &crate::rules::CriterionResult) -> bool {
-    c.pass
-        || matches!(c.verdict, Verdict::NeedsAlternativeAssessment { .. })
-            && c.margin.is_some_and(|m| m >= 0.0)
+/// `margin / |required|`, when both exist and the ratio is a number.
+fn relative_margin(c: &CriterionResult) -> Option<f64> {
+    let v = c.margin? / c.required?.abs().max(1e-3);
+    (!v.is_nan()).then_some(v)
 }
 
-fn all_met(a: &ConditionAssessment) -> bool {
-    !a.criteria.is_empty() && a.criteria.iter().all(met)
-}
-
-fn flagged(a: &ConditionAssessment) -> bool {
-    a.criteria
-        .iter()
-        .any(|c| matches!(c.verdict, Verdict::NeedsAlternativeAssessment { .. }))
-}
-
-/// Smallest relative margin; −∞ when a criterion cannot pass (not evaluable, alternative
-/// assessment needed, or no margin).
+/// Smallest relative margin: positive when everything passes, negative when something fails;
+/// −∞ when a failing criterion has no negative margin to interpolate on (not evaluable, not
+/// assessed), +∞ when no passing criterion has a margin.
 fn score(a: &ConditionAssessment) -> f64 {
     a.criteria
         .iter()
-        .map(|c| match (c.margin, c.required) {
-            (Some(m), Some(r)) if met(c) || m < 0.0 => m / r.abs().max(1e-3),
-            _ if met(c) => f64::INFINITY,
+        .map(|c| match relative_margin(c) {
+            Some(v) if c.pass => v.max(0.0),
+            Some(v) if v < 0.0 => v,
+            _ if c.pass => f64::INFINITY,
             _ => f64::NEG_INFINITY,
         })
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The failing criterion with the smallest relative margin.
+/// The failing criterion furthest from passing (a failure without a negative margin first).
 fn governing(a: &ConditionAssessment) -> Option<String> {
+    let key = |c: &CriterionResult| {
+        relative_margin(c)
+            .filter(|v| *v < 0.0)
+            .unwrap_or(f64::NEG_INFINITY)
+    };
     a.criteria
         .iter()
-        .filter(|c| !met(c))
-        .min_by(|x, y| {
-            let k = |c: &crate::rules::CriterionResult| {
-                c.margin
-                    .zip(c.required)
-                    .map(|(m, r)| m / r.abs().max(1e-3))
-                    .unwrap_or(f64::NEG_INFINITY)
-            };
-            k(x).partial_cmp(&k(y)).unwrap()
-        })
+        .filter(|c| !c.pass)
+        .min_by(|x, y| key(x).total_cmp(&key(y)))
         .map(|c| c.id.clone())
+}
+
+fn weather_use(a: &ConditionAssessment) -> Option<PolicyUse> {
+    a.criteria
+        .iter()
+        .find(|c| c.kind == crate::rules::weather::KIND)
+        .map(|c| c.outside_range.clone())
 }
 
 struct Trial<'a> {
@@ -102,22 +132,69 @@ struct Trial<'a> {
     hull: &'a HullModel,
     rules: &'a RuleSet,
     base: Condition,
+    displacement_t: f64,
+}
+
+/// One evaluated trial KG.
+struct Point {
+    kg: f64,
+    a: ConditionAssessment,
+    score: f64,
 }
 
 impl Trial<'_> {
-    fn assess(&self, kg_fluid: f64) -> Result<ConditionAssessment, ConditionError> {
+    fn at(&self, kg_fluid: f64) -> Result<Point, ConditionError> {
         let mut c = self.base.clone();
-        let disp = match c.loading {
-            Loading::Displacement { displacement_t } => displacement_t,
-            Loading::Draft { .. } => unreachable!("trial conditions are displacement-given"),
-        };
         // The rule's KG is the fluid KG: take the solid KG so that KG + FSM/Δ = kg_fluid.
-        c.kg_m = kg_fluid - c.free_surface_moment_tm / disp;
-        let rc = resolve(self.ship, self.hull, &c)?;
-        let (r, _) = condition_gz(self.hull, &c, &rc, &assessment_heels_deg(), true)?;
-        let windage = condition_windage(self.ship, &c, &r.upright);
-        let input = rule_input(self.ship, &c, &r.curve, &r.upright, rc.kg_fluid_m, windage);
-        Ok(assess(self.rules, &input))
+        c.kg_m = kg_fluid - c.free_surface_moment_tm / self.displacement_t;
+        let a = evaluate_condition(self.ship, self.hull, self.rules, &c)?.assessment;
+        Ok(Point {
+            kg: kg_fluid,
+            score: score(&a),
+            a,
+        })
+    }
+
+    /// Narrows a bracket with a passing and a failing end to [`KG_TOLERANCE_M`]; returns the
+    /// passing and the failing end.
+    fn refine(
+        &self,
+        mut pass: Point,
+        mut fail: Point,
+        evaluations: &mut usize,
+    ) -> Result<(Point, Point), ConditionError> {
+        let (mut f_pass, mut f_fail) = (pass.score, fail.score);
+        let mut side = 0i8;
+        while (pass.kg - fail.kg).abs() > KG_TOLERANCE_M && *evaluations < MAX_EVALUATIONS {
+            let (lo, hi) = (pass.kg.min(fail.kg), pass.kg.max(fail.kg));
+            let mut x = 0.5 * (lo + hi);
+            if f_pass.is_finite() && f_fail.is_finite() && f_pass > f_fail {
+                let xr = fail.kg - f_fail * (pass.kg - fail.kg) / (f_pass - f_fail);
+                if xr > lo && xr < hi {
+                    x = xr;
+                }
+            }
+            // Keep the step from stalling at one end of the bracket.
+            x = x.clamp(lo + 0.25 * KG_TOLERANCE_M, hi - 0.25 * KG_TOLERANCE_M);
+            let p = self.at(x)?;
+            *evaluations += 1;
+            if p.a.pass {
+                f_pass = p.score;
+                pass = p;
+                if side == -1 {
+                    f_fail *= 0.5;
+                }
+                side = -1;
+            } else {
+                f_fail = p.score;
+                fail = p;
+                if side == 1 {
+                    f_pass *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok((pass, fail))
     }
 }
 
@@ -152,6 +229,7 @@ pub fn kg_limits(
         rule_set: rules.name.clone(),
         based_on_condition: base.name.clone(),
         method: METHOD,
+        outside_range: rules.outside_range(),
         limits: rows,
         warnings,
     })
@@ -179,74 +257,136 @@ fn limit_at(
         hull,
         rules,
         base: c,
+        displacement_t: h.displacement_t,
     };
     let mut row = KgLimitRow {
         draft_m,
         trim_m,
         displacement_t: h.displacement_t,
         lcg_m: h.lcb_m,
+        kb_m: h.kb_m,
+        kmt_m: h.kmt_m,
+        status: LimitStatus::NoPassingKg,
         kg_max_m: None,
+        kg_min_m: None,
         governing: None,
+        governing_below: None,
         gm_at_limit_m: None,
+        outside_range: rules.outside_range(),
+        weather_at_limit: None,
         evaluations: 0,
         note: None,
     };
-    let (mut lo, mut hi) = (h.kb_m, h.kmt_m);
-    let a_lo = trial.assess(lo)?;
-    row.evaluations += 1;
-    if !all_met(&a_lo) {
-        row.governing = governing(&a_lo);
-        row.note = Some(format!("fails already at KG = KB = {lo:.3} m"));
+    let (kb, kmt) = (h.kb_m, h.kmt_m);
+    let scan: Vec<Point> = (0..=SCAN_STEPS)
+        .into_par_iter()
+        .map(|i| trial.at(kb + (kmt - kb) * i as f64 / SCAN_STEPS as f64))
+        .collect::<Result<_, _>>()?;
+    row.evaluations = scan.len();
+    let Some(top) = scan.iter().rposition(|p| p.a.pass) else {
+        let best = scan
+            .iter()
+            .max_by(|x, y| x.score.total_cmp(&y.score))
+            .expect("the scan has points");
+        row.governing = governing(&best.a);
+        row.note = Some(format!(
+            "no KG passes: every criterion was tried at {} KGs from KB = {kb:.3} m to KMt = {kmt:.3} m",
+            scan.len()
+        ));
         return Ok(row);
-    }
-    let a_hi = trial.assess(hi)?;
-    row.evaluations += 1;
-    if all_met(&a_hi) {
-        row.kg_max_m = Some(hi);
+    };
+    let bottom = (0..=top)
+        .rev()
+        .take_while(|&i| scan[i].a.pass)
+        .last()
+        .unwrap_or(top);
+    let mut scan: Vec<Option<Point>> = scan.into_iter().map(Some).collect();
+    let mut take = |i: usize| scan[i].take().expect("each scan point is taken once");
+    let upper_pass = take(top);
+    let lower = (bottom > 0).then(|| (take(bottom), take(bottom - 1)));
+    let at_limit = if top == SCAN_STEPS {
+        row.status = LimitStatus::PassesToKmt;
         row.note =
             Some("passes up to GM = 0; the curve is not limited by this rule set below KMt".into());
-        return Ok(row);
+        upper_pass
+    } else {
+        let (pass, fail) = trial.refine(upper_pass, take(top + 1), &mut row.evaluations)?;
+        row.status = LimitStatus::Limited;
+        row.governing = governing(&fail.a);
+        pass
+    };
+    if let Some((pass, fail)) = lower {
+        let (pass, fail) = trial.refine(pass, fail, &mut row.evaluations)?;
+        row.kg_min_m = Some(pass.kg);
+        row.governing_below = governing(&fail.a);
     }
-    let (mut f_lo, mut f_hi) = (score(&a_lo), score(&a_hi));
-    let mut gov = governing(&a_hi);
-    let mut side = 0i8;
-    let mut flagged_at_lo = flagged(&a_lo);
-    while hi - lo > KG_TOLERANCE_M && row.evaluations < 80 {
-        let mut x = 0.5 * (lo + hi);
-        if f_lo.is_finite() && f_hi.is_finite() && f_lo > f_hi {
-            let xr = hi - f_hi * (hi - lo) / (f_hi - f_lo);
-            if xr > lo && xr < hi {
-                x = xr;
-            }
-        }
-        // Keep the step from stalling at one end of the bracket.
-        x = x.clamp(lo + 0.25 * KG_TOLERANCE_M, hi - 0.25 * KG_TOLERANCE_M);
-        let a = trial.assess(x)?;
-        row.evaluations += 1;
-        let f = score(&a);
-        if all_met(&a) {
-            lo = x;
-            flagged_at_lo = flagged(&a);
-            f_lo = f;
-            if side == -1 {
-                f_hi *= 0.5;
-            }
-            side = -1;
-        } else {
-            hi = x;
-            f_hi = f;
-            gov = governing(&a);
-            if side == 1 {
-                f_lo *= 0.5;
-            }
-            side = 1;
-        }
+    row.kg_max_m = Some(at_limit.kg);
+    row.gm_at_limit_m = Some(kmt - at_limit.kg);
+    row.weather_at_limit = weather_use(&at_limit.a);
+    if let Some(st) = row.weather_at_limit.as_ref().and_then(PolicyUse::statement) {
+        row.note = Some(match row.note.take() {
+            Some(n) => format!("{n}; at KGmax the weather criterion is {st}"),
+            None => format!("at KGmax the weather criterion is {st}"),
+        });
     }
-    if flagged_at_lo {
-        row.note = Some("at this KG the weather criterion is outside its tables' empirical range (alternative assessment needed)".into());
-    }
-    row.kg_max_m = Some(lo);
-    row.gm_at_limit_m = Some(h.kmt_m - lo);
-    row.governing = gov;
     Ok(row)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rules::Verdict;
+
+    fn result(id: &str, pass: bool, margin: Option<f64>, required: Option<f64>) -> CriterionResult {
+        CriterionResult {
+            id: id.into(),
+            title: String::new(),
+            kind: "area",
+            reference: String::new(),
+            value: None,
+            required,
+            unit: "m",
+            pass,
+            verdict: if pass {
+                Verdict::Pass
+            } else {
+                Verdict::Fail { reason: None }
+            },
+            margin,
+            details: serde_json::Value::Null,
+            outside_range: PolicyUse::NotApplicable,
+            warnings: vec![],
+        }
+    }
+
+    fn assessment(criteria: Vec<CriterionResult>) -> ConditionAssessment {
+        ConditionAssessment {
+            name: "t".into(),
+            rule_set: "t".into(),
+            pass: criteria.iter().all(|c| c.pass),
+            criteria,
+        }
+    }
+
+    /// An infinite limit gives a NaN relative margin (−∞/∞): ordered, not a panic.
+    #[test]
+    fn infinite_limits_and_nan_margins_do_not_panic() {
+        let a = assessment(vec![
+            result("inf", false, Some(f64::NEG_INFINITY), Some(f64::INFINITY)),
+            result("nan", false, Some(f64::NAN), Some(0.2)),
+            result("small", false, Some(-0.01), Some(0.1)),
+            result("ok", true, Some(0.5), Some(0.1)),
+        ]);
+        assert_eq!(score(&a), f64::NEG_INFINITY);
+        // the failures without a usable negative margin come first, in their order
+        assert_eq!(governing(&a).as_deref(), Some("inf"));
+        let b = assessment(vec![
+            result("a", false, Some(-0.02), Some(0.1)),
+            result("b", false, Some(-0.05), Some(0.1)),
+        ]);
+        assert_eq!(governing(&b).as_deref(), Some("b"));
+        assert!((score(&b) + 0.5).abs() < 1e-12);
+        let c = assessment(vec![result("ok", true, Some(f64::NAN), Some(0.1))]);
+        assert_eq!(score(&c), f64::INFINITY);
+    }
 }

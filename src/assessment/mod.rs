@@ -3,17 +3,20 @@
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
 pub mod dynamic;
+pub mod evaluate;
+pub mod findings;
 pub mod inputs;
 pub mod kg_limit;
+pub mod rollback;
 pub mod weather_sim;
 
-use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
+use crate::hydrostatics::condition::{hull_model, ConditionError};
 use crate::hydrostatics::gz::SolvedHeel;
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::GzCurve;
 use crate::rules::windage::{LeverReference, WindageInput};
-use crate::rules::{assess, AssessmentInput, CriterionResult, RuleSet};
+use crate::rules::{AssessmentInput, CriterionResult, OutsideRange, RuleSet, SimulatedRollBack};
 use crate::ship::{Condition, Ship};
 pub use inputs::InputFile;
 use serde::Serialize;
@@ -33,6 +36,9 @@ pub struct Assessment {
     pub tool: ToolInfo,
     pub ship: ShipInfo,
     pub rule_set: RuleSetInfo,
+    /// The weather criterion's outside-range policy and who set it (`None`: the rule set has
+    /// no weather criterion).
+    pub outside_range: Option<OutsideRange>,
     pub inputs: Vec<InputFile>,
     /// True only when every criterion of every assessed condition passed.
     pub pass: bool,
@@ -80,8 +86,12 @@ pub struct ConditionResult {
     pub solver: SolverRecord,
     pub windage: Option<WindageInput>,
     pub criteria: Vec<CriterionResult>,
-    /// The weather criterion simulated in the time domain, when requested.
+    /// The simulated roll-back angle the weather criterion used (policy `simulated`, ship
+    /// outside the tables); `None`: not asked for.
+    pub simulated_rollback: Option<SimulatedRollBack>,
+    /// The weather criterion simulated in the time domain, when it ran (`weather_sim_status`).
     pub weather_sim: Option<dynamic::WeatherSimSummary>,
+    pub weather_sim_status: dynamic::StageStatus,
     /// Parametric-roll screening, when requested.
     pub paramroll: Option<dynamic::ParamRollSummary>,
     pub warnings: Vec<String>,
@@ -165,6 +175,7 @@ pub fn assess_ship(
             instrument: rules.instrument.clone(),
             paragraphs: rules.paragraphs.clone(),
         },
+        outside_range: rules.outside_range(),
         inputs: inputs::input_files(ship, rules),
         pass: !conditions.is_empty() && conditions.iter().all(|c| c.pass),
         conditions,
@@ -202,6 +213,7 @@ pub fn rule_input<'a>(
         downflooding_deg: curve.downflooding_deg,
         service_speed_kn: cond.service_speed_or(p.service_speed_kn),
         passenger_crowding_moment_tm: cond.passenger_crowding_moment_tm,
+        simulated_rollback: None,
     }
 }
 
@@ -222,11 +234,8 @@ fn assess_condition(
     rules: &RuleSet,
     cond: &Condition,
 ) -> Result<ConditionResult, ConditionError> {
-    let rc = resolve(ship, hull, cond)?;
-    let (r, warnings) = condition_gz(hull, cond, &rc, &assessment_heels_deg(), true)?;
-    let windage = condition_windage(ship, cond, &r.upright);
-    let input = rule_input(ship, cond, &r.curve, &r.upright, rc.kg_fluid_m, windage);
-    let a = assess(rules, &input);
+    let e = evaluate::evaluate_condition(ship, hull, rules, cond)?;
+    let (rc, r, a, windage, warnings) = (e.resolved, e.gz, e.assessment, e.windage, e.warnings);
     let limit =
         crate::hydrostatics::equilibrium::SolverSettings::for_length(hull.lpp_m).max_iterations;
     Ok(ConditionResult {
@@ -242,7 +251,9 @@ fn assess_condition(
         gz: r.curve,
         windage,
         criteria: a.criteria,
+        simulated_rollback: e.simulated_rollback,
         weather_sim: None,
+        weather_sim_status: dynamic::StageStatus::NotRequested,
         paramroll: None,
         warnings,
     })
@@ -257,10 +268,17 @@ pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
     let td = crate::paramroll::screen::TimeDomainSettings::default();
     for c in &mut a.conditions {
         match weather_sim::weather_sim(ship, rules, &c.name, &opts) {
-            Ok(o) => c.weather_sim = Some(o.summary),
-            Err(e) => c
-                .warnings
-                .push(format!("weather criterion not simulated: {e}")),
+            Ok(o) => {
+                c.weather_sim = Some(o.summary);
+                c.weather_sim_status = dynamic::StageStatus::Run;
+            }
+            Err(e) => {
+                c.weather_sim_status = dynamic::StageStatus::Failed {
+                    reason: e.to_string(),
+                };
+                c.warnings
+                    .push(format!("weather criterion not simulated: {e}"));
+            }
         }
         match &pr_rules {
             Ok(r) => match crate::paramroll::screen::screen(ship, &c.name, r, &td) {

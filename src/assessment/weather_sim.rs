@@ -23,23 +23,24 @@
 //!   roll frequency (T1 = 5.242/ω0), the rule's r; Davenport gusts about 26 m/s scaling the
 //!   steady-wind moment Δ g lw1 with (U(t)/U)².
 
+use super::rollback::{beam_sea_rollback, condition_roll_model, RollModelError};
 use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
-    BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, TimeHistory, WeatherSimSummary,
+    BeamSeaSummary, DampingProvenance, GustSummary, IrregularSummary, ResponsePoint,
+    ResponseStatus, RunEnd, TimeHistory, ValueStatus, WeatherSimSummary,
 };
 use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint, Damping};
 use crate::dynamics::ikeda::{fit_linear_quadratic, simplified_ikeda, IkedaInput};
-use crate::dynamics::restoring::{Restoring, RestoringError};
-use crate::dynamics::roll::{RollError, RollModel, Stop};
+use crate::dynamics::roll::Stop;
 use crate::dynamics::scenarios::{
-    beam_sea_response, circ1200_steepness, dynamic_lever_angle, gust_from_rollback, gust_sway_roll,
-    irregular_beam_sea, three_step_rollback, GustResult, GustSpec, IrregularInput, ScenarioError,
+    dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea,
+    three_step_rollback, GustResult, GustSpec, IrregularInput, ScenarioError,
 };
 use crate::dynamics::sway_roll::{SwayRollError, SwayRollModel};
 use crate::dynamics::waves::WaveSpectrum;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
 use crate::hydrostatics::upright::Hydrostatics;
-use crate::rules::{RuleSet, Verdict, WeatherDetails};
+use crate::rules::{OutsideRangePolicy, PolicyUse, RuleSet, Verdict, WeatherDetails, WeatherRule};
 use crate::ship::{Condition, Ship};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -75,14 +76,9 @@ pub enum WeatherSimError {
         reason: String,
     },
     #[error("condition {condition:?}: {source}")]
-    Restoring {
+    RollModel {
         condition: String,
-        source: RestoringError,
-    },
-    #[error("condition {condition:?}: roll model: {source}")]
-    Roll {
-        condition: String,
-        source: RollError,
+        source: RollModelError,
     },
     #[error("condition {condition:?}: sway–roll model: {source}")]
     SwayRoll {
@@ -158,25 +154,31 @@ pub struct ScenarioDetails {
     pub irregular_capsize_times_s: Vec<f64>,
 }
 
-/// Everything `weather-sim` reports: the classical details (`classical`) and the summary.
+/// Everything `weather-sim` reports: the classical details (`classical`, the Code's tables
+/// whatever the policy: the scenarios start from them), the rule's verdict under its
+/// outside-range policy, and the summary.
 #[derive(Debug, Clone, Serialize)]
 pub struct WeatherSimOutput {
     pub ship: String,
     pub condition: String,
     pub classical: WeatherDetails,
+    /// The verdict `assess` gives the weather criterion (same policy, same simulated φ1).
     pub classical_verdict: Verdict,
+    pub classical_outside_range: PolicyUse,
     pub model: RollModelInfo,
     #[serde(flatten)]
     pub summary: WeatherSimSummary,
     pub details: ScenarioDetails,
 }
 
-/// The classical evaluation and what the roll model is built from.
+/// The classical evaluation (the Code's tables) and what the roll model is built from.
 struct Classical {
+    rule: WeatherRule,
     details: WeatherDetails,
     verdict: Verdict,
     upright: Hydrostatics,
     curve: crate::hydrostatics::GzCurve,
+    windage: Option<crate::rules::WindageInput>,
     kg_fluid_m: f64,
     warnings: Vec<String>,
 }
@@ -188,26 +190,41 @@ fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical
     let (r, warnings) = condition_gz(&hull, cond, &rc, &assessment_heels_deg(), true)?;
     let windage = condition_windage(ship, cond, &r.upright);
     let input = rule_input(ship, cond, &r.curve, &r.upright, rc.kg_fluid_m, windage);
-    let e = rule.evaluate_details(&input);
+    // The scenarios start from the Code's own numbers (φ1 of the tables), whatever the policy.
+    let mut tables = rule.clone();
+    tables.outside_range.policy = OutsideRangePolicy::Tables;
+    let e = tables.evaluate_details(&input);
     Ok(Classical {
+        rule: rule.clone(),
         details: e.details,
         verdict: e.pass,
         upright: r.upright,
         curve: r.curve,
+        windage,
         kg_fluid_m: rc.kg_fluid_m,
         warnings,
     })
 }
 
-struct DampingChoice {
-    damping: Damping,
-    source: &'static str,
-    text: String,
-    warning: Option<String>,
+pub(crate) struct DampingChoice {
+    pub damping: Damping,
+    pub source: &'static str,
+    pub text: String,
+    pub warning: Option<String>,
+}
+
+/// Where the damping came from and whether it was assumed: the one place that reads a
+/// [`DampingChoice`] for the findings and the `simulated` policy's label.
+pub(crate) fn damping_provenance(c: &DampingChoice) -> DampingProvenance {
+    DampingProvenance {
+        source: c.source.to_string(),
+        assumed: c.source == "fallback",
+        description: c.text.clone(),
+    }
 }
 
 /// Damping per the module doc: condition override, else Ikeda in its box, else ζ = 0.05.
-fn choose_damping(
+pub(crate) fn choose_damping(
     ship: &Ship,
     cond: &Condition,
     up: &Hydrostatics,
@@ -325,7 +342,7 @@ fn need(
 
 fn summary_of(
     g: &GustResult,
-    classical: Option<f64>,
+    classical: &Result<f64, String>,
     phi2: f64,
     start: f64,
     d: &str,
@@ -334,10 +351,17 @@ fn summary_of(
     GustSummary {
         max_heel_deg: g.max_heel_deg,
         time_of_max_s: g.time_of_max_s,
-        classical_max_heel_deg: classical,
+        classical_max_heel_deg: classical.as_ref().ok().copied(),
+        classical_status: match classical {
+            Ok(_) => ValueStatus::Computed,
+            Err(reason) => ValueStatus::NotComputed {
+                reason: reason.clone(),
+            },
+        },
         phi2_deg: phi2,
         pass,
         capsize_time_s: g.capsized,
+        end: RunEnd::from_stop(g.stop),
         start_heel_deg: start,
         damping: d.to_string(),
         history: TimeHistory {
@@ -390,26 +414,15 @@ pub fn weather_sim(
     )?;
     let mut warnings = c.warnings.clone();
 
-    let restoring =
-        Restoring::from_curve(&c.curve).map_err(|source| WeatherSimError::Restoring {
+    let crm = condition_roll_model(ship, cond, &c.upright, &c.curve, c.kg_fluid_m, period)
+        .map_err(|source| WeatherSimError::RollModel {
             condition: name.into(),
             source,
         })?;
-    let gm = restoring.gm_m;
-    let omega0 = 2.0 * PI / period;
-    let choice = choose_damping(ship, cond, &c.upright, c.kg_fluid_m, gm, omega0);
+    let model = &crm.model;
+    let choice = &crm.damping;
+    let gm = model.restoring.gm_m;
     warnings.extend(choice.warning.clone());
-    let roll_err = |source| WeatherSimError::Roll {
-        condition: name.into(),
-        source,
-    };
-    let model = RollModel::from_natural_period(
-        c.upright.displacement_t,
-        period,
-        restoring,
-        choice.damping.clone(),
-    )
-    .map_err(roll_err)?;
     let scen = |scenario: &'static str| {
         move |source| WeatherSimError::Scenario {
             condition: name.to_string(),
@@ -421,14 +434,11 @@ pub fn weather_sim(
     // Scenarios 1 and 2: the gust from the roll-back angle.
     let dt = period / 400.0;
     let gust_duration = 3.0 * period;
-    let g1 = gust_from_rollback(&model, phir, lw2, gust_duration, dt).map_err(scen("gust"))?;
-    let phi_dyn = match dynamic_lever_angle(&model.restoring, phir, lw2) {
-        Ok(a) => Some(a),
-        Err(e) => {
-            warnings.push(format!("classical dynamic-lever angle: {e}"));
-            None
-        }
-    };
+    let g1 = gust_from_rollback(model, phir, lw2, gust_duration, dt).map_err(scen("gust"))?;
+    let phi_dyn = dynamic_lever_angle(&model.restoring, phir, lw2).map_err(|e| {
+        warnings.push(format!("classical dynamic-lever angle: {e}"));
+        e.to_string()
+    });
     let draft = d.draft_m;
     let z_w = draft + centroid;
     let z_r = 0.65 * draft;
@@ -450,85 +460,90 @@ pub fn weather_sim(
         .map_err(scen("sway–roll gust"))?;
     warnings.extend(stop_warning("gust", &g1));
     warnings.extend(stop_warning("sway–roll gust", &g2));
-    let gust = summary_of(&g1, phi_dyn, phi2, phir, &choice.text);
-    let sway_roll = summary_of(&g2, phi_dyn, phi2, phir, &choice.text);
+    let gust = summary_of(&g1, &phi_dyn, phi2, phir, &choice.text);
+    let sway_roll = summary_of(&g2, &phi_dyn, phi2, phir, &choice.text);
 
-    // Scenario 3: resonant beam seas.
-    let steepness = circ1200_steepness(period);
+    // Scenario 3: resonant beam seas, the roll-back angle the `simulated` policy uses.
+    let run = beam_sea_rollback(&crm, period, r_coef).map_err(scen("beam seas"))?;
+    let steepness = run.steepness;
     let lq = model.lin_quad;
     let mut beam_capsized = Vec::new();
-    let (beam_sea, peak_ratio, n_three) = if lq.b1 == 0.0 && lq.b2 == 0.0 {
-        warnings.push(
-            "beam seas: the model is undamped, so no steady resonant amplitude exists; \
-             the simulated roll-back angle is not evaluated"
-                .into(),
-        );
-        (None, None, None)
-    } else {
-        let b = beam_sea_response(&model, steepness, r_coef, &OMEGA_RATIOS)
-            .map_err(scen("beam seas"))?;
-        for p in b.response.iter().filter(|p| !p.converged) {
-            warnings.push(match p.stopped_at_s {
-                Some(t) => {
-                    beam_capsized.push(p.omega_ratio);
-                    format!(
-                        "beam seas at ω/ω0 = {}: capsize or GZ range left at t = {t:.1} s",
-                        p.omega_ratio
-                    )
-                }
-                None => format!(
-                    "beam seas at ω/ω0 = {}: no steady state within 4000 periods",
-                    p.omega_ratio
-                ),
-            });
+    let (beam_sea, beam_sea_status, peak_ratio, n_three) = match &run.result {
+        None => {
+            let reason = match &run.rollback {
+                crate::rules::SimulatedRollBack::Unavailable { reason } => reason.clone(),
+                _ => "not run".into(),
+            };
+            warnings.push(format!(
+                "beam seas: {reason}; the simulated roll-back angle is not evaluated"
+            ));
+            (None, ValueStatus::NotComputed { reason }, None, None)
         }
-        let table: Vec<BertinPoint> = (1..=20)
-            .map(|i| {
-                let a = 2.5 * i as f64;
-                BertinPoint {
-                    amplitude_deg: a,
-                    n_per_deg: bertin_n_per_deg(&lq, model.inertia_kgm2, model.omega0(), a),
-                }
-            })
-            .collect();
-        let three = match three_step_rollback(r_coef, steepness, &table) {
-            Ok(t) => {
-                if t.n_clamped {
-                    warnings.push(format!(
-                        "three-step: φ1r = {:.1}° lies beyond the N table (2.5–50°)",
-                        t.phi1r_deg
-                    ));
-                }
-                Some(t)
+        Some(b) => {
+            for p in b.response.iter().filter(|p| !p.converged) {
+                warnings.push(match p.stop {
+                    Some(Stop::Capsize { time_s, .. }) | Some(Stop::OutOfRange { time_s, .. }) => {
+                        beam_capsized.push(p.omega_ratio);
+                        format!(
+                            "beam seas at ω/ω0 = {}: capsize or GZ range left at t = {time_s:.1} s",
+                            p.omega_ratio
+                        )
+                    }
+                    None => format!(
+                        "beam seas at ω/ω0 = {}: no steady state within 4000 periods",
+                        p.omega_ratio
+                    ),
+                });
             }
-            Err(e) => {
-                warnings.push(format!("three-step roll-back angle: {e}"));
-                None
-            }
-        };
-        let summary = BeamSeaSummary {
-            roll_amplitude_deg: b.peak_amplitude_deg,
-            rollback_deg: b.rollback_deg,
-            rule_rollback_deg: phi1_rule,
-            three_step_rollback_deg: three.as_ref().map(|t| t.phi1_deg),
-            steepness,
-            response: b
-                .response
-                .iter()
-                .map(|p| ResponsePoint {
-                    omega_ratio: p.omega_ratio,
-                    amplitude_deg: p.amplitude_deg,
+            let table: Vec<BertinPoint> = (1..=20)
+                .map(|i| {
+                    let a = 2.5 * i as f64;
+                    BertinPoint {
+                        amplitude_deg: a,
+                        n_per_deg: bertin_n_per_deg(&lq, model.inertia_kgm2, model.omega0(), a),
+                    }
                 })
-                .collect(),
-        };
-        (
-            Some(summary),
-            Some(b.peak_omega_ratio),
-            three.map(|t| t.n_per_deg),
-        )
+                .collect();
+            let three = three_step_rollback(r_coef, steepness, &table);
+            let three_step_status = match &three {
+                Ok(t) if t.n_clamped => {
+                    let why = format!(
+                        "φ1r = {:.1}° lies beyond the N table (2.5–50°): N held at its end row",
+                        t.phi1r_deg
+                    );
+                    warnings.push(format!("three-step: {why}"));
+                    ValueStatus::Computed
+                }
+                Ok(_) => ValueStatus::Computed,
+                Err(e) => {
+                    warnings.push(format!("three-step roll-back angle: {e}"));
+                    ValueStatus::NotComputed {
+                        reason: e.to_string(),
+                    }
+                }
+            };
+            let summary = BeamSeaSummary {
+                roll_amplitude_deg: b.peak.map(|p| p.amplitude_deg),
+                rollback_deg: b.peak.map(|p| p.rollback_deg),
+                peak_omega_ratio: b.peak.map(|p| p.omega_ratio),
+                simulated_rollback: run.rollback.clone(),
+                rule_rollback_deg: phi1_rule,
+                three_step_rollback_deg: three.as_ref().ok().map(|t| t.phi1_deg),
+                three_step_status,
+                steepness,
+                response: b.response.iter().map(response_point).collect(),
+            };
+            (
+                Some(summary),
+                ValueStatus::Computed,
+                b.peak.map(|p| p.omega_ratio),
+                three.ok().map(|t| t.n_per_deg),
+            )
+        }
     };
 
     // Scenario 4: irregular beam seas with gusty wind.
+    let omega0 = model.omega0();
     let spectrum = WaveSpectrum::Jonswap {
         hs_m: IRREGULAR_HS_M,
         t1_s: (4.0 * 944.0 / 5.0f64).powf(0.25) / omega0,
@@ -546,7 +561,7 @@ pub fn weather_sim(
         n_components: 200,
     };
     let irr = irregular_beam_sea(
-        &model,
+        model,
         &input,
         Some(&gust_spec),
         opt.realisations,
@@ -564,13 +579,29 @@ pub fn weather_sim(
     let WaveSpectrum::Jonswap { t1_s, .. } = spectrum else {
         unreachable!()
     };
+    let mut runs = vec![RunEnd::Completed; irr.realisations];
+    for e in &irr.capsizes {
+        runs[e.realisation] = RunEnd::Capsized {
+            time_s: e.time_s,
+            heel_deg: e.heel_deg,
+        };
+    }
+    for e in &irr.out_of_range {
+        runs[e.realisation] = RunEnd::LeftGzCurve {
+            time_s: e.time_s,
+            heel_deg: e.heel_deg,
+        };
+    }
     let irregular = IrregularSummary {
         realisations: irr.realisations,
         duration_s: irr.duration_s,
         seed: irr.seed,
         max_heel_deg: irr.max_heel_deg.clone(),
+        runs,
         exceedances: irr.exceedances,
+        phi2_deg: phi2,
         capsizes: irr.capsizes.len(),
+        left_gz_curve: irr.out_of_range.len(),
         hs_m: IRREGULAR_HS_M,
         t1_s,
         wind_speed_m_s: MEAN_WIND_M_S,
@@ -583,6 +614,14 @@ pub fn weather_sim(
              φ1r has no steady value there and the simulated roll-back angle is only a lower bound."
         ));
     }
+
+    // The rule's verdict under its outside-range policy, with the simulated φ1 just computed.
+    let mut rule_in = rule_input(ship, cond, &c.curve, &c.upright, c.kg_fluid_m, c.windage);
+    if c.rule.needs_simulated_rollback(&rule_in) {
+        rule_in.simulated_rollback = Some(run.rollback.clone());
+    }
+    let verdict = c.rule.evaluate_details(&rule_in);
+
     let model_info = RollModelInfo {
         displacement_t: model.displacement_t,
         gm_m: gm,
@@ -600,20 +639,26 @@ pub fn weather_sim(
         heel_deg: c.curve.heel_deg.clone(),
         gz_m: c.curve.gz_m.clone(),
     };
+    let mut summary = WeatherSimSummary {
+        gust: Some(gust),
+        sway_roll: Some(sway_roll),
+        beam_sea,
+        beam_sea_status,
+        irregular: Some(irregular),
+        damping: damping_provenance(choice),
+        findings: Vec::new(),
+        comparison,
+        warnings,
+    };
+    summary.findings = super::findings::findings(&summary);
     Ok(WeatherSimOutput {
         ship: ship.name.clone(),
         condition: name.to_string(),
         classical: c.details.clone(),
-        classical_verdict: c.verdict.clone(),
+        classical_verdict: verdict.pass,
+        classical_outside_range: verdict.outside_range,
         model: model_info,
-        summary: WeatherSimSummary {
-            gust: Some(gust),
-            sway_roll: Some(sway_roll),
-            beam_sea,
-            irregular: Some(irregular),
-            comparison,
-            warnings,
-        },
+        summary,
         details: ScenarioDetails {
             time_step_s: dt,
             gust_duration_s: gust_duration,
@@ -632,6 +677,23 @@ pub fn weather_sim(
             irregular_capsize_times_s: irr.capsizes.iter().map(|e| e.time_s).collect(),
         },
     })
+}
+
+fn response_point(p: &crate::dynamics::scenarios::ResponsePoint) -> ResponsePoint {
+    ResponsePoint {
+        omega_ratio: p.omega_ratio,
+        amplitude_deg: p.amplitude_deg,
+        status: match p.stop {
+            Some(Stop::Capsize { time_s, heel_deg }) => {
+                ResponseStatus::Capsized { time_s, heel_deg }
+            }
+            Some(Stop::OutOfRange { time_s, heel_deg }) => {
+                ResponseStatus::LeftGzCurve { time_s, heel_deg }
+            }
+            None if p.converged => ResponseStatus::Steady,
+            None => ResponseStatus::NotSteady,
+        },
+    }
 }
 
 /// The comparison sentence: classical dynamic angle against the simulated gust maxima, and the
@@ -670,11 +732,13 @@ fn comparison(
         "; with sway–roll the simulated ship {}",
         sim(sway)
     ));
-    match beam {
-        Some(b) => s.push_str(&format!(
-            ". Simulated roll-back angle 0.7·φ1r = {:.2}° against the rule's φ1 = {phi1_rule:.2}° ({:+.2}°).",
-            b.rollback_deg,
-            b.rollback_deg - phi1_rule
+    match beam.and_then(|b| b.rollback_deg) {
+        Some(r) => s.push_str(&format!(
+            ". Simulated roll-back angle 0.7·φ1r = {r:.2}° against the rule's φ1 = {phi1_rule:.2}° ({:+.2}°).",
+            r - phi1_rule
+        )),
+        None if beam.is_some() => s.push_str(&format!(
+            ". Simulated roll-back angle not evaluated (no frequency reached a steady state); the rule's φ1 = {phi1_rule:.2}°."
         )),
         None => s.push_str(&format!(
             ". Simulated roll-back angle not evaluated (undamped model); the rule's φ1 = {phi1_rule:.2}°."
@@ -701,9 +765,22 @@ mod tests {
             max_heel_deg: max,
             time_of_max_s: 1.0,
             classical_max_heel_deg: classical,
+            classical_status: match classical {
+                Some(_) => ValueStatus::Computed,
+                None => ValueStatus::NotComputed {
+                    reason: "test".into(),
+                },
+            },
             phi2_deg: 50.0,
             pass: capsize.is_none() && max < 50.0,
             capsize_time_s: capsize,
+            end: match capsize {
+                Some(t) => RunEnd::Capsized {
+                    time_s: t,
+                    heel_deg: 91.0,
+                },
+                None => RunEnd::Completed,
+            },
             start_heel_deg: -10.0,
             damping: String::new(),
             history: TimeHistory::default(),

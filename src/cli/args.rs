@@ -76,6 +76,11 @@ pub enum CommandArgs {
         /// Also write the HTML report (without the limiting-KG curve) to FILE.
         #[arg(long, value_name = "FILE")]
         html: Option<PathBuf>,
+        /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
+        /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
+        /// angle); overrides the rule file's `outside_range`.
+        #[arg(long, value_name = "fail|tables|simulated")]
+        outside_range: Option<String>,
     },
     /// Write the HTML compliance report (one self-contained file) of an assessment.
     Report {
@@ -95,6 +100,11 @@ pub enum CommandArgs {
         /// Leave the limiting-KG curve out.
         #[arg(long)]
         no_kg_limit: bool,
+        /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
+        /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
+        /// angle); overrides the rule file's `outside_range`.
+        #[arg(long, value_name = "fail|tables|simulated")]
+        outside_range: Option<String>,
     },
     /// Criteria whose value or verdict changed between two `assess --json` results
     /// (exit 1 when a criterion went from pass to fail).
@@ -115,6 +125,11 @@ pub enum CommandArgs {
         condition: Option<String>,
         #[arg(long)]
         json: bool,
+        /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
+        /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
+        /// angle); overrides the rule file's `outside_range`.
+        #[arg(long, value_name = "fail|tables|simulated")]
+        outside_range: Option<String>,
     },
     /// GZ curve in a longitudinal regular wave (ship balanced in sinkage and trim), or GM over
     /// a sweep of crest positions.
@@ -218,6 +233,11 @@ pub enum CommandArgs {
         /// Seed of the irregular realisations (default 2008).
         #[arg(long, default_value_t = crate::assessment::weather_sim::DEFAULT_SEED)]
         seed: u64,
+        /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
+        /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
+        /// angle); overrides the rule file's `outside_range`.
+        #[arg(long, value_name = "fail|tables|simulated")]
+        outside_range: Option<String>,
     },
     /// Roll damping from records.
     Damping {

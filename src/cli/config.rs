@@ -3,6 +3,7 @@
 use super::args::{CommandArgs, DampingArgs};
 use crate::assessment::weather_sim::WeatherSimOptions;
 use crate::dynamics::decay::AngleUnit;
+use crate::rules::OutsideRangePolicy;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -35,6 +36,8 @@ pub enum ConfigError {
     CrestMode,
     #[error("--periods {0}: expected 10 to 100000 encounter periods")]
     BadPeriods(usize),
+    #[error("--outside-range {0:?}: expected one of fail, tables, simulated")]
+    BadOutsideRange(String),
 }
 
 /// Where the crest of `gz-wave` sits.
@@ -123,6 +126,8 @@ pub enum Command {
         condition: Option<String>,
         json: bool,
         html: Option<PathBuf>,
+        /// `None`: the rule file's.
+        outside_range: Option<OutsideRangePolicy>,
     },
     Report {
         ship: PathBuf,
@@ -131,6 +136,7 @@ pub enum Command {
         conditions: Vec<String>,
         out: PathBuf,
         kg_drafts: KgDrafts,
+        outside_range: Option<OutsideRangePolicy>,
     },
     Compare {
         old: PathBuf,
@@ -143,6 +149,7 @@ pub enum Command {
         trim_m: f64,
         condition: Option<String>,
         json: bool,
+        outside_range: Option<OutsideRangePolicy>,
     },
     WeatherSim {
         ship: PathBuf,
@@ -151,6 +158,7 @@ pub enum Command {
         options: WeatherSimOptions,
         timeseries: Option<PathBuf>,
         json: bool,
+        outside_range: Option<OutsideRangePolicy>,
     },
     DampingFit {
         decay: PathBuf,
@@ -338,12 +346,14 @@ impl Command {
                 condition,
                 json,
                 html,
+                outside_range,
             } => Command::Assess {
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 condition,
                 json,
                 html,
+                outside_range: policy(outside_range)?,
             },
             CommandArgs::Report {
                 ship,
@@ -352,7 +362,9 @@ impl Command {
                 out,
                 kg_drafts,
                 no_kg_limit,
+                outside_range,
             } => Command::Report {
+                outside_range: policy(outside_range)?,
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 conditions: condition.filter(|c| c != "all").into_iter().collect(),
@@ -371,7 +383,9 @@ impl Command {
                 trim,
                 condition,
                 json,
+                outside_range,
             } => Command::KgLimit {
+                outside_range: policy(outside_range)?,
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 drafts_m: positive_range("drafts", &drafts)?,
@@ -388,7 +402,9 @@ impl Command {
                 realisations,
                 duration,
                 seed,
+                outside_range,
             } => {
+                let outside_range = policy(outside_range)?;
                 if !(1..=MAX_REALISATIONS).contains(&realisations) {
                     return Err(ConfigError::BadRealisations {
                         value: realisations,
@@ -414,6 +430,7 @@ impl Command {
                     },
                     timeseries,
                     json,
+                    outside_range,
                 }
             }
             CommandArgs::Damping {
@@ -450,6 +467,12 @@ impl Command {
             }
         })
     }
+}
+
+/// The `--outside-range` value, checked.
+fn policy(v: Option<String>) -> Result<Option<OutsideRangePolicy>, ConfigError> {
+    v.map(|s| OutsideRangePolicy::from_name(s.trim()).ok_or(ConfigError::BadOutsideRange(s)))
+        .transpose()
 }
 
 fn density_or_default(d: Option<f64>) -> Result<f64, ConfigError> {

@@ -7,8 +7,8 @@ pub mod gust;
 pub mod irregular;
 
 pub use beam_sea::{
-    beam_sea_response, circ1200_steepness, three_step_rollback, BeamSeaResult, ResponsePoint,
-    ThreeStepResult,
+    beam_sea_response, circ1200_steepness, three_step_rollback, BeamSeaPeak, BeamSeaResult,
+    ResponsePoint, ThreeStepResult,
 };
 pub use gust::{
     dynamic_lever_angle, gust_from_rollback, gust_sway_roll, DynamicLeverError, GustResult,

@@ -26,9 +26,11 @@ fn gust(phi2_deg: f64) -> GustSummary {
         max_heel_deg: m,
         time_of_max_s: history.time_s[i],
         classical_max_heel_deg: Some(m + 4.0),
+        classical_status: ValueStatus::Computed,
         phi2_deg,
         pass: m < phi2_deg,
         capsize_time_s: None,
+        end: RunEnd::Completed,
         start_heel_deg: -15.0,
         damping: "demo: linear ζ = 0.05".into(),
         history,
@@ -44,36 +46,58 @@ pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
             let a = 2.0 / ((1.0 - r * r).powi(2) + (2.0 * zeta * r).powi(2)).sqrt();
             ResponsePoint {
                 omega_ratio: r,
-                amplitude_deg: a.min(30.0),
+                amplitude_deg: Some(a.min(30.0)),
+                status: ResponseStatus::Steady,
             }
         })
         .collect();
     let peak = 2.0 / (2.0 * zeta * (1.0 - zeta * zeta).sqrt());
-    WeatherSimSummary {
+    let mut s = WeatherSimSummary {
         gust: Some(gust(phi2_deg)),
         sway_roll: Some(gust(phi2_deg)),
         beam_sea: Some(BeamSeaSummary {
-            roll_amplitude_deg: peak.min(30.0),
-            rollback_deg: 0.7 * peak.min(30.0),
+            roll_amplitude_deg: Some(peak.min(30.0)),
+            rollback_deg: Some(0.7 * peak.min(30.0)),
+            peak_omega_ratio: Some(1.0),
+            simulated_rollback: crate::rules::SimulatedRollBack::Computed {
+                phi1_deg: 0.7 * peak.min(30.0),
+                phi1r_deg: peak.min(30.0),
+                peak_omega_ratio: 1.0,
+                damping: "demo: linear ζ = 0.06".into(),
+                damping_assumed: true,
+            },
             rule_rollback_deg: 19.0,
             three_step_rollback_deg: Some(17.5),
+            three_step_status: ValueStatus::Computed,
             steepness: 0.0385,
             response,
         }),
+        beam_sea_status: ValueStatus::Computed,
         irregular: Some(IrregularSummary {
             realisations: 20,
             duration_s: 3600.0,
             seed: 7,
             max_heel_deg: (0..20).map(|i| 28.0 + 1.3 * ((i * 7) % 20) as f64).collect(),
+            runs: vec![RunEnd::Completed; 20],
             exceedances: 0,
+            phi2_deg,
             capsizes: 0,
+            left_gz_curve: 0,
             hs_m: 6.0,
             t1_s: 10.5,
             wind_speed_m_s: 26.0,
         }),
+        damping: DampingProvenance {
+            source: "demo".into(),
+            assumed: true,
+            description: "demo: linear ζ = 0.06".into(),
+        },
+        findings: vec![],
         comparison: "demo: the classical criterion is more conservative for this ship: its roll-back angle exceeds the simulated one by 2.3°.".into(),
         warnings: vec!["demo values, not a simulation".into()],
-    }
+    };
+    s.findings = crate::assessment::findings::findings(&s);
+    s
 }
 
 /// A parametric-roll summary.

@@ -3,13 +3,50 @@
 
 use super::charts::{paramroll as pr, weather_sim as ws};
 use super::view::{anchor, f, kv, pass_word, ChartView, Kv};
-use crate::assessment::dynamic::{GustSummary, ParamRollSummary, WeatherSimSummary};
+use crate::assessment::dynamic::{
+    GustSummary, ParamRollSummary, ResponseStatus, RunEnd, WeatherSimSummary,
+};
+use crate::assessment::findings::{summary_line, worst, DynamicFinding, Severity};
+use crate::rules::SimulatedRollBack;
 use serde_json::Value;
 
 pub struct SimView {
     pub comparison: String,
     pub charts: Vec<ChartView>,
     pub rows: Vec<Kv>,
+    /// e.g. "✗ 3 critical, 1 assumed input".
+    pub findings_line: String,
+    pub findings_class: &'static str,
+    pub findings: Vec<FindingRow>,
+}
+
+/// One dynamic finding, its severity as a word and a CSS class.
+pub struct FindingRow {
+    pub severity: &'static str,
+    pub class: &'static str,
+    pub message: String,
+}
+
+/// CSS class of a findings list by its worst severity.
+pub fn findings_class(f: &[DynamicFinding]) -> &'static str {
+    match worst(f) {
+        Some(Severity::Critical) => "fail",
+        Some(_) => "warn",
+        None => "pass",
+    }
+}
+
+pub fn finding_rows(f: &[DynamicFinding]) -> Vec<FindingRow> {
+    f.iter()
+        .map(|x| FindingRow {
+            severity: x.severity.word(),
+            class: match x.severity {
+                Severity::Critical => "fail",
+                _ => "warn",
+            },
+            message: x.message.clone(),
+        })
+        .collect()
 }
 
 pub struct ParamView {
@@ -20,16 +57,20 @@ pub struct ParamView {
 }
 
 fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
-    let capsize = g
-        .capsize_time_s
-        .map_or(String::new(), |t| format!(", capsized at {t:.1} s"));
+    let end = match g.end {
+        RunEnd::Completed => String::new(),
+        e => format!(", {}", e.describe()),
+    };
+    let classical = match (&g.classical_max_heel_deg, &g.classical_status) {
+        (Some(c), _) => f(Some(*c), 2),
+        (None, st) => format!("not computed: {}", st.reason().unwrap_or("—")),
+    };
     rows.push(kv(
         &format!("{what}: max heel [deg]"),
         format!(
-            "{} at {} s (classical {}, φ2 {}) — {}{capsize}",
+            "{} at {} s (classical {classical}, φ2 {}) — {}{end}",
             f(Some(g.max_heel_deg), 2),
             f(Some(g.time_of_max_s), 1),
-            f(g.classical_max_heel_deg, 2),
             f(Some(g.phi2_deg), 2),
             pass_word(g.pass).0
         ),
@@ -44,11 +85,26 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
     let id = |k: &str| format!("{k}-{}", anchor(cond));
     let mut charts = vec![];
     let mut rows = vec![];
+    rows.push(kv(
+        "roll damping",
+        format!(
+            "{}{}",
+            if s.damping.assumed {
+                "ASSUMED — "
+            } else {
+                ""
+            },
+            s.damping.description
+        ),
+    ));
     if let Some(g) = &s.gust {
         charts.push(
             ws::gust_chart(&id("gust"), "Gust roll history (rolled back, then gust)", g).into(),
         );
         gust_rows(&mut rows, "gust", g);
+    }
+    if let Some(why) = s.beam_sea_status.reason() {
+        rows.push(kv("beam sea", format!("not evaluated: {why}")));
     }
     if let Some(b) = &s.beam_sea {
         charts.push(ws::beam_sea_chart(&id("beam-sea"), "Beam-sea roll response", b).into());
@@ -56,16 +112,35 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
             "beam sea: φ1r / 0.7·φ1r / rule φ1 [deg]",
             format!(
                 "{} / {} / {}",
-                f(Some(b.roll_amplitude_deg), 2),
-                f(Some(b.rollback_deg), 2),
+                f(b.roll_amplitude_deg, 2),
+                f(b.rollback_deg, 2),
                 f(Some(b.rule_rollback_deg), 2)
             ),
         ));
+        if let SimulatedRollBack::Unavailable { reason } = &b.simulated_rollback {
+            rows.push(kv(
+                "beam sea: simulated roll-back angle",
+                format!("not available: {reason}"),
+            ));
+        }
+        for p in b
+            .response
+            .iter()
+            .filter(|p| p.status != ResponseStatus::Steady)
+        {
+            rows.push(kv(
+                &format!("beam sea at ω/ω0 = {}", f(Some(p.omega_ratio), 3)),
+                p.status.describe(p.amplitude_deg),
+            ));
+        }
         rows.push(kv(
             "beam sea: three-step roll-back [deg], steepness",
             format!(
                 "{}, {}",
-                f(b.three_step_rollback_deg, 2),
+                match (b.three_step_rollback_deg, b.three_step_status.reason()) {
+                    (Some(t), _) => f(Some(t), 2),
+                    (None, why) => format!("not computed ({})", why.unwrap_or("—")),
+                },
                 f(Some(b.steepness), 4)
             ),
         ));
@@ -85,7 +160,12 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
             .into(),
         );
         let mean = r.max_heel_deg.iter().sum::<f64>() / r.max_heel_deg.len().max(1) as f64;
-        let max = r.max_heel_deg.iter().copied().fold(f64::NAN, f64::max);
+        let max = r
+            .max_heel_deg
+            .iter()
+            .copied()
+            .reduce(f64::max)
+            .filter(|x| x.is_finite());
         rows.push(kv(
             "irregular: realisations × duration [s], seed",
             format!(
@@ -106,17 +186,23 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
         ));
         rows.push(kv(
             "irregular: max heel mean / largest [deg]",
-            format!("{} / {}", f(Some(mean), 2), f(Some(max), 2)),
+            format!("{} / {}", f(Some(mean), 2), f(max, 2)),
         ));
         rows.push(kv(
-            "irregular: exceeding φ2 / capsized",
-            format!("{} / {} of {}", r.exceedances, r.capsizes, r.realisations),
+            "irregular: exceeding φ2 / capsized / left the GZ curve",
+            format!(
+                "{} / {} / {} of {}",
+                r.exceedances, r.capsizes, r.left_gz_curve, r.realisations
+            ),
         ));
     }
     SimView {
         comparison: s.comparison.clone(),
         charts,
         rows,
+        findings_line: summary_line(&s.findings),
+        findings_class: findings_class(&s.findings),
+        findings: finding_rows(&s.findings),
     }
 }
 

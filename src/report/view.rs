@@ -2,10 +2,15 @@
 //! the template only lays them out. The JSON keeps full precision.
 
 use super::charts::{gz, kg, weather};
-use super::dynamic_view::{paramroll_view, weather_sim_view, ParamView, SimView};
+use super::dynamic_view::{
+    finding_rows, findings_class, paramroll_view, weather_sim_view, FindingRow, ParamView, SimView,
+};
 use super::Extras;
+use crate::assessment::dynamic::StageStatus;
+use crate::assessment::findings::{summary_line, DynamicFinding};
+use crate::assessment::kg_limit::LimitStatus;
 use crate::assessment::{Assessment, ConditionResult};
-use crate::rules::{CriterionResult, Verdict};
+use crate::rules::{CriterionResult, OutsideRange, Verdict};
 
 pub struct Kv {
     pub key: String,
@@ -46,6 +51,8 @@ pub struct CritRow {
     pub result: &'static str,
     pub class: &'static str,
     pub reason: String,
+    /// What the outside-range policy decided, when it did.
+    pub policy: String,
 }
 
 pub struct CondView {
@@ -60,13 +67,23 @@ pub struct CondView {
     pub weather: Option<ChartView>,
     pub weather_rows: Vec<Kv>,
     pub sim: Option<SimView>,
+    /// The simulated weather criterion's verdict line for the cover, e.g. "✗ 3 critical".
+    pub sim_line: String,
+    pub sim_class: &'static str,
     pub paramroll: Option<ParamView>,
+}
+
+/// A dynamic finding on the cover.
+pub struct CoverFinding {
+    pub condition: String,
+    pub row: FindingRow,
 }
 
 pub struct KgRowView {
     pub draft: String,
     pub displacement: String,
     pub kg_max: String,
+    pub kg_min: String,
     pub gm: String,
     pub governing: String,
     pub note: String,
@@ -76,6 +93,8 @@ pub struct KgView {
     pub chart: ChartView,
     pub based_on: String,
     pub method: String,
+    /// The outside-range policy every row was computed under.
+    pub policy: String,
     pub rows: Vec<KgRowView>,
 }
 
@@ -96,10 +115,27 @@ pub struct ReportView {
     pub schema_version: u32,
     pub result: &'static str,
     pub class: &'static str,
+    /// The outside-range policy line.
+    pub policy: String,
+    /// The dynamic findings' verdict beside the classical one (`None`: not simulated).
+    pub dynamic_result: Option<String>,
+    pub dynamic_class: &'static str,
+    pub dynamic_findings: Vec<CoverFinding>,
     pub inputs: Vec<InputRow>,
     pub conditions: Vec<CondView>,
     pub kg: Option<KgView>,
     pub warnings: Vec<String>,
+}
+
+/// The policy line of cover and limiting-KG page.
+pub fn policy_text(o: Option<&OutsideRange>) -> String {
+    match o {
+        Some(o) => format!(
+            "weather criterion outside its tables' range (IS Code 2.3.5): {}",
+            o.label()
+        ),
+        None => "the rule set has no weather criterion (no outside-range policy)".into(),
+    }
 }
 
 /// `v` with `digits` decimals, or a dash.
@@ -115,7 +151,7 @@ pub fn verdict(v: &Verdict) -> (&'static str, &'static str) {
     match v {
         Verdict::Pass => ("✓ PASS", "pass"),
         Verdict::Fail { .. } => ("✗ FAIL", "fail"),
-        Verdict::NeedsAlternativeAssessment { .. } => ("? ALTERNATIVE ASSESSMENT", "warn"),
+        Verdict::NeedsAlternativeAssessment { .. } => ("✗ NOT ASSESSED", "fail"),
         Verdict::NotEvaluable { .. } => ("? NOT EVALUABLE", "warn"),
     }
 }
@@ -147,6 +183,15 @@ fn crit_row(c: &CriterionResult) -> CritRow {
         result,
         class,
         reason,
+        // a "not assessed" reason states the policy already
+        policy: match c.verdict {
+            Verdict::NeedsAlternativeAssessment { .. } => String::new(),
+            _ => c
+                .outside_range
+                .statement()
+                .map(str::to_string)
+                .unwrap_or_default(),
+        },
     }
 }
 
@@ -280,6 +325,16 @@ fn condition(c: &ConditionResult) -> CondView {
             .weather_sim
             .as_ref()
             .map(|s| weather_sim_view(&c.name, s, phi2)),
+        sim_line: match (&c.weather_sim, &c.weather_sim_status) {
+            (Some(s), _) => summary_line(&s.findings),
+            (None, StageStatus::Failed { reason }) => format!("? not simulated: {reason}"),
+            (None, _) => "not simulated".into(),
+        },
+        sim_class: match (&c.weather_sim, &c.weather_sim_status) {
+            (Some(s), _) => findings_class(&s.findings),
+            (None, StageStatus::Failed { .. }) => "warn",
+            (None, _) => "",
+        },
         paramroll: c.paramroll.as_ref().map(|p| paramroll_view(&c.name, p)),
     }
 }
@@ -308,13 +363,25 @@ fn kg_view(a: &Assessment, x: &Extras) -> Option<KgView> {
         chart: kg::kg_chart(k, &current).into(),
         based_on: k.based_on_condition.clone(),
         method: k.method.into(),
+        policy: policy_text(k.outside_range.as_ref()),
         rows: k
             .limits
             .iter()
             .map(|r| KgRowView {
                 draft: f(Some(r.draft_m), 3),
                 displacement: f(Some(r.displacement_t), 1),
-                kg_max: f(r.kg_max_m, 3),
+                kg_max: match r.status {
+                    LimitStatus::NoPassingKg => "none passes".into(),
+                    _ => f(r.kg_max_m, 3),
+                },
+                kg_min: match (r.kg_min_m, &r.governing_below) {
+                    (Some(x), g) => format!(
+                        "{} ({} fails below)",
+                        f(Some(x), 3),
+                        g.as_deref().unwrap_or("—")
+                    ),
+                    (None, _) => "KB".into(),
+                },
                 gm: f(r.gm_at_limit_m, 3),
                 governing: r.governing.clone().unwrap_or_else(|| "—".into()),
                 note: r.note.clone().unwrap_or_default(),
@@ -323,8 +390,37 @@ fn kg_view(a: &Assessment, x: &Extras) -> Option<KgView> {
     })
 }
 
+/// The dynamic findings of every simulated condition, for the cover.
+fn dynamic_cover(a: &Assessment) -> (Option<String>, &'static str, Vec<CoverFinding>) {
+    let sims: Vec<_> = a
+        .conditions
+        .iter()
+        .filter_map(|c| c.weather_sim.as_ref().map(|s| (c.name.as_str(), s)))
+        .collect();
+    if sims.is_empty() {
+        return (None, "", vec![]);
+    }
+    let all: Vec<DynamicFinding> = sims
+        .iter()
+        .flat_map(|(_, s)| s.findings.iter().cloned())
+        .collect();
+    let rows = sims
+        .iter()
+        .flat_map(|(name, s)| {
+            finding_rows(&s.findings)
+                .into_iter()
+                .map(move |row| CoverFinding {
+                    condition: name.to_string(),
+                    row,
+                })
+        })
+        .collect();
+    (Some(summary_line(&all)), findings_class(&all), rows)
+}
+
 pub fn build(a: &Assessment, x: &Extras) -> ReportView {
     let (result, class) = pass_word(a.pass);
+    let (dynamic_result, dynamic_class, dynamic_findings) = dynamic_cover(a);
     let s = &a.ship;
     ReportView {
         title: format!("Intact stability — {}", s.name),
@@ -359,6 +455,10 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
         schema_version: a.schema_version,
         result,
         class,
+        policy: policy_text(a.outside_range.as_ref()),
+        dynamic_result,
+        dynamic_class,
+        dynamic_findings,
         inputs: a
             .inputs
             .iter()

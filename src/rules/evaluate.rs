@@ -24,6 +24,7 @@ pub fn assess(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessment {
                 verdict: o.pass,
                 margin: o.margin,
                 details: o.details,
+                outside_range: o.outside_range,
                 warnings: o.warnings,
             }
         })

@@ -2,6 +2,7 @@
 //! criteria read (IS Code 2008 Part A 2.2, 2.3.4 symbols; spec is-code-2008.md §2.4, §5).
 
 use super::angle::AngleContext;
+use super::outside_range::SimulatedRollBack;
 use super::windage::WindageInput;
 use crate::hydrostatics::GzCurve;
 
@@ -44,6 +45,9 @@ pub struct AssessmentInput<'a> {
     pub service_speed_kn: Option<f64>,
     /// Heeling moment of passengers crowding to one side (t·m).
     pub passenger_crowding_moment_tm: Option<f64>,
+    /// The simulated roll-back angle, supplied by the assessment layer when a weather
+    /// criterion's outside-range policy is `simulated` and the ship is outside the tables.
+    pub simulated_rollback: Option<SimulatedRollBack>,
 }
 
 impl AssessmentInput<'_> {

@@ -8,6 +8,7 @@ pub mod error;
 pub mod evaluate;
 pub mod input;
 pub mod kinds;
+pub mod outside_range;
 pub mod result;
 pub mod ruleset;
 mod source;
@@ -20,6 +21,9 @@ pub use error::RuleError;
 pub use evaluate::assess;
 pub use input::AssessmentInput;
 pub use kinds::{CriterionKind, KINDS};
+pub use outside_range::{
+    OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack,
+};
 pub use result::{ConditionAssessment, CriterionResult, Outcome, Verdict};
 pub use ruleset::{load_rule_set, parse_rule_set_str, Criterion, RuleSet};
 pub use weather::{WeatherDetails, WeatherEvaluation, WeatherRule};

@@ -1,7 +1,8 @@
 //! What an assessment returns: one result per criterion and the condition's verdict.
-//! Serialised as JSON `{id, title, kind, reference, value, required, unit, pass, margin,
-//! details, warnings}`.
+//! Serialised as JSON `{id, title, kind, reference, value, required, unit, pass, verdict,
+//! margin, details, outside_range, warnings}`.
 
+use super::outside_range::PolicyUse;
 use serde::Serialize;
 
 /// Outcome of one criterion. Only `Pass` counts as passing.
@@ -72,6 +73,8 @@ pub struct Outcome {
     /// means met with room to spare.
     pub margin: Option<f64>,
     pub details: serde_json::Value,
+    /// How the outside-range policy bore on the verdict (kinds without a range: not applicable).
+    pub outside_range: PolicyUse,
     pub warnings: Vec<String>,
 }
 
@@ -85,6 +88,7 @@ impl Outcome {
             pass: Verdict::not_evaluable(reason),
             margin: None,
             details: serde_json::Value::Null,
+            outside_range: PolicyUse::NotApplicable,
             warnings: Vec::new(),
         }
     }
@@ -103,6 +107,7 @@ impl Outcome {
             pass: Verdict::at_least(value, required),
             margin: Some(value - required),
             details,
+            outside_range: PolicyUse::NotApplicable,
             warnings: Vec::new(),
         }
     }
@@ -116,6 +121,7 @@ impl Outcome {
             pass: Verdict::at_most(value, limit),
             margin: Some(limit - value),
             details,
+            outside_range: PolicyUse::NotApplicable,
             warnings: Vec::new(),
         }
     }
@@ -136,6 +142,8 @@ pub struct CriterionResult {
     pub verdict: Verdict,
     pub margin: Option<f64>,
     pub details: serde_json::Value,
+    /// Which outside-range policy set the verdict, and whether it decided it.
+    pub outside_range: PolicyUse,
     pub warnings: Vec<String>,
 }
 

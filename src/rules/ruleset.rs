@@ -28,7 +28,8 @@
 //! * `heel_under_moment`: `moment` = `passenger_crowding` | `turning` (with
 //!   `turning_coefficient`, `turning_moment_unit` = `kN*m` | `t*m`) | `constant` (with
 //!   `moment_tm`), `lever_variation` = `constant` | `cos`, `max_heel_deg`;
-//! * `weather`: see `weather.rs` (`KEYS`) and `rules/is2008-weather.toml`.
+//! * `weather`: see `weather.rs` (`KEYS`) and `rules/is2008-weather.toml`; optional
+//!   `outside_range` = `fail` (default) | `tables` | `simulated` (see `outside_range.rs`).
 
 use super::error::RuleError;
 use super::kinds::{CriterionKind, KINDS};
@@ -73,6 +74,31 @@ impl RuleSet {
     /// The criterion with this id.
     pub fn criterion(&self, id: &str) -> Option<&Criterion> {
         self.criteria.iter().find(|c| c.id == id)
+    }
+
+    /// Sets the outside-range policy of every weather criterion (a command option).
+    pub fn set_outside_range(&mut self, policy: super::OutsideRangePolicy) {
+        for c in &mut self.criteria {
+            if let CriterionKind::Weather(w) = &mut c.kind {
+                w.outside_range = super::OutsideRange {
+                    policy,
+                    set_by: super::PolicySource::CommandLine,
+                };
+            }
+        }
+    }
+
+    /// The outside-range policy of the first weather criterion (`None`: no weather criterion).
+    pub fn outside_range(&self) -> Option<super::OutsideRange> {
+        self.weather_rule().map(|w| w.outside_range)
+    }
+
+    /// True when some weather criterion needs the simulated roll-back angle for `input`.
+    pub fn needs_simulated_rollback(&self, input: &super::AssessmentInput) -> bool {
+        self.criteria.iter().any(|c| match &c.kind {
+            CriterionKind::Weather(w) => w.needs_simulated_rollback(input),
+            _ => false,
+        })
     }
 
     /// The first weather criterion's numbers (for the dynamics stage), if the set has one.

@@ -1,12 +1,16 @@
 //! Kind `weather`: the severe wind and rolling criterion, classical form (IS Code 2008
 //! Part A 2.3; spec is-code-2008.md §2.1–2.6). Every number — P, the gust factor, the φ0 and
 //! φ2 limits, the roll formula's constants, the four tables and the range of validity — comes
-//! from the rule file. Every intermediate value is kept in [`WeatherDetails`].
+//! from the rule file. Every intermediate value is kept in [`WeatherDetails`]. Outside the
+//! tables' range (2.3.5) the verdict follows the rule's [`OutsideRange`] policy.
 
 use super::angle::AngleExpr;
 use super::crossing::{first_intercept_up, static_heel_deg};
 use super::error::RuleError;
 use super::input::AssessmentInput;
+use super::outside_range::{
+    OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack, POLICY_NAMES,
+};
 use super::result::{Outcome, Verdict};
 use super::source::Params;
 use super::tables::{lookup, RollTables, TABLE_KEYS};
@@ -35,6 +39,7 @@ pub const KEYS: &[&str] = &[
     "valid_b_over_d_below",
     "valid_kg_over_d_minus_1",
     "valid_roll_period_below_s",
+    "outside_range",
 ];
 const UNIT: &str = "m·rad";
 
@@ -70,6 +75,8 @@ pub struct WeatherRule {
     pub valid_b_over_d_below: f64,
     pub valid_kg_over_d_minus_1: [f64; 2],
     pub valid_roll_period_below_s: f64,
+    /// What the verdict rests on outside that range (key `outside_range`, default `fail`).
+    pub outside_range: OutsideRange,
 }
 
 /// Every quantity of one weather-criterion evaluation (angles in degrees, areas in m·rad).
@@ -108,13 +115,22 @@ pub struct WeatherDetails {
     pub roll_period_source: Option<&'static str>,
     pub s: Option<f64>,
     pub s_clamped: bool,
+    /// φ1 used by the criterion (the tables', or the simulated one under policy `simulated`).
     pub phi1_deg: Option<f64>,
+    /// φ1 of the tables (2.3.4), whatever the policy.
+    pub phi1_tables_deg: Option<f64>,
+    /// `tables`, `tables_outside_range` or `simulated`.
+    pub phi1_source: Option<&'static str>,
+    /// The simulated roll-back angle handed in, when the policy used it.
+    pub simulated_rollback: Option<SimulatedRollBack>,
     pub phi_static_deg: Option<f64>,
     pub phi0_deg: Option<f64>,
     pub phi0_limit_deg: Option<f64>,
     pub phi_rollback_deg: Option<f64>,
     pub phi_lw2_deg: Option<f64>,
+    /// φc, the second lw2 intercept; `phic_status` says why it is absent.
     pub phic_deg: Option<f64>,
+    pub phic_status: InterceptStatus,
     pub phif_deg: Option<f64>,
     pub phi2_limit_deg: Option<f64>,
     pub phi2_deg: Option<f64>,
@@ -125,11 +141,24 @@ pub struct WeatherDetails {
     pub empirical_range_notes: Vec<String>,
 }
 
+/// Whether an intercept was looked for and found.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InterceptStatus {
+    /// The evaluation stopped before looking for it.
+    #[default]
+    NotReached,
+    Found,
+    /// GZ does not return to the lever within the computed curve.
+    BeyondTheCurve,
+}
+
 /// Details and verdict of one evaluation.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct WeatherEvaluation {
     pub details: WeatherDetails,
     pub pass: Verdict,
+    pub outside_range: PolicyUse,
 }
 
 /// The roll-amplitude block of 2.3.4 (also used by the dynamics stage).
@@ -160,7 +189,27 @@ impl WeatherRule {
             valid_b_over_d_below: p.positive("valid_b_over_d_below")?,
             valid_kg_over_d_minus_1: p.range("valid_kg_over_d_minus_1")?,
             valid_roll_period_below_s: p.positive("valid_roll_period_below_s")?,
+            outside_range: if p.has("outside_range") {
+                OutsideRange {
+                    policy: OutsideRangePolicy::from_name(
+                        p.choice("outside_range", &POLICY_NAMES)?,
+                    )
+                    .expect("a listed name"),
+                    set_by: PolicySource::RuleFile,
+                }
+            } else {
+                OutsideRange::default()
+            },
         })
+    }
+
+    /// True when the policy is `simulated` and the ship lies outside the tables' range: the
+    /// criterion then needs [`AssessmentInput::simulated_rollback`].
+    pub fn needs_simulated_rollback(&self, input: &AssessmentInput) -> bool {
+        let mut d = WeatherDetails::default();
+        self.outside_range.policy == OutsideRangePolicy::Simulated
+            && self.roll_amplitude(input, &mut d).is_ok()
+            && d.outside_empirical_range
     }
 
     /// The criterion as a generic outcome: value = area b, required = area a.
@@ -168,6 +217,7 @@ impl WeatherRule {
         let e = self.evaluate_details(input);
         let d = &e.details;
         let mut warnings = d.empirical_range_notes.clone();
+        warnings.extend(e.outside_range.statement().map(str::to_string));
         for (name, clamped) in [
             ("X1", d.x1_clamped),
             ("X2", d.x2_clamped),
@@ -187,6 +237,7 @@ impl WeatherRule {
             margin: d.area_b_mrad.zip(d.area_a_mrad).map(|(b, a)| b - a),
             details: serde_json::to_value(d).unwrap_or(serde_json::Value::Null),
             pass: e.pass,
+            outside_range: e.outside_range,
             warnings,
         }
     }
@@ -302,7 +353,108 @@ impl WeatherRule {
             Ok(v) => v,
             Err(v) => v,
         };
-        WeatherEvaluation { details: d, pass }
+        let outside_range = self.policy_use(&d);
+        WeatherEvaluation {
+            details: d,
+            pass,
+            outside_range,
+        }
+    }
+
+    /// How the policy bore on an evaluation, from its details.
+    fn policy_use(&self, d: &WeatherDetails) -> PolicyUse {
+        let o = self.outside_range;
+        if d.phi1_tables_deg.is_none() {
+            return PolicyUse::not_reached(o);
+        }
+        if !d.outside_empirical_range {
+            return PolicyUse::inside(o);
+        }
+        let notes = d.empirical_range_notes.join("; ");
+        let label = o.label();
+        let tables = d.phi1_tables_deg.unwrap_or(f64::NAN);
+        let statement = match (o.policy, &d.simulated_rollback) {
+            (OutsideRangePolicy::Fail, _) => {
+                format!("outside the tables' range ({notes}): not assessed by the tables ({label})")
+            }
+            (OutsideRangePolicy::Tables, _) => format!(
+                "outside the tables' range ({notes}): φ1 = {tables:.2}° read from the tables \
+                 held at their end rows ({label})"
+            ),
+            (
+                OutsideRangePolicy::Simulated,
+                Some(SimulatedRollBack::Computed {
+                    phi1_deg,
+                    phi1r_deg,
+                    peak_omega_ratio,
+                    damping,
+                    damping_assumed,
+                }),
+            ) => format!(
+                "outside the tables' range ({notes}): φ1 = {phi1_deg:.2}° from the tool's own \
+                 MSC.1/Circ.1200 simulated roll-back angle 0.7·φ1r (φ1r = {phi1r_deg:.2}° at \
+                 ω/ω0 = {peak_omega_ratio:.3}; damping {}{damping}) instead of the tables' \
+                 {tables:.2}° ({label}): an alternative assessment that the Administration \
+                 must accept",
+                if *damping_assumed { "ASSUMED: " } else { "" }
+            ),
+            (OutsideRangePolicy::Simulated, Some(SimulatedRollBack::Unavailable { reason })) => {
+                format!(
+                    "outside the tables' range ({notes}): the simulated roll-back angle is not \
+                     available ({reason}): not assessed ({label})"
+                )
+            }
+            (OutsideRangePolicy::Simulated, None) => format!(
+                "outside the tables' range ({notes}): the simulated roll-back angle was not \
+                 supplied: not assessed ({label})"
+            ),
+        };
+        PolicyUse::Applied {
+            policy: o.policy,
+            set_by: o.set_by,
+            outside: d.empirical_range_notes.clone(),
+            statement,
+        }
+    }
+
+    /// φ1 as the policy has it (2.3.4 tables inside the range; see [`OutsideRange`]).
+    fn phi1_under_policy(
+        &self,
+        input: &AssessmentInput,
+        d: &mut WeatherDetails,
+        tables_deg: f64,
+    ) -> Result<f64, Verdict> {
+        d.phi1_tables_deg = Some(tables_deg);
+        if !d.outside_empirical_range {
+            d.phi1_source = Some("tables");
+            return Ok(tables_deg);
+        }
+        if self.outside_range.policy != OutsideRangePolicy::Simulated {
+            d.phi1_source = Some("tables_outside_range");
+            return Ok(tables_deg);
+        }
+        d.simulated_rollback = input.simulated_rollback.clone();
+        let not_assessed = |why: String| Verdict::NeedsAlternativeAssessment {
+            reason: format!(
+                "the ship is outside the range of the roll formula's tables ({}); {}: {why}: \
+                 not assessed",
+                d.empirical_range_notes.join("; "),
+                self.outside_range.label()
+            ),
+        };
+        match &input.simulated_rollback {
+            Some(SimulatedRollBack::Computed { phi1_deg, .. }) => {
+                d.phi1_source = Some("simulated");
+                d.phi1_deg = Some(*phi1_deg);
+                Ok(*phi1_deg)
+            }
+            Some(SimulatedRollBack::Unavailable { reason }) => Err(not_assessed(format!(
+                "the simulated roll-back angle is not available ({reason})"
+            ))),
+            None => Err(not_assessed(
+                "the simulated roll-back angle was not supplied".into(),
+            )),
+        }
     }
 
     fn run(&self, input: &AssessmentInput, d: &mut WeatherDetails) -> Result<Verdict, Verdict> {
@@ -334,6 +486,7 @@ impl WeatherRule {
         d.lw2_m = Some(lw2);
         // 2.3.4 roll amplitude
         let roll = self.roll_amplitude(input, d).map_err(ne)?;
+        let phi1 = self.phi1_under_policy(input, d, roll.phi1_deg)?;
         // 2.3.1 steady heel φ0 and its limit
         let ctx = input.angle_context();
         let phi0_limit = self
@@ -375,7 +528,7 @@ impl WeatherRule {
             ));
         }
         // roll-back angle
-        let phir = phi0 - roll.phi1_deg;
+        let phir = phi0 - phi1;
         d.phi_rollback_deg = Some(phir);
         if phir < lo {
             return Err(stop(
@@ -411,6 +564,11 @@ impl WeatherRule {
         // φc: where GZ falls back below lw2, searched from just past the first intercept
         let phic = first_intercept_up(curve, phi_lw2 + 1e-6, |_| lw2);
         d.phic_deg = phic;
+        d.phic_status = if phic.is_some() {
+            InterceptStatus::Found
+        } else {
+            InterceptStatus::BeyondTheCurve
+        };
         let phi2 = phi2_limit.min(phic.unwrap_or(f64::INFINITY));
         if phi2 > hi {
             return Err(stop(
@@ -449,12 +607,15 @@ impl WeatherRule {
         }
         Ok(if !failures.is_empty() {
             Verdict::fail(failures.join("; "))
-        } else if d.outside_empirical_range {
+        } else if d.outside_empirical_range && self.outside_range.policy == OutsideRangePolicy::Fail
+        {
             Verdict::NeedsAlternativeAssessment {
                 reason: format!(
-                    "b ≥ a, but the ship is outside the range of the roll formula's tables \
-                     ({}): an alternative assessment (MSC.1/Circ.1200) is required",
-                    d.empirical_range_notes.join("; ")
+                    "b ≥ a by the tables, but the ship is outside the range of the roll \
+                     formula's tables ({}): not assessed by the tables ({}); an alternative \
+                     assessment (MSC.1/Circ.1200) is required",
+                    d.empirical_range_notes.join("; "),
+                    self.outside_range.label()
                 ),
             }
         } else {
@@ -466,3 +627,7 @@ impl WeatherRule {
 #[cfg(test)]
 #[path = "weather_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "weather_policy_tests.rs"]
+mod policy_tests;

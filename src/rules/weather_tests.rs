@@ -57,6 +57,7 @@ fn ship(curve: &GzCurve) -> AssessmentInput<'_> {
         downflooding_deg: None,
         service_speed_kn: None,
         passenger_crowding_moment_tm: None,
+        simulated_rollback: None,
     }
 }
 

@@ -1,21 +1,24 @@
 //! `intact assess`: criteria tables per condition; exit 1 when any criterion fails.
 
 use super::opt;
+use super::weather_sim::findings_text;
+use super::RulesArg;
+use crate::assessment::findings::summary_line;
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::{Outcome, Status};
-use crate::rules::{load_rule_set, Verdict};
+use crate::rules::Verdict;
 use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 
 pub fn run(
     ship_path: &Path,
-    rules_path: &Path,
+    rules_arg: &RulesArg,
     condition: Option<&str>,
     json: bool,
 ) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
-    let rules = load_rule_set(rules_path)?;
+    let (rules, rule_warnings) = rules_arg.load()?;
     let names: Vec<String> = match condition {
         Some(n) => vec![ship.condition(n)?.name.clone()],
         None => vec![],
@@ -33,7 +36,10 @@ pub fn run(
     };
     Ok(Outcome {
         stdout,
-        warnings: a.warnings.clone(),
+        warnings: rule_warnings
+            .into_iter()
+            .chain(a.warnings.clone())
+            .collect(),
         status,
     })
 }
@@ -43,7 +49,7 @@ pub(crate) fn verdict_word(v: &Verdict) -> &'static str {
     match v {
         Verdict::Pass => "✓ PASS",
         Verdict::Fail { .. } => "✗ FAIL",
-        Verdict::NeedsAlternativeAssessment { .. } => "? ALTERNATIVE ASSESSMENT NEEDED",
+        Verdict::NeedsAlternativeAssessment { .. } => "✗ NOT ASSESSED",
         Verdict::NotEvaluable { .. } => "? NOT EVALUABLE",
     }
 }
@@ -56,6 +62,13 @@ pub fn text(a: &Assessment) -> String {
         "{} — {} ({})",
         a.ship.name, a.rule_set.name, a.rule_set.instrument
     );
+    if let Some(o) = &a.outside_range {
+        let _ = writeln!(
+            s,
+            "weather criterion outside its tables' range (IS Code 2.3.5): {}",
+            o.label()
+        );
+    }
     for c in &a.conditions {
         let _ = writeln!(
             s,
@@ -94,6 +107,19 @@ pub fn text(a: &Assessment) -> String {
                 }
                 _ => {}
             }
+            if let (Some(st), false) = (
+                r.outside_range.statement(),
+                matches!(r.verdict, Verdict::NeedsAlternativeAssessment { .. }),
+            ) {
+                let _ = writeln!(s, "  {:<22} policy: {st}", "");
+            }
+        }
+        if let Some(w) = &c.weather_sim {
+            let _ = writeln!(
+                s,
+                "  simulated weather criterion (verdicts of their own; the rule verdict above stays the rule's):"
+            );
+            findings_text(&mut s, "  ", &w.findings);
         }
     }
     let _ = writeln!(
@@ -105,5 +131,21 @@ pub fn text(a: &Assessment) -> String {
             "✗ FAIL"
         }
     );
+    let sims: Vec<_> = a
+        .conditions
+        .iter()
+        .filter_map(|c| c.weather_sim.as_ref().map(|w| (c, w)))
+        .collect();
+    if !sims.is_empty() {
+        let all: Vec<_> = sims
+            .iter()
+            .flat_map(|(_, w)| w.findings.iter().cloned())
+            .collect();
+        let _ = writeln!(
+            s,
+            "dynamic findings (simulated weather criterion): {}",
+            summary_line(&all)
+        );
+    }
     s
 }

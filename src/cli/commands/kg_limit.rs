@@ -1,23 +1,23 @@
 //! `intact kg-limit`: the limiting-KG curve.
 
 use super::opt;
-use crate::assessment::kg_limit::kg_limits;
+use super::RulesArg;
+use crate::assessment::kg_limit::{kg_limits, LimitStatus};
 use crate::cli::Outcome;
-use crate::rules::load_rule_set;
 use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 
 pub fn run(
     ship_path: &Path,
-    rules_path: &Path,
+    rules_arg: &RulesArg,
     drafts_m: &[f64],
     trim_m: f64,
     condition: Option<&str>,
     json: bool,
 ) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
-    let rules = load_rule_set(rules_path)?;
+    let (rules, rule_warnings) = rules_arg.load()?;
     let base = match condition {
         Some(n) => ship.condition(n)?,
         None => &ship.conditions[0],
@@ -32,19 +32,27 @@ pub fn run(
             "{} — limiting KG (free-surface corrected), {}, trim {trim_m} m",
             ship.name, k.rule_set
         );
+        let policy = k
+            .outside_range
+            .map_or("no weather criterion".to_string(), |o| o.label());
+        let _ = writeln!(s, "weather criterion outside its tables' range: {policy}");
         let _ = writeln!(
             s,
             "{:>8} {:>11} {:>9} {:>10} {:>9} {:>5}  governing",
             "T [m]", "Δ [t]", "LCG [m]", "KGmax [m]", "GM [m]", "eval"
         );
         for r in &k.limits {
+            let kg_max = match r.status {
+                LimitStatus::NoPassingKg => "none".to_string(),
+                _ => opt(r.kg_max_m, 3),
+            };
             let _ = writeln!(
                 s,
                 "{:>8.3} {:>11.1} {:>9.3} {:>10} {:>9} {:>5}  {}{}",
                 r.draft_m,
                 r.displacement_t,
                 r.lcg_m,
-                opt(r.kg_max_m, 3),
+                kg_max,
                 opt(r.gm_at_limit_m, 3),
                 r.evaluations,
                 r.governing.as_deref().unwrap_or("—"),
@@ -53,11 +61,20 @@ pub fn run(
                     .map(|n| format!(" ({n})"))
                     .unwrap_or_default()
             );
+            if let Some(lo) = r.kg_min_m {
+                let _ = writeln!(
+                    s,
+                    "{:>8} passes only from KG {lo:.3} m up ({} fails below)",
+                    "",
+                    r.governing_below.as_deref().unwrap_or("—")
+                );
+            }
         }
         let _ = writeln!(s, "  method: {}", k.method);
         s
     };
-    let mut warnings = ship.warnings.clone();
+    let mut warnings = rule_warnings;
+    warnings.extend(ship.warnings.iter().cloned());
     warnings.extend(k.warnings);
     Ok(Outcome::success(stdout, warnings))
 }

@@ -16,6 +16,8 @@ mod weather_sim;
 
 use super::config::Command;
 use super::Outcome;
+use crate::rules::{load_rule_set, OutsideRangePolicy, RuleSet};
+use std::path::Path;
 
 pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
     match cmd {
@@ -99,21 +101,41 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             condition,
             json,
             html: None,
-        } => assess::run(&ship, &rules, condition.as_deref(), json),
+            outside_range,
+        } => assess::run(
+            &ship,
+            &RulesArg::new(&rules, outside_range),
+            condition.as_deref(),
+            json,
+        ),
         Command::Assess {
             ship,
             rules,
             condition,
             json,
             html: Some(out),
-        } => report::assess_with_html(&ship, &rules, condition.as_deref(), json, &out),
+            outside_range,
+        } => report::assess_with_html(
+            &ship,
+            &RulesArg::new(&rules, outside_range),
+            condition.as_deref(),
+            json,
+            &out,
+        ),
         Command::Report {
             ship,
             rules,
             conditions,
             out,
             kg_drafts,
-        } => report::run(&ship, &rules, &conditions, &out, &kg_drafts),
+            outside_range,
+        } => report::run(
+            &ship,
+            &RulesArg::new(&rules, outside_range),
+            &conditions,
+            &out,
+            &kg_drafts,
+        ),
         Command::Compare { old, new } => compare::run(&old, &new),
         Command::KgLimit {
             ship,
@@ -122,7 +144,15 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             trim_m,
             condition,
             json,
-        } => kg_limit::run(&ship, &rules, &drafts_m, trim_m, condition.as_deref(), json),
+            outside_range,
+        } => kg_limit::run(
+            &ship,
+            &RulesArg::new(&rules, outside_range),
+            &drafts_m,
+            trim_m,
+            condition.as_deref(),
+            json,
+        ),
         Command::WeatherSim {
             ship,
             rules,
@@ -130,9 +160,10 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             options,
             timeseries,
             json,
+            outside_range,
         } => weather_sim::run(
             &ship,
-            &rules,
+            &RulesArg::new(&rules, outside_range),
             &condition,
             &options,
             timeseries.as_deref(),
@@ -146,6 +177,37 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             scale,
             json,
         } => damping::run(&decay, &time_column, &phi_column, unit, scale, json),
+    }
+}
+
+/// A rule-set file and the `--outside-range` override.
+pub(crate) struct RulesArg<'a> {
+    pub path: &'a Path,
+    pub outside_range: Option<OutsideRangePolicy>,
+}
+
+impl<'a> RulesArg<'a> {
+    fn new(path: &'a Path, outside_range: Option<OutsideRangePolicy>) -> Self {
+        Self {
+            path,
+            outside_range,
+        }
+    }
+
+    /// Loads the rule set and applies the override; the warning says when it has no effect.
+    pub fn load(&self) -> anyhow::Result<(RuleSet, Vec<String>)> {
+        let mut rules = load_rule_set(self.path)?;
+        let mut warnings = Vec::new();
+        if let Some(p) = self.outside_range {
+            if rules.weather_rule().is_none() {
+                warnings.push(format!(
+                    "--outside-range {}: the rule set has no weather criterion, so it has no effect",
+                    p.name()
+                ));
+            }
+            rules.set_outside_range(p);
+        }
+        Ok((rules, warnings))
     }
 }
 

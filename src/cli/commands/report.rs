@@ -2,12 +2,13 @@
 //! rendered to one self-contained HTML file; stdout gets the `assess` text table.
 
 use super::assess;
+use super::RulesArg;
 use crate::assessment::kg_limit::{kg_limits, KgLimits};
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
 use crate::cli::{Outcome, Status};
 use crate::report::{date::report_date, render, Extras};
-use crate::rules::{load_rule_set, RuleSet};
+use crate::rules::RuleSet;
 use crate::ship::{load_ship, Ship};
 use anyhow::Context;
 use std::path::Path;
@@ -67,19 +68,21 @@ fn status(a: &Assessment) -> Status {
 
 pub fn run(
     ship_path: &Path,
-    rules_path: &Path,
+    rules_arg: &RulesArg,
     names: &[String],
     out: &Path,
     k: &KgDrafts,
 ) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
-    let rules = load_rule_set(rules_path)?;
+    let (rules, rule_warnings) = rules_arg.load()?;
     for n in names {
         ship.condition(n)?;
     }
     let mut a = assess_ship(&ship, &rules, names)?;
     crate::assessment::add_dynamics(&ship, &rules, &mut a);
-    let (kg, mut warnings) = kg_curve(&ship, &rules, &a, k)?;
+    let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k)?;
+    let mut warnings = rule_warnings;
+    warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
     let note = write_report(&a, kg, out)?;
@@ -93,13 +96,13 @@ pub fn run(
 /// `assess --html FILE`: the assess output, and the report (without the KG curve) written.
 pub fn assess_with_html(
     ship_path: &Path,
-    rules_path: &Path,
+    rules_arg: &RulesArg,
     condition: Option<&str>,
     json: bool,
     out: &Path,
 ) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
-    let rules = load_rule_set(rules_path)?;
+    let (rules, rule_warnings) = rules_arg.load()?;
     let names: Vec<String> = match condition {
         Some(n) => vec![ship.condition(n)?.name.clone()],
         None => vec![],
@@ -113,7 +116,10 @@ pub fn assess_with_html(
     };
     Ok(Outcome {
         stdout,
-        warnings: a.warnings.clone(),
+        warnings: rule_warnings
+            .into_iter()
+            .chain(a.warnings.clone())
+            .collect(),
         status: status(&a),
     })
 }

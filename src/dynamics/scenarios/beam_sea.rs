@@ -10,7 +10,7 @@
 use super::{positive, ScenarioError};
 use crate::dynamics::damping::BertinPoint;
 use crate::dynamics::integrate::rk4_step;
-use crate::dynamics::roll::{hermite_extremum, RollModel};
+use crate::dynamics::roll::{hermite_extremum, RollModel, Stop};
 use crate::dynamics::waves::ramp;
 use crate::numeric::LinearTable;
 use nalgebra::Vector2;
@@ -20,11 +20,12 @@ use std::f64::consts::PI;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ResponsePoint {
     pub omega_ratio: f64,
-    pub amplitude_deg: f64,
+    /// Half the range of the last excitation period; `None` when the run stopped (`stop`).
+    pub amplitude_deg: Option<f64>,
     /// The steady state was reached (see module doc).
     pub converged: bool,
-    /// Capsize or GZ unknown during the run: the time; amplitude then is NaN.
-    pub stopped_at_s: Option<f64>,
+    /// Capsize, or GZ unknown beyond the computed curve, during the run.
+    pub stop: Option<Stop>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -32,11 +33,17 @@ pub struct BeamSeaResult {
     pub steepness: f64,
     pub r: f64,
     pub response: Vec<ResponsePoint>,
-    /// Peak of the response curve, refined by golden-section search between the neighbours of
-    /// the largest computed point (not refined when that point is at an end of the list).
-    pub peak_amplitude_deg: f64,
-    pub peak_omega_ratio: f64,
-    pub peak_refined: bool,
+    /// `None` when every frequency stopped (capsize or GZ range left).
+    pub peak: Option<BeamSeaPeak>,
+}
+
+/// Peak of the response curve, refined by golden-section search between the neighbours of
+/// the largest computed point (not refined when that point is at an end of the list).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BeamSeaPeak {
+    pub amplitude_deg: f64,
+    pub omega_ratio: f64,
+    pub refined: bool,
     /// φ1 = 0.7·φ1r (Circ.1200 4.1.1).
     pub rollback_deg: f64,
 }
@@ -64,12 +71,25 @@ fn steady_amplitude(model: &RollModel, moment_amp: f64, ratio: f64) -> ResponseP
         for k in 0..per_period {
             let t = (p * per_period + k) as f64 * dt;
             let y1 = rk4_step(&mut f, t, &y, dt);
-            if !y1[0].is_finite() || model.restoring.beyond_vanishing(y1[0]) {
+            let stop = if y1[0].is_finite() && model.restoring.beyond_vanishing(y1[0]) {
+                Some(Stop::Capsize {
+                    time_s: t + dt,
+                    heel_deg: y1[0].to_degrees(),
+                })
+            } else if !y1[0].is_finite() {
+                Some(Stop::OutOfRange {
+                    time_s: t + dt,
+                    heel_deg: y[0].to_degrees(),
+                })
+            } else {
+                None
+            };
+            if stop.is_some() {
                 return ResponsePoint {
                     omega_ratio: ratio,
-                    amplitude_deg: f64::NAN,
+                    amplitude_deg: None,
                     converged: false,
-                    stopped_at_s: Some(t + dt),
+                    stop,
                 };
             }
             if y[1] * y1[1] < 0.0 {
@@ -87,17 +107,17 @@ fn steady_amplitude(model: &RollModel, moment_amp: f64, ratio: f64) -> ResponseP
         if p > ramp_periods + 10 && ((history[10] - history[0]) / history[10]).abs() < 1e-5 {
             return ResponsePoint {
                 omega_ratio: ratio,
-                amplitude_deg: last.to_degrees(),
+                amplitude_deg: Some(last.to_degrees()),
                 converged: true,
-                stopped_at_s: None,
+                stop: None,
             };
         }
     }
     ResponsePoint {
         omega_ratio: ratio,
-        amplitude_deg: last.to_degrees(),
+        amplitude_deg: Some(last.to_degrees()).filter(|a| a.is_finite()),
         converged: false,
-        stopped_at_s: None,
+        stop: None,
     }
 }
 
@@ -122,16 +142,20 @@ pub fn beam_sea_response(
         .iter()
         .map(|&q| steady_amplitude(model, m_amp, q))
         .collect();
-    let (imax, best) = response
+    let Some((imax, best_deg, best_ratio)) = response
         .iter()
         .enumerate()
-        .filter(|(_, p)| p.amplitude_deg.is_finite())
-        .max_by(|a, b| a.1.amplitude_deg.total_cmp(&b.1.amplitude_deg))
-        .map(|(i, p)| (i, *p))
-        .ok_or_else(|| {
-            ScenarioError::Other("every frequency capsized or left the GZ range".into())
-        })?;
-    let (mut peak, mut peak_ratio, mut refined) = (best.amplitude_deg, best.omega_ratio, false);
+        .filter_map(|(i, p)| p.amplitude_deg.map(|a| (i, a, p.omega_ratio)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+    else {
+        return Ok(BeamSeaResult {
+            steepness,
+            r,
+            response,
+            peak: None,
+        });
+    };
+    let (mut peak, mut peak_ratio, mut refined) = (best_deg, best_ratio, false);
     // Golden-section refinement on the bracket given by the neighbours (list assumed sorted).
     if imax > 0 && imax + 1 < response.len() {
         let (mut a, mut b) = (
@@ -140,12 +164,9 @@ pub fn beam_sea_response(
         );
         let g = 0.5 * (5f64.sqrt() - 1.0);
         let amp = |q: f64| {
-            let p = steady_amplitude(model, m_amp, q).amplitude_deg;
-            if p.is_finite() {
-                p
-            } else {
-                f64::NEG_INFINITY
-            }
+            steady_amplitude(model, m_amp, q)
+                .amplitude_deg
+                .unwrap_or(f64::NEG_INFINITY)
         };
         let (mut c, mut d) = (b - g * (b - a), a + g * (b - a));
         let (mut fc, mut fd) = (amp(c), amp(d));
@@ -175,10 +196,12 @@ pub fn beam_sea_response(
         steepness,
         r,
         response,
-        peak_amplitude_deg: peak,
-        peak_omega_ratio: peak_ratio,
-        peak_refined: refined,
-        rollback_deg: 0.7 * peak,
+        peak: Some(BeamSeaPeak {
+            amplitude_deg: peak,
+            omega_ratio: peak_ratio,
+            refined,
+            rollback_deg: 0.7 * peak,
+        }),
     })
 }
 
@@ -274,22 +297,20 @@ mod tests {
             let q = p.omega_ratio;
             let exact = static_deg / ((1.0 - q * q).powi(2) + (2.0 * zeta * q).powi(2)).sqrt();
             assert!(p.converged);
-            assert!(
-                (p.amplitude_deg / exact - 1.0).abs() < 0.002,
-                "{q}: {} vs {exact}",
-                p.amplitude_deg
-            );
+            let a = p.amplitude_deg.unwrap();
+            assert!((a / exact - 1.0).abs() < 0.002, "{q}: {a} vs {exact}");
         }
         // Peak of |H|: 1/(2ζ√(1 − ζ²)) at ω/ω0 = √(1 − 2ζ²).
         let peak = static_deg / (2.0 * zeta * (1.0 - zeta * zeta).sqrt());
-        assert!(res.peak_refined);
+        let p = res.peak.unwrap();
+        assert!(p.refined);
         assert!(
-            (res.peak_amplitude_deg / peak - 1.0).abs() < 0.002,
+            (p.amplitude_deg / peak - 1.0).abs() < 0.002,
             "{} vs {peak}",
-            res.peak_amplitude_deg
+            p.amplitude_deg
         );
-        assert!((res.peak_omega_ratio - (1.0 - 2.0 * zeta * zeta).sqrt()).abs() < 0.01);
-        assert!((res.rollback_deg - 0.7 * res.peak_amplitude_deg).abs() < 1e-12);
+        assert!((p.omega_ratio - (1.0 - 2.0 * zeta * zeta).sqrt()).abs() < 0.01);
+        assert!((p.rollback_deg - 0.7 * p.amplitude_deg).abs() < 1e-12);
     }
 
     #[test]
@@ -309,7 +330,8 @@ mod tests {
         let (s, r) = (0.04, 0.75);
         let three = three_step_rollback(r, s, &table).unwrap();
         let sim = beam_sea_response(&m, s, r, &[0.95, 1.0, 1.05]).unwrap();
-        let at_resonance = sim.response[1].amplitude_deg;
+        let at_resonance = sim.response[1].amplitude_deg.unwrap();
+        let sim_peak = sim.peak.unwrap();
         // Harmonic-balance peak by scanning ω (fixed-point iteration for A at each ω).
         let w0 = m.omega0();
         let b2 = 0.75 * n.to_degrees();
@@ -327,10 +349,10 @@ mod tests {
         }
         eprintln!(
             "three-step {:.3}°, simulated at ω0 {:.3}°; harmonic-balance peak {:.3}°, simulated peak {:.3}° at ω/ω0 {:.4}",
-            three.phi1r_deg, at_resonance, hb_peak, sim.peak_amplitude_deg, sim.peak_omega_ratio
+            three.phi1r_deg, at_resonance, hb_peak, sim_peak.amplitude_deg, sim_peak.omega_ratio
         );
         assert!((at_resonance / three.phi1r_deg - 1.0).abs() < 0.005);
-        assert!((sim.peak_amplitude_deg / hb_peak - 1.0).abs() < 0.005);
+        assert!((sim_peak.amplitude_deg / hb_peak - 1.0).abs() < 0.005);
     }
 
     #[test]

@@ -37,6 +37,7 @@ pub struct IrregularInput {
 pub struct StopEvent {
     pub realisation: usize,
     pub time_s: f64,
+    pub heel_deg: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -178,13 +179,15 @@ pub fn irregular_beam_sea(
             res.exceedances += 1;
         }
         match stop {
-            Some(Stop::Capsize { time_s, .. }) => res.capsizes.push(StopEvent {
+            Some(Stop::Capsize { time_s, heel_deg }) => res.capsizes.push(StopEvent {
                 realisation: i,
                 time_s,
+                heel_deg,
             }),
-            Some(Stop::OutOfRange { time_s, .. }) => res.out_of_range.push(StopEvent {
+            Some(Stop::OutOfRange { time_s, heel_deg }) => res.out_of_range.push(StopEvent {
                 realisation: i,
                 time_s,
+                heel_deg,
             }),
             None => {}
         }

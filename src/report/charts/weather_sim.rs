@@ -4,7 +4,10 @@
 
 use super::frame::{nice_range, Axes};
 use super::plot::{Chart, Dots, Plot, Stroke, BLUE, GREEN, INK, ORANGE, RED};
-use crate::assessment::dynamic::{BeamSeaSummary, GustSummary, IrregularSummary};
+use crate::assessment::dynamic::{
+    BeamSeaSummary, GustSummary, IrregularSummary, ResponseStatus, RunEnd,
+};
+use crate::rules::SimulatedRollBack;
 
 fn extent(v: impl Iterator<Item = f64>) -> (f64, f64) {
     v.filter(|x| x.is_finite())
@@ -65,12 +68,22 @@ pub fn gust_chart(id: &str, title: &str, g: &GustSummary) -> Chart {
     p.draw()
 }
 
-/// Steady roll amplitude against ω/ωφ with the simulated (0.7·φ1r) and the rule roll-back.
+/// Steady roll amplitude against ω/ωφ with the simulated (0.7·φ1r) and the rule roll-back;
+/// frequencies at which the ship capsized or left its GZ curve are marked at the top.
 pub fn beam_sea_chart(id: &str, title: &str, b: &BeamSeaSummary) -> Chart {
     let (x0, x1) = extent(b.response.iter().map(|r| r.omega_ratio));
     let (x0, x1) = if x1 > x0 { (x0, x1) } else { (0.5, 1.5) };
-    let refs = [b.roll_amplitude_deg, b.rollback_deg, b.rule_rollback_deg];
-    let (_, hi) = extent(b.response.iter().map(|r| r.amplitude_deg).chain(refs));
+    let refs = [
+        b.roll_amplitude_deg,
+        b.rollback_deg,
+        Some(b.rule_rollback_deg),
+    ];
+    let (_, hi) = extent(
+        b.response
+            .iter()
+            .filter_map(|r| r.amplitude_deg)
+            .chain(refs.into_iter().flatten()),
+    );
     let axes = Axes::new([x0, x1], nice_range(0.0, hi, true));
     let mut p = Plot::new(
         id,
@@ -82,16 +95,42 @@ pub fn beam_sea_chart(id: &str, title: &str, b: &BeamSeaSummary) -> Chart {
     let pts = b
         .response
         .iter()
-        .map(|r| (r.omega_ratio, r.amplitude_deg))
+        .filter(|r| r.status == ResponseStatus::Steady)
+        .filter_map(|r| r.amplitude_deg.map(|a| (r.omega_ratio, a)))
         .collect();
     p.line("steady roll amplitude", pts, INK, Stroke::Solid);
+    let stopped: Vec<(f64, f64)> = b
+        .response
+        .iter()
+        .filter(|r| {
+            matches!(
+                r.status,
+                ResponseStatus::Capsized { .. } | ResponseStatus::LeftGzCurve { .. }
+            )
+        })
+        .map(|r| (r.omega_ratio, axes.y[1]))
+        .collect();
+    if !stopped.is_empty() {
+        p.dots.push(Dots {
+            label: "capsized or left the GZ curve (no amplitude)".into(),
+            points: stopped,
+            color: RED,
+            filled: true,
+        });
+    }
     let span = |y: f64| vec![(x0, y), (x1, y)];
-    p.line(
-        &format!("simulated roll-back 0.7·φ1r = {:.1}°", b.rollback_deg),
-        span(b.rollback_deg),
-        ORANGE,
-        Stroke::Dashed,
-    );
+    if let Some(r) = b.rollback_deg {
+        let bound = match b.simulated_rollback {
+            SimulatedRollBack::Computed { .. } => "",
+            SimulatedRollBack::Unavailable { .. } => " (lower bound)",
+        };
+        p.line(
+            &format!("simulated roll-back 0.7·φ1r = {r:.1}°{bound}"),
+            span(r),
+            ORANGE,
+            Stroke::Dashed,
+        );
+    }
     p.line(
         &format!("rule roll-back φ1 = {:.1}°", b.rule_rollback_deg),
         span(b.rule_rollback_deg),
@@ -112,11 +151,12 @@ pub fn irregular_chart(
     let (_, hi) = extent(r.max_heel_deg.iter().copied().chain(phi2_deg));
     let axes = Axes::new([0.0, n + 1.0], nice_range(0.0, hi, true));
     let mut p = Plot::new(id, title, "realisation [–]", "maximum heel [deg]", axes);
+    let stopped = |i: usize| r.runs.get(i).is_some_and(|e| *e != RunEnd::Completed);
     let pts = |above: bool| -> Vec<(f64, f64)> {
         r.max_heel_deg
             .iter()
             .enumerate()
-            .filter(|(_, m)| phi2_deg.is_some_and(|p2| **m > p2) == above)
+            .filter(|(i, m)| !stopped(*i) && phi2_deg.is_some_and(|p2| **m > p2) == above)
             .map(|(i, m)| ((i + 1) as f64, *m))
             .collect()
     };
@@ -132,6 +172,21 @@ pub fn irregular_chart(
         color: RED,
         filled: true,
     });
+    let ended: Vec<(f64, f64)> = r
+        .max_heel_deg
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| stopped(*i))
+        .map(|(i, m)| ((i + 1) as f64, *m))
+        .collect();
+    if !ended.is_empty() {
+        p.dots.push(Dots {
+            label: "capsized or left the GZ curve (heel when it ended)".into(),
+            points: ended,
+            color: ORANGE,
+            filled: true,
+        });
+    }
     if let Some(p2) = phi2_deg {
         p.line(
             &format!("φ2 {p2:.1}°"),

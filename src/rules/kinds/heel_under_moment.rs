@@ -168,6 +168,7 @@ impl HeelUnderMomentRule {
                 pass: v,
                 margin: None,
                 details,
+                outside_range: crate::rules::PolicyUse::NotApplicable,
                 warnings: Vec::new(),
             },
         }

@@ -85,5 +85,6 @@ pub fn input_for(curve: &GzCurve) -> AssessmentInput<'_> {
         downflooding_deg: None,
         service_speed_kn: None,
         passenger_crowding_moment_tm: None,
+        simulated_rollback: None,
     }
 }

@@ -1,0 +1,170 @@
+//! The simulated roll-back angle of MSC.1/Circ.1200 §4 — resonant regular beam seas of the
+//! Table 4.5.1 steepness, φ1 = 0.7·φ1r — as one function used both by `weather-sim`'s
+//! beam-sea scenario and by the weather criterion's `simulated` outside-range policy, so the
+//! two give the same number for a condition.
+//!
+//! The roll model: inertia from the natural period the rule uses (I + a44 = Δ g GM (T/2π)²),
+//! restoring from the engine's GZ curve, damping as `weather_sim::choose_damping` decides.
+
+use super::weather_sim::{choose_damping, DampingChoice, OMEGA_RATIOS};
+use crate::dynamics::restoring::{Restoring, RestoringError};
+use crate::dynamics::roll::{RollError, RollModel};
+use crate::dynamics::scenarios::{
+    beam_sea_response, circ1200_steepness, BeamSeaResult, ScenarioError,
+};
+use crate::hydrostatics::upright::Hydrostatics;
+use crate::hydrostatics::GzCurve;
+use crate::rules::{AssessmentInput, CriterionKind, RuleSet, SimulatedRollBack, WeatherDetails};
+use crate::ship::{Condition, Ship};
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum RollModelError {
+    #[error(transparent)]
+    Restoring(#[from] RestoringError),
+    #[error("roll model: {0}")]
+    Roll(#[from] RollError),
+}
+
+/// The 1-DOF roll model of a condition and how its damping was chosen.
+pub(crate) struct ConditionRollModel {
+    pub model: RollModel,
+    pub damping: DampingChoice,
+}
+
+pub(crate) fn condition_roll_model(
+    ship: &Ship,
+    cond: &Condition,
+    upright: &Hydrostatics,
+    curve: &GzCurve,
+    kg_fluid_m: f64,
+    period_s: f64,
+) -> Result<ConditionRollModel, RollModelError> {
+    let restoring = Restoring::from_curve(curve)?;
+    let omega0 = 2.0 * std::f64::consts::PI / period_s;
+    let damping = choose_damping(ship, cond, upright, kg_fluid_m, restoring.gm_m, omega0);
+    let model = RollModel::from_natural_period(
+        upright.displacement_t,
+        period_s,
+        restoring,
+        damping.damping.clone(),
+    )?;
+    Ok(ConditionRollModel { model, damping })
+}
+
+/// The beam-sea run and the roll-back angle it gives.
+pub(crate) struct BeamSeaRun {
+    /// `None` when the model is undamped (no steady resonant amplitude exists).
+    pub result: Option<BeamSeaResult>,
+    pub steepness: f64,
+    pub rollback: SimulatedRollBack,
+}
+
+/// Regular beam seas at the Circ.1200 frequencies; the roll-back angle is computed only when
+/// every frequency reached a steady state (a capsize leaves φ1r without a steady value) and
+/// the peak lies between two of them (else the resonance was not found).
+pub(crate) fn beam_sea_rollback(
+    m: &ConditionRollModel,
+    period_s: f64,
+    r: f64,
+) -> Result<BeamSeaRun, ScenarioError> {
+    let steepness = circ1200_steepness(period_s);
+    let lq = m.model.lin_quad;
+    if lq.b1 == 0.0 && lq.b2 == 0.0 {
+        return Ok(BeamSeaRun {
+            result: None,
+            steepness,
+            rollback: SimulatedRollBack::Unavailable {
+                reason: "the roll model is undamped, so no steady resonant amplitude exists".into(),
+            },
+        });
+    }
+    let b = beam_sea_response(&m.model, steepness, r, &OMEGA_RATIOS)?;
+    let stopped: Vec<String> = b
+        .response
+        .iter()
+        .filter_map(|p| p.stop.map(|_| format!("{}", p.omega_ratio)))
+        .collect();
+    let unsteady: Vec<String> = b
+        .response
+        .iter()
+        .filter(|p| p.stop.is_none() && !p.converged)
+        .map(|p| format!("{}", p.omega_ratio))
+        .collect();
+    let rollback = match b.peak {
+        _ if !stopped.is_empty() => SimulatedRollBack::Unavailable {
+            reason: format!(
+                "in the Circ.1200 regular beam seas the ship capsized or left its GZ curve at \
+                 ω/ω0 = {}, so φ1r has no steady value",
+                stopped.join(", ")
+            ),
+        },
+        _ if !unsteady.is_empty() => SimulatedRollBack::Unavailable {
+            reason: format!("no steady roll amplitude at ω/ω0 = {}", unsteady.join(", ")),
+        },
+        None => SimulatedRollBack::Unavailable {
+            reason: "no frequency reached a steady state".into(),
+        },
+        Some(p) if !p.refined => SimulatedRollBack::Unavailable {
+            reason: format!(
+                "the largest steady amplitude {:.2}° lies at the end of the frequencies run \
+                 (ω/ω0 = {}): the resonance peak φ1r lies outside them",
+                p.amplitude_deg, p.omega_ratio
+            ),
+        },
+        Some(p) => SimulatedRollBack::Computed {
+            phi1_deg: p.rollback_deg,
+            phi1r_deg: p.amplitude_deg,
+            peak_omega_ratio: p.omega_ratio,
+            damping: m.damping.text.clone(),
+            damping_assumed: super::weather_sim::damping_provenance(&m.damping).assumed,
+        },
+    };
+    Ok(BeamSeaRun {
+        result: Some(b),
+        steepness,
+        rollback,
+    })
+}
+
+/// The simulated roll-back angle for the first weather criterion of `rules` that needs it
+/// (policy `simulated`, ship outside the tables), from that rule's natural period and r.
+/// Whatever stops the simulation comes back as [`SimulatedRollBack::Unavailable`].
+pub fn simulated_rollback_for(
+    ship: &Ship,
+    cond: &Condition,
+    rules: &RuleSet,
+    input: &AssessmentInput,
+    upright: &Hydrostatics,
+) -> SimulatedRollBack {
+    let unavailable = |reason: String| SimulatedRollBack::Unavailable { reason };
+    let Some(rule) = rules.criteria.iter().find_map(|c| match &c.kind {
+        CriterionKind::Weather(w) if w.needs_simulated_rollback(input) => Some(w),
+        _ => None,
+    }) else {
+        return unavailable("no weather criterion asks for it".into());
+    };
+    let mut d = WeatherDetails::default();
+    let roll = match rule.roll_amplitude(input, &mut d) {
+        Ok(r) => r,
+        Err(e) => return unavailable(e),
+    };
+    let Some(r) = d.r else {
+        return unavailable("the rule gives no effective wave slope coefficient r".into());
+    };
+    let m = match condition_roll_model(
+        ship,
+        cond,
+        upright,
+        input.curve,
+        input.kg_fluid_m,
+        roll.roll_period_s,
+    ) {
+        Ok(m) => m,
+        Err(e) => return unavailable(e.to_string()),
+    };
+    match beam_sea_rollback(&m, roll.roll_period_s, r) {
+        Ok(run) => run.rollback,
+        Err(e) => unavailable(format!("beam seas: {e}")),
+    }
+}
