@@ -152,7 +152,8 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
             .replace('&', "&amp;")
             .replace('<', "&lt;")
             .replace('>', "&gt;")
-            .replace('"', "&#34;");
+            .replace('"', "&#34;")
+            .replace('\'', "&#39;");
         assert!(
             warn.contains(&esc) || warn.contains(w.as_str()),
             "warning {w}"

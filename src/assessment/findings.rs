@@ -388,3 +388,150 @@ pub fn summary_line(f: &[DynamicFinding]) -> String {
 pub fn worst(f: &[DynamicFinding]) -> Option<Severity> {
     f.iter().map(|x| x.severity).min()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::assessment::dynamic::*;
+
+    /// A simulated weather criterion with nothing adverse but an assumed damping.
+    fn quiet() -> WeatherSimSummary {
+        let gust = GustSummary {
+            max_heel_deg: 20.0,
+            time_of_max_s: 5.0,
+            classical_max_heel_deg: Some(22.0),
+            classical_status: ValueStatus::Computed,
+            phi2_deg: 50.0,
+            pass: true,
+            capsize_time_s: None,
+            end: RunEnd::Completed,
+            start_heel_deg: -15.0,
+            damping: "linear ζ = 0.05".into(),
+            history: TimeHistory::default(),
+        };
+        WeatherSimSummary {
+            gust: Some(gust.clone()),
+            sway_roll: Some(gust),
+            beam_sea: Some(BeamSeaSummary {
+                roll_amplitude_deg: Some(20.0),
+                rollback_deg: Some(14.0),
+                peak_omega_ratio: Some(1.0),
+                simulated_rollback: SimulatedRollBack::Computed {
+                    phi1_deg: 14.0,
+                    phi1r_deg: 20.0,
+                    peak_omega_ratio: 1.0,
+                    damping: "linear ζ = 0.05".into(),
+                    damping_assumed: true,
+                },
+                rule_rollback_deg: 15.0,
+                three_step_rollback_deg: Some(14.5),
+                three_step_status: ValueStatus::Computed,
+                steepness: 0.05,
+                response: vec![ResponsePoint {
+                    omega_ratio: 1.0,
+                    amplitude_deg: Some(20.0),
+                    status: ResponseStatus::Steady,
+                }],
+            }),
+            beam_sea_status: ValueStatus::Computed,
+            irregular: Some(IrregularSummary {
+                realisations: 20,
+                duration_s: 3600.0,
+                seed: 1,
+                max_heel_deg: vec![30.0; 20],
+                runs: vec![RunEnd::Completed; 20],
+                exceedances: 0,
+                phi2_deg: 50.0,
+                capsizes: 0,
+                left_gz_curve: 0,
+                hs_m: 9.0,
+                t1_s: 10.0,
+                wind_speed_m_s: 26.0,
+            }),
+            damping: DampingProvenance {
+                source: "fallback".into(),
+                assumed: true,
+                description: "linear ζ = 0.05".into(),
+            },
+            findings: vec![],
+            comparison: String::new(),
+            warnings: vec![],
+        }
+    }
+
+    #[test]
+    fn capsizes_exceedances_and_assumed_damping_are_findings_with_their_numbers() {
+        let mut s = quiet();
+        // the demo: nothing adverse but its assumed damping
+        let f = findings(&s);
+        assert_eq!(f.len(), 1);
+        assert_eq!(f[0].severity, Severity::AssumedInput);
+        assert_eq!(summary_line(&f), "~ 1 assumed input");
+        let b = s.beam_sea.as_mut().unwrap();
+        b.response.push(ResponsePoint {
+            omega_ratio: 1.05,
+            amplitude_deg: None,
+            status: ResponseStatus::Capsized {
+                time_s: 412.0,
+                heel_deg: 71.0,
+            },
+        });
+        b.rule_rollback_deg = 1.0;
+        let i = s.irregular.as_mut().unwrap();
+        i.exceedances = 20;
+        i.capsizes = 1;
+        i.runs[3] = RunEnd::Capsized {
+            time_s: 99.5,
+            heel_deg: 80.0,
+        };
+        s.gust.as_mut().unwrap().end = RunEnd::Capsized {
+            time_s: 7.25,
+            heel_deg: 75.0,
+        };
+        let f = findings(&s);
+        let kinds: Vec<_> = f.iter().map(|x| (x.severity, &x.finding)).collect();
+        assert!(matches!(
+            kinds[0],
+            (
+                Severity::Critical,
+                Finding::GustCapsize {
+                    scenario: GustScenario::Gust,
+                    time_s: 7.25,
+                    ..
+                }
+            )
+        ));
+        assert!(f.iter().any(|x| x.finding
+            == Finding::BeamSeaCapsize {
+                omega_ratios: vec![1.05],
+                times_s: vec![412.0]
+            }));
+        assert!(f.iter().any(|x| matches!(
+            x.finding,
+            Finding::IrregularAbovePhi2 {
+                exceedances: 20,
+                realisations: 20,
+                ..
+            }
+        )));
+        assert!(f.iter().any(|x| x.finding
+            == Finding::IrregularCapsizes {
+                capsizes: 1,
+                realisations: 20,
+                times_s: vec![99.5]
+            }));
+        assert!(f.iter().any(|x| matches!(
+            &x.finding,
+            Finding::RollBackAboveRule { rule_deg, .. } if *rule_deg == 1.0
+        )));
+        // most severe first
+        assert!(f.windows(2).all(|w| w[0].severity <= w[1].severity));
+        assert_eq!(worst(&f), Some(Severity::Critical));
+        assert!(summary_line(&f).starts_with("✗ 4 critical, 1 warning, 1 assumed input"));
+        let j = serde_json::to_value(&f[0]).unwrap();
+        assert_eq!(j["severity"], "critical");
+        assert_eq!(j["finding"], "gust_capsize");
+        assert_eq!(j["time_s"], 7.25);
+        assert!(f.iter().all(|x| !x.message.contains("NaN")));
+    }
+}

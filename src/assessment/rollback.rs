@@ -52,6 +52,12 @@ pub(crate) fn condition_roll_model(
     Ok(ConditionRollModel { model, damping })
 }
 
+/// Extra frequencies above Circ.1200's highest (ω/ω0 = 1.2): added four at a time, 0.1
+/// apart, up to 2.0.
+const EXTRA_RATIOS: usize = 4;
+const EXTRA_RATIO_STEP: f64 = 0.1;
+const MAX_OMEGA_RATIO: f64 = 2.0;
+
 /// The beam-sea run and the roll-back angle it gives.
 pub(crate) struct BeamSeaRun {
     /// `None` when the model is undamped (no steady resonant amplitude exists).
@@ -60,9 +66,10 @@ pub(crate) struct BeamSeaRun {
     pub rollback: SimulatedRollBack,
 }
 
-/// Regular beam seas at the Circ.1200 frequencies; the roll-back angle is computed only when
-/// every frequency reached a steady state (a capsize leaves φ1r without a steady value) and
-/// the peak lies between two of them (else the resonance was not found).
+/// Regular beam seas at the Circ.1200 frequencies (extended upward while the response still
+/// rises at the highest); the roll-back angle is computed only when every frequency reached
+/// a steady state (a capsize leaves φ1r without a steady value) and the peak lies between two
+/// of them (else the resonance was not found).
 pub(crate) fn beam_sea_rollback(
     m: &ConditionRollModel,
     period_s: f64,
@@ -79,7 +86,20 @@ pub(crate) fn beam_sea_rollback(
             },
         });
     }
-    let b = beam_sea_response(&m.model, steepness, r, &OMEGA_RATIOS)?;
+    // Circ.1200 §4.5's frequencies, with extra points above 1.2 while the largest steady
+    // amplitude sits at the highest one (a hardening GZ bends the resonance upward).
+    let mut ratios = OMEGA_RATIOS.to_vec();
+    let b = loop {
+        let b = beam_sea_response(&m.model, steepness, r, &ratios)?;
+        let all_steady = b.response.iter().all(|p| p.converged);
+        let last = ratios[ratios.len() - 1];
+        let at_top = b.peak.is_some_and(|p| !p.refined && p.omega_ratio == last);
+        if !(all_steady && at_top) || last >= MAX_OMEGA_RATIO - 1e-9 {
+            break b;
+        }
+        ratios.extend((1..=EXTRA_RATIOS).map(|i| last + EXTRA_RATIO_STEP * i as f64));
+        ratios.retain(|q| *q <= MAX_OMEGA_RATIO + 1e-9);
+    };
     let stopped: Vec<String> = b
         .response
         .iter()
@@ -166,5 +186,75 @@ pub fn simulated_rollback_for(
     match beam_sea_rollback(&m, roll.roll_period_s, r) {
         Ok(run) => run.rollback,
         Err(e) => unavailable(format!("beam seas: {e}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::damping::Damping;
+    use std::f64::consts::PI;
+
+    /// A linear restoring of slope k·GM declared with GM: its natural frequency is √k·ω0,
+    /// where ω0 = 2π/T is the frequency the Circ.1200 frequencies are scaled on.
+    fn model(k: f64, zeta: f64) -> ConditionRollModel {
+        let gm = 1.0;
+        let r = Restoring::from_closure(move |x| k * gm * x, -90.0, 90.0, gm).unwrap();
+        let damping = if zeta == 0.0 {
+            Damping::None
+        } else {
+            Damping::LinearRatio { zeta }
+        };
+        ConditionRollModel {
+            model: RollModel::from_natural_period(15_000.0, 12.0, r, damping.clone()).unwrap(),
+            damping: DampingChoice {
+                damping,
+                source: "condition",
+                text: format!("linear ζ = {zeta}"),
+                warning: None,
+            },
+        }
+    }
+
+    /// A resonance above Circ.1200's highest frequency (ω/ω0 = 1.2) is found by the extra
+    /// frequencies. For φ'' + 2ζω0 φ' + k ω0² φ = ω0² r π s sin ωt the peak lies at
+    /// ω/ω0 = √(k − 2ζ²) with amplitude r π s / (2ζ √(k − ζ²)).
+    #[test]
+    fn a_resonance_above_1_2_is_found_by_extra_frequencies() {
+        let (k, zeta, r) = (1.69, 0.05, 0.2);
+        let m = model(k, zeta);
+        let period = 12.0;
+        let s = circ1200_steepness(period);
+        let run = beam_sea_rollback(&m, period, r).unwrap();
+        let b = run.result.unwrap();
+        assert!(b.response.len() > OMEGA_RATIOS.len());
+        let p = b.peak.unwrap();
+        let q = (k - 2.0 * zeta * zeta).sqrt();
+        let amp = (r * PI * s / (2.0 * zeta * (k - zeta * zeta).sqrt())).to_degrees();
+        assert!(p.refined);
+        assert!((p.omega_ratio - q).abs() < 0.01, "{} vs {q}", p.omega_ratio);
+        assert!(
+            (p.amplitude_deg / amp - 1.0).abs() < 0.003,
+            "{} vs {amp}",
+            p.amplitude_deg
+        );
+        let SimulatedRollBack::Computed { phi1_deg, .. } = run.rollback else {
+            panic!("{:?}", run.rollback)
+        };
+        assert!((phi1_deg - 0.7 * p.amplitude_deg).abs() < 1e-12);
+        // At k = 1 the peak lies inside Circ.1200's frequencies: none are added.
+        let inside = beam_sea_rollback(&model(1.0, zeta), period, r).unwrap();
+        assert_eq!(inside.result.unwrap().response.len(), OMEGA_RATIOS.len());
+    }
+
+    #[test]
+    fn an_undamped_model_gives_no_roll_back_angle() {
+        let m = model(1.0, 0.0);
+        let run = beam_sea_rollback(&m, 12.0, 0.8).unwrap();
+        assert!(run.result.is_none());
+        assert!(matches!(
+            run.rollback,
+            SimulatedRollBack::Unavailable { .. }
+        ));
     }
 }
