@@ -291,6 +291,20 @@ fn weather_rows(c: &ConditionResult) -> Vec<Kv> {
         ),
         kv("φ0 (steady heel) [deg]", f(n("phi0_deg"), 2)),
         kv("φ1 (roll amplitude) [deg]", f(n("phi1_deg"), 2)),
+        kv(
+            "φ1 from",
+            match d.get("phi1_source").and_then(serde_json::Value::as_str) {
+                Some("simulated") => format!(
+                    "the simulated roll-back angle (outside-range policy `simulated`); tables: {}°",
+                    f(n("phi1_tables_deg"), 2)
+                ),
+                Some("tables_outside_range") => {
+                    "the tables, outside their range (held at their end rows)".into()
+                }
+                Some("tables") => "the tables (IS Code 2.3.4)".into(),
+                _ => "not reached".into(),
+            },
+        ),
         kv("φ0 − φ1 (roll-back) [deg]", f(n("phi_rollback_deg"), 2)),
         kv("φ2 [deg]", f(n("phi2_deg"), 2)),
         kv(

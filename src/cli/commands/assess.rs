@@ -3,6 +3,7 @@
 use super::opt;
 use super::weather_sim::findings_text;
 use super::RulesArg;
+use crate::assessment::dynamic::StageStatus;
 use crate::assessment::findings::summary_line;
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::{Outcome, Status};
@@ -121,6 +122,12 @@ pub fn text(a: &Assessment) -> String {
             );
             findings_text(&mut s, "  ", &w.findings);
         }
+        if let StageStatus::Failed { reason } = &c.weather_sim_status {
+            let _ = writeln!(
+                s,
+                "  simulated weather criterion: ? not simulated: {reason}"
+            );
+        }
     }
     let _ = writeln!(
         s,
@@ -134,12 +141,12 @@ pub fn text(a: &Assessment) -> String {
     let sims: Vec<_> = a
         .conditions
         .iter()
-        .filter_map(|c| c.weather_sim.as_ref().map(|w| (c, w)))
+        .filter_map(|c| c.weather_sim.as_ref())
         .collect();
     if !sims.is_empty() {
         let all: Vec<_> = sims
             .iter()
-            .flat_map(|(_, w)| w.findings.iter().cloned())
+            .flat_map(|w| w.findings.iter().cloned())
             .collect();
         let _ = writeln!(
             s,

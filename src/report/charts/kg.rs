@@ -1,5 +1,6 @@
 //! Limiting KG against draft (SOLAS II-1/5-1), each point marked with the criterion that
-//! governs there; rows without a limit are left out of the curve.
+//! governs there; rows without a limit are left out of the curve. Where lower KGs fail too,
+//! the lowest passing KG is drawn dashed.
 
 use super::frame::{nice_range, Axes};
 use super::plot::{Chart, Dots, Plot, Stroke, BLUE, GREEN, INK, ORANGE, RED};
@@ -19,9 +20,14 @@ pub fn kg_chart(k: &KgLimits, current: &[(String, f64, f64)]) -> Chart {
     let (d0, d1) = ds.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
         (l.min(x), h.max(x))
     });
+    let lows: Vec<(f64, f64)> = rows
+        .iter()
+        .filter_map(|(r, _)| r.kg_min_m.map(|lo| (r.draft_m, lo)))
+        .collect();
     let kgs = rows
         .iter()
         .map(|(_, kg)| *kg)
+        .chain(lows.iter().map(|l| l.1))
         .chain(current.iter().map(|c| c.2));
     let (k0, k1) = kgs.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
         (l.min(x), h.max(x))
@@ -40,6 +46,14 @@ pub fn kg_chart(k: &KgLimits, current: &[(String, f64, f64)]) -> Chart {
         INK,
         Stroke::Solid,
     );
+    if !lows.is_empty() {
+        p.line(
+            "lowest passing KG (a criterion fails below)",
+            lows,
+            INK,
+            Stroke::Dashed,
+        );
+    }
     let mut ids: Vec<&str> = rows
         .iter()
         .filter_map(|(r, _)| r.governing.as_deref())
