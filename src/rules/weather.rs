@@ -364,15 +364,14 @@ impl WeatherRule {
     /// How the policy bore on an evaluation, from its details.
     fn policy_use(&self, d: &WeatherDetails) -> PolicyUse {
         let o = self.outside_range;
-        if d.phi1_tables_deg.is_none() {
+        let Some(tables) = d.phi1_tables_deg else {
             return PolicyUse::not_reached(o);
-        }
+        };
         if !d.outside_empirical_range {
             return PolicyUse::inside(o);
         }
         let notes = d.empirical_range_notes.join("; ");
         let label = o.label();
-        let tables = d.phi1_tables_deg.unwrap_or(f64::NAN);
         let statement = match (o.policy, &d.simulated_rollback) {
             (OutsideRangePolicy::Fail, _) => {
                 format!("outside the tables' range ({notes}): not assessed by the tables ({label})")
