@@ -126,11 +126,7 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
         }
     }
     // Pass and fail as words and symbols, not only colour.
-    assert!(
-        html.contains("✓ PASS")
-            && html.contains("✗ FAIL")
-            && html.contains("? ALTERNATIVE ASSESSMENT")
-    );
+    assert!(html.contains("✓ PASS") && html.contains("✗ FAIL") && html.contains("✗ NOT ASSESSED"));
     for id in [
         "gust-design",
         "beam-sea-design",
@@ -156,7 +152,8 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
             .replace('&', "&amp;")
             .replace('<', "&lt;")
             .replace('>', "&gt;")
-            .replace('"', "&#34;");
+            .replace('"', "&#34;")
+            .replace('\'', "&#39;");
         assert!(
             warn.contains(&esc) || warn.contains(w.as_str()),
             "warning {w}"

@@ -3,6 +3,7 @@
 use super::args::{CommandArgs, DampingArgs};
 use crate::assessment::weather_sim::WeatherSimOptions;
 use crate::dynamics::decay::{AngleUnit, DecayOptions};
+use crate::rules::OutsideRangePolicy;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -54,6 +55,8 @@ pub enum ConfigError {
     CrestMode,
     #[error("--periods {0}: expected 10 to 100000 encounter periods")]
     BadPeriods(usize),
+    #[error("--outside-range {0:?}: expected one of fail, tables, simulated")]
+    BadOutsideRange(String),
 }
 
 /// Where the crest of `gz-wave` sits.
@@ -142,6 +145,8 @@ pub enum Command {
         condition: Option<String>,
         json: bool,
         html: Option<PathBuf>,
+        /// `None`: the rule file's.
+        outside_range: Option<OutsideRangePolicy>,
     },
     Report {
         ship: PathBuf,
@@ -150,6 +155,7 @@ pub enum Command {
         conditions: Vec<String>,
         out: PathBuf,
         kg_drafts: KgDrafts,
+        outside_range: Option<OutsideRangePolicy>,
     },
     Compare {
         old: PathBuf,
@@ -162,6 +168,7 @@ pub enum Command {
         trim_m: f64,
         condition: Option<String>,
         json: bool,
+        outside_range: Option<OutsideRangePolicy>,
     },
     WeatherSim {
         ship: PathBuf,
@@ -170,6 +177,7 @@ pub enum Command {
         options: WeatherSimOptions,
         timeseries: Option<PathBuf>,
         json: bool,
+        outside_range: Option<OutsideRangePolicy>,
     },
     DampingFit {
         decay: PathBuf,
@@ -368,12 +376,14 @@ impl Command {
                 condition,
                 json,
                 html,
+                outside_range,
             } => Command::Assess {
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 condition,
                 json,
                 html,
+                outside_range: policy(outside_range)?,
             },
             CommandArgs::Report {
                 ship,
@@ -382,7 +392,9 @@ impl Command {
                 out,
                 kg_drafts,
                 no_kg_limit,
+                outside_range,
             } => Command::Report {
+                outside_range: policy(outside_range)?,
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 conditions: condition.filter(|c| c != "all").into_iter().collect(),
@@ -401,7 +413,9 @@ impl Command {
                 trim,
                 condition,
                 json,
+                outside_range,
             } => Command::KgLimit {
+                outside_range: policy(outside_range)?,
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
                 drafts_m: positive_range("drafts", &drafts)?,
@@ -418,7 +432,9 @@ impl Command {
                 realisations,
                 duration,
                 seed,
+                outside_range,
             } => {
+                let outside_range = policy(outside_range)?;
                 if !(1..=MAX_REALISATIONS).contains(&realisations) {
                     return Err(ConfigError::BadRealisations {
                         value: realisations,
@@ -444,6 +460,7 @@ impl Command {
                     },
                     timeseries,
                     json,
+                    outside_range,
                 }
             }
             CommandArgs::Damping {
@@ -539,6 +556,12 @@ fn check_steepness(height_m: f64, length_m: f64) -> Result<(), ConfigError> {
         });
     }
     Ok(())
+}
+
+/// The `--outside-range` value, checked.
+fn policy(v: Option<String>) -> Result<Option<OutsideRangePolicy>, ConfigError> {
+    v.map(|s| OutsideRangePolicy::from_name(s.trim()).ok_or(ConfigError::BadOutsideRange(s)))
+        .transpose()
 }
 
 fn density_or_default(d: Option<f64>) -> Result<f64, ConfigError> {

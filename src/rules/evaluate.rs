@@ -87,6 +87,7 @@ fn assess_as_given(rules: &RuleSet, input: &AssessmentInput) -> ConditionAssessm
                 verdict: o.pass,
                 margin: o.margin,
                 details: o.details,
+                outside_range: o.outside_range,
                 warnings: o.warnings,
             }
         })
