@@ -197,7 +197,7 @@ fn the_report_states_dynamic_findings_beside_a_passing_rule_verdict() {
     assert!(dynamic.contains("Simulated weather criterion") && dynamic.contains("critical"));
     let findings = &cover[cover.find("id=\"dynamic-findings\"").unwrap()..];
     assert!(findings.contains("capsized") && findings.contains("✗ CRITICAL"));
-    assert!(findings.contains("roll damping assumed"));
+    assert!(findings.contains("roll damping: ASSUMED"));
     assert!(cover.contains("outside-range policy `tables`, set on the command line"));
     assert!(non_finite_word(&html.replace("infinite", "")).is_none());
 }
@@ -301,7 +301,7 @@ fn check_weather_sim(ship_file: &Path) -> Value {
 #[test]
 fn weather_sim_never_prints_nan_and_says_why_a_value_is_absent() {
     let s175 = check_weather_sim(&ship("s175"));
-    assert_eq!(s175["damping"]["source"], "ikeda");
+    assert_eq!(s175["damping"]["source"], "simplified_ikeda");
     assert_eq!(s175["damping"]["assumed"], false);
     // The box (Cb = Cm = 1, outside the Ikeda box) capsizes at resonance with ζ = 0.05.
     let bx = check_weather_sim(&ship("box-barge"));

@@ -25,8 +25,8 @@
 use super::rollback::{beam_sea_rollback, condition_roll_model, RollModelError};
 use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
-    BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint,
-    ResponseStatus, RunEnd, TimeHistory, ValueStatus, WeatherSimSummary,
+    BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, ResponseStatus, RunEnd,
+    TimeHistory, ValueStatus, WeatherSimSummary,
 };
 use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint};
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};

@@ -50,7 +50,7 @@ pub enum DecayError {
         header: String,
     },
     /// `text` is the field, already quoted and cut by `snippet::quote_token`.
-    #[error("{file}:{line}: column '{column}': {text} is not a finite number")]
+    #[error("{file}:{line}: column '{column}': {text} is not a number")]
     BadNumber {
         file: String,
         line: usize,
