@@ -94,6 +94,8 @@ pub struct ConditionResult {
     pub weather_sim_status: dynamic::StageStatus,
     /// Parametric-roll screening, when requested.
     pub paramroll: Option<dynamic::ParamRollSummary>,
+    /// Whether the parametric-roll screening ran (`paramroll` holds it when it did).
+    pub paramroll_status: dynamic::StageStatus,
     pub warnings: Vec<String>,
 }
 
@@ -255,6 +257,7 @@ fn assess_condition(
         weather_sim: None,
         weather_sim_status: dynamic::StageStatus::NotRequested,
         paramroll: None,
+        paramroll_status: dynamic::StageStatus::NotRequested,
         warnings,
     })
 }
@@ -280,16 +283,22 @@ pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
                     .push(format!("weather criterion not simulated: {e}"));
             }
         }
-        match &pr_rules {
-            Ok(r) => match crate::paramroll::screen::screen(ship, &c.name, r, &td) {
-                Ok(s) => c.paramroll = Some(s),
-                Err(e) => c
-                    .warnings
-                    .push(format!("parametric roll not screened: {e}")),
-            },
-            Err(e) => c.warnings.push(format!(
-                "parametric roll not screened: the rule data did not load: {e}"
-            )),
+        let screened = match &pr_rules {
+            Ok(r) => {
+                crate::paramroll::screen::screen(ship, &c.name, r, &td).map_err(|e| e.to_string())
+            }
+            Err(e) => Err(format!("the rule data did not load: {e}")),
+        };
+        match screened {
+            Ok(s) => {
+                c.paramroll = Some(s);
+                c.paramroll_status = dynamic::StageStatus::Run;
+            }
+            Err(reason) => {
+                c.warnings
+                    .push(format!("parametric roll not screened: {reason}"));
+                c.paramroll_status = dynamic::StageStatus::Failed { reason };
+            }
         }
     }
     a.warnings = ship.warnings.clone();

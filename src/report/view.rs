@@ -11,6 +11,7 @@ use crate::assessment::findings::{summary_line, DynamicFinding};
 use crate::assessment::kg_limit::LimitStatus;
 use crate::assessment::{Assessment, ConditionResult};
 use crate::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
+use crate::paramroll::verdict::Vulnerability;
 use crate::rules::{CriterionResult, OutsideRange, Verdict};
 
 pub struct Kv {
@@ -72,6 +73,9 @@ pub struct CondView {
     pub sim_line: String,
     pub sim_class: &'static str,
     pub paramroll: Option<ParamView>,
+    /// The parametric-roll verdict for the cover, e.g. "✗ VULNERABLE".
+    pub pr_line: String,
+    pub pr_class: &'static str,
 }
 
 /// A dynamic finding on the cover.
@@ -122,6 +126,9 @@ pub struct ReportView {
     pub dynamic_result: Option<String>,
     pub dynamic_class: &'static str,
     pub dynamic_findings: Vec<CoverFinding>,
+    /// The parametric-roll verdict (`None`: not screened).
+    pub paramroll_result: Option<String>,
+    pub paramroll_class: &'static str,
     pub inputs: Vec<InputRow>,
     pub conditions: Vec<CondView>,
     pub kg: Option<KgView>,
@@ -388,7 +395,83 @@ fn condition(c: &ConditionResult) -> CondView {
             (None, _) => "",
         },
         paramroll: c.paramroll.as_ref().map(|p| paramroll_view(&c.name, p)),
+        pr_line: match (&c.paramroll, &c.paramroll_status) {
+            (Some(p), _) => vulnerability_word(&p.verdict.overall).0.into(),
+            (None, StageStatus::Failed { reason }) => format!("? not screened: {reason}"),
+            (None, _) => "not screened".into(),
+        },
+        pr_class: match (&c.paramroll, &c.paramroll_status) {
+            (Some(p), _) => vulnerability_word(&p.verdict.overall).1,
+            (None, StageStatus::Failed { .. }) => "warn",
+            (None, _) => "",
+        },
     }
+}
+
+/// Short verdict word with symbol and a CSS class.
+pub fn vulnerability_word(v: &Vulnerability) -> (&'static str, &'static str) {
+    match v {
+        Vulnerability::NotVulnerable => ("✓ not vulnerable", "pass"),
+        Vulnerability::Vulnerable => ("✗ VULNERABLE", "fail"),
+        Vulnerability::NotAssessed { .. } => ("? NOT ASSESSED", "warn"),
+    }
+}
+
+/// The parametric-roll verdict over every screened condition, for the cover: the worst of
+/// them (vulnerable, then not assessed, then not vulnerable) with the conditions it holds for.
+fn paramroll_cover(a: &Assessment) -> (Option<String>, &'static str) {
+    let screened: Vec<(&str, &Vulnerability)> = a
+        .conditions
+        .iter()
+        .filter_map(|c| {
+            c.paramroll
+                .as_ref()
+                .map(|p| (c.name.as_str(), &p.verdict.overall))
+        })
+        .collect();
+    let failed = a
+        .conditions
+        .iter()
+        .filter(|c| matches!(c.paramroll_status, StageStatus::Failed { .. }))
+        .count();
+    if screened.is_empty() && failed == 0 {
+        return (None, "");
+    }
+    let names = |pred: fn(&Vulnerability) -> bool| -> Vec<&str> {
+        screened
+            .iter()
+            .filter(|(_, v)| pred(v))
+            .map(|(n, _)| *n)
+            .collect()
+    };
+    let vulnerable = names(|v| matches!(v, Vulnerability::Vulnerable));
+    let not_assessed = names(|v| matches!(v, Vulnerability::NotAssessed { .. }));
+    let of = a.conditions.len();
+    if !vulnerable.is_empty() {
+        let (w, c) = vulnerability_word(&Vulnerability::Vulnerable);
+        return (
+            Some(format!(
+                "{w} in {} of {of} conditions ({})",
+                vulnerable.len(),
+                vulnerable.join(", ")
+            )),
+            c,
+        );
+    }
+    if !not_assessed.is_empty() || failed > 0 {
+        let (w, _) = vulnerability_word(&Vulnerability::NotAssessed {
+            reason: String::new(),
+        });
+        return (
+            Some(format!(
+                "{w} in {} of {of} conditions (see each condition's parametric-roll section)",
+                not_assessed.len() + failed
+            )),
+            "warn",
+        );
+    }
+    let (w, c) = vulnerability_word(&Vulnerability::NotVulnerable);
+    (Some(format!("{w} in every condition")), c)
 }
 
 /// A CSS-safe id.
@@ -473,6 +556,7 @@ fn dynamic_cover(a: &Assessment) -> (Option<String>, &'static str, Vec<CoverFind
 pub fn build(a: &Assessment, x: &Extras) -> ReportView {
     let (result, class) = pass_word(a.pass);
     let (dynamic_result, dynamic_class, dynamic_findings) = dynamic_cover(a);
+    let (paramroll_result, paramroll_class) = paramroll_cover(a);
     let s = &a.ship;
     ReportView {
         title: format!("Intact stability — {}", s.name),
@@ -511,6 +595,8 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
         dynamic_result,
         dynamic_class,
         dynamic_findings,
+        paramroll_result,
+        paramroll_class,
         inputs: a
             .inputs
             .iter()

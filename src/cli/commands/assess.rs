@@ -146,6 +146,16 @@ pub fn text(a: &Assessment) -> String {
                 "  simulated weather criterion: ? not simulated: {reason}"
             );
         }
+        if let Some(p) = &c.paramroll {
+            let _ = writeln!(
+                s,
+                "  parametric roll (MSC.1/Circ.1627 Level 1 and 2): {}",
+                p.verdict.overall.words()
+            );
+        }
+        if let StageStatus::Failed { reason } = &c.paramroll_status {
+            let _ = writeln!(s, "  parametric roll: ? not screened: {reason}");
+        }
     }
     let _ = writeln!(
         s,

@@ -112,9 +112,15 @@ pub fn run(
         if td.get("evaluated") == Some(&Value::Bool(true)) {
             let _ = writeln!(
                 t,
-                "Time domain (1-DOF, GZ in waves λ = L): worst {} seas at {} kn, H {} m: roll {}°, onset after {} encounter periods",
+                "Time domain (1-DOF, GZ in waves λ = L): worst {} seas at {} kn, H {} m: roll {}°, {}",
                 td.get("heading").and_then(Value::as_str).unwrap_or("?"),
-                num(td, "speed_kn"), num(td, "wave_height_m"), num(td, "roll_amplitude_deg"), num(td, "onset_periods")
+                num(td, "speed_kn"),
+                num(td, "wave_height_m"),
+                num(td, "roll_amplitude_deg"),
+                match td.get("onset_periods").and_then(Value::as_f64) {
+                    Some(n) => format!("onset after {n:.0} encounter periods"),
+                    None => "no onset of parametric roll in the simulated time".to_string(),
+                }
             );
         } else {
             let _ = writeln!(
