@@ -60,7 +60,7 @@ fn the_simulated_policy_takes_the_roll_back_angle_weather_sim_reports() {
     assert_eq!(*phi1_deg, phi1);
     let opt = WeatherSimOptions {
         realisations: 1,
-        duration_s: 60.0,
+        duration_s: 300.0,
         seed: 1,
     };
     let o = weather_sim(&s175, &rules, "design", &opt).unwrap();

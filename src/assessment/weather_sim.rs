@@ -52,6 +52,12 @@ pub const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
 /// Irregular sea: significant height (m) and mean wind (m/s), see the module doc.
 pub const IRREGULAR_HS_M: f64 = 9.0;
 pub const MEAN_WIND_M_S: f64 = 26.0;
+/// Ramp of the irregular waves and gusts, s (physics.md §4: T_f ≈ 50 s full scale).
+pub const IRREGULAR_RAMP_S: f64 = 50.0;
+/// Roll cycles an irregular realisation must hold after its ramp: its largest heel is an
+/// extreme over its cycles, and a record of fewer cycles (or one still in the ramp, where
+/// the sea has not built up) would report "no exceedance" of a sea it never met.
+pub const MIN_IRREGULAR_ROLL_CYCLES: f64 = 10.0;
 /// Cross-flow drag coefficient of the sway–roll model (on L·T).
 pub const SWAY_DRAG_COEFFICIENT: f64 = 1.0;
 
@@ -73,6 +79,18 @@ pub enum WeatherSimError {
     RollModel {
         condition: String,
         source: RollModelError,
+    },
+    #[error(
+        "condition {condition:?}: irregular realisations of {} s cannot hold the {IRREGULAR_RAMP_S} s \
+         ramp of the sea and {MIN_IRREGULAR_ROLL_CYCLES} roll cycles of T_φ = {period_s:.2} s after it: \
+         the duration must be at least {min_s:.0} s",
+        seconds_text(*.duration_s)
+    )]
+    DurationTooShort {
+        condition: String,
+        duration_s: f64,
+        period_s: f64,
+        min_s: f64,
     },
     #[error("condition {condition:?}: sway–roll model: {source}")]
     SwayRoll {
@@ -203,6 +221,15 @@ fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical
     })
 }
 
+/// Seconds for a message: powers of ten when very small or large.
+fn seconds_text(v: f64) -> String {
+    if (1e-3..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
+}
+
 fn need(
     v: Option<f64>,
     cond: &str,
@@ -293,6 +320,15 @@ pub fn weather_sim(
         "windage centroid",
         &c.verdict,
     )?;
+    let min_s = IRREGULAR_RAMP_S + MIN_IRREGULAR_ROLL_CYCLES * period;
+    if opt.duration_s.is_nan() || opt.duration_s < min_s {
+        return Err(WeatherSimError::DurationTooShort {
+            condition: name.into(),
+            duration_s: opt.duration_s,
+            period_s: period,
+            min_s: min_s.ceil(),
+        });
+    }
     let mut warnings = c.warnings.clone();
 
     let crm = condition_roll_model(ship, cond, &c.upright, &c.curve, c.kg_solid_m, period)
@@ -449,7 +485,7 @@ pub fn weather_sim(
         r: r_coef,
         n_components: 200,
         dt_s: (period / 80.0).min(0.1),
-        ramp_s: 50.0,
+        ramp_s: IRREGULAR_RAMP_S,
     };
     let gust_spec = GustSpec {
         mean_wind_m_s: MEAN_WIND_M_S,
@@ -717,7 +753,7 @@ mod tests {
         let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
         let opt = WeatherSimOptions {
             realisations: 1,
-            duration_s: 60.0,
+            duration_s: 300.0,
             seed: 1,
         };
         let o = weather_sim(&ship("s175"), &rules, "design", &opt).unwrap();
@@ -754,7 +790,7 @@ mod tests {
         let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
         let opt = WeatherSimOptions {
             realisations: 1,
-            duration_s: 60.0,
+            duration_s: 300.0,
             seed: 1,
         };
         let o = weather_sim(&s, &rules, "design", &opt).unwrap();

@@ -53,8 +53,18 @@ pub enum ConfigError {
     BadCrestCount(usize),
     #[error("give exactly one of --crest X or --crests N")]
     CrestMode,
-    #[error("--periods {0}: expected 10 to 100000 encounter periods")]
+    #[error(
+        "--periods {0}: expected 10 to {max} encounter periods (the roll settles to its steady \
+         amplitude within a few hundred; the 1-DOF screening runs 300)",
+        max = MAX_PERIODS
+    )]
     BadPeriods(usize),
+    #[error("--{flag} {value:?}: at most {max} drafts (a draft every few centimetres over the whole depth needs fewer; each is a search over KG)")]
+    TooManyKgDrafts {
+        flag: &'static str,
+        value: String,
+        max: usize,
+    },
     #[error("--outside-range {0:?}: expected one of fail, tables, simulated")]
     BadOutsideRange(String),
 }
@@ -190,9 +200,18 @@ pub enum Command {
     },
 }
 
-/// Most irregular realisations accepted, and the longest realisation (s, one day).
+/// Most irregular realisations accepted, and the longest realisation: 3 h, the longest a
+/// short-term sea state is taken as stationary (realisations of 1 h to 3 h, sgisc.md §3.3).
+/// The shortest depends on the ship (the ramp and ten roll cycles, see `weather_sim`).
 const MAX_REALISATIONS: i64 = 10_000;
-const MAX_DURATION_S: f64 = 86_400.0;
+const MAX_DURATION_S: f64 = 10_800.0;
+/// Most encounter periods of a `roll3dof` run.
+const MAX_PERIODS: usize = 1_000;
+/// Largest model scale factor λ of `damping fit`: beyond 1:1000 even a 400 m ship would be a
+/// model under 0.4 m, smaller than any towing-tank model.
+const MAX_MODEL_SCALE: f64 = 1_000.0;
+/// Most drafts of a limiting-KG curve (`kg-limit --drafts`, `report --kg-drafts`).
+const MAX_KG_DRAFTS: usize = 200;
 /// Drafts of the report's limiting-KG curve.
 #[derive(Debug, Clone, PartialEq)]
 pub enum KgDrafts {
@@ -292,7 +311,15 @@ impl Command {
                     });
                 }
                 let crest = match (crest, crests) {
-                    (Some(x), None) => CrestChoice::At(finite("crest", x, false)?),
+                    (Some(x), None) if x.abs() <= MAX_CREST_FROM_AP_M => CrestChoice::At(x),
+                    (Some(x), None) => {
+                        return Err(ConfigError::BadNumber {
+                            flag: "crest",
+                            value: x,
+                            extra: " within 10 km of the AP (the wave repeats every λ: give the \
+                                    crest within one wave length of the hull)",
+                        })
+                    }
                     (None, Some(n)) if (1..=360).contains(&n) => CrestChoice::Sweep(n),
                     (None, Some(n)) => return Err(ConfigError::BadCrestCount(n)),
                     _ => return Err(ConfigError::CrestMode),
@@ -338,7 +365,7 @@ impl Command {
                         finite("wave-length", l, true)?,
                     )?;
                 }
-                if !(10..=100_000).contains(&periods) {
+                if !(10..=MAX_PERIODS).contains(&periods) {
                     return Err(ConfigError::BadPeriods(periods));
                 }
                 use crate::paramroll::level2::Heading;
@@ -401,7 +428,7 @@ impl Command {
                 out,
                 kg_drafts: match (kg_drafts, no_kg_limit) {
                     (_, true) => KgDrafts::Off,
-                    (Some(r), false) => KgDrafts::Given(positive_range("kg-drafts", &r)?),
+                    (Some(r), false) => KgDrafts::Given(kg_draft_range("kg-drafts", &r)?),
                     (None, false) => KgDrafts::Auto,
                 },
             },
@@ -418,7 +445,7 @@ impl Command {
                 outside_range: policy(outside_range)?,
                 ship,
                 rules: rules.unwrap_or_else(default_rules_path),
-                drafts_m: positive_range("drafts", &drafts)?,
+                drafts_m: kg_draft_range("drafts", &drafts)?,
                 trim_m: finite("trim", trim.unwrap_or(0.0), false)?,
                 condition,
                 json,
@@ -446,7 +473,7 @@ impl Command {
                     return Err(ConfigError::BadNumber {
                         flag: "duration",
                         value: duration_s,
-                        extra: " of at most 86400 s",
+                        extra: " of at most 10800 s (3 h, the longest a sea state is stationary)",
                     });
                 }
                 Command::WeatherSim {
@@ -482,11 +509,11 @@ impl Command {
                     "deg" => AngleUnit::Deg,
                     _ => return Err(ConfigError::BadUnit(unit)),
                 };
-                if !(scale.is_finite() && scale >= 1.0) {
+                if !(scale.is_finite() && (1.0..=MAX_MODEL_SCALE).contains(&scale)) {
                     return Err(ConfigError::BadNumber {
                         flag: "scale",
                         value: scale,
-                        extra: " of at least 1 (1 = full scale)",
+                        extra: " from 1 (full scale) to 1000",
                     });
                 }
                 for (flag, v) in [("from", from), ("to", to)] {
@@ -542,6 +569,10 @@ fn number_text(v: f64) -> String {
     }
 }
 
+/// Farthest crest position from the AP, m: beyond it the phase k·x is a typing error, and
+/// far beyond it floating point no longer resolves where in the wave the hull is.
+const MAX_CREST_FROM_AP_M: f64 = 10_000.0;
+
 /// Fastest ship speed accepted, kn.
 const MAX_SPEED_KN: f64 = 100.0;
 
@@ -592,6 +623,19 @@ fn heel_range(s: &str) -> Result<Vec<f64>, ConfigError> {
     if v.iter().any(|h| h.abs() > 180.0) {
         return Err(ConfigError::HeelOutOfRange {
             value: s.to_string(),
+        });
+    }
+    Ok(v)
+}
+
+/// Drafts of a limiting-KG curve: positive, at most [`MAX_KG_DRAFTS`].
+fn kg_draft_range(flag: &'static str, s: &str) -> Result<Vec<f64>, ConfigError> {
+    let v = positive_range(flag, s)?;
+    if v.len() > MAX_KG_DRAFTS {
+        return Err(ConfigError::TooManyKgDrafts {
+            flag,
+            value: s.to_string(),
+            max: MAX_KG_DRAFTS,
         });
     }
     Ok(v)

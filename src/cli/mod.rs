@@ -5,6 +5,7 @@
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod text;
 pub mod write;
 
 pub use args::Cli;
@@ -46,6 +47,19 @@ impl Outcome {
             status: Status::Success,
         }
     }
+
+    /// The same outcome with no number printed as a negative zero ([`text`]).
+    fn without_negative_zeros(self) -> Self {
+        Self {
+            stdout: text::without_negative_zeros(&self.stdout),
+            warnings: self
+                .warnings
+                .iter()
+                .map(|w| text::without_negative_zeros(w))
+                .collect(),
+            status: self.status,
+        }
+    }
 }
 
 /// The message of an error and of every cause below it, joined by ": ". A cause whose text
@@ -66,7 +80,7 @@ pub fn error_chain_text(e: &anyhow::Error) -> String {
 /// Runs a parsed command line. An `Err` is bad input or a failed calculation (exit code 2).
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     let cmd = config::Command::from_args(cli.command)?;
-    commands::run(cmd)
+    commands::run(cmd).map(Outcome::without_negative_zeros)
 }
 
 #[cfg(test)]

@@ -57,6 +57,20 @@ pub enum DirectError {
     Dynamics(#[from] ThreeDofError),
     #[error("condition {condition:?}: {reason}")]
     NotEvaluable { condition: String, reason: String },
+    #[error(
+        "condition {condition:?}: {periods} encounter periods of T_e = {te_s:.1} s ({} roll periods \
+         of T_φ = {roll_period_s:.2} s each: the wave overtakes the ship very slowly, or is very \
+         long) take {steps:.1e} time steps, more than the {MAX_DIRECT_STEPS} a direct run may take: \
+         choose another speed or wave length, or fewer periods",
+        (te_s / roll_period_s).round()
+    )]
+    TooLong {
+        condition: String,
+        periods: usize,
+        te_s: f64,
+        roll_period_s: f64,
+        steps: f64,
+    },
     #[error("direct run input {name} = {value} is not valid: {reason}")]
     BadInput {
         name: &'static str,
@@ -89,9 +103,10 @@ pub struct RunSummary {
     pub stopped: Option<String>,
     /// Mean and half range of the upright GM the model sees over one encounter period: for the
     /// 1-DOF model the quasi-static balanced GM at its table's crest positions, for the 3-DOF
-    /// model −∂Q_φ/∂φ/(mg) at its own heave, pitch and time over the last period.
-    pub gm_mean_m: f64,
-    pub gm_half_range_m: f64,
+    /// model −∂Q_φ/∂φ/(mg) at its own heave, pitch and time over the last period. `None`
+    /// when the run stopped before that period (`stopped` says when).
+    pub gm_mean_m: Option<f64>,
+    pub gm_half_range_m: Option<f64>,
 }
 
 /// Heave and pitch of the 3-DOF run, and its cost.
@@ -99,9 +114,10 @@ pub struct RunSummary {
 pub struct ThreeDofSummary {
     #[serde(flatten)]
     pub roll: RunSummary,
-    /// Half the range of heave of G over the steady window, m.
-    pub heave_amplitude_m: f64,
-    pub pitch_amplitude_deg: f64,
+    /// Half the range of heave of G over the steady window, m; `None` (as the pitch) when the
+    /// run stopped before the window (`roll.stopped` says when).
+    pub heave_amplitude_m: Option<f64>,
+    pub pitch_amplitude_deg: Option<f64>,
     pub steps: usize,
     pub time_step_s: f64,
     pub simulated_s: f64,
@@ -134,15 +150,24 @@ pub struct DirectComparison {
 /// Heel step of the 3-DOF model's instantaneous GM (central difference), rad.
 const GM_HEEL_STEP_RAD: f64 = 1e-3;
 
-fn mean_and_half_range(v: &[f64]) -> (f64, f64) {
+/// Mean and half range of `v`; `None` for no values.
+fn mean_and_half_range(v: &[f64]) -> (Option<f64>, Option<f64>) {
     if v.is_empty() {
-        return (f64::NAN, f64::NAN);
+        return (None, None);
     }
     let (lo, hi) = v
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
-    (v.iter().sum::<f64>() / v.len() as f64, 0.5 * (hi - lo))
+    (
+        Some(v.iter().sum::<f64>() / v.len() as f64),
+        Some(0.5 * (hi - lo)),
+    )
 }
+
+/// Most time steps of one direct run (under a minute of pressure integration on the S175):
+/// the step follows the shorter of T_e and T_φ, so a run of N periods takes
+/// N·steps_per_period·max(1, T_e/T_φ) steps, unbounded as the encounter frequency falls to 0.
+pub const MAX_DIRECT_STEPS: usize = 100_000;
 
 /// Largest heel of the 1-DOF GZ table and the 3-DOF run's stop angle, degrees.
 const MAX_HEEL_DEG: f64 = 70.0;
@@ -330,7 +355,17 @@ pub fn direct_comparison(
     let s = &case.onset;
     let te = 2.0 * PI / omega_e;
     let dt = te.min(roll_period_s) / s.steps_per_period as f64;
-    let steps = (s.encounter_periods as f64 * te / dt).ceil() as usize;
+    let steps_f = (s.encounter_periods as f64 * te / dt).ceil();
+    if !steps_f.is_finite() || steps_f > MAX_DIRECT_STEPS as f64 {
+        return Err(DirectError::TooLong {
+            condition: su.condition.clone(),
+            periods: s.encounter_periods,
+            te_s: te,
+            roll_period_s,
+            steps: steps_f,
+        });
+    }
+    let steps = steps_f as usize;
     let t_window = s.encounter_periods.saturating_sub(s.steady_window_periods) as f64 * te;
     let stride = (steps / 2000).max(1);
 
@@ -343,8 +378,8 @@ pub fn direct_comparison(
         max_roll_deg: s.initial_roll_deg.abs(),
         onset_periods: None,
         stopped: None,
-        gm_mean_m: f64::NAN,
-        gm_half_range_m: f64::NAN,
+        gm_mean_m: None,
+        gm_half_range_m: None,
     };
     let t_last = (s.encounter_periods - 1) as f64 * te;
     let gm_stride = (s.steps_per_period / 24).max(1);
@@ -386,17 +421,11 @@ pub fn direct_comparison(
     if roll3.stopped.is_none() {
         roll3.steady_amplitude_deg = Some(steady);
     }
-    let amp = |r: [f64; 2]| {
-        if r[1] >= r[0] {
-            0.5 * (r[1] - r[0])
-        } else {
-            f64::NAN
-        }
-    };
+    let amp = |r: [f64; 2]| (r[1] >= r[0]).then(|| 0.5 * (r[1] - r[0]));
     let three_dof = ThreeDofSummary {
         roll: roll3,
         heave_amplitude_m: amp(zr),
-        pitch_amplitude_deg: amp(tr).to_degrees(),
+        pitch_amplitude_deg: amp(tr).map(f64::to_degrees),
         steps: taken,
         time_step_s: dt,
         simulated_s: taken as f64 * dt,

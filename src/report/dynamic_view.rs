@@ -250,10 +250,14 @@ fn scalar(v: &Value) -> String {
     }
 }
 
-/// Four significant digits, no exponent for ordinary magnitudes.
+/// Four significant digits, no exponent for ordinary magnitudes; `0` for either zero, a dash
+/// for a value that is not a number.
 pub fn sig4(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return "—".into();
     }
     let mag = x.abs().log10().floor() as i32;
     if !(-4..=6).contains(&mag) {
@@ -340,6 +344,16 @@ mod tests {
         assert_eq!(sig4(123.456), "123.5");
         assert_eq!(sig4(-2.0), "-2.000");
         assert_eq!(sig4(1.5e-7), "1.500e-7");
+        assert_eq!(
+            (sig4(-0.0), sig4(f64::NAN), sig4(f64::INFINITY)),
+            ("0".into(), "—".into(), "—".into())
+        );
+        // the report's fixed decimals: a value that rounds to zero has no sign
+        use crate::report::view::f;
+        assert_eq!(f(Some(-1e-12), 3), "0.000");
+        assert_eq!(f(Some(-0.0), 1), "0.0");
+        assert_eq!(f(Some(-0.0006), 3), "-0.001");
+        assert_eq!(f(Some(f64::NAN), 3), "—");
     }
 
     #[test]

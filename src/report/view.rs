@@ -149,6 +149,8 @@ pub fn policy_text(o: Option<&OutsideRange>) -> String {
 /// `v` with `digits` decimals, or a dash.
 pub fn f(v: Option<f64>, digits: usize) -> String {
     match v {
+        // A value that rounds to zero reads 0.000, not -0.000.
+        Some(x) if x.abs() <= 0.5 * 10f64.powi(-(digits as i32)) => format!("{:.digits$}", 0.0),
         Some(x) if x.is_finite() => format!("{x:.digits$}"),
         _ => "—".into(),
     }

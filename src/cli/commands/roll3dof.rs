@@ -25,6 +25,9 @@ pub struct Request {
 /// Strips of the radiation strip theory.
 const STRIPS: usize = 60;
 
+/// In place of a value over the last period(s) when the run stopped before them.
+const STOPPED_BEFORE: &str = "— (the run stopped before the last periods)";
+
 fn amplitude(s: &RunSummary) -> String {
     match (s.steady_amplitude_deg, &s.stopped) {
         (Some(a), _) => format!("{a:.2}°"),
@@ -45,12 +48,14 @@ fn detail(d: &DirectComparison, name: &str) -> String {
             .as_deref()
             .map_or(String::new(), |w| format!(" ({w})"));
         format!(
-            "steady roll amplitude {}, max {:.2}°, onset {}{stop}; GM {:.3} ± {:.3} m",
+            "steady roll amplitude {}, max {:.2}°, onset {}{stop}; GM {}",
             amplitude(s),
             s.max_roll_deg,
             onset(s),
-            s.gm_mean_m,
-            s.gm_half_range_m
+            match (s.gm_mean_m, s.gm_half_range_m) {
+                (Some(m), Some(h)) => format!("{m:.3} ± {h:.3} m"),
+                _ => STOPPED_BEFORE.into(),
+            }
         )
     };
     let c = &d.case;
@@ -73,11 +78,14 @@ fn detail(d: &DirectComparison, name: &str) -> String {
         d.damping_source.text, d.roll_damping.alpha_per_s, d.roll_damping.gamma_s
     );
     let _ = writeln!(t, "3-DOF (heave, roll, pitch): {}", line(&d.three_dof.roll));
+    let or_stopped = |v: Option<f64>, unit: &str| {
+        v.map_or(STOPPED_BEFORE.to_string(), |v| format!("{v:.3}{unit}"))
+    };
     let _ = writeln!(
         t,
-        "  heave amplitude {:.3} m, pitch amplitude {:.3}°, {} steps of {:.4} s on {} triangles",
-        d.three_dof.heave_amplitude_m,
-        d.three_dof.pitch_amplitude_deg,
+        "  heave amplitude {}, pitch amplitude {}, {} steps of {:.4} s on {} triangles",
+        or_stopped(d.three_dof.heave_amplitude_m, " m"),
+        or_stopped(d.three_dof.pitch_amplitude_deg, "°"),
         d.three_dof.steps,
         d.three_dof.time_step_s,
         d.three_dof.triangles
@@ -109,7 +117,10 @@ fn table(runs: &[DirectComparison], name: &str) -> String {
         "1-DOF GM m"
     );
     for d in runs {
-        let gm = |s: &RunSummary| format!("{:.3}±{:.3}", s.gm_mean_m, s.gm_half_range_m);
+        let gm = |s: &RunSummary| match (s.gm_mean_m, s.gm_half_range_m) {
+            (Some(m), Some(h)) => format!("{m:.3}±{h:.3}"),
+            _ => "— (stopped)".into(),
+        };
         let _ = writeln!(
             t,
             "{:>8.2} {:>9.3} {:>16} {:>15} {:>14} {:>16} {:>15} {:>14}",
