@@ -6,6 +6,8 @@
 //! hang), not panic, print nothing on standard output when it exits 2 (no number from bad
 //! input), never print `NaN` or `inf`, and leave no file at the paths it lists as `absent`.
 
+mod common;
+
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -17,8 +19,8 @@ struct Case {
     /// What is wrong with the input (one line, for the failure message).
     about: String,
     /// Arguments after `intact`; `{case}` is this case's folder, `{ships}` the project's
-    /// `ships/` folder, `{shared}` the reference data folder beside the project, `{tmp}` an
-    /// empty scratch folder for this case.
+    /// `ships/` folder, `{shared}` the reference data folder (`INTACT_SHARED_DATA`, else
+    /// `../shared/data` beside the project), `{tmp}` an empty scratch folder for this case.
     args: Vec<String>,
     /// Expected exit code.
     exit: i32,
@@ -48,7 +50,7 @@ fn root() -> PathBuf {
 }
 
 fn shared() -> PathBuf {
-    root().join("../shared/data")
+    common::shared_data_dir()
 }
 
 fn expand(s: &str, case: &Path, tmp: &Path) -> String {
@@ -110,19 +112,6 @@ fn run(case_dir: &Path, c: &Case, tmp: &Path) -> Run {
     }
 }
 
-/// Words that betray a number that was not computed.
-fn non_finite(text: &str) -> Option<&'static str> {
-    let lower = text.to_lowercase();
-    ["nan", "inf"].into_iter().find(|w| {
-        lower.match_indices(w).any(|(i, _)| {
-            let before = lower[..i].chars().next_back();
-            let after = lower[i + w.len()..].chars().next();
-            let is_word = |c: Option<char>| c.is_some_and(|c| c.is_alphanumeric() || c == '_');
-            !is_word(before) && (!is_word(after) || lower[i..].starts_with("infinity"))
-        })
-    })
-}
-
 fn check(name: &str, case_dir: &Path) -> Result<(), String> {
     let text = std::fs::read_to_string(case_dir.join("case.toml"))
         .map_err(|e| format!("{name}: no case.toml: {e}"))?;
@@ -168,7 +157,7 @@ fn check(name: &str, case_dir: &Path) -> Result<(), String> {
         errs.push("printed a result on standard output although the input is bad".into());
     }
     for (stream, t) in [("stdout", &r.stdout), ("stderr", &r.stderr)] {
-        if let Some(w) = non_finite(t) {
+        if let Some(w) = common::non_finite_word(t) {
             errs.push(format!("{stream} contains {w:?}"));
         }
     }
@@ -246,9 +235,10 @@ fn the_corpus_is_large_enough() {
 
 #[test]
 fn the_non_finite_detector_works() {
-    assert_eq!(non_finite("roll NaN°"), Some("nan"));
-    assert_eq!(non_finite("GZ inf m"), Some("inf"));
-    assert_eq!(non_finite("-Infinity"), Some("inf"));
-    assert_eq!(non_finite("information, finance, Infant"), None);
-    assert_eq!(non_finite("maintenance"), None);
+    let w = common::non_finite_word;
+    assert_eq!(w("roll NaN°").as_deref(), Some("nan"));
+    assert_eq!(w("GZ inf m").as_deref(), Some("inf"));
+    assert_eq!(w("-Infinity").as_deref(), Some("infinity"));
+    assert_eq!(w("information, finance, Infant"), None);
+    assert_eq!(w("maintenance"), None);
 }

@@ -2,7 +2,7 @@
 
 mod common;
 
-use common::{intact, json, num, ship};
+use common::{intact, num, roll3dof_json, ship};
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::wave::LongitudinalWave;
 use intact::paramroll::direct::{DirectCase, DirectSetup};
@@ -88,29 +88,7 @@ fn low_frequency_gm(pressure: FkPressure) {
 /// of the order of the ship's mass.
 #[test]
 fn roll3dof_reports_both_models_on_one_case() {
-    let s = ship("s175");
-    let o = intact(&[
-        "roll3dof",
-        s.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--speed",
-        "8",
-        "--heading",
-        "head",
-        "--wave-height",
-        "5.25",
-        "--periods",
-        "40",
-        "--json",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = json(&o);
+    let v = roll3dof_json(&ship("s175"), "40");
     let three = &v["three_dof"];
     let one = &v["one_dof"];
     assert_eq!(num(three, "triangles"), 1328.0);

@@ -5,43 +5,18 @@
 
 mod common;
 
-use common::{dtmb_ship, intact, json, ship, stderr, stdout};
+use common::{box_with_kg, dtmb_ship, intact, json, non_finite_word, ship, stderr, stdout};
 use intact::ship::load_ship;
 use serde_json::Value;
 use std::path::PathBuf;
-
-/// A word `nan`, `inf` or `infinity` in `text`, if any.
-fn non_finite(text: &str) -> Option<String> {
-    let lower = text.to_lowercase();
-    let words = lower.split(|c: char| !(c.is_alphanumeric() || c == '_'));
-    words
-        .into_iter()
-        .find(|w| matches!(*w, "nan" | "inf" | "infinity"))
-        .map(str::to_string)
-}
-
-/// The box barge with `kg = 6.0` replaced (9.5: loll; 13: capsize upright).
-fn box_with_kg(kg: f64) -> PathBuf {
-    let src = std::fs::read_to_string(ship("box-barge")).unwrap();
-    let stl = ship("box-barge").with_file_name("box.stl");
-    let text = src.replacen("kg = 6.0", &format!("kg = {kg}"), 1).replace(
-        "mesh = \"box.stl\"",
-        &format!("mesh = \"{}\"", stl.display()),
-    );
-    let dir = std::env::temp_dir().join(format!("intact-honest-{kg}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join("ship.toml");
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 fn samples() -> Vec<PathBuf> {
     let mut v = vec![
         ship("s175"),
         ship("wigley"),
         ship("box-barge"),
-        box_with_kg(9.5),
-        box_with_kg(13.0),
+        box_with_kg(9.5, "honest-loll"),
+        box_with_kg(13.0, "honest-capsize"),
     ];
     v.extend(dtmb_ship("honest"));
     v
@@ -100,7 +75,7 @@ fn curve_commands_print_no_number_that_was_not_computed() {
                 "{args:?}: {err}"
             );
             for (stream, t) in [("stdout", &out), ("stderr", &err)] {
-                if let Some(w) = non_finite(t) {
+                if let Some(w) = non_finite_word(t) {
                     panic!("{args:?}: {stream} contains {w:?}:\n{t}");
                 }
             }
@@ -128,7 +103,7 @@ fn curve_commands_print_no_number_that_was_not_computed() {
             let o = intact(&args);
             assert!(o.status.success(), "{args:?}: {}", stderr(&o));
             let t = stdout(&o);
-            assert!(non_finite(&t).is_none(), "{args:?}: {t}");
+            assert!(non_finite_word(&t).is_none(), "{args:?}: {t}");
             assert!(
                 t.contains("LCG = the even-keel LCB at each displacement"),
                 "{args:?}: the LCG policy is stated: {t}"

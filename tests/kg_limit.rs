@@ -4,16 +4,14 @@
 //! reports a lowest passing KG, 1 cm below it something fails too; where no KG passes,
 //! `assess` fails at KB, at KMt and between.
 
+mod common;
+
+use common::{dtmb_ship_with, root, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED};
 use intact::assessment::evaluate::evaluate_condition;
 use intact::assessment::kg_limit::{kg_limits, KgLimitRow, LimitStatus};
 use intact::hydrostatics::condition::hull_model;
 use intact::rules::{load_rule_set, OutsideRangePolicy, PolicySource, RuleSet};
 use intact::ship::{load_ship, Loading, Ship};
-use std::path::Path;
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn rules(policy: OutsideRangePolicy) -> RuleSet {
     let mut r = load_rule_set(&root().join("rules/default.toml")).unwrap();
@@ -37,6 +35,8 @@ fn assess_passes(ship: &Ship, rules: &RuleSet, row: &KgLimitRow, kg: f64) -> boo
     e.assessment.pass
 }
 
+/// Checks every row of the limiting-KG curve of `ship_file` (relative to the project, or
+/// absolute) at `drafts` under `policy`.
 fn check(ship_file: &str, drafts: &[f64], policy: OutsideRangePolicy) -> Vec<KgLimitRow> {
     let ship = load_ship(&root().join(ship_file)).unwrap();
     let rules = rules(policy);
@@ -131,5 +131,18 @@ fn box_and_wigley_rows_agree_with_assess_under_every_policy() {
             assert_eq!(rows[0].status, LimitStatus::NoPassingKg);
         }
         check("ships/wigley/ship.toml", &[5.0, 6.25], p);
+    }
+}
+
+/// The DTMB 5415 of the shared data, with its windage ASSUMED (the weather criterion needs
+/// one), at 5.5 m and at its published 6.15 m draft.
+#[test]
+fn dtmb_rows_agree_with_assess_under_every_policy() {
+    let Some(path) = dtmb_ship_with("kg-limit", 7.55, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED)
+    else {
+        return;
+    };
+    for p in POLICIES {
+        check(path.to_str().unwrap(), &[5.5, 6.15], p);
     }
 }

@@ -9,29 +9,12 @@
 
 mod common;
 
-use common::{box_section_gz, intact, json, ship, stdout};
+use common::{box_section_gz, box_with_kg, intact, json, root, ship, stdout};
 use intact::assessment::assess_ship;
 use intact::hydrostatics::condition::{condition_gz, hull_model, resolve};
 use intact::hydrostatics::curve::{LollStatus, VanishingStatus};
 use intact::rules::{load_rule_set, Verdict};
 use intact::ship::load_ship;
-use std::path::PathBuf;
-
-/// The box barge's ship file with `kg = 6.0` replaced, in a fresh temporary folder.
-fn box_with_kg(kg: f64, tag: &str) -> PathBuf {
-    let src = std::fs::read_to_string(ship("box-barge")).unwrap();
-    let stl = ship("box-barge").with_file_name("box.stl");
-    let text = src.replacen("kg = 6.0", &format!("kg = {kg}"), 1).replace(
-        "mesh = \"box.stl\"",
-        &format!("mesh = \"{}\"", stl.display()),
-    );
-    assert!(text.contains(&format!("kg = {kg}")));
-    let dir = std::env::temp_dir().join(format!("intact-loll-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join("ship.toml");
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 const B: f64 = 20.0;
 const D: f64 = 10.0;
@@ -69,7 +52,7 @@ fn reference_area(from_deg: f64, to_deg: f64) -> f64 {
 
 #[test]
 fn the_box_lolls_at_the_wall_sided_angle() {
-    let path = box_with_kg(KG, "angle");
+    let path = box_with_kg(KG, "loll-angle");
     let s = load_ship(&path).unwrap();
     let hull = hull_model(&s);
     let c = s.condition("design").unwrap();
@@ -99,11 +82,9 @@ fn the_box_lolls_at_the_wall_sided_angle() {
 
 #[test]
 fn the_lolling_box_is_assessed_from_its_loll_angle() {
-    let path = box_with_kg(KG, "assess");
+    let path = box_with_kg(KG, "loll-assess");
     let s = load_ship(&path).unwrap();
-    let rules =
-        load_rule_set(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml"))
-            .unwrap();
+    let rules = load_rule_set(&root().join("rules/default.toml")).unwrap();
     let a = assess_ship(&s, &rules, &["design".into()]).unwrap();
     let c = &a.conditions[0];
     assert!(!c.pass);
@@ -151,11 +132,9 @@ fn the_lolling_box_is_assessed_from_its_loll_angle() {
 
 #[test]
 fn a_box_with_no_positive_gz_capsizes_upright() {
-    let path = box_with_kg(13.0, "capsize");
+    let path = box_with_kg(13.0, "loll-capsize");
     let s = load_ship(&path).unwrap();
-    let rules =
-        load_rule_set(&PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml"))
-            .unwrap();
+    let rules = load_rule_set(&root().join("rules/default.toml")).unwrap();
     let a = assess_ship(&s, &rules, &[]).unwrap();
     let c = &a.conditions[0];
     assert_eq!(c.gz.loll_status, LollStatus::CapsizesUpright);

@@ -2,9 +2,10 @@
 
 mod common;
 
-use common::{intact, json, num, ship, stdout};
+use common::{
+    dtmb_ship_with, intact, json, num, paramroll_json, sample_copy, ship, DTMB_BILGE_KEELS_ASSUMED,
+};
 use serde_json::Value;
-use std::path::{Path, PathBuf};
 
 /// S175 (flared containership) at its design condition: every contract key is present, the
 /// GM in the wave is larger with the trough amidships than with the crest amidships (flare
@@ -12,21 +13,7 @@ use std::path::{Path, PathBuf};
 /// plausible.
 #[test]
 fn s175_screening_runs_and_is_plausible() {
-    let s175 = ship("s175");
-    let o = intact(&[
-        "paramroll",
-        s175.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--json",
-    ]);
-    let code = o.status.code().unwrap();
-    assert!(
-        code == 0 || code == 1,
-        "exit {code}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = json(&o);
+    let (code, v, _) = paramroll_json(&ship("s175"));
     let l1 = &v["level1"];
     for k in ["delta_gm_m", "gm_m", "ratio", "r_pr"] {
         num(l1, k);
@@ -105,21 +92,8 @@ fn s175_screening_runs_and_is_plausible() {
 /// Level 2 and the time domain are reported as not evaluated, with a reason.
 #[test]
 fn box_barge_method_a_is_zero_and_missing_speed_is_reported() {
-    let b = ship("box-barge");
-    let o = intact(&[
-        "paramroll",
-        b.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--json",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = json(&o);
+    let (code, v, _) = paramroll_json(&ship("box-barge"));
+    assert_eq!(code, 0);
     assert_eq!(num(&v["level1"]["waterplane_inertia"], "delta_gm_m"), 0.0);
     assert_eq!(num(&v["level1"], "r_pr"), 1.87, "sharp bilge");
     assert_eq!(v["level2"]["evaluated"], Value::Bool(false));
@@ -152,42 +126,15 @@ fn box_barge_method_a_is_zero_and_missing_speed_is_reported() {
 /// its GM in waves to second order, so C1 = C2 = 0 (sgisc.md §7.2): not vulnerable.
 #[test]
 fn box_barge_with_speed_and_damping_is_assessed_not_vulnerable() {
-    let dir = temp_dir("box-speed");
-    let text = std::fs::read_to_string(ship("box-barge"))
-        .unwrap()
-        .replace(
-            "mesh = \"box.stl\"",
-            &format!(
-                "mesh = {:?}",
-                ship("box-barge")
-                    .parent()
-                    .unwrap()
-                    .join("box.stl")
-                    .display()
-                    .to_string()
-            ),
-        )
-        .replace(
+    let path = sample_copy("box-barge", "pr-box-speed", |t| {
+        t.replace(
             "sharp_bilge = true",
             "sharp_bilge = true\nservice_speed_kn = 12.0",
         )
-        .replace("kg = 6.0", "kg = 6.0\nroll_damping_ratio = 0.04");
-    let path = dir.join("ship.toml");
-    std::fs::write(&path, text).unwrap();
-    let o = intact(&[
-        "paramroll",
-        path.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--json",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = json(&o);
+        .replace("kg = 6.0", "kg = 6.0\nroll_damping_ratio = 0.04")
+    });
+    let (code, v, _) = paramroll_json(&path);
+    assert_eq!(code, 0);
     let l2 = &v["verdict"]["level2"];
     assert_eq!(
         (num(&l2["c1"], "value"), num(&l2["c2"], "value")),
@@ -197,76 +144,10 @@ fn box_barge_with_speed_and_damping_is_assessed_not_vulnerable() {
     assert_eq!(v["verdict"]["damping"]["source"], "condition_ratio");
 }
 
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("intact-pr-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// The DTMB 5415 mesh in the shared reference data (beside the project, or beside the folder
-/// of work trees), or `None` with a message.
-fn dtmb_stl() -> Option<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let found = ["../shared/data", "../../shared/data"]
-        .iter()
-        .map(|r| root.join(r).join("dtmb5415/dtmb5415.stl"))
-        .find(|p| p.exists());
-    if found.is_none() {
-        eprintln!("skipping: the DTMB 5415 mesh (shared reference data) is not present");
-    }
-    found
-}
-
-/// A DTMB 5415 ship file in a temporary folder: published Lpp 142 m, B 19.06 m, depth
-/// 12.47 m, T 6.15 m, 30 kn; LCG at the even-keel LCB at 6.15 m (70.28 m); bilge keels
-/// ASSUMED 2 × 34 m × 0.6 m; KG and extra condition lines as given.
-fn dtmb_ship(stl: &Path, tag: &str, kg: f64, extra: &str) -> PathBuf {
-    let dir = temp_dir(tag);
-    let text = format!(
-        r#"name = "DTMB 5415"
-[hull]
-mesh = {stl:?}
-units = "m"
-[particulars]
-lpp = 142.0
-breadth = 19.06
-depth = 12.47
-bilge_keel_area_m2 = 40.8    # ASSUMED: 2 x 34 m x 0.6 m
-bilge_keel_length_m = 34.0
-bilge_keel_breadth_m = 0.6
-sharp_bilge = false
-service_speed_kn = 30.0
-[[condition]]
-name = "design"
-draft = 6.15
-kg = {kg}
-lcg = 70.28
-{extra}
-"#,
-        stl = stl.display().to_string()
-    );
-    let path = dir.join("ship.toml");
-    std::fs::write(&path, text).unwrap();
-    path
-}
-
-fn paramroll_json(ship: &Path) -> (i32, Value, String) {
-    let o = intact(&[
-        "paramroll",
-        ship.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--json",
-    ]);
-    let code = o.status.code().unwrap();
-    assert!(
-        code == 0 || code == 1,
-        "exit {code}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let t = intact(&["paramroll", ship.to_str().unwrap(), "--condition", "design"]);
-    assert_eq!(t.status.code(), Some(code));
-    (code, json(&o), stdout(&t))
+/// [`paramroll_json`] of the DTMB 5415 with bilge keels ASSUMED 2 × 34 m × 0.6 m, KG `kg_m`
+/// and the design condition's `extra` lines; `None` without the shared data.
+fn dtmb_paramroll(tag: &str, kg_m: f64, extra: &str) -> Option<(i32, Value, String)> {
+    dtmb_ship_with(tag, kg_m, DTMB_BILGE_KEELS_ASSUMED, extra).map(|p| paramroll_json(&p))
 }
 
 /// DTMB 5415 at its published KG: Cm = 0.81 lies outside the simplified Ikeda box, so the
@@ -275,8 +156,9 @@ fn paramroll_json(ship: &Path) -> (i32, Value, String) {
 /// Level 1 passes, so the condition is not vulnerable (exit 0), decided by Level 1.
 #[test]
 fn dtmb_assumed_damping_never_gives_a_c2_verdict() {
-    let Some(stl) = dtmb_stl() else { return };
-    let (code, v, text) = paramroll_json(&dtmb_ship(&stl, "dtmb-design", 7.55, ""));
+    let Some((code, v, text)) = dtmb_paramroll("pr-design", 7.55, "") else {
+        return;
+    };
     let verdict = &v["verdict"];
     assert_eq!(verdict["damping"]["source"], "assumed");
     assert_eq!(verdict["damping"]["assumed"], true);
@@ -304,8 +186,9 @@ fn dtmb_assumed_damping_never_gives_a_c2_verdict() {
 /// raise C2 (the averaging-method amplitude falls as damping grows).
 #[test]
 fn dtmb_not_assessed_exits_1_and_measured_damping_decides_c2() {
-    let Some(stl) = dtmb_stl() else { return };
-    let (code, v, text) = paramroll_json(&dtmb_ship(&stl, "dtmb-high-kg", 9.2, ""));
+    let Some((code, v, text)) = dtmb_paramroll("pr-high-kg", 9.2, "") else {
+        return;
+    };
     let verdict = &v["verdict"];
     assert_eq!(verdict["level1"]["status"], "vulnerable");
     assert_eq!(verdict["level2"]["c1"]["verdict"]["status"], "vulnerable");
@@ -317,7 +200,7 @@ fn dtmb_not_assessed_exits_1_and_measured_damping_decides_c2() {
 
     let table =
         "[condition.damping]\nzeta_table = [[5.0, 0.07], [25.0, 0.10]]\nsource = \"test table\"";
-    let (code, v, _) = paramroll_json(&dtmb_ship(&stl, "dtmb-measured", 9.2, table));
+    let (code, v, _) = dtmb_paramroll("pr-measured", 9.2, table).unwrap();
     let verdict = &v["verdict"];
     assert_eq!(verdict["damping"]["source"], "measured");
     assert_eq!(verdict["damping"]["assumed"], false);

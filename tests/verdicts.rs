@@ -5,30 +5,16 @@
 
 mod common;
 
-use common::{intact, json, ship, stderr, stdout};
+use common::{
+    dtmb_ship_with, intact, json, non_finite_word, root, ship, stderr, stdout, temp_dir,
+    DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED,
+};
 use intact::assessment::assess_ship;
 use intact::assessment::weather_sim::{weather_sim, WeatherSimOptions};
 use intact::rules::{load_rule_set, OutsideRangePolicy, SimulatedRollBack, Verdict};
 use intact::ship::load_ship;
 use serde_json::Value;
-use std::path::{Path, PathBuf};
-
-fn root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn tmp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("intact-verdicts-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// A word that betrays a number that was not computed (`NaN`, `inf`, `infinity`).
-fn non_finite_word(text: &str) -> Option<String> {
-    text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
-        .find(|w| matches!(w.to_lowercase().as_str(), "nan" | "inf" | "infinity"))
-        .map(str::to_string)
-}
+use std::path::Path;
 
 /// Paths (`a.b[].c`) of every JSON null.
 fn nulls(v: &Value, path: &str, out: &mut Vec<String>) {
@@ -95,7 +81,7 @@ fn the_simulated_policy_takes_the_roll_back_angle_weather_sim_reports() {
 
 #[test]
 fn policy_from_the_rule_file_and_its_override_are_stated_everywhere() {
-    let dir = tmp_dir("policy");
+    let dir = temp_dir("verdicts-policy");
     let rules = dir.join("tables.toml");
     let inc = |f: &str| root().join("rules").join(f).display().to_string();
     let weather = std::fs::read_to_string(inc("is2008-weather.toml"))
@@ -164,7 +150,7 @@ fn policy_from_the_rule_file_and_its_override_are_stated_everywhere() {
 fn the_report_states_dynamic_findings_beside_a_passing_rule_verdict() {
     // The box barge with the clamped tables passes the rule set, while the simulated weather
     // criterion capsizes in regular beam seas with an assumed damping ratio.
-    let dir = tmp_dir("report");
+    let dir = temp_dir("verdicts-report");
     let out = dir.join("box.html");
     let o = intact(&[
         "report",
@@ -316,20 +302,9 @@ fn weather_sim_never_prints_nan_and_says_why_a_value_is_absent() {
         "unavailable"
     );
     check_weather_sim(&ship("wigley"));
-    let dtmb = root().join("../shared/data/dtmb5415/dtmb5415.stl");
-    if !dtmb.exists() {
-        eprintln!("skipping the DTMB 5415: {} is missing", dtmb.display());
+    let Some(f) = dtmb_ship_with("verdicts", 7.55, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED)
+    else {
         return;
-    }
-    let dir = tmp_dir("dtmb");
-    let f = dir.join("ship.toml");
-    std::fs::write(
-        &f,
-        format!(
-            "name = \"DTMB 5415\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 142.0\nbreadth = 19.06\ndepth = 12.47\nbilge_keel_area_m2 = 0.0\nsharp_bilge = false\nservice_speed_kn = 30\n[[condition]]\nname = \"design\"\ndraft = 6.15\nkg = 7.55\nlcg = 70.0\nwindage_area_m2 = 1500.0\nwindage_centroid_above_wl_m = 6.0\n",
-            dtmb.canonicalize().unwrap().display().to_string()
-        ),
-    )
-    .unwrap();
+    };
     check_weather_sim(&f);
 }

@@ -2,60 +2,27 @@
 //! (issue 4). Expectations come from the physics (energy balance on the engine's GZ curve,
 //! the record's own zero crossings), never from earlier output of the simulator.
 
+mod common;
+
+use common::{exited, intact, paramroll_json, roll3dof_json, root, sample_copy};
 use intact::hydrostatics::GzCurve;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
-const BIN: &str = env!("CARGO_BIN_EXE_intact");
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn tmp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("intact-wsim-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().expect("binary runs")
-}
-
-/// A copy of a sample ship file with the hull path made absolute and, when given,
-/// `roll_damping_ratio` added to every condition.
-fn ship_copy(sample: &str, damping: Option<f64>, dir: &Path) -> PathBuf {
-    let src = root().join("ships").join(sample);
-    let text = std::fs::read_to_string(src.join("ship.toml")).unwrap();
-    let mut out = String::new();
-    for line in text.lines() {
-        let l = line.trim_start();
-        if let Some(rest) = l
-            .strip_prefix("offsets = \"")
-            .map(|r| ("offsets", r))
-            .or_else(|| l.strip_prefix("mesh = \"").map(|r| ("mesh", r)))
-        {
-            let (key, r) = rest;
-            let file = &r[..r.find('"').unwrap()];
-            out.push_str(&format!(
-                "{key} = {:?}\n",
-                src.join(file).display().to_string()
-            ));
-            continue;
-        }
-        out.push_str(line);
-        out.push('\n');
-        if let (Some(z), true) = (damping, l.starts_with("[[condition]]")) {
-            out.push_str(&format!("roll_damping_ratio = {z}\n"));
-        }
-    }
-    let path = dir.join(format!(
-        "{sample}-{}.toml",
+/// A copy of a sample ship file for the test `test`, with `roll_damping_ratio` added to every
+/// condition when given.
+fn ship_copy(sample: &str, damping: Option<f64>, test: &str) -> PathBuf {
+    let tag = format!(
+        "wsim-{test}-{sample}-{}",
         damping.map_or("default".into(), |z| z.to_string())
-    ));
-    std::fs::write(&path, out).unwrap();
-    path
+    );
+    sample_copy(sample, &tag, |text| match damping {
+        Some(z) => text.replace(
+            "[[condition]]\n",
+            &format!("[[condition]]\nroll_damping_ratio = {z}\n"),
+        ),
+        None => text,
+    })
 }
 
 fn sim_json(ship: &Path, extra: &[&str]) -> Value {
@@ -71,14 +38,7 @@ fn sim_json(ship: &Path, extra: &[&str]) -> Value {
         "300",
     ];
     args.extend_from_slice(extra);
-    let o = run(&args);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).expect("JSON")
+    common::json(&exited(intact(&args), 0))
 }
 
 fn f(v: &Value, path: &[&str]) -> f64 {
@@ -132,9 +92,8 @@ fn energy_balance_angle(v: &Value) -> f64 {
 
 #[test]
 fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
-    let dir = tmp_dir("gust");
     for sample in ["box-barge", "s175"] {
-        let undamped = sim_json(&ship_copy(sample, Some(0.0), &dir), &[]);
+        let undamped = sim_json(&ship_copy(sample, Some(0.0), "gust"), &[]);
         let reference = energy_balance_angle(&undamped);
         let max0 = f(&undamped, &["gust", "max_heel_deg"]);
         eprintln!("{sample}: energy balance {reference:.4}°, undamped simulation {max0:.4}°");
@@ -152,7 +111,7 @@ fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
             "no steady resonance undamped"
         );
 
-        let damped = sim_json(&ship_copy(sample, None, &dir), &[]);
+        let damped = sim_json(&ship_copy(sample, None, "gust"), &[]);
         let max1 = f(&damped, &["gust", "max_heel_deg"]);
         let sway = f(&damped, &["sway_roll", "max_heel_deg"]);
         eprintln!("{sample}: damped {max1:.3}°, sway–roll {sway:.3}°");
@@ -208,7 +167,7 @@ fn undamped_gust_equals_the_energy_balance_and_damping_lowers_it() {
 
 #[test]
 fn irregular_results_repeat_for_a_seed_and_timeseries_is_written() {
-    let dir = tmp_dir("irr");
+    let dir = common::temp_dir("wsim-irr");
     let ship = root().join("ships/s175/ship.toml");
     let csv = dir.join("ts.csv");
     let extra = ["--seed", "7", "--timeseries", csv.to_str().unwrap()];
@@ -283,19 +242,16 @@ fn record_period_s(csv: &Path) -> f64 {
 #[test]
 fn damping_fit_gives_the_kvlcc2_record_period() {
     let csv = root().join("tests/data/kvlcc2/model_test_21337.csv");
-    let o = run(&[
-        "damping",
-        "fit",
-        csv.to_str().unwrap(),
-        "--scale",
-        "68",
-        "--json",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
+    let o = exited(
+        intact(&[
+            "damping",
+            "fit",
+            csv.to_str().unwrap(),
+            "--scale",
+            "68",
+            "--json",
+        ]),
+        0,
     );
     let v: Value = serde_json::from_slice(&o.stdout).unwrap();
     let model = record_period_s(&csv);
@@ -307,7 +263,7 @@ fn damping_fit_gives_the_kvlcc2_record_period() {
     assert!((fitted / full - 1.0).abs() < 0.01);
     assert!((f(&v, &["period_model_s"]) / model - 1.0).abs() < 0.01);
     assert!(!v["bertin_n_vs_amplitude"].as_array().unwrap().is_empty());
-    let t = run(&["damping", "fit", csv.to_str().unwrap(), "--scale", "68"]);
+    let t = intact(&["damping", "fit", csv.to_str().unwrap(), "--scale", "68"]);
     let text = String::from_utf8_lossy(&t.stdout);
     assert!(
         text.contains("full scale") && text.contains("N (1/deg)"),
@@ -324,20 +280,19 @@ fn damping_fit_gives_the_kvlcc2_record_period() {
 fn the_fitted_damping_table_is_used_by_every_command() {
     let csv = root().join("tests/data/kvlcc2/model_test_21337.csv");
     let c = csv.to_str().unwrap();
-    let t = run(&["damping", "fit", c, "--scale", "68"]);
+    let t = intact(&["damping", "fit", c, "--scale", "68"]);
     assert_eq!(t.status.code(), Some(0));
     let text = String::from_utf8_lossy(&t.stdout).into_owned();
     let table = &text[text.find("\n[damping]\n").expect("a [damping] table") + 1..];
     let fit: Value =
-        serde_json::from_slice(&run(&["damping", "fit", c, "--scale", "68", "--json"]).stdout)
+        serde_json::from_slice(&intact(&["damping", "fit", c, "--scale", "68", "--json"]).stdout)
             .unwrap();
     let (b1i, b2i) = (
         f(&fit, &["b1_per_inertia_1_s"]),
         f(&fit, &["b2_per_inertia"]),
     );
     assert!(b1i > 0.0 && b2i > 0.0);
-    let dir = tmp_dir("measured");
-    let ship = ship_copy("s175", None, &dir);
+    let ship = ship_copy("s175", None, "measured");
     let mut s = std::fs::read_to_string(&ship).unwrap();
     s.push_str(table);
     std::fs::write(&ship, s).unwrap();
@@ -358,20 +313,7 @@ fn the_fitted_damping_table_is_used_by_every_command() {
         .unwrap()
         .starts_with("measured"));
 
-    let o = run(&[
-        "paramroll",
-        ship.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--json",
-    ]);
-    let code = o.status.code().unwrap();
-    assert!(
-        code == 0 || code == 1,
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let p: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let (_, p, _) = paramroll_json(&ship);
     assert_eq!(p["verdict"]["damping"]["source"], "measured");
     let st = p["verdict"]["level2"]["c2"]["verdict"]["status"]
         .as_str()
@@ -392,28 +334,7 @@ fn the_fitted_damping_table_is_used_by_every_command() {
         assert!((f(case, &["gamma_s"]) / gamma - 1.0).abs() < 1e-6, "{case}");
     }
 
-    let o = run(&[
-        "roll3dof",
-        ship.to_str().unwrap(),
-        "--condition",
-        "design",
-        "--speed",
-        "8",
-        "--heading",
-        "head",
-        "--wave-height",
-        "5.25",
-        "--periods",
-        "10",
-        "--json",
-    ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let r: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let r = roll3dof_json(&ship, "10");
     assert_eq!(r["damping_source"]["source"], "measured");
     assert!((f(&r, &["roll_damping", "alpha_per_s"]) / alpha - 1.0).abs() < 1e-6);
 }
@@ -450,7 +371,7 @@ fn bad_input_exits_2_with_a_clear_message() {
         (vec!["damping", "fit", s, "--unit", "grad"], "--unit"),
     ];
     for (args, needle) in cases {
-        let o = run(&args);
+        let o = intact(&args);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");

@@ -251,27 +251,46 @@ mod tests {
     use crate::hydrostatics::PreparedHull;
     use nalgebra::Point3;
 
-    fn problem_parts(draft: f64, lcg: f64) -> (PreparedHull, Target, SolverSettings) {
-        let hull = PreparedHull::new(&simple_box(100.0, 20.0, 10.0), Point3::new(50.0, 0.0, 0.0));
-        let target = Target {
-            volume_m3: 100.0 * 20.0 * draft,
-            gravity: Point3::new(lcg, 0.0, 4.0),
-        };
-        (hull, target, SolverSettings::for_length(100.0))
+    /// What a [`Problem`] on the 100 × 20 × 10 m box borrows: the hull, the target (the
+    /// volume of `draft` at even keel, G at `lcg`, KG 4 m) and the settings.
+    struct BoxParts {
+        hull: PreparedHull,
+        target: Target,
+        settings: SolverSettings,
+    }
+
+    impl BoxParts {
+        fn new(draft: f64, lcg: f64) -> Self {
+            Self {
+                hull: PreparedHull::new(
+                    &simple_box(100.0, 20.0, 10.0),
+                    Point3::new(50.0, 0.0, 0.0),
+                ),
+                target: Target {
+                    volume_m3: 100.0 * 20.0 * draft,
+                    gravity: Point3::new(lcg, 0.0, 4.0),
+                },
+                settings: SolverSettings::for_length(100.0),
+            }
+        }
+
+        fn problem(&self) -> Problem<'_> {
+            Problem {
+                hull: &self.hull,
+                target: &self.target,
+                settings: &self.settings,
+                length_m: 100.0,
+                water: &Water::Calm,
+            }
+        }
     }
 
     /// A trimmed box: the immersed volume is the prism B·L·T at the draft T at Lpp/2 while
     /// the waterline stays between keel and deck at both ends, so depth = T·cos θ exactly.
     #[test]
     fn sinkage_of_a_trimmed_box_from_any_guess() {
-        let (hull, target, settings) = problem_parts(4.0, 50.0);
-        let p = Problem {
-            hull: &hull,
-            target: &target,
-            settings: &settings,
-            length_m: 100.0,
-            water: &Water::Calm,
-        };
+        let parts = BoxParts::new(4.0, 50.0);
+        let p = parts.problem();
         let theta = (3.0f64 / 100.0).atan();
         for guess in [-50.0, 0.0, 4.0, 9.9, 1e6, f64::NAN] {
             let e = solve_sinkage(&p, 0.0, theta, guess).unwrap();
@@ -280,7 +299,7 @@ mod tests {
                 "guess {guess}: depth {}",
                 e.position.depth_m
             );
-            assert!(e.residual_volume_m3.abs() <= 1e-11 * target.volume_m3);
+            assert!(e.residual_volume_m3.abs() <= 1e-11 * parts.target.volume_m3);
         }
         // Heeled 10° (waterline on both sides: 10·tan 10° < 4 m): the section B × T_c with
         // the centreline draft T_c = depth/cos φ, so depth = T·cos φ again.
@@ -291,14 +310,8 @@ mod tests {
 
     #[test]
     fn sinkage_refuses_more_than_the_hull_holds() {
-        let (hull, target, settings) = problem_parts(10.5, 50.0);
-        let p = Problem {
-            hull: &hull,
-            target: &target,
-            settings: &settings,
-            length_m: 100.0,
-            water: &Water::Calm,
-        };
+        let parts = BoxParts::new(10.5, 50.0);
+        let p = parts.problem();
         assert!(matches!(
             solve_sinkage(&p, 0.0, 0.0, 5.0),
             Err(EquilibriumError::CannotCarry { .. })
@@ -310,19 +323,13 @@ mod tests {
     /// the trim angle: the balance is on the earth vertical through G).
     #[test]
     fn nested_trim_balances_a_box_with_g_off_centre() {
-        let (hull, target, settings) = problem_parts(5.0, 45.0);
-        let p = Problem {
-            hull: &hull,
-            target: &target,
-            settings: &settings,
-            length_m: 100.0,
-            water: &Water::Calm,
-        };
+        let parts = BoxParts::new(5.0, 45.0);
+        let p = parts.problem();
         let e = solve_trim_nested(&p, 0.0, FloatingPosition::upright(5.0), None).unwrap();
         assert!(lever_m(&p, &e).abs() < 1e-9);
-        let pl = e.position.placement(hull.reference);
+        let pl = e.position.placement(parts.hull.reference);
         let b = pl.to_body(&e.integrals.centroid());
-        let g = pl.to_earth(&target.gravity);
+        let g = pl.to_earth(&parts.target.gravity);
         assert!((e.integrals.centroid().x - g.x).abs() < 1e-9);
         let (ta, tf) = (pl.draft_at(0.0), pl.draft_at(100.0));
         assert!((0.5 * (ta + tf) - 5.0).abs() < 1e-9, "{ta} {tf}");

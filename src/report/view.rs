@@ -165,6 +165,11 @@ fn with_status(v: Option<f64>, found: bool, status: &str) -> String {
     }
 }
 
+/// An immersion angle with its status ([`with_status`]).
+fn immersion(v: Option<f64>, s: ImmersionStatus) -> String {
+    with_status(v, s == ImmersionStatus::Found, s.describe())
+}
+
 /// Result word with symbol (readable in black and white) and a CSS class.
 pub fn verdict(v: &Verdict) -> (&'static str, &'static str) {
     match v {
@@ -292,18 +297,13 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
         ),
         kv(
             "deck-edge immersion [deg]",
-            with_status(
+            immersion(
                 c.gz.deck_edge_immersion_deg,
-                c.gz.deck_edge_immersion_status == ImmersionStatus::Found,
-                c.gz.deck_edge_immersion_status.describe(),
+                c.gz.deck_edge_immersion_status,
             ),
         ),
         kv("down-flooding [deg]", {
-            let v = with_status(
-                c.gz.downflooding_deg,
-                c.gz.downflooding_status == ImmersionStatus::Found,
-                c.gz.downflooding_status.describe(),
-            );
+            let v = immersion(c.gz.downflooding_deg, c.gz.downflooding_status);
             match &c.gz.downflooding_opening {
                 Some(o) => format!("{v} ({o})"),
                 None => v,

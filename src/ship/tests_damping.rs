@@ -1,52 +1,8 @@
 //! Tests of the `[damping]` and `[condition.damping]` tables.
 
+use super::tests_parse::{invalid, line_of, parse, BASE};
 use super::*;
 use std::f64::consts::PI;
-use std::path::Path;
-
-const BASE: &str = r#"name = "test barge"
-[hull]
-mesh = "box.stl"
-units = "m"
-[particulars]
-lpp = 100.0
-breadth = 20.0
-depth = 10.0
-bilge_keel_area_m2 = 0.0
-sharp_bilge = true
-[[condition]]
-name = "design"
-displacement = 10250.0
-kg = 6.0
-lcg = 50.0
-[[condition]]
-name = "light"
-draft = 3.0
-kg = 4.5
-lcg = 50.0
-"#;
-
-fn parse(text: &str) -> Result<ShipFile, ShipError> {
-    parse_ship_str(text, Path::new("ships/test/ship.toml"))
-}
-
-/// (key, condition, line, reason) of an `Invalid` error.
-fn invalid(text: &str) -> (String, Option<String>, Option<usize>, String) {
-    match parse(text) {
-        Err(ShipError::Invalid {
-            key,
-            condition,
-            at,
-            reason,
-            ..
-        }) => (key, condition, at.map(|a| a.line), reason),
-        other => panic!("expected Invalid, got {other:?}"),
-    }
-}
-
-fn line_of(text: &str, needle: &str) -> usize {
-    text.lines().position(|l| l.contains(needle)).unwrap() + 1
-}
 
 #[test]
 fn ship_table_serves_every_condition_without_its_own() {

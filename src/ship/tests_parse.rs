@@ -3,7 +3,9 @@
 use super::*;
 use std::path::{Path, PathBuf};
 
-const BASE: &str = r#"name = "test barge"
+/// A valid ship file (the box barge's particulars, two conditions), shared with the other
+/// ship-file tests.
+pub(super) const BASE: &str = r#"name = "test barge"
 [hull]
 mesh = "box.stl"
 units = "m"
@@ -29,16 +31,17 @@ fn p() -> &'static Path {
     Path::new("ships/test/ship.toml")
 }
 
-fn parse(text: &str) -> Result<ShipFile, ShipError> {
+pub(super) fn parse(text: &str) -> Result<ShipFile, ShipError> {
     parse_ship_str(text, p())
 }
 
 /// Line (1-based) of the first line containing `needle`.
-fn line_of(text: &str, needle: &str) -> usize {
+pub(super) fn line_of(text: &str, needle: &str) -> usize {
     text.lines().position(|l| l.contains(needle)).unwrap() + 1
 }
 
-fn invalid(text: &str) -> (String, Option<String>, Option<usize>, String) {
+/// (key, condition, line, reason) of an `Invalid` error.
+pub(super) fn invalid(text: &str) -> (String, Option<String>, Option<usize>, String) {
     match parse(text) {
         Err(ShipError::Invalid {
             key,
