@@ -32,7 +32,7 @@ pub enum RadiationError {
     },
     #[error("strip theory: {strips} strips requested, at least {MIN_STRIPS} needed")]
     TooFewStrips { strips: usize },
-    #[error("strip theory: no part of the hull is below the water (heel {heel_rad} rad, trim {trim_rad} rad, depth {depth_m} m)")]
+    #[error("strip theory: no part of the hull is below the water (heel {heel_rad:.4} rad, trim {trim_rad:.4} rad, depth {depth_m:.3} m)")]
     NothingImmersed {
         heel_rad: f64,
         trim_rad: f64,

@@ -25,7 +25,7 @@ pub enum RestoringError {
     CurveStartsAboveZero { first_deg: f64 },
     #[error("restoring range [{lo_deg}°, {hi_deg}°] must contain 0° and be non-degenerate")]
     BadRange { lo_deg: f64, hi_deg: f64 },
-    #[error("GM {gm_m} m must be finite and positive for a roll model (upright ship unstable)")]
+    #[error("GM {gm_m:.4} m must be finite and positive for a roll model (upright ship unstable)")]
     NonPositiveGm { gm_m: f64 },
 }
 

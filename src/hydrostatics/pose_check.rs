@@ -75,7 +75,7 @@ impl fmt::Display for Station {
 /// Why a solved pose is not a floating position of the hull.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PoseDefect {
-    #[error("the position is not finite (depth {depth_m} m, trim angle {trim_rad} rad)")]
+    #[error("the position is not finite (depth {depth_m:.3} m, trim angle {trim_rad:.4} rad)")]
     NotFinite { depth_m: f64, trim_rad: f64 },
     #[error("there is no waterplane: the hull is clear of the water or entirely under it")]
     NoWaterplane,

@@ -297,7 +297,7 @@ impl WeatherRule {
                 d.roll_period_source = Some("formula");
                 if input.gm0_m.is_nan() || input.gm0_m <= 0.0 {
                     return Err(format!(
-                        "GM0 = {} m is not positive: the roll period formula needs GM > 0",
+                        "GM0 = {:.3} m is not positive: the roll period formula needs GM > 0",
                         input.gm0_m
                     ));
                 }

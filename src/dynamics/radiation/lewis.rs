@@ -28,13 +28,13 @@ use thiserror::Error;
 
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum LewisError {
-    #[error("Lewis section: breadth {breadth_m} m, draft {draft_m} m and area {area_m2} m² must be positive and finite")]
+    #[error("Lewis section: breadth {breadth_m:.3} m, draft {draft_m:.3} m and area {area_m2:.3} m² must be positive and finite")]
     BadSection {
         breadth_m: f64,
         draft_m: f64,
         area_m2: f64,
     },
-    #[error("Lewis section: B = {breadth_m} m, T = {draft_m} m (H0 = {h0}), σ = {sigma} is outside the conformal range [{sigma_min}, {sigma_max}] (re-entrant contour)")]
+    #[error("Lewis section: B = {breadth_m:.3} m, T = {draft_m:.3} m (H0 = {h0:.3}), σ = {sigma:.3} is outside the conformal range [{sigma_min:.3}, {sigma_max:.3}] (re-entrant contour)")]
     OutOfRange {
         breadth_m: f64,
         draft_m: f64,

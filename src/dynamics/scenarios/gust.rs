@@ -83,11 +83,11 @@ pub fn gust_sway_roll(
 
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum DynamicLeverError {
-    #[error("GZ {gz_m} m at the start heel is not below the lever {lever_m} m: the gust does not heel the ship further")]
+    #[error("GZ {gz_m:.4} m at the start heel is not below the lever {lever_m:.4} m: the gust does not heel the ship further")]
     StartAboveLever { gz_m: f64, lever_m: f64 },
-    #[error("GZ never reaches the lever {lever_m} m above the start heel within the curve: no static intercept")]
+    #[error("GZ never reaches the lever {lever_m:.4} m above the start heel within the curve: no static intercept")]
     NoStaticIntercept { lever_m: f64 },
-    #[error("the energy of the gust exceeds the reserve up to the second intercept {second_intercept_deg}° (residual {residual_mrad} m·rad): capsize by the energy balance")]
+    #[error("the energy of the gust exceeds the reserve up to the second intercept {second_intercept_deg:.2}° (residual {residual_mrad:.4} m·rad): capsize by the energy balance")]
     NoBalance {
         second_intercept_deg: f64,
         residual_mrad: f64,
