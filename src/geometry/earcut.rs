@@ -2,7 +2,7 @@
 //! be dropped: the polygon's edges are shared with the hull surface around it).
 
 /// Twice the signed area of triangle (a, b, c); positive when counter-clockwise.
-fn cross(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+pub(crate) fn cross(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
 }
 
@@ -21,15 +21,7 @@ pub fn triangulate(pts: &[[f64; 2]]) -> Option<Vec<[usize; 3]>> {
             a[0] * b[1] - a[1] * b[0]
         })
         .sum();
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for p in pts {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    let scale2 = (hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2);
-    let eps = 1e-12 * scale2;
+    let eps = 1e-12 * scale2(pts);
     if area2.abs() <= eps {
         return None;
     }
@@ -37,9 +29,40 @@ pub fn triangulate(pts: &[[f64; 2]]) -> Option<Vec<[usize; 3]>> {
     if area2 < 0.0 {
         ring.reverse();
     }
-    let mut out = Vec::with_capacity(n - 2);
+    triangulate_ring(pts, ring)
+}
+
+/// Squared diagonal of the bounding box of `pts`.
+pub(crate) fn scale2(pts: &[[f64; 2]]) -> f64 {
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for p in pts {
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    (hi[0] - lo[0]).powi(2) + (hi[1] - lo[1]).powi(2)
+}
+
+/// Ear clipping of the counter-clockwise `ring` of indices into `pts`. The ring may visit a
+/// point twice (a weakly simple polygon, such as an outer boundary bridged to its holes):
+/// points coinciding with an ear's corners never block it. Only vertices that are not
+/// strictly convex can lie inside an ear of a simple polygon, so only those are tested.
+pub(crate) fn triangulate_ring(pts: &[[f64; 2]], mut ring: Vec<usize>) -> Option<Vec<[usize; 3]>> {
+    if ring.len() < 3 {
+        return None;
+    }
+    let ring_pts: Vec<[f64; 2]> = ring.iter().map(|&i| pts[i]).collect();
+    let eps = 1e-12 * scale2(&ring_pts);
+    let mut out = Vec::with_capacity(ring.len() - 2);
+    let mut blockers: Vec<usize> = Vec::with_capacity(ring.len());
     while ring.len() > 3 {
         let m = ring.len();
+        blockers.clear();
+        blockers.extend((0..m).filter_map(|k| {
+            let (ia, ib, ic) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
+            (cross(pts[ia], pts[ib], pts[ic]) <= eps).then_some(ib)
+        }));
         let mut best: Option<(usize, f64)> = None;
         for k in 0..m {
             let (ia, ib, ic) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
@@ -47,11 +70,11 @@ pub fn triangulate(pts: &[[f64; 2]]) -> Option<Vec<[usize; 3]>> {
             if cross(a, b, c) <= eps {
                 continue; // reflex or straight: not an ear tip
             }
-            let blocked = ring.iter().any(|&iq| {
-                if iq == ia || iq == ib || iq == ic {
+            let blocked = blockers.iter().any(|&iq| {
+                let q = pts[iq];
+                if q == a || q == b || q == c {
                     return false;
                 }
-                let q = pts[iq];
                 cross(a, b, q) >= -eps && cross(b, c, q) >= -eps && cross(c, a, q) >= -eps
             });
             if blocked {

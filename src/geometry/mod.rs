@@ -1,7 +1,11 @@
 //! Geometry: the closed triangle mesh every calculation stands on, its readers
 //! (STL, offsets tables) and its validation.
 
+pub mod box_clip;
 pub mod builder;
+mod cap;
+pub mod clip;
+pub mod containment;
 mod earcut;
 pub mod error;
 mod fasthash;
@@ -12,6 +16,8 @@ pub mod primitives;
 pub mod stl;
 pub mod validate;
 
+pub use box_clip::{clip_to_box, AxisBox};
+pub use clip::{clip_half_space, ClipError, HalfSpace};
 pub use error::{GeometryError, MeshDefect, Xyz};
 pub use mesh::Mesh;
 pub use offsets::{

@@ -12,6 +12,7 @@ pub mod pose_check;
 pub mod reach;
 pub mod sinkage;
 pub mod table;
+pub mod tanks;
 #[cfg(test)]
 pub(crate) mod testing;
 pub mod upright;

@@ -4,9 +4,12 @@
 
 use super::check_condition::check_condition;
 use super::check_features::{check_deck_edge, check_openings, check_profile};
+use super::check_loading::{check_lightship, check_parts_condition, check_tanks, is_parts_form};
 use super::ctx::{Ctx, Rule};
 use super::damping::{check_damping, DampingScope};
+use super::derive::{expand_derived, Pending};
 use super::error::ShipError;
+use super::loading::LoadingSpec;
 use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
 use super::particulars::Particulars;
 use super::raw::{RawHull, RawParticulars, RawShip, S};
@@ -30,20 +33,43 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             "no [[condition]] table: give at least one loading condition",
         ));
     }
+    let lightship = raw
+        .lightship
+        .as_ref()
+        .map(|l| check_lightship(&cx, l, &particulars))
+        .transpose()?;
+    let tanks = check_tanks(&cx, &raw.tank)?;
     let mut seen = HashSet::new();
     let mut conditions = Vec::with_capacity(raw.condition.len());
+    let mut pending = Vec::new();
     for rc in &raw.condition {
-        let c = check_condition(&cx, rc, &particulars, &mut warnings)?;
-        if !seen.insert(c.name.clone()) {
+        let name = if is_parts_form(rc) {
+            let (cond, free_surface_given) =
+                check_parts_condition(&cx, rc, &particulars, lightship.as_ref(), &tanks)?;
+            let name = cond.name.clone();
+            pending.push(Pending {
+                cond,
+                free_surface_given,
+                derive_span: rc.derive_from.as_ref().map(|d| d.span()),
+            });
+            name
+        } else {
+            let c = check_condition(&cx, rc, &particulars, &mut warnings)?;
+            let name = c.name.clone();
+            conditions.push(c);
+            name
+        };
+        if !seen.insert(name.clone()) {
             return Err(cx.err(
                 "condition.name",
-                Some(&c.name),
+                Some(&name),
                 Some(rc.name.span()),
                 "the same condition name is used twice",
             ));
         }
-        conditions.push(c);
     }
+    let direct_names = conditions.iter().map(|c| c.name.clone()).collect();
+    let mut parts = expand_derived(&cx, pending, &direct_names, &tanks, &mut warnings)?;
     // The ship's [damping] serves every condition that gives none of its own.
     if let Some(d) = &raw.damping {
         let ship_damping = check_damping(&cx, d, DampingScope::Ship, None)?;
@@ -52,6 +78,13 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             .filter(|c| c.damping.is_none() && c.roll_damping_ratio.is_none())
         {
             c.damping = Some(ship_damping.clone());
+        }
+        for s in parts
+            .iter_mut()
+            .map(|c| &mut c.settings)
+            .filter(|s| s.damping.is_none() && s.roll_damping_ratio.is_none())
+        {
+            s.damping = Some(ship_damping.clone());
         }
     }
     let openings = check_openings(&cx, &raw.opening, &particulars)?;
@@ -79,10 +112,19 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         .map(|w| check_profile(&cx, w))
         .transpose()?;
     if windage_profile.is_some() {
-        for c in conditions.iter().filter(|c| c.windage.is_some()) {
+        let with_windage = conditions
+            .iter()
+            .filter(|c| c.windage.is_some())
+            .map(|c| &c.name)
+            .chain(
+                parts
+                    .iter()
+                    .filter(|c| c.settings.windage.is_some())
+                    .map(|c| &c.name),
+            );
+        for name in with_windage {
             warnings.push(format!(
-                "condition '{}' gives windage_area_m2 and windage_centroid_above_wl_m; they are used instead of [windage] profile",
-                c.name
+                "condition '{name}' gives windage_area_m2 and windage_centroid_above_wl_m; they are used instead of [windage] profile"
             ));
         }
     }
@@ -96,6 +138,11 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         deck_edge,
         windage_profile,
         warnings,
+        loading: LoadingSpec {
+            lightship,
+            tanks,
+            conditions: parts,
+        },
     })
 }
 

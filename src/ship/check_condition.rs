@@ -1,4 +1,5 @@
-//! Checks of one `[[condition]]` table.
+//! Checks of one `[[condition]]` table in the direct form (displacement or draft, KG, LCG),
+//! and of the keys every condition shares (water, windage, roll data, damping).
 
 use super::condition::{Condition, Loading};
 use super::ctx::{Ctx, Rule};
@@ -6,18 +7,14 @@ use super::damping::{check_damping, DampingScope};
 use super::error::ShipError;
 use super::particulars::Particulars;
 use super::raw::RawCondition;
+use super::settings::{ConditionSettings, Weight};
 use super::windage::Windage;
 
 /// Default sea-water density, t/m³ (`src/lib.rs` conventions).
 pub const DEFAULT_WATER_DENSITY_T_M3: f64 = 1.025;
 
-pub(super) fn check_condition(
-    cx: &Ctx,
-    r: &RawCondition,
-    p: &Particulars,
-    warnings: &mut Vec<String>,
-) -> Result<Condition, ShipError> {
-    use Rule::*;
+/// The condition's name, trimmed and not empty.
+pub(super) fn condition_name(cx: &Ctx, r: &RawCondition) -> Result<String, ShipError> {
     let name = r.name.get_ref().trim().to_string();
     if name.is_empty() {
         return Err(cx.err(
@@ -27,6 +24,18 @@ pub(super) fn check_condition(
             "must not be empty",
         ));
     }
+    Ok(name)
+}
+
+/// A condition in the direct form.
+pub(super) fn check_condition(
+    cx: &Ctx,
+    r: &RawCondition,
+    p: &Particulars,
+    warnings: &mut Vec<String>,
+) -> Result<Condition, ShipError> {
+    use Rule::*;
+    let name = condition_name(cx, r)?;
     let c = Some(name.as_str());
     let k = |key: &str| format!("condition.{key}");
     let name_span = Some(r.name.span());
@@ -90,9 +99,24 @@ pub(super) fn check_condition(
         }
     };
 
-    let kg_m = cx.num(&k("kg"), c, &r.kg, Positive)?;
+    let missing = |key: &str, what: &str| {
+        cx.err(
+            &k(key),
+            c,
+            name_span.clone(),
+            format!("missing: give `{key}` ({what})"),
+        )
+    };
+    let kg =
+        r.kg.as_ref()
+            .ok_or_else(|| missing("kg", "m above the baseline"))?;
+    let kg_m = cx.num(&k("kg"), c, kg, Positive)?;
     let l = p.lpp_m;
-    let lcg_m = cx.num(&k("lcg"), c, &r.lcg, Within(-0.5 * l, 1.5 * l))?;
+    let lcg = r
+        .lcg
+        .as_ref()
+        .ok_or_else(|| missing("lcg", "m from the AP"))?;
+    let lcg_m = cx.num(&k("lcg"), c, lcg, Within(-0.5 * l, 1.5 * l))?;
     if !(0.0..=l).contains(&lcg_m) {
         warnings.push(format!(
             "condition '{name}': LCG {lcg_m} m lies outside 0 … Lpp"
@@ -102,6 +126,39 @@ pub(super) fn check_condition(
     let tcg_m = cx
         .opt(&k("tcg"), c, &r.tcg, Within(-half_b, half_b))?
         .unwrap_or(0.0);
+    let free_surface_moment_tm = cx
+        .opt(
+            &k("free_surface_moment"),
+            c,
+            &r.free_surface_moment,
+            NonNegative,
+        )?
+        .unwrap_or(0.0);
+    let settings = check_settings(cx, r, &name)?;
+    Ok(settings.into_condition(
+        name,
+        Weight {
+            loading,
+            kg_m,
+            lcg_m,
+            tcg_m,
+            free_surface_moment_tm,
+        },
+    ))
+}
+
+/// The keys every condition shares, whichever form gives its weight.
+pub(super) fn check_settings(
+    cx: &Ctx,
+    r: &RawCondition,
+    name: &str,
+) -> Result<ConditionSettings, ShipError> {
+    use Rule::*;
+    let c = Some(name);
+    let k = |key: &str| format!("condition.{key}");
+    let water_density_t_m3 = cx
+        .opt(&k("water_density"), c, &r.water_density, Within(0.9, 1.1))?
+        .unwrap_or(DEFAULT_WATER_DENSITY_T_M3);
     let windage = match (&r.windage_area_m2, &r.windage_centroid_above_wl_m) {
         (Some(a), Some(h)) => Some(Windage {
             area_m2: cx.num(&k("windage_area_m2"), c, a, Positive)?,
@@ -143,20 +200,8 @@ pub(super) fn check_condition(
         (Some(d), None) => Some(check_damping(cx, d, DampingScope::Condition, c)?),
         (None, _) => None,
     };
-    Ok(Condition {
-        loading,
-        kg_m,
-        lcg_m,
-        tcg_m,
-        water_density_t_m3: rho,
-        free_surface_moment_tm: cx
-            .opt(
-                &k("free_surface_moment"),
-                c,
-                &r.free_surface_moment,
-                NonNegative,
-            )?
-            .unwrap_or(0.0),
+    Ok(ConditionSettings {
+        water_density_t_m3,
         windage,
         roll_period_s: cx.opt(&k("roll_period_s"), c, &r.roll_period_s, Positive)?,
         roll_damping_ratio,
@@ -169,6 +214,5 @@ pub(super) fn check_condition(
         )?,
         damping,
         deck_immersion_allowed: r.deck_immersion_allowed.unwrap_or(false),
-        name,
     })
 }

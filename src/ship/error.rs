@@ -55,6 +55,18 @@ pub enum ShipError {
         #[source]
         source: Box<MeshDefect>,
     },
+    /// A condition built from the lightship, items and tanks, given to a command that reads
+    /// only conditions given directly.
+    #[error(
+        "{}: condition '{condition}' is built from the lightship, items and tanks; only the tank \
+         tables read such conditions so far (hydrostatics, GZ and the assessment need its \
+         displacement, KG and LCG given directly)", location(.path, *.at)
+    )]
+    PartsCondition {
+        path: PathBuf,
+        condition: String,
+        at: Option<LineCol>,
+    },
     /// A loading condition was asked for by a name the ship file does not define.
     #[error("{}: no loading condition named '{name}'; available: {}", .path.display(), list(.available))]
     UnknownCondition {

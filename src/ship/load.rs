@@ -3,9 +3,11 @@
 
 use super::condition::{Condition, Loading};
 use super::error::ShipError;
+use super::loading::ShipLoading;
 use super::opening::Opening;
 use super::parse::{parse_ship_str, HullSource, LengthUnit, ShipFile};
 use super::particulars::Particulars;
+use super::tank_geometry::{build_tanks, check_contents};
 use super::windage::{condition_windage, Windage};
 use crate::geometry::offsets::{read_offsets, OffsetsOptions};
 use crate::geometry::stl::read_stl;
@@ -37,6 +39,8 @@ pub struct Ship {
     pub deck_edge: Vec<Point3<f64>>,
     pub windage_profile: Option<Vec<(f64, f64)>>,
     pub warnings: Vec<String>,
+    /// `[lightship]`, the tanks with their geometry, and the conditions built from them.
+    pub loading: ShipLoading,
 }
 
 impl Ship {
@@ -159,8 +163,25 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
     })
 }
 
-/// Read, check and assemble the ship described by the TOML file at `path`.
+/// Read, check and assemble the ship described by the TOML file at `path`. Its conditions
+/// must all be given directly (displacement or draft, KG, LCG): the engine does not yet
+/// resolve a condition built from the lightship, items and tanks, and refuses it rather than
+/// leave it out ([`load_ship_with_tanks`] reads such a file).
 pub fn load_ship(path: &Path) -> Result<Ship, ShipError> {
+    let ship = load_ship_with_tanks(path)?;
+    if let Some(c) = ship.loading.conditions.first() {
+        return Err(ShipError::PartsCondition {
+            path: path.to_path_buf(),
+            condition: c.name.clone(),
+            at: c.at,
+        });
+    }
+    Ok(ship)
+}
+
+/// As [`load_ship`], also accepting conditions built from the lightship, items and tanks (in
+/// [`Ship::loading`]); every tank is built and checked against the hull.
+pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
     let raw = read_hull(path)?;
     let hints = raw.hints();
     let RawHull {
@@ -177,6 +198,13 @@ pub fn load_ship(path: &Path) -> Result<Ship, ShipError> {
         source: Box::new(source),
     })?;
     check_against_mesh(&file, &mesh, &mut warnings)?;
+    let tanks = build_tanks(path, &file.loading, &mesh)?;
+    check_contents(path, &file.loading, &tanks)?;
+    let loading = ShipLoading {
+        lightship: file.loading.lightship,
+        tanks,
+        conditions: file.loading.conditions,
+    };
     Ok(Ship {
         deck_edge: file.deck_edge.unwrap_or(reader_deck_edge),
         name: file.name,
@@ -191,6 +219,7 @@ pub fn load_ship(path: &Path) -> Result<Ship, ShipError> {
         openings: file.openings,
         windage_profile: file.windage_profile,
         warnings,
+        loading,
     })
 }
 

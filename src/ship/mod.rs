@@ -35,25 +35,40 @@
 mod check;
 mod check_condition;
 mod check_features;
+mod check_loading;
 pub mod condition;
 mod ctx;
 pub mod damping;
+mod derive;
 pub mod error;
+pub mod lightship;
 pub mod load;
+pub mod loading;
 pub mod opening;
 pub mod parse;
 pub mod particulars;
+pub mod parts_condition;
 mod raw;
+mod raw_loading;
+pub mod settings;
 pub mod span;
+pub mod tank_geometry;
+pub mod tank_spec;
 pub mod windage;
 
 pub use condition::{Condition, Loading};
 pub use damping::{DampingScope, MeasuredDamping, MeasuredForm, ZetaRow};
 pub use error::ShipError;
-pub use load::{load_ship, read_hull, Hull, RawHull, Ship};
+pub use lightship::{DeadweightItem, Lightship};
+pub use load::{load_ship, load_ship_with_tanks, read_hull, Hull, RawHull, Ship};
+pub use loading::{LoadingSpec, ShipLoading};
 pub use opening::{deck_edge_both_sides, Opening};
 pub use parse::{parse_ship_str, HullSource, HullSpec, LengthUnit, ShipFile};
 pub use particulars::Particulars;
+pub use parts_condition::{Derivation, FreeSurfaceMode, PartsCondition, TankAmount, TankFill};
+pub use settings::{ConditionSettings, Weight};
+pub use tank_geometry::{Tank, TANK_TOLERANCE_M};
+pub use tank_spec::{TankShape, TankSpec};
 pub use windage::{condition_windage, windage_above_waterline, Windage};
 
 #[cfg(test)]

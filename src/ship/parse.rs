@@ -84,6 +84,8 @@ pub struct ShipFile {
     pub windage_profile: Option<Vec<(f64, f64)>>,
     /// Things that are allowed but look wrong.
     pub warnings: Vec<String>,
+    /// `[lightship]`, `[[tank]]` and the conditions built from them.
+    pub loading: super::loading::LoadingSpec,
 }
 
 /// Parse `text` as a ship file and check every value; `path_for_errors` names the file in

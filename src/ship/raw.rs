@@ -1,6 +1,7 @@
 //! The ship file exactly as written (serde side). Every table refuses unknown keys; values
 //! keep their byte span so semantic errors can point at a line. Checked in `check.rs`.
 
+use super::raw_loading::{RawItem, RawLightship, RawTank, RawTankFill};
 use serde::Deserialize;
 use toml::Spanned;
 
@@ -19,6 +20,9 @@ pub(super) struct RawShip {
     pub deck_edge: Option<RawDeckEdge>,
     pub windage: Option<RawWindage>,
     pub damping: Option<S<RawDamping>>,
+    pub lightship: Option<S<RawLightship>>,
+    #[serde(default)]
+    pub tank: Vec<RawTank>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -52,8 +56,9 @@ pub(super) struct RawCondition {
     pub displacement: Option<S<f64>>,
     pub draft: Option<S<f64>>,
     pub trim: Option<S<f64>>,
-    pub kg: S<f64>,
-    pub lcg: S<f64>,
+    /// Required in the direct form (checked in `check_condition.rs`).
+    pub kg: Option<S<f64>>,
+    pub lcg: Option<S<f64>>,
     pub tcg: Option<S<f64>>,
     pub water_density: Option<S<f64>>,
     pub free_surface_moment: Option<S<f64>>,
@@ -65,6 +70,12 @@ pub(super) struct RawCondition {
     pub passenger_crowding_moment_tm: Option<S<f64>>,
     pub damping: Option<S<RawDamping>>,
     pub deck_immersion_allowed: Option<bool>,
+    /// The form built from `[lightship]`, items and tanks (`check_loading.rs`).
+    pub items: Option<S<Vec<S<RawItem>>>>,
+    pub tanks: Option<S<Vec<S<RawTankFill>>>>,
+    pub free_surface: Option<S<String>>,
+    pub derive_from: Option<S<String>>,
+    pub consumables: Option<S<f64>>,
 }
 
 #[derive(Debug, Deserialize)]

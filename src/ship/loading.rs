@@ -1,0 +1,35 @@
+//! The loading data of a ship file — `[lightship]`, `[[tank]]` and the conditions built from
+//! them — as parsed, and as loaded with each tank's geometry.
+
+use super::lightship::Lightship;
+use super::parts_condition::PartsCondition;
+use super::tank_geometry::Tank;
+use super::tank_spec::TankSpec;
+use serde::Serialize;
+
+/// As parsed and checked, tank geometry not yet built.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct LoadingSpec {
+    pub lightship: Option<Lightship>,
+    pub tanks: Vec<TankSpec>,
+    /// The conditions given as lightship + items + tanks, derived ones expanded.
+    pub conditions: Vec<PartsCondition>,
+}
+
+/// As loaded: every tank a closed mesh inside the hull, tanks apart, contents within them.
+#[derive(Debug, Clone, Default)]
+pub struct ShipLoading {
+    pub lightship: Option<Lightship>,
+    pub tanks: Vec<Tank>,
+    pub conditions: Vec<PartsCondition>,
+}
+
+impl ShipLoading {
+    pub fn tank(&self, name: &str) -> Option<&Tank> {
+        self.tanks.iter().find(|t| t.spec.name == name)
+    }
+
+    pub fn condition(&self, name: &str) -> Option<&PartsCondition> {
+        self.conditions.iter().find(|c| c.name == name)
+    }
+}
