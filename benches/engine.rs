@@ -168,3 +168,98 @@ fn direct_3dof_wigley_5k_100s(bencher: divan::Bencher) {
     y0[1] = 0.05;
     bencher.bench(|| model.run(y0, 0.1, 1000, |_, _| true).unwrap()[1]);
 }
+
+/// 30 box tanks of the S175: the double bottom and the wing tanks above it, port and
+/// starboard, in 10 m lengths from x = 30 m to 130 m (15 pairs), each cut from the hull.
+fn s175_thirty_tanks() -> Vec<intact::geometry::Mesh> {
+    use intact::geometry::{clip_to_box, AxisBox};
+    let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
+    let mut out = Vec::new();
+    for k in 0..5 {
+        let x = [30.0 + 20.0 * k as f64, 50.0 + 20.0 * k as f64];
+        for (y, z) in [
+            ([0.5, 14.0], [0.0, 1.6]),
+            ([-14.0, -0.5], [0.0, 1.6]),
+            ([10.5, 14.0], [1.6, 8.0]),
+            ([-14.0, -10.5], [1.6, 8.0]),
+            ([10.5, 14.0], [8.0, 15.4]),
+            ([-14.0, -10.5], [8.0, 15.4]),
+        ] {
+            let b = AxisBox {
+                min: [x[0], y[0], z[0]],
+                max: [x[1], y[1], z[1]],
+            };
+            out.push(clip_to_box(&ship.hull.mesh, &b).unwrap());
+        }
+    }
+    out
+}
+
+/// Building the 30 tanks of [`s175_thirty_tanks`]: six half-space cuts of the hull each, and
+/// the mesh checks.
+#[divan::bench(sample_count = 10)]
+fn tanks_s175_30_build(bencher: divan::Bencher) {
+    use intact::geometry::validate::{validate, ValidationHints};
+    bencher.bench(|| {
+        s175_thirty_tanks()
+            .iter()
+            .map(|m| validate(m, &ValidationHints::default()).unwrap().volume_m3)
+            .sum::<f64>()
+    });
+}
+
+/// Sounding tables of the 30 tanks (each from 0 to its top, about 20–40 rows), in parallel as
+/// `intact tanks` does.
+#[divan::bench(sample_count = 20)]
+fn tanks_s175_30_sounding_tables(bencher: divan::Bencher) {
+    use intact::hydrostatics::tanks::{default_soundings, sounding_table, Attitude, TankModel};
+    use rayon::prelude::*;
+    let models: Vec<TankModel> = s175_thirty_tanks()
+        .iter()
+        .enumerate()
+        .map(|(i, m)| TankModel::new(&format!("T{i}"), m, 0.98, 1.025))
+        .collect();
+    let rows: usize = models
+        .iter()
+        .map(|t| default_soundings(t.height_m(&Attitude::even_keel())).len())
+        .sum();
+    eprintln!("30 S175 tanks: {rows} sounding rows");
+    bencher.bench(|| {
+        models
+            .par_iter()
+            .map(|t| {
+                let s = default_soundings(t.height_m(&Attitude::even_keel()));
+                sounding_table(t, 0.0, 175.0, &s).unwrap().rows.len()
+            })
+            .sum::<usize>()
+    });
+}
+
+/// The liquid of the 30 tanks, half full, settled at each heel of a GZ curve 0–90° in 1°
+/// steps (91 × 30 level solves): the work `free_surface = "shift"` adds per trim iterate.
+#[divan::bench(sample_count = 10)]
+fn tanks_s175_30_shift_91_heels(bencher: divan::Bencher) {
+    use intact::hydrostatics::tanks::{Attitude, TankModel};
+    let models: Vec<TankModel> = s175_thirty_tanks()
+        .iter()
+        .enumerate()
+        .map(|(i, m)| TankModel::new(&format!("T{i}"), m, 0.98, 1.025))
+        .collect();
+    bencher.bench(|| {
+        let mut s = 0.0;
+        for h in 0..=90 {
+            let att = Attitude {
+                heel_rad: f64::from(h).to_radians(),
+                trim_rad: 0.0,
+            };
+            for t in &models {
+                s += t
+                    .liquid_of_volume(&att, 0.5 * t.capacity_m3(), 1.025)
+                    .unwrap()
+                    .centroid_m
+                    .unwrap()[1];
+            }
+        }
+        s
+    });
+}

@@ -250,6 +250,22 @@ pub enum CommandArgs {
         #[command(subcommand)]
         command: DampingArgs,
     },
+    /// Tank capacity and sounding tables: volume, mass, centroid and free-surface moment at
+    /// each sounding, exact for the tank's geometry, at even keel or a given trim.
+    Tanks {
+        ship: PathBuf,
+        /// Only this tank.
+        #[arg(long)]
+        tank: Option<String>,
+        /// Soundings FROM:TO:STEP in metres (default: each tank from 0 to its top).
+        #[arg(long, allow_hyphen_values = true)]
+        soundings: Option<String>,
+        /// Trim in metres (T_fwd − T_aft); even keel by default.
+        #[arg(long, allow_hyphen_values = true)]
+        trim: Option<f64>,
+        #[arg(long)]
+        json: bool,
+    },
 }
 
 #[derive(Debug, Subcommand)]

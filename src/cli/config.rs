@@ -67,6 +67,8 @@ pub enum ConfigError {
     },
     #[error("--outside-range {0:?}: expected one of fail, tables, simulated")]
     BadOutsideRange(String),
+    #[error("--{flag} {value:?}: every value must be zero or above")]
+    Negative { flag: &'static str, value: String },
 }
 
 /// Where the crest of `gz-wave` sits.
@@ -196,6 +198,14 @@ pub enum Command {
         unit: AngleUnit,
         scale: f64,
         options: DecayOptions,
+        json: bool,
+    },
+    Tanks {
+        ship: PathBuf,
+        tank: Option<String>,
+        /// `None`: each tank from 0 to its top.
+        soundings_m: Option<Vec<f64>>,
+        trim_m: f64,
         json: bool,
     },
 }
@@ -552,6 +562,21 @@ impl Command {
                     json,
                 }
             }
+            CommandArgs::Tanks {
+                ship,
+                tank,
+                soundings,
+                trim,
+                json,
+            } => Command::Tanks {
+                ship,
+                tank,
+                soundings_m: soundings
+                    .map(|s| non_negative_range("soundings", &s))
+                    .transpose()?,
+                trim_m: finite("trim", trim.unwrap_or(0.0), false)?,
+                json,
+            },
         })
     }
 }
@@ -645,6 +670,17 @@ fn positive_range(flag: &'static str, s: &str) -> Result<Vec<f64>, ConfigError> 
     let v = range(flag, s, 10_000)?;
     if v.iter().any(|x| *x <= 0.0) {
         return Err(ConfigError::NotPositive {
+            flag,
+            value: s.to_string(),
+        });
+    }
+    Ok(v)
+}
+
+fn non_negative_range(flag: &'static str, s: &str) -> Result<Vec<f64>, ConfigError> {
+    let v = range(flag, s, 10_000)?;
+    if v.iter().any(|x| *x < 0.0) {
+        return Err(ConfigError::Negative {
             flag,
             value: s.to_string(),
         });

@@ -13,6 +13,7 @@ mod paramroll;
 mod report;
 mod roll3dof;
 mod weather_sim;
+mod tanks;
 
 use super::config::Command;
 use super::Outcome;
@@ -186,6 +187,13 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &options,
             json,
         ),
+        Command::Tanks {
+            ship,
+            tank,
+            soundings_m,
+            trim_m,
+            json,
+        } => tanks::run(&ship, tank.as_deref(), soundings_m.as_deref(), trim_m, json),
     }
 }
 

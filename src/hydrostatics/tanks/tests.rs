@@ -312,3 +312,85 @@ fn default_soundings_are_round_and_end_at_the_top() {
     let s = default_soundings(12.34);
     assert!((s[1] - 0.5).abs() < 1e-15 && s.last() == Some(&12.34));
 }
+
+#[test]
+fn the_liquid_is_invariant_under_translating_the_ship_and_retriangulating_the_hull() {
+    use crate::geometry::primitives::retriangulated;
+    use nalgebra::Vector3;
+    let hull = wigley(100.0, 10.0, 6.25, 10.0, 40, 12);
+    let bx = AxisBox {
+        min: [20.0, 0.5, 0.0],
+        max: [45.0, 8.0, 4.0],
+    };
+    let d = Vector3::new(37.0, -2.5, 5.0);
+    let moved = AxisBox {
+        min: [bx.min[0] + d.x, bx.min[1] + d.y, bx.min[2] + d.z],
+        max: [bx.max[0] + d.x, bx.max[1] + d.y, bx.max[2] + d.z],
+    };
+    let a = TankModel::new("A", &clip_to_box(&hull, &bx).unwrap(), 0.98, 0.95);
+    let b = TankModel::new("B", &clip_to_box(&hull.translated(d), &moved).unwrap(), 0.98, 0.95);
+    let c = TankModel::new("C", &clip_to_box(&retriangulated(&hull), &bx).unwrap(), 0.98, 0.95);
+    for att in [
+        Attitude::even_keel(),
+        Attitude::trimmed(1.3, 100.0),
+        Attitude {
+            heel_rad: 20f64.to_radians(),
+            trim_rad: 0.5f64.to_radians(),
+        },
+    ] {
+        for fill in [0.2, 0.6, 0.95] {
+            let v = fill * a.capacity_m3();
+            let qa = a.liquid_of_volume(&att, v, 0.95).unwrap();
+            for (q, shift) in [
+                (b.liquid_of_volume(&att, v, 0.95).unwrap(), d),
+                (c.liquid_of_volume(&att, v, 0.95).unwrap(), Vector3::zeros()),
+            ] {
+                assert!((q.volume_m3 - qa.volume_m3).abs() < 1e-9 * qa.volume_m3);
+                assert!((q.sounding_m - qa.sounding_m).abs() < 1e-9);
+                assert!((q.fsm_tm - qa.fsm_tm).abs() < 1e-9 * qa.fsm_tm.max(1.0));
+                let (ca, cq) = (qa.centroid_m.unwrap(), q.centroid_m.unwrap());
+                for k in 0..3 {
+                    assert!((cq[k] - shift[k] - ca[k]).abs() < 1e-9, "{att:?} {fill}: {ca:?} {cq:?}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_free_surface_moment_is_the_small_heel_limit_of_the_shift() {
+    // The liquid's moment about its upright centroid along the earth horizontal: in a
+    // wall-sided tank the wedges shift the centroid by i_t tan φ / v across the ship and
+    // i_t tan² φ / (2v) up it, so the moment is FSM·sin φ·(1 + tan² φ / 2): FSM·sin φ to
+    // second order in φ.
+    let t = barge_tank(
+        AxisBox {
+            min: [40.0, -3.0, 1.0],
+            max: [55.0, 5.0, 4.0],
+        },
+        0.97,
+        1.025,
+    );
+    let v = 0.45 * t.capacity_m3();
+    let up = t.liquid_of_volume(&Attitude::even_keel(), v, 1.025).unwrap();
+    for deg in [0.01, 0.1, 1.0, 5.0] {
+        let phi = f64::to_radians(deg);
+        let q = t
+            .liquid_of_volume(
+                &Attitude {
+                    heel_rad: phi,
+                    trim_rad: 0.0,
+                },
+                v,
+                1.025,
+            )
+            .unwrap();
+        let (c0, c) = (up.centroid_m.unwrap(), q.centroid_m.unwrap());
+        // Shift along the earth's Y axis of the heeled ship: Δy cos φ − Δz sin φ.
+        let moment = q.mass_t * ((c[1] - c0[1]) * phi.cos() - (c[2] - c0[2]) * phi.sin());
+        let want = -up.fsm_tm * phi.sin() * (1.0 + 0.5 * phi.tan().powi(2));
+        assert!((moment - want).abs() < 1e-9 * want.abs(), "{deg}°: {moment} {want}");
+        let first_order = -up.fsm_tm * phi.sin();
+        assert!((moment / first_order - 1.0).abs() < phi * phi);
+    }
+}
