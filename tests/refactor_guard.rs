@@ -1,0 +1,438 @@
+//! A one-time guard of the pipeline refactor: every sample's `assess`, `paramroll`,
+//! `weather-sim`, `kg-limit`, `roll3dof` and report output is compared with the output of
+//! the code before the refactor (`tests/data/refactor-baseline/`, see its README): every
+//! number to 1e-12 relative, every text and flag exactly. The baseline is not an expectation
+//! derived from physics; it only shows that moving the code changed no value.
+//!
+//! What the refactor renamed or reworded is mapped here explicitly (see [`Mapping`]).
+
+mod common;
+
+use common::{exited, intact, json, root};
+use serde_json::{Map, Value};
+use std::path::{Path, PathBuf};
+
+/// Largest relative difference of a number.
+const RELATIVE: f64 = 1e-12;
+
+/// A sample: its name in the baseline and its ship file.
+struct Sample {
+    name: &'static str,
+    ship: PathBuf,
+    /// Drafts of `kg-limit` (`A:B:S`), and of `kg-limit --outside-range simulated` when run.
+    kg_drafts: &'static str,
+    kg_drafts_simulated: Option<&'static str>,
+    /// The ship file lies in the project (its SHA-256 is then the baseline's).
+    in_project: bool,
+}
+
+fn project(name: &'static str, kg: &'static str, kg_sim: Option<&'static str>) -> Sample {
+    Sample {
+        name,
+        ship: common::ship(name),
+        kg_drafts: kg,
+        kg_drafts_simulated: kg_sim,
+        in_project: true,
+    }
+}
+
+/// Explicit mapping between the new output and the baseline.
+struct Mapping {
+    /// Keys renamed or moved by the refactor: (new JSON pointer, old JSON pointer), applied to
+    /// the new output before comparing; `*` matches any one array index or key.
+    renamed: &'static [(&'static str, &'static str)],
+    /// Keys the refactor added: JSON pointers (with `*`) removed from the new output.
+    added: &'static [&'static str],
+    /// Texts reworded without changing what they say: (old, new) substring replacements
+    /// applied to every text leaf of the baseline.
+    reworded: &'static [(&'static str, &'static str)],
+}
+
+const MAPPING: Mapping = Mapping {
+    renamed: &[],
+    added: &[],
+    reworded: &[],
+};
+
+/// The last component of a path (the baseline keeps file names only; the project may name
+/// its inputs relative to the ship file or as built-in rule sets).
+fn file_name(s: &str) -> &str {
+    s.rsplit(['/', '\\', ':']).next().unwrap_or(s)
+}
+
+/// Puts both sides on one footing: input files by name; the SHA-256 of rule files (whose
+/// comments the refactor rewrote) and of ship files outside the project (written with the
+/// machine's path to the shared data) dropped.
+fn normalise(v: &mut Value, ship_in_project: bool) {
+    match v {
+        Value::Object(m) => {
+            let role = m.get("role").and_then(Value::as_str).map(str::to_string);
+            let drop_hash = match role.as_deref() {
+                Some("rule file") => true,
+                Some("ship file") | Some("hull geometry") => !ship_in_project,
+                _ => false,
+            };
+            if drop_hash {
+                m.remove("sha256");
+            }
+            for (k, x) in m.iter_mut() {
+                match x {
+                    Value::String(s) if k == "path" || k == "file" => {
+                        *s = file_name(s).to_string();
+                    }
+                    _ => normalise(x, ship_in_project),
+                }
+            }
+        }
+        Value::Array(a) => a.iter_mut().for_each(|x| normalise(x, ship_in_project)),
+        _ => {}
+    }
+}
+
+fn reword(v: &mut Value, map: &Mapping) {
+    match v {
+        Value::String(s) => {
+            for (old, new) in map.reworded {
+                if s.contains(old) {
+                    *s = s.replace(old, new);
+                }
+            }
+        }
+        Value::Object(m) => m.values_mut().for_each(|x| reword(x, map)),
+        Value::Array(a) => a.iter_mut().for_each(|x| reword(x, map)),
+        _ => {}
+    }
+}
+
+/// Every concrete pointer matching `pattern` (segments `*` match anything).
+fn matches(v: &Value, pattern: &[&str], prefix: String, out: &mut Vec<String>) {
+    let Some((head, rest)) = pattern.split_first() else {
+        out.push(prefix);
+        return;
+    };
+    let children: Vec<(String, &Value)> = match v {
+        Value::Object(m) => m
+            .iter()
+            .filter(|(k, _)| *head == "*" || k.as_str() == *head)
+            .map(|(k, x)| (k.clone(), x))
+            .collect(),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| *head == "*" || i.to_string() == *head)
+            .map(|(i, x)| (i.to_string(), x))
+            .collect(),
+        _ => vec![],
+    };
+    for (k, x) in children {
+        matches(x, rest, format!("{prefix}/{k}"), out);
+    }
+}
+
+fn segments(p: &str) -> Vec<&str> {
+    p.trim_start_matches('/').split('/').collect()
+}
+
+fn take(v: &mut Value, pointer: &str) -> Option<Value> {
+    let (parent, key) = pointer.rsplit_once('/')?;
+    match v.pointer_mut(parent)? {
+        Value::Object(m) => m.remove(key),
+        _ => None,
+    }
+}
+
+fn put(v: &mut Value, pointer: &str, x: Value) {
+    let (parent, key) = pointer.rsplit_once('/').expect("a pointer");
+    let mut cur = v;
+    for s in segments(parent).into_iter().filter(|s| !s.is_empty()) {
+        cur = match cur {
+            Value::Object(m) => m.entry(s).or_insert_with(|| Value::Object(Map::new())),
+            Value::Array(a) => &mut a[s.parse::<usize>().expect("an index")],
+            _ => panic!("{pointer}: no container at {s}"),
+        };
+    }
+    match cur {
+        Value::Object(m) => {
+            m.insert(key.to_string(), x);
+        }
+        _ => panic!("{pointer}: parent is not an object"),
+    }
+}
+
+/// The new output in the baseline's keys.
+fn map_new(mut v: Value, map: &Mapping) -> Value {
+    for (new, old) in map.renamed {
+        let mut found = Vec::new();
+        matches(&v, &segments(new), String::new(), &mut found);
+        let (new_segs, old_segs) = (segments(new), segments(old));
+        for ptr in found {
+            // the `*` of the new pattern, in order, fill the `*` of the old one
+            let concrete = segments(&ptr);
+            let mut stars = new_segs
+                .iter()
+                .zip(&concrete)
+                .filter(|(p, _)| **p == "*")
+                .map(|(_, c)| c.to_string());
+            let target: String = old_segs
+                .iter()
+                .map(|s| match *s {
+                    "*" => stars.next().expect("as many * in old as in new"),
+                    s => s.to_string(),
+                })
+                .map(|s| format!("/{s}"))
+                .collect();
+            if let Some(x) = take(&mut v, &ptr) {
+                put(&mut v, &target, x);
+            }
+        }
+    }
+    for added in map.added {
+        let mut found = Vec::new();
+        matches(&v, &segments(added), String::new(), &mut found);
+        for ptr in found {
+            take(&mut v, &ptr);
+        }
+    }
+    v
+}
+
+fn same_number(a: f64, b: f64) -> bool {
+    a == b || (a - b).abs() <= RELATIVE * a.abs().max(b.abs())
+}
+
+/// Differences between `old` and `new` under `at`, at most 40.
+fn compare(old: &Value, new: &Value, at: &str, out: &mut Vec<String>) {
+    if out.len() >= 40 {
+        return;
+    }
+    match (old, new) {
+        (Value::Number(a), Value::Number(b)) => {
+            let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
+            if !same_number(a, b) {
+                out.push(format!("{at}: {a:e} became {b:e}"));
+            }
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            for (k, x) in a {
+                match b.get(k) {
+                    Some(y) => compare(x, y, &format!("{at}/{k}"), out),
+                    None => out.push(format!("{at}/{k}: missing in the new output")),
+                }
+            }
+            for k in b.keys().filter(|k| !a.contains_key(*k)) {
+                out.push(format!("{at}/{k}: not in the baseline (new key)"));
+            }
+        }
+        (Value::Array(a), Value::Array(b)) => {
+            if a.len() != b.len() {
+                out.push(format!("{at}: {} items became {}", a.len(), b.len()));
+                return;
+            }
+            for (i, (x, y)) in a.iter().zip(b).enumerate() {
+                compare(x, y, &format!("{at}/{i}"), out);
+            }
+        }
+        (a, b) if a == b => {}
+        (a, b) => out.push(format!("{at}: {a} became {b}")),
+    }
+}
+
+fn baseline(file: &str) -> Value {
+    let p = root().join("tests/data/refactor-baseline").join(file);
+    let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    serde_json::from_str(&text).unwrap()
+}
+
+fn check(sample: &Sample, what: &str, new: Value, failures: &mut Vec<String>) {
+    let file = format!("{}.{what}.json", sample.name);
+    let mut old = baseline(&file);
+    reword(&mut old, &MAPPING);
+    let mut new = map_new(new, &MAPPING);
+    normalise(&mut old, sample.in_project);
+    normalise(&mut new, sample.in_project);
+    let mut diffs = Vec::new();
+    compare(&old, &new, "", &mut diffs);
+    failures.extend(diffs.into_iter().map(|d| format!("{file}: {d}")));
+}
+
+/// The command's JSON (its exit code as the baseline's: 0 or 1 by the verdict).
+fn cli(args: &[&str]) -> Value {
+    let o = intact(args);
+    let code = o.status.code().expect("exit code");
+    assert!(code == 0 || code == 1, "{args:?}: exit {code}");
+    json(&o)
+}
+
+/// What the report renders: every condition assessed with the dynamic stages, and the
+/// limiting-KG curve over the report's default drafts.
+fn report_value(ship_path: &Path) -> Value {
+    use intact::assessment::{add_dynamics, assess_ship, kg_limit::kg_limits};
+    let ship = intact::ship::load_ship(ship_path).unwrap();
+    let rules = intact::rules::load_rule_set(&intact::cli::config::default_rules_path()).unwrap();
+    let mut a = assess_ship(&ship, &rules, &[]).unwrap();
+    add_dynamics(&ship, &rules, &mut a);
+    let first = &a.conditions[0];
+    let (d, depth) = (first.hydrostatics.draft_m, ship.particulars.depth_m);
+    let (lo, hi) = (0.6 * d, (1.1 * d).min(depth - 0.5));
+    let drafts: Vec<f64> = (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect();
+    let base = ship.condition(&first.name).unwrap();
+    let kg = kg_limits(&ship, &rules, &drafts, 0.0, base).unwrap();
+    serde_json::json!({"assessment": a, "kg_limits": kg})
+}
+
+fn guard(sample: Sample) {
+    let ship = sample.ship.to_str().unwrap();
+    let mut failures = Vec::new();
+    let assess = |extra: &[&str]| {
+        let mut a = vec!["assess", ship, "--json"];
+        a.extend_from_slice(extra);
+        cli(&a)
+    };
+    check(&sample, "assess", assess(&[]), &mut failures);
+    check(
+        &sample,
+        "assess-tables",
+        assess(&["--outside-range", "tables"]),
+        &mut failures,
+    );
+    check(
+        &sample,
+        "assess-simulated",
+        assess(&["--outside-range", "simulated"]),
+        &mut failures,
+    );
+    let design = ["--condition", "design", "--json"];
+    let with = |cmd: &'static str, extra: &[&'static str]| {
+        let mut a = vec![cmd, ship];
+        a.extend_from_slice(extra);
+        a
+    };
+    check(
+        &sample,
+        "paramroll",
+        cli(&with("paramroll", &design)),
+        &mut failures,
+    );
+    check(
+        &sample,
+        "weather-sim",
+        json(&exited(intact(&with("weather-sim", &design)), 0)),
+        &mut failures,
+    );
+    check(
+        &sample,
+        "kg-limit",
+        json(&exited(
+            intact(&with("kg-limit", &["--drafts", sample.kg_drafts, "--json"])),
+            0,
+        )),
+        &mut failures,
+    );
+    if let Some(d) = sample.kg_drafts_simulated {
+        check(
+            &sample,
+            "kg-limit-simulated",
+            json(&exited(
+                intact(&with(
+                    "kg-limit",
+                    &["--drafts", d, "--outside-range", "simulated", "--json"],
+                )),
+                0,
+            )),
+            &mut failures,
+        );
+    }
+    let roll3dof = [
+        "--condition",
+        "design",
+        "--speed",
+        "8",
+        "--heading",
+        "head",
+        "--wave-height",
+        "2",
+        "--periods",
+        "30",
+        "--json",
+    ];
+    check(
+        &sample,
+        "roll3dof",
+        json(&exited(intact(&with("roll3dof", &roll3dof)), 0)),
+        &mut failures,
+    );
+    check(&sample, "report", report_value(&sample.ship), &mut failures);
+    assert!(
+        failures.is_empty(),
+        "{} value(s) differ from the baseline:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn box_barge_unchanged() {
+    guard(project("box-barge", "3:7:1", Some("4:6:1")));
+}
+
+#[test]
+fn s175_unchanged() {
+    guard(project("s175", "7:10.5:0.5", None));
+}
+
+#[test]
+fn wigley_unchanged() {
+    guard(project("wigley", "4:7:1", Some("5:6:1")));
+}
+
+#[test]
+fn dtmb5415_unchanged() {
+    let Some(ship) = common::dtmb_ship_with(
+        "refactor-guard",
+        7.55,
+        common::DTMB_BILGE_KEELS_ASSUMED,
+        common::DTMB_WINDAGE_ASSUMED,
+    ) else {
+        return;
+    };
+    guard(Sample {
+        name: "dtmb5415",
+        ship,
+        kg_drafts: "5:7:1",
+        kg_drafts_simulated: None,
+        in_project: false,
+    });
+}
+
+/// The comparison itself: a change in the 13th digit passes, in the 11th fails; a changed
+/// text, a missing key and a new key fail; a mapped rename passes.
+#[test]
+fn the_comparison_can_fail() {
+    let diff = |a: Value, b: Value| {
+        let mut out = Vec::new();
+        compare(&a, &b, "", &mut out);
+        out
+    };
+    use serde_json::json;
+    assert!(diff(json!({"x": 1.0}), json!({"x": 1.0 + 1e-13})).is_empty());
+    assert_eq!(diff(json!({"x": 1.0}), json!({"x": 1.0 + 1e-11})).len(), 1);
+    assert_eq!(diff(json!({"x": "a"}), json!({"x": "b"})).len(), 1);
+    assert_eq!(diff(json!({"x": true}), json!({"x": false})).len(), 1);
+    assert_eq!(diff(json!({"x": 1, "y": 2}), json!({"x": 1})).len(), 1);
+    assert_eq!(diff(json!({"x": 1}), json!({"x": 1, "y": 2})).len(), 1);
+    assert_eq!(diff(json!([1, 2]), json!([1])).len(), 1);
+    let m = Mapping {
+        renamed: &[("/a/*/new", "/a/*/old")],
+        added: &["/extra"],
+        reworded: &[],
+    };
+    let new = map_new(json!({"a": [{"new": 1}, {"new": 2}], "extra": 0}), &m);
+    assert_eq!(new, json!({"a": [{"old": 1}, {"old": 2}]}));
+    let mut v =
+        json!({"inputs": [{"role": "rule file", "path": "/x/rules/d.toml", "sha256": "h"}]});
+    normalise(&mut v, true);
+    assert_eq!(
+        v,
+        json!({"inputs": [{"role": "rule file", "path": "d.toml"}]})
+    );
+}
