@@ -2,16 +2,10 @@
 //! the JSON keys the issues name. The dynamics and parametric-roll stages fill them; the
 //! report draws them. Angles in degrees, times in seconds.
 
+use crate::dynamics::history::TimeHistory;
 use crate::dynamics::roll::Stop;
 use crate::rules::SimulatedRollBack;
 use serde::Serialize;
-
-/// A sampled time history (for charts).
-#[derive(Debug, Clone, Default, Serialize, PartialEq)]
-pub struct TimeHistory {
-    pub time_s: Vec<f64>,
-    pub heel_deg: Vec<f64>,
-}
 
 /// How a simulated run ended.
 #[derive(Debug, Clone, Copy, Serialize, PartialEq)]
@@ -195,59 +189,5 @@ pub struct WeatherSimSummary {
     pub comparison: String,
     /// The roll damping the simulation used and where it came from (`assumed` flag).
     pub damping: crate::dynamics::damping_policy::ResolvedDamping,
-    pub warnings: Vec<String>,
-}
-
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct CrestPoint {
-    pub crest_from_ap_m: f64,
-    pub gm_m: f64,
-}
-
-/// One point of an onset map (speed × wave height).
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct OnsetPoint {
-    /// "head" or "following".
-    pub heading: String,
-    pub speed_kn: f64,
-    pub wave_height_m: f64,
-    pub roll_amplitude_deg: f64,
-    pub onset_periods: Option<f64>,
-}
-
-/// An operating point on the Ince–Strutt chart.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct OperatingPoint {
-    pub label: String,
-    /// ω_e / ω_φ.
-    pub frequency_ratio: f64,
-    /// h = ΔGM / GM.
-    pub h: f64,
-}
-
-/// The Ince–Strutt chart as a boundary curve and the ship's operating points.
-#[derive(Debug, Clone, Default, Serialize, PartialEq)]
-pub struct InceStruttSummary {
-    pub zeta: f64,
-    /// Boundary of the first (principal) instability region: (ω_e/ω_φ, h) pairs.
-    pub boundary: Vec<[f64; 2]>,
-    pub operating_points: Vec<OperatingPoint>,
-}
-
-/// Parametric-roll screening (issue 5). `verdict` is the typed outcome (Level 1, Level 2 with
-/// C1 and C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain`
-/// hold the stages' own serialised results.
-#[derive(Debug, Clone, Serialize, PartialEq)]
-pub struct ParamRollSummary {
-    pub verdict: crate::paramroll::verdict::ParamRollVerdict,
-    pub level1: serde_json::Value,
-    pub level2: serde_json::Value,
-    pub time_domain: serde_json::Value,
-    pub gm_vs_crest: Vec<CrestPoint>,
-    pub ince_strutt: InceStruttSummary,
-    pub onset_map: Vec<OnsetPoint>,
-    pub roll_history: TimeHistory,
-    /// Items of the rule data that are this implementation's reading of MSC.1/Circ.1627.
-    pub unconfirmed: Vec<String>,
     pub warnings: Vec<String>,
 }

@@ -390,6 +390,7 @@ mod tests {
     use super::*;
     use crate::assessment::dynamic::*;
     use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+    use crate::dynamics::history::TimeHistory;
 
     /// A simulated weather criterion with nothing adverse but an assumed damping.
     fn quiet() -> WeatherSimSummary {

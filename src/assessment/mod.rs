@@ -93,7 +93,7 @@ pub struct ConditionResult {
     pub weather_sim: Option<dynamic::WeatherSimSummary>,
     pub weather_sim_status: dynamic::StageStatus,
     /// Parametric-roll screening, when requested.
-    pub paramroll: Option<dynamic::ParamRollSummary>,
+    pub paramroll: Option<crate::paramroll::summary::ParamRollSummary>,
     /// Whether the parametric-roll screening ran (`paramroll` holds it when it did).
     pub paramroll_status: dynamic::StageStatus,
     pub warnings: Vec<String>,

@@ -26,10 +26,11 @@ use super::rollback::{beam_sea_rollback, condition_roll_model, RollModelError};
 use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
     BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, ResponseStatus, RunEnd,
-    TimeHistory, ValueStatus, WeatherSimSummary,
+    ValueStatus, WeatherSimSummary,
 };
 use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint};
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+use crate::dynamics::history::TimeHistory;
 use crate::dynamics::roll::Stop;
 use crate::dynamics::scenarios::{
     dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea,
@@ -750,7 +751,10 @@ mod tests {
     /// the model, the gust summaries and the warnings.
     #[test]
     fn damping_follows_the_policy_and_is_labelled() {
-        let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
+        let rules = crate::rules::load_rule_set(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml"),
+        )
+        .unwrap();
         let opt = WeatherSimOptions {
             realisations: 1,
             duration_s: 300.0,
@@ -787,7 +791,10 @@ mod tests {
     fn undamped_box_gust_meets_the_energy_balance() {
         let mut s = ship("box-barge");
         s.conditions[0].roll_damping_ratio = Some(0.0);
-        let rules = crate::rules::load_rule_set(&crate::cli::config::default_rules_path()).unwrap();
+        let rules = crate::rules::load_rule_set(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml"),
+        )
+        .unwrap();
         let opt = WeatherSimOptions {
             realisations: 1,
             duration_s: 300.0,

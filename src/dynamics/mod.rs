@@ -21,6 +21,7 @@ pub mod damping;
 pub mod damping_policy;
 pub mod decay;
 pub mod heave_roll_pitch;
+pub mod history;
 pub mod ikeda;
 pub mod integrate;
 pub mod radiation;

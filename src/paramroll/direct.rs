@@ -20,12 +20,12 @@ use super::onset::{
     RollParameters,
 };
 use super::roll_data::RollData;
-use crate::assessment::dynamic::TimeHistory;
 use crate::dynamics::damping_policy::ResolvedDamping;
 use crate::dynamics::heave_roll_pitch::{
     HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, ThreeDofError,
     TravellingWave,
 };
+use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
 use crate::hydrostatics::froude_krylov::FkPressure;

@@ -20,4 +20,5 @@ pub mod roll_data;
 pub mod rules;
 pub mod screen;
 pub mod spectrum;
+pub mod summary;
 pub mod verdict;

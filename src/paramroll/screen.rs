@@ -33,11 +33,10 @@ use super::onset::{
 };
 use super::roll_data::RollData;
 use super::rules::ParamRollRules;
+use super::summary::{CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary};
 use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
-use crate::assessment::dynamic::{
-    CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary, TimeHistory,
-};
 use crate::dynamics::damping_policy::ASSUMED_ZETA;
+use crate::dynamics::history::TimeHistory;
 use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };

@@ -4,6 +4,8 @@
 
 use crate::assessment::dynamic::*;
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+use crate::dynamics::history::TimeHistory;
+use crate::paramroll::summary::*;
 use crate::paramroll::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use serde_json::json;
 

@@ -3,10 +3,9 @@
 
 use super::charts::{paramroll as pr, weather_sim as ws};
 use super::view::{anchor, f, kv, pass_word, ChartView, Kv};
-use crate::assessment::dynamic::{
-    GustSummary, ParamRollSummary, ResponseStatus, RunEnd, WeatherSimSummary,
-};
+use crate::assessment::dynamic::{GustSummary, ResponseStatus, RunEnd, WeatherSimSummary};
 use crate::assessment::findings::{summary_line, worst, DynamicFinding, Severity};
+use crate::paramroll::summary::ParamRollSummary;
 use crate::paramroll::verdict::{CheckVerdict, ParamRollVerdict};
 use crate::rules::SimulatedRollBack;
 use serde_json::Value;

@@ -3,7 +3,8 @@
 
 use super::frame::{nice_range, Axes};
 use super::plot::{Chart, Dots, Plot, Stroke, BLUE, GREY, INK, RED};
-use crate::assessment::dynamic::{CrestPoint, InceStruttSummary, OnsetPoint, TimeHistory};
+use crate::dynamics::history::TimeHistory;
+use crate::paramroll::summary::{CrestPoint, InceStruttSummary, OnsetPoint};
 
 fn extent(v: impl Iterator<Item = f64>) -> (f64, f64) {
     let (l, h) = v
