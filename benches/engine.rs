@@ -129,8 +129,9 @@ fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
 #[divan::bench(sample_count = 5)]
 fn direct_3dof_wigley_5k_100s(bencher: divan::Bencher) {
     use intact::dynamics::heave_roll_pitch::{
-        HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, TravellingWave,
+        HeaveRollPitch, MassProperties, Radiation, TravellingWave,
     };
+    use intact::dynamics::roll_setup::RollDamping;
     use intact::hydrostatics::froude_krylov::FkPressure;
     use intact::hydrostatics::gz::upright_equilibrium;
     let mesh = wigley(100.0, 10.0, 6.25, 10.0, 50, 16);
@@ -151,7 +152,7 @@ fn direct_3dof_wigley_5k_100s(bencher: divan::Bencher) {
             added_mass: [[m, 0.0], [0.0, m * 625.0]],
             damping: [[0.1 * m, 0.0], [0.0, 0.1 * m * 625.0]],
         },
-        roll_damping: RollDampingCoefficients {
+        roll_damping: RollDamping {
             alpha_per_s: 0.02,
             gamma_s: 0.0,
         },

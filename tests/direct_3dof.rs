@@ -3,10 +3,10 @@
 mod common;
 
 use common::{intact, num, roll3dof_json, ship};
+use intact::dynamics::waves::Heading;
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::wave::LongitudinalWave;
 use intact::paramroll::direct::{DirectCase, DirectSetup};
-use intact::paramroll::level2::Heading;
 use intact::paramroll::onset::OnsetSettings;
 use intact::paramroll::screen::KNOT_M_S;
 use intact::ship::load_ship;

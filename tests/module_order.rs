@@ -56,9 +56,9 @@ fn code_only(source: &str) -> String {
                 out.push(if ch == '\n' { '\n' } else { ' ' });
             }
             i += ch.len_utf8();
-        } else if rest.starts_with("r#\"") {
+        } else if let Some(raw) = rest.strip_prefix("r#\"") {
             // raw string r#"…"#
-            let end = rest[3..].find("\"#").map_or(rest.len(), |e| e + 5);
+            let end = raw.find("\"#").map_or(rest.len(), |e| e + 5);
             out.push_str("\"\"");
             i += end;
         } else if rest.starts_with("'\"'") {

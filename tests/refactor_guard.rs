@@ -46,12 +46,27 @@ struct Mapping {
     /// Texts reworded without changing what they say: (old, new) substring replacements
     /// applied to every text leaf of the baseline.
     reworded: &'static [(&'static str, &'static str)],
+    /// Numbers the refactor changed by fixing a defect: (JSON pointer with `*`, the defect).
+    fixed: &'static [(&'static str, &'static str)],
 }
+
+/// The beam-sea copy of the time march reported a run that left the GZ curve at the heel of
+/// the step before the one that left it (a heel inside the curve, e.g. −59.50° on a curve
+/// computed to −60°), where the gust, sway–roll and irregular copies reported the heel the
+/// leaving step reached. One march now reports it the latter way for every model.
+const LEFT_CURVE_HEEL: &str = "beam-sea runs that left the GZ curve reported the heel before it";
 
 const MAPPING: Mapping = Mapping {
     renamed: &[],
     added: &[],
     reworded: &[],
+    fixed: &[
+        ("/beam_sea/response/*/status/heel_deg", LEFT_CURVE_HEEL),
+        (
+            "/assessment/conditions/*/weather_sim/beam_sea/response/*/status/heel_deg",
+            LEFT_CURVE_HEEL,
+        ),
+    ],
 };
 
 /// The last component of a path (the baseline keeps file names only; the project may name
@@ -200,16 +215,31 @@ fn same_number(a: f64, b: f64) -> bool {
     a == b || (a - b).abs() <= RELATIVE * a.abs().max(b.abs())
 }
 
-/// Differences between `old` and `new` under `at`, at most 40.
+/// Whether concrete pointer `at` matches `pattern` (`*` matches one segment).
+fn pointer_matches(pattern: &str, at: &str) -> bool {
+    let (p, a) = (segments(pattern), segments(at));
+    p.len() == a.len() && p.iter().zip(&a).all(|(p, a)| *p == "*" || p == a)
+}
+
+/// Differences between `old` and `new` under `at`, at most 40, under [`MAPPING`]'s fixes.
 fn compare(old: &Value, new: &Value, at: &str, out: &mut Vec<String>) {
+    compare_with(old, new, at, MAPPING.fixed, out)
+}
+
+fn compare_with(old: &Value, new: &Value, at: &str, fixed: &[(&str, &str)], out: &mut Vec<String>) {
     if out.len() >= 40 {
         return;
     }
+    let compare =
+        |x: &Value, y: &Value, at: &str, out: &mut Vec<String>| compare_with(x, y, at, fixed, out);
     match (old, new) {
         (Value::Number(a), Value::Number(b)) => {
             let (a, b) = (a.as_f64().unwrap(), b.as_f64().unwrap());
             if !same_number(a, b) {
-                out.push(format!("{at}: {a:e} became {b:e}"));
+                match fixed.iter().find(|(p, _)| pointer_matches(p, at)) {
+                    Some((_, why)) => eprintln!("{at}: {a:e} became {b:e} (fixed: {why})"),
+                    None => out.push(format!("{at}: {a:e} became {b:e}")),
+                }
             }
         }
         (Value::Object(a), Value::Object(b)) => {
@@ -410,7 +440,7 @@ fn dtmb5415_unchanged() {
 fn the_comparison_can_fail() {
     let diff = |a: Value, b: Value| {
         let mut out = Vec::new();
-        compare(&a, &b, "", &mut out);
+        compare_with(&a, &b, "", &[], &mut out);
         out
     };
     use serde_json::json;
@@ -421,10 +451,20 @@ fn the_comparison_can_fail() {
     assert_eq!(diff(json!({"x": 1, "y": 2}), json!({"x": 1})).len(), 1);
     assert_eq!(diff(json!({"x": 1}), json!({"x": 1, "y": 2})).len(), 1);
     assert_eq!(diff(json!([1, 2]), json!([1])).len(), 1);
+    // a fixed number may change, only at its pointer
+    let fixed = [("/a/*/x", "test")];
+    let mut out = Vec::new();
+    let (old, new) = (
+        json!({"a": [{"x": 1.0, "y": 1.0}]}),
+        json!({"a": [{"x": 2.0, "y": 2.0}]}),
+    );
+    compare_with(&old, &new, "", &fixed, &mut out);
+    assert_eq!(out, ["/a/0/y: 1e0 became 2e0"]);
     let m = Mapping {
         renamed: &[("/a/*/new", "/a/*/old")],
         added: &["/extra"],
         reworded: &[],
+        fixed: &[],
     };
     let new = map_new(json!({"a": [{"new": 1}, {"new": 2}], "extra": 0}), &m);
     assert_eq!(new, json!({"a": [{"old": 1}, {"old": 2}]}));

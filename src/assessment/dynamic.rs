@@ -3,7 +3,7 @@
 //! report draws them. Angles in degrees, times in seconds.
 
 use crate::dynamics::history::TimeHistory;
-use crate::dynamics::roll::Stop;
+use crate::dynamics::march::Stop;
 use crate::rules::SimulatedRollBack;
 use serde::Serialize;
 

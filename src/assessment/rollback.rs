@@ -7,9 +7,9 @@
 //! restoring from the engine's GZ curve, damping by the one policy of `dynamics::damping_policy`.
 
 use super::weather_sim::OMEGA_RATIOS;
-use crate::dynamics::damping_policy::{resolve_roll_damping, DampingInputs, ResolvedDamping};
 use crate::dynamics::restoring::{Restoring, RestoringError};
 use crate::dynamics::roll::{RollError, RollModel};
+use crate::dynamics::roll_setup::{PeriodSource, RollPeriod, RollSetup, RollSetupInputs};
 use crate::dynamics::scenarios::{
     beam_sea_response, circ1200_steepness, BeamSeaResult, ScenarioError,
 };
@@ -27,10 +27,10 @@ pub enum RollModelError {
     Roll(#[from] RollError),
 }
 
-/// The 1-DOF roll model of a condition and how its damping was chosen.
+/// The 1-DOF roll model of a condition and the roll setup it was built from.
 pub(crate) struct ConditionRollModel {
     pub model: RollModel,
-    pub damping: ResolvedDamping,
+    pub setup: RollSetup,
 }
 
 pub(crate) fn condition_roll_model(
@@ -39,26 +39,22 @@ pub(crate) fn condition_roll_model(
     upright: &Hydrostatics,
     curve: &GzCurve,
     kg_solid_m: f64,
-    period_s: f64,
+    period: RollPeriod,
 ) -> Result<ConditionRollModel, RollModelError> {
     let restoring = Restoring::from_curve(curve)?;
-    let damping = resolve_roll_damping(&DampingInputs {
+    let setup = RollSetup::resolve(&RollSetupInputs {
         particulars: &ship.particulars,
         condition: cond,
+        displacement_t: upright.displacement_t,
         draft_m: upright.draft_m,
         cb: upright.cb,
         cm: upright.cm,
         kg_solid_m,
         gm_m: restoring.gm_m,
-        omega0_rad_s: 2.0 * std::f64::consts::PI / period_s,
+        period,
     });
-    let model = RollModel::from_natural_period(
-        upright.displacement_t,
-        period_s,
-        restoring,
-        damping.roll_model(),
-    )?;
-    Ok(ConditionRollModel { model, damping })
+    let model = setup.roll_model(restoring)?;
+    Ok(ConditionRollModel { model, setup })
 }
 
 /// Extra frequencies above Circ.1200's highest (ω/ω0 = 1.2): added four at a time, 0.1
@@ -145,8 +141,8 @@ pub(crate) fn beam_sea_rollback(
             phi1_deg: p.rollback_deg,
             phi1r_deg: p.amplitude_deg,
             peak_omega_ratio: p.omega_ratio,
-            damping: m.damping.text.clone(),
-            damping_assumed: m.damping.assumed,
+            damping: m.setup.damping.text.clone(),
+            damping_assumed: m.setup.damping.assumed,
         },
     };
     Ok(BeamSeaRun {
@@ -154,6 +150,17 @@ pub(crate) fn beam_sea_rollback(
         steepness,
         rollback,
     })
+}
+
+/// The rule's natural period and its source, as the roll setup takes it.
+pub(crate) fn rule_period(d: &WeatherDetails, period_s: f64) -> RollPeriod {
+    RollPeriod {
+        period_s,
+        source: match d.roll_period_source {
+            Some("measured") => PeriodSource::Given,
+            _ => PeriodSource::Formula,
+        },
+    }
 }
 
 /// The simulated roll-back angle for the first weather criterion of `rules` that needs it
@@ -187,7 +194,7 @@ pub fn simulated_rollback_for(
         upright,
         input.curve,
         input.kg_fluid_m,
-        roll.roll_period_s,
+        rule_period(&d, roll.roll_period_s),
     ) {
         Ok(m) => m,
         Err(e) => return unavailable(e.to_string()),
@@ -202,7 +209,7 @@ pub fn simulated_rollback_for(
 mod tests {
     use super::*;
     use crate::dynamics::damping::Damping;
-    use crate::dynamics::damping_policy::DampingSource;
+    use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
     use std::f64::consts::PI;
 
     /// A linear restoring of slope k·GM declared with GM: its natural frequency is √k·ω0,
@@ -217,11 +224,19 @@ mod tests {
         };
         ConditionRollModel {
             model: RollModel::from_natural_period(15_000.0, 12.0, r, damping.clone()).unwrap(),
-            damping: ResolvedDamping {
-                source: DampingSource::ConditionRatio { zeta },
-                assumed: false,
-                text: format!("linear ζ = {zeta}"),
-                omega0_rad_s: 2.0 * PI / 12.0,
+            setup: RollSetup {
+                period: RollPeriod {
+                    period_s: 12.0,
+                    source: PeriodSource::Given,
+                },
+                displacement_t: 15_000.0,
+                gm_m: gm,
+                damping: ResolvedDamping {
+                    source: DampingSource::ConditionRatio { zeta },
+                    assumed: false,
+                    text: format!("linear ζ = {zeta}"),
+                    omega0_rad_s: 2.0 * PI / 12.0,
+                },
             },
         }
     }

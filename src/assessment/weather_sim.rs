@@ -22,7 +22,7 @@
 //!   roll frequency (T1 = 5.242/ω0), the rule's r; Davenport gusts about 26 m/s scaling the
 //!   steady-wind moment Δ g lw1 with (U(t)/U)².
 
-use super::rollback::{beam_sea_rollback, condition_roll_model, RollModelError};
+use super::rollback::{beam_sea_rollback, condition_roll_model, rule_period, RollModelError};
 use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
     BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, ResponseStatus, RunEnd,
@@ -31,13 +31,13 @@ use crate::assessment::dynamic::{
 use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint};
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
 use crate::dynamics::history::TimeHistory;
-use crate::dynamics::roll::Stop;
+use crate::dynamics::march::Stop;
 use crate::dynamics::scenarios::{
     dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea,
     three_step_rollback, GustResult, GustSpec, IrregularInput, ScenarioError,
 };
 use crate::dynamics::sway_roll::{SwayRollError, SwayRollModel};
-use crate::dynamics::waves::WaveSpectrum;
+use crate::dynamics::waves::spectrum::WaveSpectrum;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::rules::{OutsideRangePolicy, PolicyUse, RuleSet, Verdict, WeatherDetails, WeatherRule};
@@ -332,13 +332,20 @@ pub fn weather_sim(
     }
     let mut warnings = c.warnings.clone();
 
-    let crm = condition_roll_model(ship, cond, &c.upright, &c.curve, c.kg_solid_m, period)
-        .map_err(|source| WeatherSimError::RollModel {
-            condition: name.into(),
-            source,
-        })?;
+    let crm = condition_roll_model(
+        ship,
+        cond,
+        &c.upright,
+        &c.curve,
+        c.kg_solid_m,
+        rule_period(d, period),
+    )
+    .map_err(|source| WeatherSimError::RollModel {
+        condition: name.into(),
+        source,
+    })?;
     let model = &crm.model;
-    let damping = &crm.damping;
+    let damping = &crm.setup.damping;
     let gm = model.restoring.gm_m;
     if damping.assumed {
         warnings.push(format!("roll damping: {}", damping.text));

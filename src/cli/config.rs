@@ -134,7 +134,7 @@ pub enum Command {
         ship: PathBuf,
         condition: String,
         speeds_kn: Vec<f64>,
-        heading: crate::paramroll::level2::Heading,
+        heading: crate::dynamics::waves::Heading,
         wave_height_m: f64,
         /// `None`: Lpp.
         wave_length_m: Option<f64>,
@@ -368,7 +368,7 @@ impl Command {
                 if !(10..=MAX_PERIODS).contains(&periods) {
                     return Err(ConfigError::BadPeriods(periods));
                 }
-                use crate::paramroll::level2::Heading;
+                use crate::dynamics::waves::Heading;
                 Command::Roll3dof {
                     ship,
                     condition,

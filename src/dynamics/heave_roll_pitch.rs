@@ -20,6 +20,7 @@
 //! RK4 ([`super::integrate`]).
 
 use super::integrate::rk4_step;
+use super::roll_setup::RollDamping;
 use crate::hydrostatics::froude_krylov::{FkPressure, PressureLoads};
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::wave::LongitudinalWave;
@@ -65,13 +66,6 @@ pub struct Radiation {
     pub damping: [[f64; 2]; 2],
 }
 
-/// Roll damping moment I₄₄·(2α·φ̇ + γ·φ̇³) (sgisc.md §2.5).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
-pub struct RollDampingCoefficients {
-    pub alpha_per_s: f64,
-    pub gamma_s: f64,
-}
-
 /// A regular wave travelling along the ship, seen from the ship moving at its speed: the crest
 /// is `crest_at_start_from_ap_m` from the AP (ship upright) at t = 0 and moves at
 /// `crest_velocity_m_s` (+ forward) relative to the ship.
@@ -90,7 +84,7 @@ pub struct HeaveRollPitch<'a> {
     pub hull: &'a PreparedHull,
     pub mass: MassProperties,
     pub radiation: Radiation,
-    pub roll_damping: RollDampingCoefficients,
+    pub roll_damping: RollDamping,
     pub rho_kg_m3: f64,
     /// `None` in calm water.
     pub wave: Option<TravellingWave>,

@@ -30,7 +30,7 @@ fn model(hull: &HullModel, roll_inertia: f64) -> HeaveRollPitch<'_> {
             added_mass: [[0.3 * mass, 0.0], [0.0, 0.3 * mass * (0.25 * L).powi(2)]],
             damping: [[0.0; 2]; 2],
         },
-        roll_damping: RollDampingCoefficients::default(),
+        roll_damping: RollDamping::default(),
         rho_kg_m3: RHO,
         wave: None,
     }

@@ -10,12 +10,12 @@
 //!   chooses and it is recorded in the model.
 
 use super::damping::{Damping, DampingError, LinQuad};
-use super::integrate::rk4_step;
+use super::march::{hermite_extremum, march_roll, Stop};
 use super::restoring::Restoring;
 use crate::G_M_S2;
 use nalgebra::Vector2;
 use serde::Serialize;
-use std::cell::Cell;
+use std::ops::ControlFlow;
 use thiserror::Error;
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -59,15 +59,6 @@ pub struct RollModel {
     pub damping: Damping,
     /// `damping` reduced to b1, b2.
     pub lin_quad: LinQuad,
-}
-
-/// Why a run stopped early.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub enum Stop {
-    /// Heel beyond the vanishing angle: capsize.
-    Capsize { time_s: f64, heel_deg: f64 },
-    /// GZ unknown (beyond the computed curve) before any vanishing angle: not evaluated.
-    OutOfRange { time_s: f64, heel_deg: f64 },
 }
 
 /// Output of [`RollModel::simulate`].
@@ -170,7 +161,8 @@ impl RollModel {
     }
 
     /// Integrates from `phi0_rad`, `phidot0` for `duration_s` with step `dt_s` under the
-    /// external moment `m_ext(t)` (N·m). Stops at capsize or when GZ becomes unknown.
+    /// external moment `m_ext(t)` (N·m), through [`march_roll`]: stops at capsize or when GZ
+    /// becomes unknown.
     pub fn simulate<M>(
         &self,
         phi0_rad: f64,
@@ -195,114 +187,48 @@ impl RollModel {
             stop: None,
             steps: 0,
         };
-        let mut y = Vector2::new(phi0_rad, phidot0);
         if record_every > 0 {
             run.time_s.push(0.0);
             run.heel_deg.push(phi0_rad.to_degrees());
         }
-        let unknown = Cell::new(false);
-        let mut f = |t: f64, y: &Vector2<f64>| match self.rhs(y, m_ext(t)) {
-            Some(d) => d,
-            None => {
-                unknown.set(true);
-                Vector2::zeros()
-            }
-        };
-        for i in 0..n {
-            let t = i as f64 * dt_s;
-            let y1 = rk4_step(&mut f, t, &y, dt_s);
-            let t1 = t + dt_s;
-            run.steps = i + 1;
-            if unknown.get() || !y1[0].is_finite() {
-                let h = if y1[0].is_finite() { y1[0] } else { y[0] };
-                run.stop = Some(if self.restoring.beyond_vanishing(h) {
-                    Stop::Capsize {
-                        time_s: t1,
-                        heel_deg: h.to_degrees(),
-                    }
-                } else {
-                    Stop::OutOfRange {
-                        time_s: t1,
-                        heel_deg: h.to_degrees(),
-                    }
-                });
-                y = y1;
-                break;
-            }
-            // Extremum inside the step: φ̇ changes sign → refine on the cubic Hermite.
-            if y[1] * y1[1] < 0.0 || y1[1] == 0.0 {
-                let (te, pe) = hermite_extremum(t, dt_s, &y, &y1);
-                self.note_extreme(&mut run, te, pe);
-            }
-            self.note_extreme(&mut run, t1, y1[0]);
-            y = y1;
-            if self.restoring.beyond_vanishing(y[0]) {
-                run.stop = Some(Stop::Capsize {
-                    time_s: t1,
-                    heel_deg: y[0].to_degrees(),
-                });
-                break;
-            }
-            if record_every > 0 && (i + 1) % record_every == 0 {
-                run.time_s.push(t1);
-                run.heel_deg.push(y[0].to_degrees());
-            }
-        }
-        run.final_state = [y[0], y[1]];
+        let m = march_roll(
+            |t, y| self.rhs(y, m_ext(t)),
+            &self.restoring,
+            0,
+            Vector2::new(phi0_rad, phidot0),
+            dt_s,
+            n,
+            |s| {
+                let (y, y1, t1) = (s.before, s.after, s.end_s());
+                // Extremum inside the step: φ̇ changes sign → refine on the cubic Hermite.
+                if y[1] * y1[1] < 0.0 || y1[1] == 0.0 {
+                    let (te, pe) = hermite_extremum(s.t_s, s.dt_s, y, y1);
+                    note_extreme(&mut run, te, pe);
+                }
+                note_extreme(&mut run, t1, y1[0]);
+                if !s.capsized && record_every > 0 && (s.index + 1) % record_every == 0 {
+                    run.time_s.push(t1);
+                    run.heel_deg.push(y1[0].to_degrees());
+                }
+                ControlFlow::Continue(())
+            },
+        );
+        run.steps = m.steps;
+        run.stop = m.stop;
+        run.final_state = [m.state[0], m.state[1]];
         run
-    }
-
-    fn note_extreme(&self, run: &mut RollRun, t: f64, phi_rad: f64) {
-        let d = phi_rad.to_degrees();
-        if d > run.max_heel_deg {
-            run.max_heel_deg = d;
-            run.time_of_max_s = t;
-        }
-        if d < run.min_heel_deg {
-            run.min_heel_deg = d;
-        }
     }
 }
 
-/// Extremum of φ on [t0, t0+h] from the cubic Hermite through (φ, φ̇) at both step ends,
-/// located where the Hermite derivative (a quadratic) vanishes.
-pub(crate) fn hermite_extremum(
-    t0: f64,
-    h: f64,
-    y0: &Vector2<f64>,
-    y1: &Vector2<f64>,
-) -> (f64, f64) {
-    let (p0, p1, m0, m1) = (y0[0], y1[0], y0[1] * h, y1[1] * h);
-    // p(s) = a s³ + b s² + c s + d
-    let a = 2.0 * p0 - 2.0 * p1 + m0 + m1;
-    let b = -3.0 * p0 + 3.0 * p1 - 2.0 * m0 - m1;
-    let c = m0;
-    let eval = |s: f64| ((a * s + b) * s + c) * s + p0;
-    // p'(s) = 3a s² + 2b s + c
-    let (qa, qb, qc) = (3.0 * a, 2.0 * b, c);
-    let mut best = None;
-    let mut consider = |s: f64| {
-        if (0.0..=1.0).contains(&s) {
-            best = Some(s);
-        }
-    };
-    if qa.abs() < 1e-14 * (qb.abs() + qc.abs()) {
-        if qb != 0.0 {
-            consider(-qc / qb);
-        }
-    } else {
-        let disc = qb * qb - 4.0 * qa * qc;
-        if disc >= 0.0 {
-            let sq = disc.sqrt();
-            let q = -0.5 * (qb + sq.copysign(qb));
-            consider(q / qa);
-            if q != 0.0 {
-                consider(qc / q);
-            }
-        }
+fn note_extreme(run: &mut RollRun, t: f64, phi_rad: f64) {
+    let d = phi_rad.to_degrees();
+    if d > run.max_heel_deg {
+        run.max_heel_deg = d;
+        run.time_of_max_s = t;
     }
-    let s = best.unwrap_or(if p1.abs() > p0.abs() { 1.0 } else { 0.0 });
-    (t0 + s * h, eval(s))
+    if d < run.min_heel_deg {
+        run.min_heel_deg = d;
+    }
 }
 
 #[cfg(test)]

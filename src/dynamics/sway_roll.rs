@@ -15,11 +15,11 @@
 //! rule's couple. At the onset of a gust the hull has not yet picked up drift: the reaction
 //! is only a22·v̇ = F_w·a22/(m + a22) < F_w, so the moment is smaller until the drift builds up.
 
-use super::integrate::rk4_step;
-use super::roll::{hermite_extremum, RollModel, Stop};
+use super::march::{hermite_extremum, march_roll, Stop};
+use super::roll::RollModel;
 use nalgebra::{Vector2, Vector3};
 use serde::Serialize;
-use std::cell::Cell;
+use std::ops::ControlFlow;
 use thiserror::Error;
 
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -127,65 +127,41 @@ impl SwayRollModel {
             time_of_max_s: 0.0,
             stop: None,
         };
-        let mut y = Vector3::new(v0, phi0_rad, 0.0);
         run.time_s.push(0.0);
         run.heel_deg.push(phi0_rad.to_degrees());
         run.sway_m_s.push(v0);
-        let unknown = Cell::new(false);
-        let mut f = |t: f64, y: &Vector3<f64>| match self.rhs(y, force_n(t), z_wind_m) {
-            Some(d) => d,
-            None => {
-                unknown.set(true);
-                Vector3::zeros()
-            }
-        };
-        for i in 0..n {
-            let t = i as f64 * dt_s;
-            let y1 = rk4_step(&mut f, t, &y, dt_s);
-            let t1 = t + dt_s;
-            if unknown.get() {
-                let h = y1[1];
-                run.stop = Some(if self.roll.restoring.beyond_vanishing(h) {
-                    Stop::Capsize {
-                        time_s: t1,
-                        heel_deg: h.to_degrees(),
+        let m = march_roll(
+            |t, y| self.rhs(y, force_n(t), z_wind_m),
+            &self.roll.restoring,
+            1,
+            Vector3::new(v0, phi0_rad, 0.0),
+            dt_s,
+            n,
+            |s| {
+                let (y, y1, t1) = (s.before, s.after, s.end_s());
+                if y[2] * y1[2] < 0.0 {
+                    let (te, pe) = hermite_extremum(
+                        s.t_s,
+                        s.dt_s,
+                        &Vector2::new(y[1], y[2]),
+                        &Vector2::new(y1[1], y1[2]),
+                    );
+                    if pe.to_degrees() > run.max_heel_deg {
+                        run.max_heel_deg = pe.to_degrees();
+                        run.time_of_max_s = te;
                     }
-                } else {
-                    Stop::OutOfRange {
-                        time_s: t1,
-                        heel_deg: h.to_degrees(),
-                    }
-                });
-                break;
-            }
-            if y[2] * y1[2] < 0.0 {
-                let (te, pe) = hermite_extremum(
-                    t,
-                    dt_s,
-                    &Vector2::new(y[1], y[2]),
-                    &Vector2::new(y1[1], y1[2]),
-                );
-                if pe.to_degrees() > run.max_heel_deg {
-                    run.max_heel_deg = pe.to_degrees();
-                    run.time_of_max_s = te;
                 }
-            }
-            if y1[1].to_degrees() > run.max_heel_deg {
-                run.max_heel_deg = y1[1].to_degrees();
-                run.time_of_max_s = t1;
-            }
-            y = y1;
-            run.time_s.push(t1);
-            run.heel_deg.push(y[1].to_degrees());
-            run.sway_m_s.push(y[0]);
-            if self.roll.restoring.beyond_vanishing(y[1]) {
-                run.stop = Some(Stop::Capsize {
-                    time_s: t1,
-                    heel_deg: y[1].to_degrees(),
-                });
-                break;
-            }
-        }
+                if y1[1].to_degrees() > run.max_heel_deg {
+                    run.max_heel_deg = y1[1].to_degrees();
+                    run.time_of_max_s = t1;
+                }
+                run.time_s.push(t1);
+                run.heel_deg.push(y1[1].to_degrees());
+                run.sway_m_s.push(y1[0]);
+                ControlFlow::Continue(())
+            },
+        );
+        run.stop = m.stop;
         run
     }
 }

@@ -5,7 +5,8 @@
 //! The variance of this spectrum is σ_u² = ∫ S_v dω = 6 K U² (substitute X: ∫ X(1+X²)^{-4/3} dX
 //! = 3/2), i.e. σ_u/U = √0.018 ≈ 0.134.
 
-use super::waves::{Components, WaveError};
+use super::waves::irregular::Components;
+use super::waves::WaveError;
 use serde::Serialize;
 use std::f64::consts::PI;
 

@@ -14,27 +14,25 @@
 //! * G at the free-surface-corrected KG (as the statics use).
 
 use super::hull::{HullInWaves, HullWaveError};
-use super::level2::{Heading, RollDamping};
 use super::onset::{
-    crest_velocity, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
-    RollParameters,
+    simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters,
 };
-use super::roll_data::RollData;
 use crate::dynamics::damping_policy::ResolvedDamping;
 use crate::dynamics::heave_roll_pitch::{
-    HeaveRollPitch, MassProperties, Radiation, RollDampingCoefficients, ThreeDofError,
-    TravellingWave,
+    HeaveRollPitch, MassProperties, Radiation, ThreeDofError, TravellingWave,
 };
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
+use crate::dynamics::roll_setup::{RollDamping, RollPeriod, RollSetup, RollSetupInputs};
+use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::wave::LongitudinalWave;
+use crate::rules::RollPeriodFormula;
 use crate::ship::{Ship, ShipError};
-use crate::G_M_S2;
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -134,7 +132,7 @@ pub struct DirectComparison {
     pub gm_m: f64,
     pub mass: MassProperties,
     pub radiation: Radiation,
-    pub roll_damping: RollDampingCoefficients,
+    pub roll_damping: RollDamping,
     /// The damping policy's choice and where it came from (`assumed` flag).
     pub damping_source: ResolvedDamping,
     pub three_dof: ThreeDofSummary,
@@ -240,17 +238,37 @@ impl DirectSetup {
             )));
         }
         let p = &ship.particulars;
-        let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
+        let period = RollPeriod::resolve(
+            cond.roll_period_s,
+            &RollPeriodFormula::IS_CODE_2008,
+            p.breadth_m,
+            hydro.draft_m,
+            hydro.lwl_m,
+            gm,
+        )
+        .map_err(|e| not_evaluable(format!("roll period: {e}")))?;
+        let roll = RollSetup::resolve(&RollSetupInputs {
+            particulars: p,
+            condition: cond,
+            displacement_t: rc.loading.displacement_t,
+            draft_m: hydro.draft_m,
+            cb: hydro.cb,
+            cm: hydro.cm,
+            kg_solid_m: rc.kg_solid_m,
+            gm_m: gm,
+            period,
+        });
         let speed_m_s = case.speed_kn * KNOT_M_S;
         let damping = roll
-            .coefficients(speed_m_s)
+            .alpha_gamma(speed_m_s)
             .map_err(|e| not_evaluable(format!("roll damping: {e}")))?;
         if roll.damping.assumed {
             warnings.push(format!("roll damping: {}", roll.damping.text));
         }
         warnings.push(format!(
             "roll period T_φ = {:.2} s from the {}",
-            roll.period_s, roll.period_source
+            roll.period_s(),
+            roll.period.source.describe()
         ));
         let u = crest_velocity(case.wave_length_m, speed_m_s, case.heading);
         let omega_e = 2.0 * PI * u.abs() / case.wave_length_m;
@@ -263,7 +281,6 @@ impl DirectSetup {
         // Mass properties.
         let rho = 1000.0 * rc.loading.water_density_t_m3;
         let mass_kg = 1000.0 * rc.loading.displacement_t;
-        let omega_phi = 2.0 * PI / roll.period_s;
         let k_yy = match p.pitch_gyradius_m {
             Some(k) => k,
             None => {
@@ -278,7 +295,7 @@ impl DirectSetup {
         let mass = MassProperties {
             mass_kg,
             gravity_m: [g.x, g.y, g.z],
-            roll_inertia_kg_m2: mass_kg * G_M_S2 * gm / (omega_phi * omega_phi),
+            roll_inertia_kg_m2: roll.inertia_kgm2(),
             pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
             yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
         };
@@ -294,7 +311,7 @@ impl DirectSetup {
             loading: rc.loading.clone(),
             condition: rc.name.clone(),
             gm_m: gm,
-            roll_period_s: roll.period_s,
+            roll_period_s: roll.period_s(),
             damping,
             damping_source: roll.damping.clone(),
             mass,
@@ -322,10 +339,7 @@ impl DirectSetup {
             hull: &self.hull.prepared,
             mass: self.mass,
             radiation: self.radiation,
-            roll_damping: RollDampingCoefficients {
-                alpha_per_s: self.damping.alpha_per_s,
-                gamma_s: self.damping.gamma_s,
-            },
+            roll_damping: self.damping,
             rho_kg_m3: 1000.0 * self.loading.water_density_t_m3,
             wave: Some(self.wave),
         }

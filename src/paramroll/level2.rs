@@ -4,13 +4,15 @@
 //! averaging-method roll amplitude in Grim's effective wave exceeds the limit angle (§2.4–2.5).
 
 use super::averaging::{steady_amplitude, AveragingError, AveragingInput};
-use super::grim::effective_wave_height;
 use super::gzfit::{fit_calm_gz, GzFitError, OddPolynomialFit};
 use super::level1::{
     gm_over_crests_grid, r_pr, CrestGm, HullForm, Level1Error, RegularWave, Rpr, WaveStability,
 };
 use super::rules::{NamedThreshold, ParamRollRules};
-use super::spectrum::TzSpectrum;
+use crate::dynamics::roll_setup::RollDamping;
+use crate::dynamics::waves::effective::effective_wave_height;
+use crate::dynamics::waves::spectrum::TzSpectrum;
+use crate::dynamics::waves::{encounter_frequency, Heading};
 use crate::hydrostatics::GzCurve;
 use crate::numeric::{LinearTable, TableError};
 use crate::G_M_S2;
@@ -47,22 +49,6 @@ pub enum Level2Error {
         speed_m_s: f64,
         message: String,
     },
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Heading {
-    Head,
-    Following,
-    /// Zero speed (head and following coincide).
-    ZeroSpeed,
-}
-
-/// Roll damping coefficients of φ̈ + 2αφ̇ + γφ̇³ + … (sgisc.md §2.5).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct RollDamping {
-    pub alpha_per_s: f64,
-    pub gamma_s: f64,
 }
 
 /// What a damping closure is asked for.
@@ -211,17 +197,6 @@ pub fn resonance_speed_m_s(
             - (G_M_S2 * wave_length_m / (2.0 * PI)).sqrt())
         .abs()
     })
-}
-
-/// Encounter frequency in a wave of length λ (sgisc.md §2.4): head ω + kV, following |ω − kV|.
-pub fn encounter_frequency(wave_length_m: f64, speed_m_s: f64, heading: Heading) -> f64 {
-    let k = 2.0 * PI / wave_length_m;
-    let w = (G_M_S2 * k).sqrt();
-    match heading {
-        Heading::Head => w + k * speed_m_s,
-        Heading::Following => (w - k * speed_m_s).abs(),
-        Heading::ZeroSpeed => w,
-    }
 }
 
 /// The first check, C1 = Σ W_i C_i (sgisc.md §2.2). The 16 cases run as one continuation
@@ -684,17 +659,5 @@ mod tests {
             assert_eq!(c.v_pr_m_s.is_some(), positive_gm);
             assert_eq!(c.c, if positive_gm { 0.0 } else { 1.0 }, "Tz {}", wc.tz_s);
         }
-    }
-
-    #[test]
-    fn encounter_frequency_head_and_following() {
-        let l = 250.0;
-        let w = (2.0 * PI * G_M_S2 / l).sqrt();
-        let k = 2.0 * PI / l;
-        assert!((encounter_frequency(l, 5.0, Heading::Head) - (w + k * 5.0)).abs() < 1e-12);
-        assert!((encounter_frequency(l, 5.0, Heading::Following) - (w - k * 5.0)).abs() < 1e-12);
-        // ship faster than the wave: |ω − kV|
-        let c = w / k;
-        assert!((encounter_frequency(l, 2.0 * c, Heading::Following) - w).abs() < 1e-12);
     }
 }

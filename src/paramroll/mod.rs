@@ -9,16 +9,13 @@
 
 pub mod averaging;
 pub mod direct;
-pub mod grim;
 pub mod gzfit;
 pub mod hull;
 pub mod level1;
 pub mod level2;
 pub mod mathieu;
 pub mod onset;
-pub mod roll_data;
 pub mod rules;
 pub mod screen;
-pub mod spectrum;
 pub mod summary;
 pub mod verdict;

@@ -11,10 +11,9 @@
 //! **steady amplitude** is the largest |φ| over the last `steady_window_periods` periods.
 
 use super::level1::{SourceError, WaveStability};
-use super::level2::Heading;
 use crate::dynamics::integrate::rk4_step;
+use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::numeric::ShapePreservingCubic;
-use crate::G_M_S2;
 use nalgebra::Vector2;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -187,16 +186,6 @@ pub struct OnsetRun {
     pub steady_amplitude_deg: Option<f64>,
     pub max_roll_deg: f64,
     pub left_table_at_s: Option<f64>,
-}
-
-/// Relative crest speed in the ship frame (signed, +x forward) for a heading.
-pub(crate) fn crest_velocity(wave_length_m: f64, speed_m_s: f64, heading: Heading) -> f64 {
-    let c = (G_M_S2 * wave_length_m / (2.0 * PI)).sqrt();
-    match heading {
-        Heading::Head => -(c + speed_m_s),
-        Heading::Following => c - speed_m_s,
-        Heading::ZeroSpeed => -c,
-    }
 }
 
 /// Simulates one speed and heading in the wave of `table`.
@@ -425,7 +414,7 @@ mod tests {
             .collect();
         let table = GzWaveTable::new(lam, 4.0, heels, gz).unwrap();
         // zero speed: ω_e = √(2πg/λ); choose T_φ so that ω_e = 2ω_φ
-        let we = (2.0 * PI * G_M_S2 / lam).sqrt();
+        let we = (2.0 * PI * crate::G_M_S2 / lam).sqrt();
         let wphi = we / 2.0;
         let ship = RollParameters {
             gm_m: gm,

@@ -2,6 +2,7 @@
 //! `rules/sgisc-parametric-roll.toml`. The numbers are data, never code constants: the file is
 //! this implementation's (unconfirmed) reading of MSC.1/Circ.1627.
 
+use crate::dynamics::waves::wave_length_from_tz_m;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
@@ -132,12 +133,6 @@ impl ScatterTable {
             .map(|j| self.occurrences.iter().map(|r| r[j]).sum())
             .collect()
     }
-}
-
-/// Wave length from the Tz of a case, λ = g(1.0864·Tz)²/2π (sgisc.md §2.3, D).
-pub fn wave_length_from_tz_m(tz_s: f64) -> f64 {
-    let t1 = 1.0864 * tz_s;
-    crate::G_M_S2 * t1 * t1 / (2.0 * std::f64::consts::PI)
 }
 
 impl ParamRollRules {

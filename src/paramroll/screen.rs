@@ -11,7 +11,7 @@
 //! * damping: the one policy of `dynamics::damping_policy` (given ζ, measured `[damping]`,
 //!   simplified Ikeda with its speed terms, else an ASSUMED ζ), converted to (α, γ) by
 //!   matching B_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and 25° (sgisc.md §2.5,
-//!   [`super::roll_data::alpha_gamma`]). C2 computed with an assumed damping is shown for
+//!   [`crate::dynamics::roll_setup::alpha_gamma`]). C2 computed with an assumed damping is shown for
 //!   information and is *not assessed*; the time domain and the chart use it, labelled;
 //! * verdicts: typed ([`super::verdict`]); C1 and C2 not assessed without a service speed;
 //! * d_full: the deepest upright draft over the ship's conditions (no ship-file key exists);
@@ -23,24 +23,27 @@ use super::level1::{
     Level1Error, Level1Result,
 };
 use super::level2::{
-    assess_level2, c1_cases, encounter_frequency, DampingQuery, Heading, Level2Error, Level2Input,
-    Level2Result, RollDamping, RollDampingInput,
+    assess_level2, c1_cases, DampingQuery, Level2Error, Level2Input, Level2Result, RollDampingInput,
 };
 use super::mathieu::{ince_strutt_chart, MathieuError};
 use super::onset::{
     simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
 };
-use super::roll_data::RollData;
 use super::rules::ParamRollRules;
 use super::summary::{CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary};
 use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use crate::dynamics::damping_policy::ASSUMED_ZETA;
 use crate::dynamics::history::TimeHistory;
+use crate::dynamics::roll_setup::{
+    RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
+};
+use crate::dynamics::waves::{encounter_frequency, Heading};
 use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };
 use crate::hydrostatics::gz::upright_equilibrium;
+use crate::rules::RollPeriodFormula;
 use crate::ship::{Ship, ShipError};
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -66,6 +69,8 @@ pub enum ScreenError {
     Onset(#[from] OnsetError),
     #[error("Ince–Strutt chart: {0}")]
     Mathieu(#[from] MathieuError),
+    #[error("roll period: {0}")]
+    RollPeriod(#[from] RollSetupError),
     #[error("condition {condition:?}: upright GM {gm_m:.4} m is not positive; parametric-roll screening needs GM > 0")]
     NonPositiveGm { condition: String, gm_m: f64 },
 }
@@ -210,8 +215,25 @@ pub fn screen(
 
     // Roll period, speed and damping.
     let speed_kn = cond.service_speed_or(p.service_speed_kn);
-    let roll = RollData::resolve(p, cond, &hydro, &rc, gm);
-    let period_s = roll.period_s;
+    let roll = RollSetup::resolve(&RollSetupInputs {
+        particulars: p,
+        condition: cond,
+        displacement_t: rc.loading.displacement_t,
+        draft_m: hydro.draft_m,
+        cb: hydro.cb,
+        cm: hydro.cm,
+        kg_solid_m: rc.kg_solid_m,
+        gm_m: gm,
+        period: RollPeriod::resolve(
+            cond.roll_period_s,
+            &RollPeriodFormula::IS_CODE_2008,
+            p.breadth_m,
+            hydro.draft_m,
+            hydro.lwl_m,
+            gm,
+        )?,
+    });
+    let period_s = roll.period_s();
     if roll.damping.assumed {
         warnings.push(format!(
             "roll damping: {}; C2 computed with it is for information only (not assessed), the time domain and the Ince–Strutt chart use it",
@@ -253,7 +275,7 @@ pub fn screen(
             operating_points.push(OperatingPoint {
                 label: format!(
                     "{} {:.1} kn, λ = L, H = {:.2} m",
-                    heading_name(heading),
+                    heading.name(),
                     k * vs,
                     h_l1
                 ),
@@ -262,7 +284,7 @@ pub fn screen(
             });
         }
     }
-    let chart_damping = roll.coefficients(speed_kn.unwrap_or(0.0) * KNOT_M_S);
+    let chart_damping = roll.alpha_gamma(speed_kn.unwrap_or(0.0) * KNOT_M_S);
     let zeta_chart = match &chart_damping {
         Ok(d) => d.alpha_per_s / omega_phi,
         Err(e) => {
@@ -276,7 +298,7 @@ pub fn screen(
         Some(vs_kn) => td
             .speed_fractions
             .iter()
-            .map(|sf| roll.coefficients(sf * vs_kn * KNOT_M_S))
+            .map(|sf| roll.alpha_gamma(sf * vs_kn * KNOT_M_S))
             .collect(),
     };
     match (speed_kn, &td_damping) {
@@ -305,7 +327,7 @@ pub fn screen(
                         };
                         let r = simulate_onset(t, &ship_roll, v, heading, &td.onset)?;
                         onset_points.push(OnsetPoint {
-                            heading: heading_name(heading).into(),
+                            heading: heading.name().into(),
                             speed_kn: sf * vs_kn,
                             wave_height_m: t.wave_height_m,
                             roll_amplitude_deg: run_amplitude(&r),
@@ -335,7 +357,7 @@ pub fn screen(
                 time_domain = json!({
                     "evaluated": true,
                     "speed_kn": w.speed_m_s / KNOT_M_S,
-                    "heading": heading_name(w.heading),
+                    "heading": w.heading.name(),
                     "wave_height_m": w.wave_height_m,
                     "wave_length_m": l,
                     "roll_amplitude_deg": run_amplitude(w),
@@ -391,7 +413,7 @@ pub fn screen(
     );
     warnings.push(format!(
         "roll period T_φ = {period_s:.2} s from the {}",
-        roll.period_source
+        roll.period.source.describe()
     ));
 
     Ok(ParamRollSummary {
@@ -410,14 +432,6 @@ pub fn screen(
         unconfirmed,
         warnings,
     })
-}
-
-fn heading_name(h: Heading) -> &'static str {
-    match h {
-        Heading::Head => "head",
-        Heading::Following => "following",
-        Heading::ZeroSpeed => "zero speed",
-    }
 }
 
 /// Roll amplitude reported for a run: the steady amplitude, or the largest roll reached when
@@ -483,7 +497,7 @@ fn level2_json(
     hw: &HullInWaves,
     form: &HullForm,
     gm: f64,
-    roll: &RollData,
+    roll: &RollSetup,
     vs: f64,
     calm_gz: &crate::hydrostatics::GzCurve,
     rules: &ParamRollRules,
@@ -494,14 +508,14 @@ fn level2_json(
         {"check": "C2", "name": l2.c2_threshold.name, "value": l2.c2_threshold.value},
     ]);
     let closure =
-        |q: &DampingQuery| -> Result<RollDamping, String> { roll.coefficients(q.speed_m_s) };
+        |q: &DampingQuery| -> Result<RollDamping, String> { roll.alpha_gamma(q.speed_m_s) };
     let damping_error = c2_speed_cases(rules)
         .iter()
-        .find_map(|(_, k)| roll.coefficients(k * vs).err());
+        .find_map(|(_, k)| roll.alpha_gamma(k * vs).err());
     let input = Level2Input {
         hull: *form,
         gm_m: gm,
-        roll_period_s: roll.period_s,
+        roll_period_s: roll.period_s(),
         service_speed_m_s: vs,
         calm_gz,
         damping: RollDampingInput::Closure(&closure),
@@ -541,7 +555,7 @@ fn level2_json(
             "verdict": verdict.verdict,
             "r_pr": rpr.value,
             "service_speed_kn": vs / KNOT_M_S,
-            "roll_period_s": roll.period_s,
+            "roll_period_s": roll.period_s(),
             "damping": roll.damping.text,
             "c1_cases": cases,
             "c2_cases": [],
@@ -590,7 +604,7 @@ fn level2_json(
         "verdict": verdict.verdict,
         "r_pr": r.r_pr.value,
         "service_speed_kn": vs / KNOT_M_S,
-        "roll_period_s": roll.period_s,
+        "roll_period_s": roll.period_s(),
         "damping": roll.damping.text,
         "gz_fit": r.gz_fit,
         "c2_wave_length_m": r.c2_wave_length_m,

@@ -10,6 +10,7 @@ pub mod input;
 pub mod kinds;
 pub mod outside_range;
 pub mod result;
+pub mod roll_period;
 pub mod ruleset;
 mod source;
 pub mod tables;
@@ -25,6 +26,7 @@ pub use outside_range::{
     OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack,
 };
 pub use result::{ConditionAssessment, CriterionResult, Outcome, Verdict};
+pub use roll_period::RollPeriodFormula;
 pub use ruleset::{
     load_rule_set, parse_rule_set_str, parse_rule_set_with, Criterion, IncludeLoader, RuleSet,
 };

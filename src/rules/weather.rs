@@ -12,6 +12,7 @@ use super::outside_range::{
     OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack, POLICY_NAMES,
 };
 use super::result::{Outcome, Verdict};
+use super::roll_period::RollPeriodFormula;
 use super::source::Params;
 use super::tables::{lookup, RollTables, TABLE_KEYS};
 use serde::Serialize;
@@ -61,12 +62,9 @@ pub struct WeatherRule {
     pub r_og_coefficient: f64,
     /// OG = KG − d with the free-surface corrected (`fluid`) or the `solid` KG.
     pub og_uses_solid_kg: bool,
-    /// T = roll_period_factor · C · B / √GM (2).
-    pub roll_period_factor: f64,
-    /// C = c_constant + c_b_over_d_coefficient · B/d + c_lwl_coefficient · Lwl/100.
-    pub c_constant: f64,
-    pub c_b_over_d_coefficient: f64,
-    pub c_lwl_coefficient: f64,
+    /// T = roll_period_factor · C · B / √GM, C = c_constant + c_b_over_d_coefficient · B/d +
+    /// c_lwl_coefficient · Lwl/100 (2, 0.373, 0.023, −0.043).
+    pub roll_period: RollPeriodFormula,
     /// k for a round-bilged ship without bilge or bar keel (1.0), and with sharp bilges (0.7).
     pub k_round_bilge: f64,
     pub k_sharp_bilge: f64,
@@ -179,10 +177,12 @@ impl WeatherRule {
             r_constant: p.f64("r_constant")?,
             r_og_coefficient: p.f64("r_og_coefficient")?,
             og_uses_solid_kg: p.choice("og_kg", &["fluid", "solid"])? == "solid",
-            roll_period_factor: p.positive("roll_period_factor")?,
-            c_constant: p.f64("c_constant")?,
-            c_b_over_d_coefficient: p.f64("c_b_over_d_coefficient")?,
-            c_lwl_coefficient: p.f64("c_lwl_coefficient")?,
+            roll_period: RollPeriodFormula {
+                factor: p.positive("roll_period_factor")?,
+                c_constant: p.f64("c_constant")?,
+                c_b_over_d: p.f64("c_b_over_d_coefficient")?,
+                c_lwl: p.f64("c_lwl_coefficient")?,
+            },
             k_round_bilge: p.positive("k_round_bilge")?,
             k_sharp_bilge: p.positive("k_sharp_bilge")?,
             tables: RollTables::from_params(p)?,
@@ -290,18 +290,19 @@ impl WeatherRule {
             }
             Some(t) => return Err(format!("the measured roll period {t} s is not positive")),
             None => {
-                let c = self.c_constant
-                    + self.c_b_over_d_coefficient * b_over_d
-                    + self.c_lwl_coefficient * input.lwl_m / 100.0;
+                let c = self
+                    .roll_period
+                    .c_coefficient(input.breadth_m, draft, input.lwl_m);
                 d.c_coefficient = Some(c);
                 d.roll_period_source = Some("formula");
-                if input.gm0_m.is_nan() || input.gm0_m <= 0.0 {
-                    return Err(format!(
-                        "GM0 = {:.3} m is not positive: the roll period formula needs GM > 0",
-                        input.gm0_m
-                    ));
-                }
-                self.roll_period_factor * c * input.breadth_m / input.gm0_m.sqrt()
+                self.roll_period
+                    .period_s(c, input.breadth_m, input.gm0_m)
+                    .ok_or_else(|| {
+                        format!(
+                            "GM0 = {:.3} m is not positive: the roll period formula needs GM > 0",
+                            input.gm0_m
+                        )
+                    })?
             }
         };
         d.roll_period_s = Some(period);

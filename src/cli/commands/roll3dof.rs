@@ -3,9 +3,9 @@
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
 use crate::cli::Outcome;
+use crate::dynamics::waves::Heading;
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::paramroll::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
-use crate::paramroll::level2::Heading;
 use crate::paramroll::onset::OnsetSettings;
 use crate::ship::load_ship;
 use std::fmt::Write;

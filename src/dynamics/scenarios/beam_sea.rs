@@ -9,13 +9,14 @@
 
 use super::{positive, ScenarioError};
 use crate::dynamics::damping::BertinPoint;
-use crate::dynamics::integrate::rk4_step;
-use crate::dynamics::roll::{hermite_extremum, RollModel, Stop};
+use crate::dynamics::march::{hermite_extremum, march_roll, Stop};
+use crate::dynamics::roll::RollModel;
 use crate::dynamics::waves::ramp;
 use crate::numeric::LinearTable;
 use nalgebra::Vector2;
 use serde::Serialize;
 use std::f64::consts::PI;
+use std::ops::ControlFlow;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ResponsePoint {
@@ -50,74 +51,65 @@ pub struct BeamSeaPeak {
 
 /// Steady amplitude at ω = ratio·ω0.
 fn steady_amplitude(model: &RollModel, moment_amp: f64, ratio: f64) -> ResponsePoint {
+    const PER_PERIOD: usize = 160;
+    const MAX_PERIODS: usize = 4000;
     let w0 = model.omega0();
     let w = ratio * w0;
     let t_exc = 2.0 * PI / w;
-    let per_period = 160usize;
-    let dt = t_exc / per_period as f64;
+    let dt = t_exc / PER_PERIOD as f64;
     let t_f = 5.0 * 2.0 * PI / w0;
-    let mut f = |t: f64, y: &Vector2<f64>| {
-        let m = moment_amp * ramp(t, t_f) * (w * t).sin();
-        model
-            .rhs(y, m)
-            .unwrap_or_else(|| Vector2::new(f64::NAN, f64::NAN))
-    };
-    let mut y = Vector2::new(0.0, 0.0);
     let ramp_periods = (t_f / t_exc).ceil() as usize;
     let mut history = [f64::NAN; 11];
     let mut last = f64::NAN;
-    for p in 0..4000usize {
-        let (mut hi, mut lo) = (f64::NEG_INFINITY, f64::INFINITY);
-        for k in 0..per_period {
-            let t = (p * per_period + k) as f64 * dt;
-            let y1 = rk4_step(&mut f, t, &y, dt);
-            let stop = if y1[0].is_finite() && model.restoring.beyond_vanishing(y1[0]) {
-                Some(Stop::Capsize {
-                    time_s: t + dt,
-                    heel_deg: y1[0].to_degrees(),
-                })
-            } else if !y1[0].is_finite() {
-                Some(Stop::OutOfRange {
-                    time_s: t + dt,
-                    heel_deg: y[0].to_degrees(),
-                })
-            } else {
-                None
-            };
-            if stop.is_some() {
-                return ResponsePoint {
-                    omega_ratio: ratio,
-                    amplitude_deg: None,
-                    converged: false,
-                    stop,
-                };
-            }
+    let (mut hi, mut lo) = (f64::NEG_INFINITY, f64::INFINITY);
+    let mut converged = false;
+    let m = march_roll(
+        |t, y| model.rhs(y, moment_amp * ramp(t, t_f) * (w * t).sin()),
+        &model.restoring,
+        0,
+        Vector2::new(0.0, 0.0),
+        dt,
+        MAX_PERIODS * PER_PERIOD,
+        |s| {
+            let (y, y1) = (s.before, s.after);
             if y[1] * y1[1] < 0.0 {
-                let (_, e) = hermite_extremum(t, dt, &y, &y1);
+                let (_, e) = hermite_extremum(s.t_s, s.dt_s, y, y1);
                 hi = hi.max(e);
                 lo = lo.min(e);
             }
             hi = hi.max(y1[0]);
             lo = lo.min(y1[0]);
-            y = y1;
-        }
-        last = 0.5 * (hi - lo);
-        history.rotate_left(1);
-        history[10] = last;
-        if p > ramp_periods + 10 && ((history[10] - history[0]) / history[10]).abs() < 1e-5 {
-            return ResponsePoint {
-                omega_ratio: ratio,
-                amplitude_deg: Some(last.to_degrees()),
-                converged: true,
-                stop: None,
-            };
-        }
-    }
-    ResponsePoint {
-        omega_ratio: ratio,
-        amplitude_deg: Some(last.to_degrees()).filter(|a| a.is_finite()),
-        converged: false,
-        stop: None,
+            if (s.index + 1) % PER_PERIOD != 0 {
+                return ControlFlow::Continue(());
+            }
+            // the end of excitation period p
+            let p = s.index / PER_PERIOD;
+            last = 0.5 * (hi - lo);
+            (hi, lo) = (f64::NEG_INFINITY, f64::INFINITY);
+            history.rotate_left(1);
+            history[10] = last;
+            converged =
+                p > ramp_periods + 10 && ((history[10] - history[0]) / history[10]).abs() < 1e-5;
+            if converged {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        },
+    );
+    match m.stop {
+        Some(stop) => ResponsePoint {
+            omega_ratio: ratio,
+            amplitude_deg: None,
+            converged: false,
+            stop: Some(stop),
+        },
+        None => ResponsePoint {
+            omega_ratio: ratio,
+            amplitude_deg: Some(last.to_degrees()).filter(|a| converged || a.is_finite()),
+            converged,
+            stop: None,
+        },
     }
 }
 

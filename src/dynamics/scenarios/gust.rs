@@ -3,8 +3,9 @@
 //! with the 2-DOF sway–roll model, and the classical energy-balance (dynamic lever) angle.
 
 use super::{positive, ScenarioError};
+use crate::dynamics::march::Stop;
 use crate::dynamics::restoring::{OutOfRange, Restoring};
-use crate::dynamics::roll::{RollModel, Stop};
+use crate::dynamics::roll::RollModel;
 use crate::dynamics::sway_roll::SwayRollModel;
 use serde::Serialize;
 use thiserror::Error;

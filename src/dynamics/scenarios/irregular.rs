@@ -9,8 +9,11 @@
 //! thread count and come back in realisation order.
 
 use super::{positive, ScenarioError};
-use crate::dynamics::roll::{RollModel, Stop};
-use crate::dynamics::waves::{ramp, IrregularSea, WaveSpectrum};
+use crate::dynamics::march::Stop;
+use crate::dynamics::roll::RollModel;
+use crate::dynamics::waves::irregular::IrregularSea;
+use crate::dynamics::waves::ramp;
+use crate::dynamics::waves::spectrum::WaveSpectrum;
 use crate::dynamics::wind::Gust;
 use rayon::prelude::*;
 use serde::Serialize;

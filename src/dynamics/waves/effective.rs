@@ -3,6 +3,8 @@
 //! u = ω²L/(2g), and the significant effective wave height H_eff = 4·√(∫ S(ω) ρ(ω)² dω).
 
 use super::spectrum::TzSpectrum;
+#[cfg(test)]
+use super::wave_length_from_tz_m;
 use crate::G_M_S2;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -70,7 +72,7 @@ mod tests {
     #[test]
     fn effective_height_ratio_at_mean_period_length() {
         for tz in [6.5, 9.5, 13.5] {
-            let l = crate::paramroll::rules::wave_length_from_tz_m(tz);
+            let l = wave_length_from_tz_m(tz);
             let e = effective_wave_height(&TzSpectrum::new(4.0, tz), l);
             let r = e.effective_height_m / 4.0;
             eprintln!("Tz {tz}: H_eff/Hs = {r:.5}");
