@@ -49,7 +49,9 @@ pub enum IkedaError {
     Negative { name: &'static str, value: f64 },
     #[error("a linear+quadratic fit needs at least two distinct amplitudes")]
     TooFewAmplitudes,
-    #[error("Ikeda fit gives a negative linear part b1 = {b1:.4e} N·m·s (slope {slope:.4e} per rad)")]
+    #[error(
+        "Ikeda fit gives a negative linear part b1 = {b1:.4e} N·m·s (slope {slope:.4e} per rad)"
+    )]
     NegativeFit { b1: f64, slope: f64 },
 }
 

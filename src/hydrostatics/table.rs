@@ -15,7 +15,9 @@ use thiserror::Error;
 
 #[derive(Debug, Clone, Error, PartialEq)]
 pub enum TableError {
-    #[error("draft {draft_m} m is outside the hull (keel at {keel_m:.3} m, deck at {deck_m:.3} m)")]
+    #[error(
+        "draft {draft_m} m is outside the hull (keel at {keel_m:.3} m, deck at {deck_m:.3} m)"
+    )]
     DraftOutsideHull {
         draft_m: f64,
         keel_m: f64,
