@@ -164,7 +164,7 @@ pub fn assess_ship(
         },
         ship: ShipInfo {
             name: ship.name.clone(),
-            file: ship.path.display().to_string(),
+            file: inputs::shown_path(&ship.path),
             lpp_m: p.lpp_m,
             breadth_m: p.breadth_m,
             depth_m: p.depth_m,

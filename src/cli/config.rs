@@ -1,8 +1,10 @@
 //! Checked configuration: every command-line value is validated here, once.
 
-use super::args::{CommandArgs, DampingArgs};
+use super::args::{CommandArgs, DampingArgs, RulesCommandArgs};
+use super::write::Destination;
 use crate::assessment::weather_sim::WeatherSimOptions;
 use crate::dynamics::decay::{AngleUnit, DecayOptions};
+use crate::rules::builtin::{self, BuiltinKind, BuiltinRuleFile};
 use crate::rules::OutsideRangePolicy;
 use std::path::PathBuf;
 use thiserror::Error;
@@ -67,6 +69,70 @@ pub enum ConfigError {
     },
     #[error("--outside-range {0:?}: expected one of fail, tables, simulated")]
     BadOutsideRange(String),
+    /// A `builtin:NAME` that is not built in, or of the wrong kind for the command.
+    #[error("--rules {value}: {message}")]
+    BadBuiltin { value: String, message: String },
+    #[error("{0}")]
+    NoSuchBuiltin(String),
+    #[error("--{flag} - and --json would both write to standard output: give --{flag} a file, or leave out --json")]
+    TwoOnStdout { flag: &'static str },
+}
+
+/// Where a rule set comes from: built in, or a file on disk (its includes relative to it).
+#[derive(Debug, Clone, PartialEq)]
+pub enum RuleSource {
+    Builtin(&'static BuiltinRuleFile),
+    File(PathBuf),
+}
+
+impl RuleSource {
+    /// The `--rules` value: `builtin:NAME` names a built-in file of `kind`, anything else a
+    /// file; none: the built-in `default_name`.
+    fn from_arg(
+        value: Option<PathBuf>,
+        kind: BuiltinKind,
+        default_name: &str,
+    ) -> Result<Self, ConfigError> {
+        let Some(path) = value else {
+            return Ok(RuleSource::Builtin(
+                builtin::find(default_name).expect("the default rule set is built in"),
+            ));
+        };
+        if !builtin::is_builtin_path(&path) {
+            return Ok(RuleSource::File(path));
+        }
+        let text = path.display().to_string();
+        let bad = |message: String| ConfigError::BadBuiltin {
+            value: text.clone(),
+            message,
+        };
+        let b = builtin::find(&text).map_err(|_| {
+            bad(format!(
+                "no built-in rule set of that name; built in: {} (`intact rules list`)",
+                builtin::names().join(", ")
+            ))
+        })?;
+        match (b.kind, kind) {
+            (found, wanted) if found == wanted => Ok(RuleSource::Builtin(b)),
+            (BuiltinKind::ParametricRoll, _) => Err(bad(
+                "that is the parametric-roll rule data of `intact paramroll`, not a criteria \
+                 rule set"
+                    .into(),
+            )),
+            (BuiltinKind::Criteria, _) => Err(bad(format!(
+                "that is a criteria rule set; `intact paramroll` reads parametric-roll rule \
+                 data (builtin:{})",
+                builtin::PARAMETRIC_ROLL
+            ))),
+        }
+    }
+}
+
+/// What `intact rules` does.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RulesCommand {
+    List { json: bool },
+    Show(&'static BuiltinRuleFile),
 }
 
 /// Where the crest of `gz-wave` sits.
@@ -145,35 +211,37 @@ pub enum Command {
     Paramroll {
         ship: PathBuf,
         condition: String,
-        /// `None`: the built-in rule file.
-        rules: Option<PathBuf>,
+        rules: RuleSource,
         json: bool,
     },
     Assess {
         ship: PathBuf,
-        rules: PathBuf,
+        rules: RuleSource,
         condition: Option<String>,
         json: bool,
-        html: Option<PathBuf>,
+        html: Option<Destination>,
         /// `None`: the rule file's.
         outside_range: Option<OutsideRangePolicy>,
     },
     Report {
         ship: PathBuf,
-        rules: PathBuf,
+        rules: RuleSource,
         /// Empty: all conditions.
         conditions: Vec<String>,
-        out: PathBuf,
+        out: Destination,
         kg_drafts: KgDrafts,
         outside_range: Option<OutsideRangePolicy>,
     },
     Compare {
         old: PathBuf,
         new: PathBuf,
+        /// Largest accepted margin drop as a fraction of the required value.
+        fail_on_margin_drop: Option<f64>,
+        json: bool,
     },
     KgLimit {
         ship: PathBuf,
-        rules: PathBuf,
+        rules: RuleSource,
         drafts_m: Vec<f64>,
         trim_m: f64,
         condition: Option<String>,
@@ -182,10 +250,10 @@ pub enum Command {
     },
     WeatherSim {
         ship: PathBuf,
-        rules: PathBuf,
+        rules: RuleSource,
         condition: String,
         options: WeatherSimOptions,
-        timeseries: Option<PathBuf>,
+        timeseries: Option<Destination>,
         json: bool,
         outside_range: Option<OutsideRangePolicy>,
     },
@@ -198,6 +266,28 @@ pub enum Command {
         options: DecayOptions,
         json: bool,
     },
+    Rules(RulesCommand),
+    Completions(clap_complete::Shell),
+    /// The manual page of the command at this path below `intact` (empty: `intact`).
+    Man(Vec<String>),
+}
+
+impl Command {
+    /// True when standard output carries a file's bytes (a report, a CSV, a completion script,
+    /// a man page, a rule file), printed exactly as they are.
+    pub fn prints_file(&self) -> bool {
+        match self {
+            Command::Report { out, .. } => out.is_stdout(),
+            Command::Assess { html, .. }
+            | Command::WeatherSim {
+                timeseries: html, ..
+            } => html.as_ref().is_some_and(Destination::is_stdout),
+            Command::Rules(RulesCommand::Show(_)) | Command::Completions(_) | Command::Man(_) => {
+                true
+            }
+            _ => false,
+        }
+    }
 }
 
 /// Most irregular realisations accepted, and the longest realisation: 3 h, the longest a
@@ -221,9 +311,24 @@ pub enum KgDrafts {
     Off,
 }
 
-/// The rule set used when none is named: the combined IS Code 2008 set shipped in `rules/`.
+/// The combined IS Code 2008 set in the source tree's `rules/` (tests; the binary uses the
+/// built-in copy, [`builtin::default_rule_set`]).
+#[cfg(test)]
 pub fn default_rules_path() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml")
+}
+
+fn criteria_rules(value: Option<PathBuf>) -> Result<RuleSource, ConfigError> {
+    RuleSource::from_arg(value, BuiltinKind::Criteria, builtin::DEFAULT)
+}
+
+/// A destination that must not share standard output with `--json`.
+fn destination(flag: &'static str, path: PathBuf, json: bool) -> Result<Destination, ConfigError> {
+    let d = Destination::from_arg(path);
+    if d.is_stdout() && json {
+        return Err(ConfigError::TwoOnStdout { flag });
+    }
+    Ok(d)
 }
 
 const DEFAULT_DENSITY: f64 = 1.025;
@@ -394,7 +499,11 @@ impl Command {
             } => Command::Paramroll {
                 ship,
                 condition,
-                rules,
+                rules: RuleSource::from_arg(
+                    rules,
+                    BuiltinKind::ParametricRoll,
+                    builtin::PARAMETRIC_ROLL,
+                )?,
                 json,
             },
             CommandArgs::Assess {
@@ -406,10 +515,10 @@ impl Command {
                 outside_range,
             } => Command::Assess {
                 ship,
-                rules: rules.unwrap_or_else(default_rules_path),
+                rules: criteria_rules(rules)?,
                 condition,
                 json,
-                html,
+                html: html.map(|h| destination("html", h, json)).transpose()?,
                 outside_range: policy(outside_range)?,
             },
             CommandArgs::Report {
@@ -423,16 +532,38 @@ impl Command {
             } => Command::Report {
                 outside_range: policy(outside_range)?,
                 ship,
-                rules: rules.unwrap_or_else(default_rules_path),
+                rules: criteria_rules(rules)?,
                 conditions: condition.filter(|c| c != "all").into_iter().collect(),
-                out,
+                out: Destination::from_arg(out),
                 kg_drafts: match (kg_drafts, no_kg_limit) {
                     (_, true) => KgDrafts::Off,
                     (Some(r), false) => KgDrafts::Given(kg_draft_range("kg-drafts", &r)?),
                     (None, false) => KgDrafts::Auto,
                 },
             },
-            CommandArgs::Compare { old, new } => Command::Compare { old, new },
+            CommandArgs::Compare {
+                old,
+                new,
+                fail_on_margin_drop,
+                json,
+            } => Command::Compare {
+                old,
+                new,
+                fail_on_margin_drop: fail_on_margin_drop
+                    .map(|x| {
+                        if x.is_finite() && x >= 0.0 {
+                            Ok(x)
+                        } else {
+                            Err(ConfigError::BadNumber {
+                                flag: "fail-on-margin-drop",
+                                value: x,
+                                extra: " ≥ 0 (a fraction of the required value, e.g. 0.1)",
+                            })
+                        }
+                    })
+                    .transpose()?,
+                json,
+            },
             CommandArgs::KgLimit {
                 ship,
                 rules,
@@ -444,7 +575,7 @@ impl Command {
             } => Command::KgLimit {
                 outside_range: policy(outside_range)?,
                 ship,
-                rules: rules.unwrap_or_else(default_rules_path),
+                rules: criteria_rules(rules)?,
                 drafts_m: kg_draft_range("drafts", &drafts)?,
                 trim_m: finite("trim", trim.unwrap_or(0.0), false)?,
                 condition,
@@ -478,14 +609,16 @@ impl Command {
                 }
                 Command::WeatherSim {
                     ship,
-                    rules: rules.unwrap_or_else(default_rules_path),
+                    rules: criteria_rules(rules)?,
                     condition,
                     options: WeatherSimOptions {
                         realisations: realisations as usize,
                         duration_s,
                         seed,
                     },
-                    timeseries,
+                    timeseries: timeseries
+                        .map(|t| destination("timeseries", t, json))
+                        .transpose()?,
                     json,
                     outside_range,
                 }
@@ -552,6 +685,14 @@ impl Command {
                     json,
                 }
             }
+            CommandArgs::Rules { command } => Command::Rules(match command {
+                RulesCommandArgs::List { json } => RulesCommand::List { json },
+                RulesCommandArgs::Show { name } => RulesCommand::Show(
+                    builtin::find(&name).map_err(|e| ConfigError::NoSuchBuiltin(e.to_string()))?,
+                ),
+            }),
+            CommandArgs::Completions { shell } => Command::Completions(shell),
+            CommandArgs::Man { command } => Command::Man(command),
         })
     }
 }
@@ -771,6 +912,53 @@ mod tests {
             range("heels", "1e16:1.0000000000000004e16:1", 10),
             Err(ConfigError::StepBelowResolution { .. })
         ));
+    }
+
+    #[test]
+    fn rule_sources_are_built_in_by_name_and_files_otherwise() {
+        use std::path::Path;
+        let crit = |v: Option<&str>| criteria_rules(v.map(PathBuf::from));
+        assert!(matches!(crit(None), Ok(RuleSource::Builtin(b)) if b.name == "default"));
+        assert!(matches!(
+            crit(Some("builtin:is2008-passenger")),
+            Ok(RuleSource::Builtin(b)) if b.name == "is2008-passenger"
+        ));
+        assert_eq!(
+            crit(Some("my/builtin:x.toml")).unwrap(),
+            RuleSource::File(PathBuf::from("my/builtin:x.toml"))
+        );
+        assert_eq!(
+            crit(Some("rules/default.toml")).unwrap(),
+            RuleSource::File(Path::new("rules/default.toml").into())
+        );
+        for bad in ["builtin:nope", "builtin:sgisc-parametric-roll"] {
+            assert!(
+                matches!(crit(Some(bad)), Err(ConfigError::BadBuiltin { .. })),
+                "{bad}"
+            );
+        }
+        let pr = |v: &str| {
+            RuleSource::from_arg(
+                Some(v.into()),
+                BuiltinKind::ParametricRoll,
+                builtin::PARAMETRIC_ROLL,
+            )
+        };
+        assert!(pr("builtin:sgisc-parametric-roll").is_ok());
+        assert!(pr("builtin:default").is_err());
+    }
+
+    #[test]
+    fn a_dash_is_standard_output_and_cannot_share_it_with_json() {
+        assert!(destination("html", "-".into(), false).unwrap().is_stdout());
+        assert_eq!(
+            destination("html", "r.html".into(), true).unwrap(),
+            Destination::File("r.html".into())
+        );
+        assert_eq!(
+            destination("timeseries", "-".into(), true),
+            Err(ConfigError::TwoOnStdout { flag: "timeseries" })
+        );
     }
 
     #[test]

@@ -49,7 +49,7 @@ impl Outcome {
     }
 
     /// The same outcome with no number printed as a negative zero ([`text`]).
-    fn without_negative_zeros(self) -> Self {
+    fn without_negative_zeros(&self) -> Self {
         Self {
             stdout: text::without_negative_zeros(&self.stdout),
             warnings: self
@@ -80,7 +80,19 @@ pub fn error_chain_text(e: &anyhow::Error) -> String {
 /// Runs a parsed command line. An `Err` is bad input or a failed calculation (exit code 2).
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     let cmd = config::Command::from_args(cli.command)?;
-    commands::run(cmd).map(Outcome::without_negative_zeros)
+    let prints_file = cmd.prints_file();
+    commands::run(cmd).map(|o| {
+        if prints_file {
+            // a file's bytes, exactly as they would be written to disk
+            let clean = o.without_negative_zeros();
+            Outcome {
+                stdout: o.stdout,
+                ..clean
+            }
+        } else {
+            o.without_negative_zeros()
+        }
+    })
 }
 
 #[cfg(test)]

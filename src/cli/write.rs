@@ -1,6 +1,7 @@
 //! Every file the tool writes (the HTML report, the `--timeseries` CSV) goes through
 //! [`write_atomically`]: written whole to a temporary file in the target's folder, then renamed
-//! over the target, so a failed write never leaves a truncated file behind.
+//! over the target, so a failed write never leaves a truncated file behind. A destination `-`
+//! is standard output ([`Destination`]): the file's bytes are then the command's output.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -14,6 +15,45 @@ pub struct WriteError {
     pub path: PathBuf,
     #[source]
     pub cause: std::io::Error,
+}
+
+/// Where a command writes a file: standard output (`-`) or a file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Destination {
+    Stdout,
+    File(PathBuf),
+}
+
+impl Destination {
+    /// `-` is standard output, anything else a file.
+    pub fn from_arg(path: PathBuf) -> Self {
+        if path.as_os_str() == "-" {
+            Destination::Stdout
+        } else {
+            Destination::File(path)
+        }
+    }
+
+    pub fn is_stdout(&self) -> bool {
+        matches!(self, Destination::Stdout)
+    }
+
+    /// [`check_target`] for a file; standard output is always there.
+    pub fn check(&self, what: &'static str) -> Result<(), WriteError> {
+        match self {
+            Destination::Stdout => Ok(()),
+            Destination::File(p) => check_target(p, what).map(|_| ()),
+        }
+    }
+
+    /// Writes `text` to the file ([`write_atomically`]) and returns `None`, or returns the
+    /// text for standard output.
+    pub fn write(&self, text: String, what: &'static str) -> Result<Option<String>, WriteError> {
+        match self {
+            Destination::Stdout => Ok(Some(text)),
+            Destination::File(p) => write_atomically(p, text.as_bytes(), what).map(|_| None),
+        }
+    }
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename; the
@@ -114,6 +154,22 @@ mod tests {
                 "mode {mode:o}: not readable by others as a created file is"
             );
         }
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_destination_writes_the_file_or_hands_the_text_back() {
+        let d = scratch("destination");
+        let p = d.join("t.csv");
+        let file = Destination::from_arg(p.clone());
+        assert_eq!(file.write("a,b\n".into(), "the time series").unwrap(), None);
+        assert_eq!(std::fs::read(&p).unwrap(), b"a,b\n");
+        let out = Destination::from_arg("-".into());
+        assert!(out.check("the time series").is_ok());
+        assert_eq!(
+            out.write("a,b\n".into(), "the time series").unwrap(),
+            Some("a,b\n".to_string())
+        );
         std::fs::remove_dir_all(&d).unwrap();
     }
 

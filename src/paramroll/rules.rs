@@ -7,9 +7,9 @@ use std::path::Path;
 use thiserror::Error;
 
 /// The rule file shipped with the crate.
-pub const BUILTIN_RULES_TOML: &str = include_str!("../../rules/sgisc-parametric-roll.toml");
+pub const BUILTIN_RULES_TOML: &str = crate::rules::builtin::PARAMETRIC_ROLL_TOML;
 /// Name used in errors for the built-in file.
-pub const BUILTIN_RULES_NAME: &str = "rules/sgisc-parametric-roll.toml";
+pub const BUILTIN_RULES_NAME: &str = "builtin:sgisc-parametric-roll";
 
 #[derive(Debug, Error)]
 pub enum RulesError {

@@ -78,4 +78,13 @@ pub enum RuleError {
     },
     #[error("{}: the rule set defines no criteria", path.display())]
     NoCriteria { path: PathBuf },
+    #[error("{name}: no built-in rule set of that name; built in: {} (`intact rules list`)", known.join(", "))]
+    UnknownBuiltin {
+        name: String,
+        known: Vec<&'static str>,
+    },
+    #[error(
+        "{name} is the parametric-roll rule data of `intact paramroll`, not a criteria rule set"
+    )]
+    NotCriteria { name: String },
 }

@@ -3,6 +3,7 @@
 //! limits and tables live in TOML rule files (`rules/*.toml`).
 
 pub mod angle;
+pub mod builtin;
 mod crossing;
 pub mod error;
 pub mod evaluate;

@@ -1,6 +1,7 @@
 //! A rule set file (TOML): its name, the instrument and paragraphs it implements, optional
 //! `include = [...]` of other rule files (paths relative to the including file), and
-//! `[[criterion]]` tables `{ id, title, kind, reference, <the kind's keys> }`. Unknown keys or
+//! `[[criterion]]` tables `{ id, title, kind, reference, <the kind's keys> }`; an include
+//! `builtin:NAME` is a rule file compiled in (`builtin.rs`). Unknown keys or
 //! kinds, missing or ill-typed values are refused with the file and line; a rule set is
 //! either read whole or not at all. Every file is read once: a file reached again through
 //! another include (two rule sets that both include the general criteria) adds nothing the
@@ -144,6 +145,9 @@ struct Reading<'a> {
 }
 
 fn from_disk(path: &Path) -> std::io::Result<String> {
+    if super::builtin::is_builtin_path(path) {
+        return super::builtin::load_included(path);
+    }
     read_source(path).map(|s| s.text).map_err(|e| match e {
         RuleError::Io { source, .. } => source,
         other => std::io::Error::other(other.to_string()),
@@ -196,7 +200,11 @@ fn check_not_empty(set: RuleSet, path: &Path) -> Result<RuleSet, RuleError> {
     Ok(set)
 }
 
+/// The file's identity for the include checks; a built-in name is its own.
 fn canonical(path: &Path) -> PathBuf {
+    if super::builtin::is_builtin_path(path) {
+        return path.to_path_buf();
+    }
     std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
 }
 
@@ -223,7 +231,14 @@ fn read(src: Source, reading: &mut Reading<'_>) -> Result<RuleSet, RuleError> {
     let mut listed: HashSet<PathBuf> = HashSet::new();
     for inc in &raw.include {
         let line = src.line(inc.span().start);
-        let inc_path = base.join(inc.get_ref());
+        // `builtin:NAME` is a built-in file; a built-in file's includes are built-in too.
+        let inc_path = if super::builtin::is_builtin_path(Path::new(inc.get_ref())) {
+            PathBuf::from(inc.get_ref())
+        } else if super::builtin::is_builtin_path(&src.path) {
+            super::builtin::include_path(inc.get_ref())
+        } else {
+            base.join(inc.get_ref())
+        };
         let inc_canonical = canonical(&inc_path);
         if !listed.insert(inc_canonical.clone()) {
             return Err(RuleError::IncludedTwice {

@@ -1,6 +1,7 @@
 //! `intact check-hull`: the mesh report (closed, manifold, oriented, sized). Exit code 2 when
 //! the mesh has a defect that the engine would refuse.
 
+use crate::assessment::inputs::relative_to_ship;
 use crate::cli::{Outcome, Status};
 use crate::geometry::validate::{inspect, validate};
 use crate::ship::read_hull;
@@ -21,9 +22,11 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
     let hints = raw.hints();
     let report = inspect(&raw.mesh, &hints);
     let defect = validate(&raw.mesh, &hints).err().map(|d| d.to_string());
+    // named relative to the ship file, never by an absolute path
+    let hull = relative_to_ship(ship_path, &raw.hull_path);
     let stdout = if json {
         serde_json::to_string_pretty(&CheckJson {
-            hull: raw.hull_path.display().to_string(),
+            hull,
             valid: defect.is_none(),
             defect: defect.clone(),
             report: &report,
@@ -34,7 +37,7 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
             None => "VALID: closed, manifold, consistently outward, plausible size, extents match the particulars".to_string(),
             Some(d) => format!("REFUSED: {d}"),
         };
-        format!("{}\n{report}{verdict}\n", raw.hull_path.display())
+        format!("{hull}\n{report}{verdict}\n")
     };
     let status = if defect.is_some() {
         Status::BadInput

@@ -1,7 +1,9 @@
 //! `intact compare OLD.json NEW.json`: the criteria whose value or verdict changed, sorted by
-//! margin change relative to the required value; exit 1 when a criterion went from pass to fail, 2 on bad input.
+//! margin change relative to the required value; exit 1 when a criterion went from pass to
+//! fail (or lost more margin than `--fail-on-margin-drop`), 2 on bad input.
 
 use super::opt;
+use crate::assessment::inputs::shown_path;
 use crate::cli::{Outcome, Status};
 use crate::report::compare::{compare, read, Side};
 use std::fmt::Write;
@@ -16,22 +18,46 @@ fn result(s: &Option<Side>) -> String {
     }
 }
 
-pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
+pub fn run(
+    old: &Path,
+    new: &Path,
+    margin_drop_limit: Option<f64>,
+    json: bool,
+) -> anyhow::Result<Outcome> {
     let (a, b) = (read(old)?, read(new)?);
-    let c = compare(
-        &a,
-        &b,
-        &old.display().to_string(),
-        &new.display().to_string(),
-    )?;
+    let c = compare(&a, &b, &shown_path(old), &shown_path(new))?;
+    let mut warnings = c.warnings.clone();
+    if let Some(x) = margin_drop_limit {
+        for ch in c.changes.iter().filter(|ch| ch.unweighable_margin_drop()) {
+            warnings.push(format!(
+                "{} / {}: the margin fell by {} {} but the criterion has no nonzero required \
+                 value, so --fail-on-margin-drop {x} cannot weigh the drop",
+                ch.condition,
+                ch.id,
+                opt(ch.margin_change().map(f64::abs), 4),
+                ch.unit
+            ));
+        }
+    }
+    let status = if c.regressed(margin_drop_limit) {
+        Status::CriterionFailed
+    } else {
+        Status::Success
+    };
+    if json {
+        let mut report = c.report(margin_drop_limit);
+        report.warnings = &warnings;
+        return Ok(Outcome {
+            stdout: serde_json::to_string_pretty(&report)? + "\n",
+            warnings,
+            status,
+        });
+    }
     let mut s = String::new();
     let _ = writeln!(
         s,
         "old: {} ({})\nnew: {} ({})",
-        old.display(),
-        c.old_ship,
-        new.display(),
-        c.new_ship
+        c.old.file, c.old_ship, c.new.file, c.new_ship
     );
     let _ = writeln!(
         s,
@@ -72,21 +98,34 @@ pub fn run(old: &Path, new: &Path) -> anyhow::Result<Outcome> {
             ch.unit,
             result(&ch.old),
             result(&ch.new),
-            if ch.newly_failed() {
-                "  ← PASS → FAIL"
-            } else {
-                ""
-            }
+            mark(ch, margin_drop_limit)
         );
     }
-    let status = if c.any_newly_failed() {
-        Status::CriterionFailed
-    } else {
-        Status::Success
-    };
+    if let Some(x) = margin_drop_limit {
+        let n = c
+            .changes
+            .iter()
+            .filter(|ch| ch.margin_drop_exceeds(x))
+            .count();
+        let _ = writeln!(
+            s,
+            "{n} criteria lost more margin than {x} of their required value (--fail-on-margin-drop)"
+        );
+    }
     Ok(Outcome {
         stdout: s,
-        warnings: vec![],
+        warnings,
         status,
     })
+}
+
+/// The note after a row: a lost pass, or a margin drop beyond the limit.
+fn mark(ch: &crate::report::compare::Change, limit: Option<f64>) -> String {
+    if ch.newly_failed() {
+        return "  ← PASS → FAIL".into();
+    }
+    match (limit, ch.relative_margin_drop()) {
+        (Some(x), Some(d)) if d > x => format!("  ← margin drop {d:.3} of required > {x}"),
+        _ => String::new(),
+    }
 }

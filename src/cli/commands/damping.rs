@@ -56,7 +56,7 @@ pub fn text(file: &Path, f: &DecayFit) -> String {
     let _ = writeln!(
         s,
         "{}: free roll decay, scale 1:{}, analysed {:.2}–{:.2} s",
-        file.display(),
+        crate::assessment::inputs::shown_path(file),
         f.scale_factor,
         f.window_s[0],
         f.window_s[1]

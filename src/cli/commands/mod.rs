@@ -3,21 +3,23 @@
 mod assess;
 mod check_hull;
 mod compare;
+mod completions;
 mod damping;
 mod gz;
 mod gz_wave;
 mod hydrostatics;
 mod kg_limit;
 mod kn;
+mod man;
 mod paramroll;
 mod report;
 mod roll3dof;
+mod rules;
 mod weather_sim;
 
-use super::config::Command;
+use super::config::{Command, RuleSource};
 use super::Outcome;
 use crate::rules::{load_rule_set, OutsideRangePolicy, RuleSet};
-use std::path::Path;
 
 pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
     match cmd {
@@ -94,7 +96,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             condition,
             rules,
             json,
-        } => paramroll::run(&ship, &condition, rules.as_deref(), json),
+        } => paramroll::run(&ship, &condition, &rules, json),
         Command::Assess {
             ship,
             rules,
@@ -136,7 +138,12 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &out,
             &kg_drafts,
         ),
-        Command::Compare { old, new } => compare::run(&old, &new),
+        Command::Compare {
+            old,
+            new,
+            fail_on_margin_drop,
+            json,
+        } => compare::run(&old, &new, fail_on_margin_drop, json),
         Command::KgLimit {
             ship,
             rules,
@@ -166,7 +173,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &RulesArg::new(&rules, outside_range),
             &condition,
             &options,
-            timeseries.as_deref(),
+            timeseries.as_ref(),
             json,
         ),
         Command::DampingFit {
@@ -186,26 +193,32 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &options,
             json,
         ),
+        Command::Rules(r) => rules::run(&r),
+        Command::Completions(shell) => Ok(completions::run(shell)),
+        Command::Man(path) => man::run(&path),
     }
 }
 
-/// A rule-set file and the `--outside-range` override.
+/// A rule set (built in or a file) and the `--outside-range` override.
 pub(crate) struct RulesArg<'a> {
-    pub path: &'a Path,
+    pub source: &'a RuleSource,
     pub outside_range: Option<OutsideRangePolicy>,
 }
 
 impl<'a> RulesArg<'a> {
-    fn new(path: &'a Path, outside_range: Option<OutsideRangePolicy>) -> Self {
+    fn new(source: &'a RuleSource, outside_range: Option<OutsideRangePolicy>) -> Self {
         Self {
-            path,
+            source,
             outside_range,
         }
     }
 
     /// Loads the rule set and applies the override; the warning says when it has no effect.
     pub fn load(&self) -> anyhow::Result<(RuleSet, Vec<String>)> {
-        let mut rules = load_rule_set(self.path)?;
+        let mut rules = match self.source {
+            RuleSource::Builtin(b) => b.rule_set()?,
+            RuleSource::File(p) => load_rule_set(p)?,
+        };
         let mut warnings = Vec::new();
         if let Some(p) = self.outside_range {
             if rules.weather_rule().is_none() {

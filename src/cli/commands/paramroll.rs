@@ -3,6 +3,7 @@
 //! chart with the operating points. The exit code comes from the typed verdict
 //! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
+use crate::cli::config::RuleSource;
 use crate::cli::{Outcome, Status};
 use crate::paramroll::rules::ParamRollRules;
 use crate::paramroll::screen::{screen, TimeDomainSettings};
@@ -15,12 +16,12 @@ use std::path::Path;
 pub fn run(
     ship_path: &Path,
     condition: &str,
-    rules: Option<&Path>,
+    rules: &RuleSource,
     json: bool,
 ) -> anyhow::Result<Outcome> {
     let rules = match rules {
-        Some(p) => ParamRollRules::load(p)?,
-        None => ParamRollRules::builtin()?,
+        RuleSource::File(p) => ParamRollRules::load(p)?,
+        RuleSource::Builtin(_) => ParamRollRules::builtin()?,
     };
     let ship = load_ship(ship_path)?;
     let s = screen(&ship, condition, &rules, &TimeDomainSettings::default())?;

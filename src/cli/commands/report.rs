@@ -3,10 +3,11 @@
 
 use super::assess;
 use super::RulesArg;
+use crate::assessment::inputs::shown_path;
 use crate::assessment::kg_limit::{kg_limits, KgLimits};
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
-use crate::cli::write::{check_target, write_atomically};
+use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::RuleSet;
@@ -41,7 +42,12 @@ fn kg_curve(
     Ok((Some(kg_limits(ship, rules, &drafts, 0.0, base)?), vec![]))
 }
 
-fn write_report(a: &Assessment, kg: Option<KgLimits>, out: &Path) -> anyhow::Result<String> {
+/// Writes the report; the note for the table, or the report itself for standard output.
+fn write_report(
+    a: &Assessment,
+    kg: Option<KgLimits>,
+    out: &Destination,
+) -> anyhow::Result<Written> {
     let x = Extras {
         kg_limits: kg,
         date: report_date().map_err(anyhow::Error::msg)?,
@@ -49,12 +55,25 @@ fn write_report(a: &Assessment, kg: Option<KgLimits>, out: &Path) -> anyhow::Res
     let t = Instant::now();
     let html = render(a, &x)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
-    write_atomically(out, html.as_bytes(), "the report")?;
-    Ok(format!(
-        "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n",
-        out.display(),
-        html.len() / 1024
-    ))
+    Ok(match out {
+        Destination::Stdout => Written::Stdout(html),
+        Destination::File(p) => {
+            write_atomically(p, html.as_bytes(), "the report")?;
+            Written::Note(format!(
+                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n",
+                shown_path(p),
+                html.len() / 1024
+            ))
+        }
+    })
+}
+
+/// Where the report went.
+enum Written {
+    /// To a file: the line that says so, after the table.
+    Note(String),
+    /// The report itself, for standard output (instead of the table).
+    Stdout(String),
 }
 
 fn status(a: &Assessment) -> Status {
@@ -69,10 +88,10 @@ pub fn run(
     ship_path: &Path,
     rules_arg: &RulesArg,
     names: &[String],
-    out: &Path,
+    out: &Destination,
     k: &KgDrafts,
 ) -> anyhow::Result<Outcome> {
-    check_target(out, "the report")?;
+    out.check("the report")?;
     let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
     for n in names {
@@ -85,9 +104,12 @@ pub fn run(
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let note = write_report(&a, kg, out)?;
+    let stdout = match write_report(&a, kg, out)? {
+        Written::Note(note) => assess::text(&a) + &note,
+        Written::Stdout(html) => html,
+    };
     Ok(Outcome {
-        stdout: assess::text(&a) + &note,
+        stdout,
         warnings,
         status: status(&a),
     })
@@ -99,9 +121,9 @@ pub fn assess_with_html(
     rules_arg: &RulesArg,
     condition: Option<&str>,
     json: bool,
-    out: &Path,
+    out: &Destination,
 ) -> anyhow::Result<Outcome> {
-    check_target(out, "the report")?;
+    out.check("the report")?;
     let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
     let names: Vec<String> = match condition {
@@ -109,11 +131,10 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let note = write_report(&a, None, out)?;
-    let stdout = if json {
-        serde_json::to_string_pretty(&a)? + "\n"
-    } else {
-        assess::text(&a) + &note
+    let stdout = match write_report(&a, None, out)? {
+        Written::Stdout(html) => html,
+        Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
+        Written::Note(note) => assess::text(&a) + &note,
     };
     Ok(Outcome {
         stdout,

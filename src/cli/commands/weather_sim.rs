@@ -8,7 +8,7 @@ use super::RulesArg;
 use crate::assessment::dynamic::{GustSummary, RunEnd};
 use crate::assessment::findings::{summary_line, DynamicFinding};
 use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
-use crate::cli::write::{check_target, write_atomically};
+use crate::cli::write::Destination;
 use crate::cli::Outcome;
 use crate::rules::{PolicyUse, SimulatedRollBack, Verdict};
 use crate::ship::load_ship;
@@ -20,19 +20,22 @@ pub fn run(
     rules_arg: &RulesArg,
     condition: &str,
     options: &WeatherSimOptions,
-    timeseries: Option<&Path>,
+    timeseries: Option<&Destination>,
     json: bool,
 ) -> anyhow::Result<Outcome> {
-    if let Some(path) = timeseries {
-        check_target(path, "the time series")?;
+    if let Some(d) = timeseries {
+        d.check("the time series")?;
     }
     let ship = load_ship(ship_path)?;
     let (rules, mut warnings) = rules_arg.load()?;
     let out = weather_sim(&ship, &rules, condition, options)?;
-    if let Some(path) = timeseries {
-        write_atomically(path, timeseries_csv(&out).as_bytes(), "the time series")?;
-    }
-    let stdout = if json {
+    let csv = match timeseries {
+        Some(d) => d.write(timeseries_csv(&out), "the time series")?,
+        None => None,
+    };
+    let stdout = if let Some(csv) = csv {
+        csv
+    } else if json {
         serde_json::to_string_pretty(&out)? + "\n"
     } else {
         text(&out)
