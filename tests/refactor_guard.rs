@@ -59,7 +59,12 @@ const LEFT_CURVE_HEEL: &str = "beam-sea runs that left the GZ curve reported the
 const MAPPING: Mapping = Mapping {
     renamed: &[],
     added: &[],
-    reworded: &[],
+    // The built-in rule sets are named by their built-in name, not a file name.
+    reworded: &[
+        ("default.toml", "default"),
+        ("is2008-general.toml", "is2008-general"),
+        ("is2008-weather.toml", "is2008-weather"),
+    ],
     fixed: &[
         ("/beam_sea/response/*/status/heel_deg", LEFT_CURVE_HEEL),
         (
@@ -298,7 +303,7 @@ fn cli(args: &[&str]) -> Value {
 fn report_value(ship_path: &Path) -> Value {
     use intact::assessment::{add_dynamics, assess_ship, kg_limit::kg_limits};
     let ship = intact::ship::load_ship(ship_path).unwrap();
-    let rules = intact::rules::load_rule_set(&intact::cli::config::default_rules_path()).unwrap();
+    let rules = intact::rules::builtin::default_rule_set().unwrap();
     let mut a = assess_ship(&ship, &rules, &[]).unwrap();
     add_dynamics(&ship, &rules, &mut a);
     let first = &a.conditions[0];
