@@ -19,7 +19,12 @@ fn sample() -> Ship {
 }
 
 fn table(ship: &Ship, condition: &str, trim: TankTrim) -> LoadingTable {
-    let models: Vec<TankModel> = ship.loading.tanks.iter().map(TankModel::from_tank).collect();
+    let models: Vec<TankModel> = ship
+        .loading
+        .tanks
+        .iter()
+        .map(TankModel::from_tank)
+        .collect();
     let cond = ship.loading.condition(condition).unwrap();
     let light = ship.loading.lightship.as_ref().unwrap();
     loading_table(light, &models, cond, trim, ship.particulars.lpp_m).unwrap()
@@ -38,10 +43,17 @@ fn the_s175_departure_sums_to_its_parts_and_hands_the_engine_its_weight() {
         t.lightship.mass_t,
         [t.lightship.lcg_m, t.lightship.tcg_m, t.lightship.vcg_m],
     )];
-    rows.extend(t.items.iter().map(|i| (i.mass_t, [i.lcg_m, i.tcg_m, i.vcg_m])));
+    rows.extend(
+        t.items
+            .iter()
+            .map(|i| (i.mass_t, [i.lcg_m, i.tcg_m, i.vcg_m])),
+    );
     for r in &t.tanks {
         if r.mass_t > 0.0 {
-            rows.push((r.mass_t, [r.lcg_m.unwrap(), r.tcg_m.unwrap(), r.vcg_m.unwrap()]));
+            rows.push((
+                r.mass_t,
+                [r.lcg_m.unwrap(), r.tcg_m.unwrap(), r.vcg_m.unwrap()],
+            ));
         }
     }
     let m: f64 = rows.iter().map(|r| r.0).sum();
@@ -73,7 +85,11 @@ fn the_s175_departure_sums_to_its_parts_and_hands_the_engine_its_weight() {
     assert!(rel(rc.kg_solid_m, t.kg_m) < 1e-12 && rel(rc.kg_fluid_m, t.kg_fluid_m) < 1e-12);
     assert_eq!(rc.loading.gravity.x, t.lcg_m);
     let (h, _) = condition_upright(&hull, &cond, &rc).unwrap();
-    assert!(rel(h.displacement_t, t.displacement_t) < 1e-9, "{}", h.displacement_t);
+    assert!(
+        rel(h.displacement_t, t.displacement_t) < 1e-9,
+        "{}",
+        h.displacement_t
+    );
     // B under G: at trim θ, earth X = x cos θ + z sin θ, so LCB − LCG = tan θ (KG − KB).
     let tan = h.trim_m / ship.particulars.lpp_m;
     let want = tan * (t.kg_fluid_m - h.kb_m);
@@ -125,7 +141,14 @@ fn at_the_conditions_trim_fills_and_masses_keep_their_volume_and_soundings_do_no
         }
     }
     // By the stern: a slack tank's liquid runs aft.
-    let row = |tab: &LoadingTable, n: &str| tab.tanks.iter().find(|r| r.name == n).unwrap().lcg_m.unwrap();
+    let row = |tab: &LoadingTable, n: &str| {
+        tab.tanks
+            .iter()
+            .find(|r| r.name == n)
+            .unwrap()
+            .lcg_m
+            .unwrap()
+    };
     assert!(row(&trimmed, "FO 1P") < row(&even, "FO 1P"));
 }
 
@@ -134,7 +157,12 @@ fn shift_conditions_are_not_reduced_to_a_free_surface_moment() {
     let ship = sample();
     let mut parts = ship.loading.condition("departure").unwrap().clone();
     parts.free_surface = FreeSurfaceMode::Shift;
-    let models: Vec<TankModel> = ship.loading.tanks.iter().map(TankModel::from_tank).collect();
+    let models: Vec<TankModel> = ship
+        .loading
+        .tanks
+        .iter()
+        .map(TankModel::from_tank)
+        .collect();
     let light = ship.loading.lightship.unwrap();
     let t = loading_table(&light, &models, &parts, TankTrim::EvenKeel, 175.0).unwrap();
     assert!(t.totals().condition(&parts).is_err());
@@ -167,9 +195,20 @@ fn same_rows(a: &Value, b: &Value, tol: f64) {
     let (ra, rb) = (&a["tanks"][0]["rows"], &b["tanks"][0]["rows"]);
     assert_eq!(ra.as_array().unwrap().len(), rb.as_array().unwrap().len());
     for (x, y) in ra.as_array().unwrap().iter().zip(rb.as_array().unwrap()) {
-        for k in ["sounding_m", "ullage_m", "volume_m3", "mass_t", "lcg_m", "tcg_m", "vcg_m", "fsm_tm"] {
+        for k in [
+            "sounding_m",
+            "ullage_m",
+            "volume_m3",
+            "mass_t",
+            "lcg_m",
+            "tcg_m",
+            "vcg_m",
+            "fsm_tm",
+        ] {
             match (x[k].as_f64(), y[k].as_f64()) {
-                (Some(p), Some(q)) => assert!((p - q).abs() <= tol * (1.0 + q.abs()), "{k}: {p} {q}"),
+                (Some(p), Some(q)) => {
+                    assert!((p - q).abs() <= tol * (1.0 + q.abs()), "{k}: {p} {q}")
+                }
                 (p, q) => assert_eq!(p, q, "{k}"),
             }
         }
@@ -185,7 +224,10 @@ fn a_tank_given_as_a_mesh_and_the_same_tank_as_a_box_give_the_same_table() {
     let mesh = box_mesh(15.0, 7.5, 3.5, 5, 3, 4).translated(Vector3::new(40.0, 4.25, 0.0));
     let mut f = std::fs::File::create(dir.join("t.stl")).unwrap();
     write_stl_ascii(&mesh, "t", &mut f).unwrap();
-    let as_box = barge_with_tank(&dir.join(".."), "box = { x = [40.0, 55.0], y = [0.5, 8.0], z = [0.0, 3.5] }");
+    let as_box = barge_with_tank(
+        &dir.join(".."),
+        "box = { x = [40.0, 55.0], y = [0.5, 8.0], z = [0.0, 3.5] }",
+    );
     let as_mesh = barge_with_tank(&dir, "mesh = \"t.stl\"\nunits = \"m\"");
     for extra in [&[][..], &["--trim", "0.8"], &["--soundings", "0:3.5:0.25"]] {
         let (a, b) = (tanks_json(&as_mesh, extra), tanks_json(&as_box, extra));
@@ -211,7 +253,10 @@ fn a_curved_tank_exported_as_a_mesh_reads_back_to_the_same_table() {
     let text = std::fs::read_to_string(root().join("ships/s175/loading.toml")).unwrap();
     let offsets = root().join("ships/s175/offsets.csv");
     let text = text
-        .replace("offsets = \"offsets.csv\"", &format!("offsets = {:?}", offsets.display().to_string()))
+        .replace(
+            "offsets = \"offsets.csv\"",
+            &format!("offsets = {:?}", offsets.display().to_string()),
+        )
         .replacen(
             "box = { x = [35.0, 55.0], y = [0.5, 13.0], z = [0.0, 1.6] }",
             "mesh = \"fo1p.stl\"\nunits = \"m\"",
@@ -220,7 +265,10 @@ fn a_curved_tank_exported_as_a_mesh_reads_back_to_the_same_table() {
     let p = dir.join("ship.toml");
     write_whole(&p, &text);
     let a = tanks_json(&p, &["--tank", "FO 1P", "--trim", "-0.6"]);
-    let b = tanks_json(&root().join("ships/s175/loading.toml"), &["--tank", "FO 1P", "--trim", "-0.6"]);
+    let b = tanks_json(
+        &root().join("ships/s175/loading.toml"),
+        &["--tank", "FO 1P", "--trim", "-0.6"],
+    );
     same_rows(&a, &b, 1e-12);
 }
 
@@ -236,7 +284,9 @@ fn intact_tanks_prints_every_tank_in_text_and_json() {
         let last = rows.last().unwrap();
         assert_eq!(num(first, "volume_m3"), 0.0);
         assert!(first["lcg_m"].is_null(), "empty tank: no centroid");
-        assert!((num(last, "volume_m3") - num(t, "capacity_m3")).abs() < 1e-9 * num(t, "capacity_m3"));
+        assert!(
+            (num(last, "volume_m3") - num(t, "capacity_m3")).abs() < 1e-9 * num(t, "capacity_m3")
+        );
         assert_eq!(num(last, "ullage_m"), 0.0);
         // Volumes rise with the sounding.
         for w in rows.windows(2) {
@@ -249,7 +299,15 @@ fn intact_tanks_prints_every_tank_in_text_and_json() {
     assert!(non_finite_word(&text).is_none());
     // The design condition of ship.toml is untouched: the other commands still read it, and
     // refuse the loading sample with a clear message.
-    exited(intact(&["hydrostatics", "ships/s175/ship.toml", "--condition", "design"]), 0);
+    exited(
+        intact(&[
+            "hydrostatics",
+            "ships/s175/ship.toml",
+            "--condition",
+            "design",
+        ]),
+        0,
+    );
     let o = exited(intact(&["assess", p.to_str().unwrap()]), 2);
     assert!(stderr(&o).contains("is built from the lightship, items and tanks"));
 }

@@ -308,12 +308,11 @@ mod tests {
         .map(|p| b.vertex(Point3::from(*p)))
         .collect();
         let centre = Point3::new(5.0, 0.0, 1.0);
-        let mut face =
-            |b: &mut crate::geometry::builder::MeshBuilder, i: usize, j: usize, k: usize| {
-                let (p, q, r) = (b.point(c[i]), b.point(c[j]), b.point(c[k]));
-                let out = ((p.coords + q.coords + r.coords) / 3.0) - centre.coords;
-                b.triangle_outward(c[i], c[j], c[k], out);
-            };
+        let face = |b: &mut crate::geometry::builder::MeshBuilder, i: usize, j: usize, k: usize| {
+            let (p, q, r) = (b.point(c[i]), b.point(c[j]), b.point(c[k]));
+            let out = ((p.coords + q.coords + r.coords) / 3.0) - centre.coords;
+            b.triangle_outward(c[i], c[j], c[k], out);
+        };
         for (i, j, k) in [
             (0, 1, 2),
             (0, 2, 3), // bottom

@@ -27,7 +27,10 @@ pub fn run(
     let ship = load_ship_with_tanks(ship_path)?;
     let tanks = &ship.loading.tanks;
     if tanks.is_empty() {
-        bail!("{}: the ship file has no [[tank]] table", ship_path.display());
+        bail!(
+            "{}: the ship file has no [[tank]] table",
+            ship_path.display()
+        );
     }
     let depth = ship.particulars.depth_m;
     if trim_m.abs() > depth {
@@ -102,7 +105,14 @@ fn text(ship: &str, trim_m: f64, tables: &[SoundingTable]) -> String {
         let _ = writeln!(
             s,
             "  {:>10} {:>9} {:>11} {:>10} {:>8} {:>8} {:>8} {:>10}",
-            "sound. [m]", "ull. [m]", "vol. [m³]", "mass [t]", "LCG [m]", "TCG [m]", "VCG [m]", "FSM [t·m]"
+            "sound. [m]",
+            "ull. [m]",
+            "vol. [m³]",
+            "mass [t]",
+            "LCG [m]",
+            "TCG [m]",
+            "VCG [m]",
+            "FSM [t·m]"
         );
         for r in &t.rows {
             let _ = writeln!(

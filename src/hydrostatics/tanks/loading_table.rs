@@ -135,7 +135,7 @@ pub fn loading_table(
             TankAmount::MassT(m) => m / rho,
         };
         let l = match (f.amount, f.scale) {
-            (TankAmount::SoundingM(s), k) if k == 1.0 => t.liquid_at_sounding(&att, s, rho)?,
+            (TankAmount::SoundingM(s), 1.0) => t.liquid_at_sounding(&att, s, rho)?,
             _ => t.liquid_of_volume(&att, f.scale * given_volume, rho)?,
         };
         let c = l.centroid_m;

@@ -328,8 +328,18 @@ fn the_liquid_is_invariant_under_translating_the_ship_and_retriangulating_the_hu
         max: [bx.max[0] + d.x, bx.max[1] + d.y, bx.max[2] + d.z],
     };
     let a = TankModel::new("A", &clip_to_box(&hull, &bx).unwrap(), 0.98, 0.95);
-    let b = TankModel::new("B", &clip_to_box(&hull.translated(d), &moved).unwrap(), 0.98, 0.95);
-    let c = TankModel::new("C", &clip_to_box(&retriangulated(&hull), &bx).unwrap(), 0.98, 0.95);
+    let b = TankModel::new(
+        "B",
+        &clip_to_box(&hull.translated(d), &moved).unwrap(),
+        0.98,
+        0.95,
+    );
+    let c = TankModel::new(
+        "C",
+        &clip_to_box(&retriangulated(&hull), &bx).unwrap(),
+        0.98,
+        0.95,
+    );
     for att in [
         Attitude::even_keel(),
         Attitude::trimmed(1.3, 100.0),
@@ -350,7 +360,10 @@ fn the_liquid_is_invariant_under_translating_the_ship_and_retriangulating_the_hu
                 assert!((q.fsm_tm - qa.fsm_tm).abs() < 1e-9 * qa.fsm_tm.max(1.0));
                 let (ca, cq) = (qa.centroid_m.unwrap(), q.centroid_m.unwrap());
                 for k in 0..3 {
-                    assert!((cq[k] - shift[k] - ca[k]).abs() < 1e-9, "{att:?} {fill}: {ca:?} {cq:?}");
+                    assert!(
+                        (cq[k] - shift[k] - ca[k]).abs() < 1e-9,
+                        "{att:?} {fill}: {ca:?} {cq:?}"
+                    );
                 }
             }
         }
@@ -372,7 +385,9 @@ fn the_free_surface_moment_is_the_small_heel_limit_of_the_shift() {
         1.025,
     );
     let v = 0.45 * t.capacity_m3();
-    let up = t.liquid_of_volume(&Attitude::even_keel(), v, 1.025).unwrap();
+    let up = t
+        .liquid_of_volume(&Attitude::even_keel(), v, 1.025)
+        .unwrap();
     for deg in [0.01, 0.1, 1.0, 5.0] {
         let phi = f64::to_radians(deg);
         let q = t
@@ -389,7 +404,10 @@ fn the_free_surface_moment_is_the_small_heel_limit_of_the_shift() {
         // Shift along the earth's Y axis of the heeled ship: Δy cos φ − Δz sin φ.
         let moment = q.mass_t * ((c[1] - c0[1]) * phi.cos() - (c[2] - c0[2]) * phi.sin());
         let want = -up.fsm_tm * phi.sin() * (1.0 + 0.5 * phi.tan().powi(2));
-        assert!((moment - want).abs() < 1e-9 * want.abs(), "{deg}°: {moment} {want}");
+        assert!(
+            (moment - want).abs() < 1e-9 * want.abs(),
+            "{deg}°: {moment} {want}"
+        );
         let first_order = -up.fsm_tm * phi.sin();
         assert!((moment / first_order - 1.0).abs() < phi * phi);
     }
