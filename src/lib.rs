@@ -11,6 +11,8 @@
 //!
 //! # Conventions (the only place they are written)
 //!
+//! * **Equation numbers** in brackets, e.g. [6.24] or [7.27], are those of Matusiak, *Dynamics
+//!   of a Rigid Ship* (Aalto University, 2013).
 //! * **Units**: SI throughout — metres, tonnes (t) for mass and displacement, t/m³ for
 //!   density, seconds, newtons inside the dynamics. Angles are **degrees at every interface**
 //!   (ship file, command line, JSON, report) and **radians inside** the library; names carry the

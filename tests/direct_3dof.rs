@@ -1,4 +1,4 @@
-//! The direct 3-DOF heave–roll–pitch simulation on the S175 sample ship (issue 5).
+//! The direct 3-DOF heave–roll–pitch simulation on the S175 sample ship.
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! `intact paramroll` and `intact gz-wave` end to end on the sample ships (issue 5).
+//! `intact paramroll` and `intact gz-wave` end to end on the sample ships.
 
 mod common;
 
@@ -123,7 +123,7 @@ fn box_barge_method_a_is_zero_and_missing_speed_is_reported() {
 
 /// The box with a service speed and a given ζ: Level 2 runs (the derived Cm = A_M/(B·T) of a
 /// box is 1 up to round-off, which must not be refused as bad input). A wall-sided box keeps
-/// its GM in waves to second order, so C1 = C2 = 0 (sgisc.md §7.2): not vulnerable.
+/// its GM in waves to second order, so C1 = C2 = 0 (a derived check): not vulnerable.
 #[test]
 fn box_barge_with_speed_and_damping_is_assessed_not_vulnerable() {
     let path = sample_copy("box-barge", "pr-box-speed", |t| {

@@ -64,6 +64,12 @@ const MAPPING: Mapping = Mapping {
         ("default.toml", "default"),
         ("is2008-general.toml", "is2008-general"),
         ("is2008-weather.toml", "is2008-weather"),
+        // The warnings cite the instrument, not notes outside the repository.
+        ("(sgisc.md §2.3)", "(not checked against MSC.1/Circ.1627)"),
+        (
+            "are M items (sgisc.md §2.2, §2.5)",
+            "are recalled, unconfirmed choices (not checked against MSC.1/Circ.1627)",
+        ),
     ],
     fixed: &[
         ("/beam_sea/response/*/status/heel_deg", LEFT_CURVE_HEEL),

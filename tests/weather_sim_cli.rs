@@ -1,6 +1,6 @@
-//! `intact weather-sim` and `intact damping fit` end to end, through the built binary
-//! (issue 4). Expectations come from the physics (energy balance on the engine's GZ curve,
-//! the record's own zero crossings), never from earlier output of the simulator.
+//! `intact weather-sim` and `intact damping fit` end to end, through the built binary.
+//! Expectations come from the physics (energy balance on the engine's GZ curve, the record's
+//! own zero crossings), never from earlier output of the simulator.
 
 mod common;
 
@@ -275,7 +275,7 @@ fn damping_fit_gives_the_kvlcc2_record_period() {
 /// KVLCC2 record, pasted into a ship file, is what `weather-sim`, `paramroll` and `roll3dof`
 /// use, reported as measured. The dimensional b1, b2 of the roll model are the per-inertia
 /// values times the model's inertia; paramroll's (α, γ) match ζ_eq(φ) = (b1/I)/(2ω) +
-/// (4/(3π))(b2/I)φ at 10° and 25° (sgisc.md §2.5), computed here from the fit.
+/// (4/(3π))(b2/I)φ at 10° and 25° (energy per cycle), computed here from the fit.
 #[test]
 fn the_fitted_damping_table_is_used_by_every_command() {
     let csv = root().join("tests/data/kvlcc2/model_test_21337.csv");

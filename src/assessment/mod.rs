@@ -1,5 +1,5 @@
 //! The assessment of a ship against a rule set as one serialisable value: `--json`, the
-//! HTML report and `compare` all read it (architecture.md). Nothing here computes physics;
+//! HTML report and `compare` all read it. Nothing here computes physics;
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
 pub mod dynamic;

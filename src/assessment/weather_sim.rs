@@ -1,6 +1,7 @@
-//! The weather criterion simulated beside the classical one (issue 4; physics.md §5–6;
-//! is-code-2008.md §2–3): Ship + condition → engine GZ curve (both sides, computed) →
-//! classical [`WeatherDetails`] → 1-DOF roll model → four scenarios → [`WeatherSimSummary`].
+//! The weather criterion simulated beside the classical one (IS Code 2008 Part A 2.3;
+//! MSC.1/Circ.1200 §4; Matusiak, Dynamics of a Rigid Ship, §11.3): Ship + condition → engine GZ
+//! curve (both sides, computed) → classical [`WeatherDetails`] → 1-DOF roll model → four scenarios
+//! → [`WeatherSimSummary`].
 //!
 //! Choices, all reported in the output:
 //! * **Inertia** from the natural roll period T (the condition's `roll_period_s`, else the
@@ -53,7 +54,8 @@ pub const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
 /// Irregular sea: significant height (m) and mean wind (m/s), see the module doc.
 pub const IRREGULAR_HS_M: f64 = 9.0;
 pub const MEAN_WIND_M_S: f64 = 26.0;
-/// Ramp of the irregular waves and gusts, s (physics.md §4: T_f ≈ 50 s full scale).
+/// Ramp of the irregular waves and gusts, s (Matusiak, Dynamics of a Rigid Ship, eq. (10.7): T_f ≈
+/// 50 s full scale).
 pub const IRREGULAR_RAMP_S: f64 = 50.0;
 /// Roll cycles an irregular realisation must hold after its ramp: its largest heel is an
 /// extreme over its cycles, and a record of fewer cycles (or one still in the ramp, where

@@ -301,8 +301,9 @@ impl Command {
 }
 
 /// Most irregular realisations accepted, and the longest realisation: 3 h, the longest a
-/// short-term sea state is taken as stationary (realisations of 1 h to 3 h, sgisc.md §3.3).
-/// The shortest depends on the ship (the ramp and ten roll cycles, see `weather_sim`).
+/// short-term sea state is taken as stationary (realisations of 1 h to 3 h, common practice for
+/// MSC.1/Circ.1627 ch. 3). The shortest depends on the ship (the ramp and ten roll cycles, see
+/// `weather_sim`).
 const MAX_REALISATIONS: i64 = 10_000;
 const MAX_DURATION_S: f64 = 10_800.0;
 /// Most encounter periods of a `roll3dof` run.

@@ -1,4 +1,5 @@
-//! Roll damping models and the damping moment (physics.md §5, sgisc.md §5.2).
+//! Roll damping models and the damping moment (Matusiak, Dynamics of a Rigid Ship, §8 and eq.
+//! (10.1); ITTC 7.5-02-07-04.5).
 //!
 //! Every model is reduced, once and before any time loop, to the linear + quadratic form
 //! `M_d = b1·φ̇ + b2·φ̇|φ̇|` (b1 in N·m·s, b2 in N·m·s²) by [`Damping::resolve`].
@@ -8,7 +9,7 @@
 //!   Δφ = π·ζ·φa with ζ = b1/(2 I ω0);
 //! * quadratic: energy lost per half cycle = (4/3)·b2·ω²·φa³, so Δφ = (4/3)(b2/I)·φa²,
 //!   and the equivalent linear coefficient is B_eq = (8/(3π))·b2·ω·φa.
-//! * **Bertin** (is-code-2008.md §3.3): Δφ per half cycle = N(φa)·φa², φ and Δφ in degrees,
+//! * **Bertin** (MSC.1/Circ.1200 §4.6): Δφ per half cycle = N(φa)·φa², φ and Δφ in degrees,
 //!   N in 1/deg. N in 1/rad is N_deg·180/π. A tabulated N(φa) is fitted by least squares to
 //!   N(φa) = a/φa + c (i.e. Δφ = a·φa + c·φa², the linear + quadratic decrement), then
 //!   b1 = 2 I ω0 a/π and b2 = (3/4)·I·c_rad. A single row gives pure quadratic damping (a = 0).
@@ -272,7 +273,7 @@ pub(crate) mod tests {
         ));
     }
 
-    /// Bertin's N measured in the MSC.1/Circ.1227 example (is-code-2008.md §3.3).
+    /// Bertin's N measured in the MSC.1/Circ.1227 example (amplitudes 10°–25°).
     pub(crate) fn circ1227_bertin_table() -> Vec<BertinPoint> {
         [
             (10.0, 0.0122),

@@ -1,6 +1,6 @@
 //! One roll-damping policy for every command (`weather-sim`, `paramroll`, `roll3dof`, the
 //! report): the damping of a loading condition and a record of where it came from
-//! (sgisc.md §5).
+//! (ITTC 7.5-02-07-04.5; MSC.1/Circ.1627 asks for Ikeda's method or model tests).
 //!
 //! Precedence, the first that applies:
 //! 1. **given**: the condition's `roll_damping_ratio` ζ (0 = undamped);
@@ -9,8 +9,8 @@
 //! 3. **simplified Ikeda** (ikeda.rs) when the bilge keels are given by length and breadth
 //!    (or there are none), every input lies in its validity box, and the zero-speed
 //!    B44_eq(φa) over 5–30° fits b1 + b2 with both parts ≥ 0;
-//! 4. otherwise **assumed**: ζ = [`ASSUMED_ZETA`] (sgisc.md §5.2: a common placeholder, no
-//!    IMO default), with the reason. Every output shows it as ASSUMED.
+//! 4. otherwise **assumed**: ζ = [`ASSUMED_ZETA`] (a common placeholder in practice; no
+//!    IMO default exists), with the reason. Every output shows it as ASSUMED.
 //!
 //! Given and measured damping applies at every speed (a decay test is usually at zero
 //! speed, and forward speed normally adds damping); Ikeda adds its own speed terms. Ikeda's
@@ -27,7 +27,8 @@ use crate::ship::{Condition, MeasuredDamping, MeasuredForm, Particulars};
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// Linear damping ratio used when nothing is given, measured or computable (sgisc.md §5.2).
+/// Linear damping ratio used when nothing is given, measured or computable (common practice,
+/// not an IMO value).
 pub const ASSUMED_ZETA: f64 = 0.05;
 /// Amplitudes of the zero-speed Ikeda fit b1 + b2 (deg).
 pub const IKEDA_FIT_AMPLITUDES_DEG: [f64; 6] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];

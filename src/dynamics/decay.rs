@@ -1,5 +1,5 @@
 //! Free roll-decay records: reading, peak detection and damping identification
-//! (sgisc.md §5.2 "roll-decay identification"; is-code-2008.md §3.3 step 1, Bertin's N).
+//! (logarithmic decrement; Bertin's N as in MSC.1/Circ.1200 §4.6, three-step procedure step 1).
 //!
 //! Definitions used by [`fit_decay`]:
 //! * extremes e_n (alternating sign) after release, each refined by a least-squares parabola

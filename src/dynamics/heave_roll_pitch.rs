@@ -1,6 +1,6 @@
 //! Coupled heave, roll and pitch of a ship in a longitudinal regular wave, with the hydrostatic
 //! and Froude–Krylov loads integrated over the **instantaneous wetted mesh** at every step (the
-//! textbook's LaiDyn approach, physics.md §2 and §5, [10.1–10.5]).
+//! LaiDyn approach of Matusiak, Dynamics of a Rigid Ship, eqs. (7.27) and (10.1)–(10.5)).
 //!
 //! Coordinates q = (z_G, φ, θ): the earth height of G (up), heel (starboard down) and trim
 //! (bow down), body → earth rotation R_y(θ)·R_x(φ) as in [`crate::hydrostatics::pose`]. G stays
@@ -15,9 +15,9 @@
 //!
 //! with F and M_G (about G, earth frame) from [`PreparedHull::pressure_loads`], I₄₄ the roll
 //! inertia including added inertia, A and B the linear radiation (added mass and damping) of
-//! heave and pitch, and the roll damping in the (α, γ) form of sgisc.md §2.5. The accelerations
-//! come from solving the 2×2 heave–pitch system at each evaluation; time steps are classical
-//! RK4 ([`super::integrate`]).
+//! heave and pitch, and the roll damping in the (α, γ) form (linear plus cubic in the roll
+//! velocity). The accelerations come from solving the 2×2 heave–pitch system at each evaluation;
+//! time steps are classical RK4 ([`super::integrate`]).
 
 use super::integrate::rk4_step;
 use super::roll_setup::RollDamping;

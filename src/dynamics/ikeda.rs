@@ -1,5 +1,5 @@
 //! Simplified Ikeda roll damping (Kawahara, Maekawa & Ikeda 2009; ITTC 7.5-02-07-04.5
-//! §4.3), exactly as sgisc.md §5.1: friction (Kato, Tamiya speed correction), wave
+//! §4.3): friction (Kato, Tamiya speed correction), wave
 //! (regression, Ikeda speed correction), eddy, bilge keel and lift components.
 //!
 //! Sign convention: the caller gives **KG above the baseline** and the draught d; Ikeda's
@@ -8,8 +8,9 @@
 //!
 //! Non-dimensional forms: B̂ = B44/(ρ V B²)·√(B/(2g)), ω̂ = ω·√(B/(2g)), V = Cb·L·B·d.
 //! B44 is the equivalent linear coefficient at amplitude φa (moment = B44·φ̇).
-//! The validity box (sgisc.md §5.1) is checked and every violation is reported; inputs are
-//! never clamped (a derived value at a bound within round-off counts as inside).
+//! The validity box (ITTC 7.5-02-07-04.5 eqs. (82)–(83)) is checked and every violation is
+//! reported; inputs are never clamped (a derived value at a bound within round-off counts as
+//! inside).
 
 use super::damping::IkedaDamping;
 use crate::numeric::within_round_off;
@@ -373,7 +374,7 @@ pub fn simplified_ikeda(inp: &IkedaInput) -> Result<IkedaResult, IkedaError> {
 }
 
 /// Evaluates B44 at each amplitude and fits B44_eq(φa) = c0 + c1·φa (φa in rad) by least
-/// squares; b1 = c0 and b2 = (3π/8)·c1/ω (sgisc.md §5.1 implementation notes; damping.rs).
+/// squares; b1 = c0 and b2 = (3π/8)·c1/ω (energy per cycle; damping.rs).
 pub fn fit_linear_quadratic(
     inp: &IkedaInput,
     amplitudes_deg: &[f64],
@@ -413,7 +414,7 @@ pub fn fit_linear_quadratic(
 mod tests {
     use super::*;
 
-    /// Kawahara et al. (2009) Fig. 1 hull proportions (sgisc.md §7.1) at L = 100 m:
+    /// Kawahara et al. (2009) Fig. 1 hull proportions at L = 100 m:
     /// L/B = 6, B/d = 4, Cb = 0.65, Cm = 0.98, OG/d = −0.2, bilge keels 0.025 B × 0.2 L.
     fn base() -> IkedaInput {
         let (l, b, d) = (100.0, 100.0 / 6.0, 100.0 / 24.0);
@@ -549,7 +550,7 @@ mod tests {
     #[test]
     fn hand_calculation_friction_and_eddy() {
         // L = 100, B = 16, d = 6, Cb = 0.65, Cm = 0.98, KG = 7 → OG = −1, φa = 10°, ω = 0.5,
-        // ν = 1.19e-6, ρ = 1025. Worked by hand (calculator) from sgisc.md §5.1:
+        // ν = 1.19e-6, ρ = 1025. Worked by hand (calculator) from ITTC 7.5-02-07-04.5 §4.3:
         //   r_f = [(0.887 + 0.145·0.65)(1.7·6 + 0.65·16) + 2]/π = (0.98125·20.6 + 2)/π = 7.070856
         //   S_f = 100·(1.75·6 + 0.65·16) = 2090 m²
         //   T = 2π/0.5 = 12.5664 s; φa = 0.174533 rad

@@ -1,5 +1,6 @@
 //! Dynamics: integrators, waves, wind, the roll models, their damping and the scenarios
-//! the weather-criterion simulator runs (physics.md §4–6, is-code-2008.md §2–3, sgisc.md §4–5).
+//! the weather-criterion simulator runs (IS Code 2008 Part A 2.3,
+//! MSC.1/Circ.1200; Matusiak, Dynamics of a Rigid Ship, ch. 6, 8, 10 and 11).
 //!
 //! * [`integrate`] — fixed-step RK4 on nalgebra vectors.
 //! * [`restoring`] — GZ(φ) from a `GzCurve` (never extrapolated) or a closure.

@@ -1,6 +1,7 @@
 //! Linear heave–pitch radiation coefficients by strip theory on the hull mesh: added masses
 //! at infinite frequency and wave damping at a frequency ω, for the 6-DOF (LaiDyn) model
-//! (physics.md §5, "Six degrees of freedom": a_ij at ω → ∞, b(ω) for the retardation functions).
+//! (Matusiak, Dynamics of a Rigid Ship, eqs. (7.33)–(7.34) and (10.1)–(10.5): a_ij at ω → ∞,
+//! b(ω) for the retardation functions).
 //!
 //! Each strip is the calm-water transverse section of the mesh ([`HullModel::section_cut`]),
 //! fitted by a Lewis form ([`lewis`]) for the added mass, while the damping uses the

@@ -1,4 +1,4 @@
-//! Restoring lever GZ(φ) for the roll models (physics.md §5): read from a computed
+//! Restoring lever GZ(φ) for the roll models: read from a computed
 //! [`GzCurve`] (its shape-preserving cubic) or from a closure for analytic tests.
 //!
 //! Outside the computed heel range the lever is **not** extrapolated: [`Restoring::lever_m`]

@@ -1,9 +1,9 @@
-//! One-degree-of-freedom roll model (physics.md §5):
-//! `(I_xx + a44)·φ̈ + b1·φ̇ + b2·φ̇|φ̇| + Δ·g·GZ(φ) = M_ext(t)`, Δ in tonnes (×1000 kg),
+//! One-degree-of-freedom roll model (Matusiak, Dynamics of a Rigid Ship, eqs. (8.1)–(8.3) applied
+//! to roll): `(I_xx + a44)·φ̈ + b1·φ̇ + b2·φ̇|φ̇| + Δ·g·GZ(φ) = M_ext(t)`, Δ in tonnes (×1000 kg),
 //! state `[φ, φ̇]` (rad, rad/s), integrated with fixed-step RK4.
 //!
 //! Inertia (always the total I_xx + a44):
-//! * from the natural roll period T: I = Δ g GM (T/2π)² (physics.md §5);
+//! * from the natural roll period T: I = Δ g GM (T/2π)²;
 //! * from a dry roll gyradius k_xx and an added-inertia fraction: I = (1 + f)·Δ·k_xx². The
 //!   added inertia a44 is not computed by this crate; f ≈ 0.10–0.25 is usual for merchant
 //!   hulls (a44 ≈ 0.2 I_xx is the estimate used when nothing better is known) — the caller

@@ -1,6 +1,6 @@
-//! Two-degree-of-freedom sway–roll model for a beam wind (physics.md §5, textbook §5.6
-//! cross-flow model and §11.3). State `[v, φ, φ̇]`, v the sway velocity positive to leeward
-//! (the side the wind pushes to, the side a positive heel puts down).
+//! Two-degree-of-freedom sway–roll model for a beam wind (Matusiak, Dynamics of a Rigid Ship,
+//! §5.6 cross-flow model, eqs. (5.33)–(5.34), and §11.3). State `[v, φ, φ̇]`, v the sway velocity
+//! positive to leeward (the side the wind pushes to, the side a positive heel puts down).
 //!
 //! * Wind: a horizontal force F_w(t) (leeward) acting at the windage-centroid height z_w.
 //! * Water's lateral reaction, acting at z_r above the keel (default 0.65·T, [5.33–5.34]):

@@ -1,4 +1,4 @@
-//! Gusty wind (sgisc.md §4.2): Davenport gust spectrum
+//! Gusty wind (MSC.1/Circ.1627, dead ship Level 2): Davenport gust spectrum
 //! S_v(ω) = 4 K U² X² / (ω (1 + X²)^{4/3}), X = 600 ω/(π U), K = 0.003 (same form as
 //! MSC.1/Circ.1200), a seeded realisation U(t) = U + u(t), and a heeling moment ∝ U(t)².
 //!
@@ -90,7 +90,7 @@ impl Gust {
 }
 
 /// Heeling moment for wind speed `u`, given the moment `mean_moment_nm` at the mean speed:
-/// M = M_mean (u/U)² (forces ½ρ C A u², physics.md §5).
+/// M = M_mean (u/U)² (forces ½ρ C A u², Matusiak, Dynamics of a Rigid Ship, eqs. (5.70)–(5.73)).
 #[inline]
 pub fn heeling_moment(mean_moment_nm: f64, u: f64, mean_m_s: f64) -> f64 {
     let r = u / mean_m_s;

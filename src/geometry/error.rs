@@ -67,7 +67,7 @@ pub enum GeometryError {
     Mesh(#[from] MeshDefect),
 }
 
-/// The first defect that makes a mesh unusable for hydrostatics (physics.md §2:
+/// The first defect that makes a mesh unusable for hydrostatics (it must be
 /// watertight, edge-manifold, consistently and outwardly oriented, positive volume).
 #[derive(Debug, Clone, PartialEq, thiserror::Error, Serialize)]
 pub enum MeshDefect {

@@ -5,7 +5,8 @@ use nalgebra::{Point3, Vector3};
 /// Triangle mesh: flat vertex array and triangle index triples.
 ///
 /// Triangles are ordered counter-clockwise seen from outside, so that
-/// `(b − a) × (c − a)` points out of the hull (physics.md §2, textbook [7.19–7.22]).
+/// `(b − a) × (c − a)` points out of the hull (Matusiak, Dynamics of a Rigid Ship, eqs.
+/// (7.19)–(7.22)).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Mesh {
     pub vertices: Vec<Point3<f64>>,

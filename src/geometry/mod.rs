@@ -25,3 +25,12 @@ pub use offsets::{
 };
 pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
 pub use validate::{inspect, validate, MeshReport, ValidationHints};
+
+/// The shared reference data folder for unit tests: `INTACT_SHARED_DATA`, else
+/// `../shared/data` beside the project (it may be missing; the tests then skip).
+#[cfg(test)]
+pub(crate) fn shared_data_dir() -> std::path::PathBuf {
+    std::env::var_os("INTACT_SHARED_DATA")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data"))
+}

@@ -1,5 +1,4 @@
-//! Offsets tables → closed hull mesh (physics.md §2: "convert them to a closed triangulated
-//! hull with deck and transom").
+//! Offsets tables → closed hull mesh: a closed triangulated hull with deck and transom.
 //!
 //! File format: a header row `x,y,z`, then one row per point (x from the AP forward, y the
 //! half-breadth ≥ 0, z above the baseline), the points of a station from keel to deck, stations
@@ -639,8 +638,9 @@ mod tests {
     #[test]
     fn shared_s175_data_matches_the_converted_file() {
         // The project's file must be the shared MSS table re-ordered (keel→deck, aft→fwd).
-        let shared = Path::new("/work/shared/data/s175/offsets.csv");
-        let Ok(text) = std::fs::read_to_string(shared) else {
+        let shared = crate::geometry::shared_data_dir().join("s175/offsets.csv");
+        let Ok(text) = std::fs::read_to_string(&shared) else {
+            eprintln!("skipped: no reference data at {}", shared.display());
             return;
         };
         let mut pts: Vec<(f64, f64, f64)> = text

@@ -510,16 +510,16 @@ mod tests {
         assert_eq!(gunzip_within(&bomb, 1 << 20, p()).unwrap().len(), 1 << 20);
     }
 
-    /// Reference hulls from /work/shared/data (not part of the project): run with
+    /// Reference hulls from the shared data folder (`INTACT_SHARED_DATA`, else
+    /// `../shared/data`; not part of the project): run with
     /// `cargo test --release --lib stl -- --ignored --nocapture`.
     #[test]
     #[ignore]
     fn shared_reference_hulls() {
-        for path in [
-            "/work/shared/data/dtmb5415/dtmb5415.stl",
-            "/work/shared/data/dtc/DTC-scaled.stl.gz",
-        ] {
-            let path = Path::new(path);
+        let shared = crate::geometry::shared_data_dir();
+        for path in ["dtmb5415/dtmb5415.stl", "dtc/DTC-scaled.stl.gz"] {
+            let path = shared.join(path);
+            let path = path.as_path();
             if !path.exists() {
                 eprintln!("skipping {}: not found", path.display());
                 continue;

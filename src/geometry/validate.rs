@@ -1,4 +1,4 @@
-//! Mesh checks before any hydrostatics (physics.md §2): closed, edge-manifold,
+//! Mesh checks before any hydrostatics by pressure integration: closed, edge-manifold,
 //! consistently and outwardly oriented, positive volume, no degenerate triangles,
 //! and a size that matches the ship's particulars (millimetres given as metres), and
 //! extents that match them to a few per cent ([`extent_check`]).

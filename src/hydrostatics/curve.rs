@@ -1,5 +1,5 @@
 //! The righting-lever curve as a value: computed once per condition, read by criteria and
-//! roll models (architecture.md: "GZ is a value, not a recomputation").
+//! roll models: GZ is a value, not a recomputation.
 
 use crate::numeric::ShapePreservingCubic;
 use serde::Serialize;

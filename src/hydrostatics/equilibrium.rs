@@ -1,4 +1,4 @@
-//! Equilibrium in sinkage and trim at a given heel (physics.md §3): displacement held and
+//! Equilibrium in sinkage and trim at a given heel: displacement held and
 //! B on the vertical through G in the longitudinal plane, by Newton's method with the exact
 //! waterplane derivatives. At held trim only the sinkage is unknown and the bracketed solve
 //! of [`super::sinkage`] is used; a free-trim Newton that fails falls back to the nested

@@ -1,5 +1,6 @@
 //! Hydrostatic and Froude–Krylov loads by pressure integration over the instantaneous wetted
-//! hull under a longitudinal wave (textbook [7.27], physics.md §2 and §4):
+//! hull under a longitudinal wave (Matusiak, Dynamics of a Rigid Ship,
+//! eq. (7.27)):
 //! F = −∫ p n dS, M = −∫ p (r × n) dS over the wetted (sub-)triangles of [`super::wave_cut`].
 //!
 //! The pressure, divided by ρg, vanishes on the surface Z = ζ(X) so the wetted triangles alone
@@ -7,7 +8,7 @@
 //! * [`FkPressure::Hydrostatic`]: p/ρg = ζ − Z, hydrostatic below the wave profile (the
 //!   quasi-static stability rules' model, no Smith effect);
 //! * [`FkPressure::Linear`]: p/ρg = ζ·e^{k(Z − ζ)} − Z, the linear deep-water wave pressure
-//!   stretched to the surface (physics.md §4, [6.31]; the Smith effect).
+//!   stretched to the surface (Matusiak, eq. (6.31); the Smith effect).
 //!
 //! The −Z part is integrated in closed form, the ζ part with Radon's 7-point rule on each
 //! wetted sub-triangle. In calm water the loads are exactly the buoyancy ρg∇ through B.

@@ -1,4 +1,5 @@
-//! Free-trim (or fixed-trim) GZ curve by equilibrium at every heel (physics.md §3).
+//! Free-trim (or fixed-trim) GZ curve by equilibrium at every heel (GZ as defined in the
+//! crate's conventions, [`crate`]).
 //!
 //! Each heel is solved from the previous solution (continuation, with sub-steps of at most
 //! `max_step_deg` and a linear predictor), so the solution cannot jump to another

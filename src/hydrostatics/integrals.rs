@@ -1,4 +1,5 @@
-//! Exact integrals of the hull below a plane water surface (physics.md §2).
+//! Exact integrals of the hull below a plane water surface (Matusiak, Dynamics of a Rigid
+//! Ship, eqs. (7.17)–(7.27), integrated exactly).
 //!
 //! Each triangle is moved to the earth frame and clipped exactly at Z = 0 (vertices on the
 //! plane, fully wet and fully dry triangles included). The submerged volume and its moments,
@@ -11,7 +12,7 @@
 //!
 //! The integrands are polynomials of degree ≤ 2 on flat triangles, integrated in closed
 //! form, so the results are exact for the mesh. This equals the pressure integration
-//! F = −∫ p n dS of textbook [7.27] with p = −ρ g Z. Coordinates are taken relative to the
+//! F = −∫ p n dS of Matusiak's eq. (7.27) with p = −ρ g Z. Coordinates are taken relative to the
 //! reference point, never the far origin, and summed in f64.
 
 use super::pose::FloatingPosition;

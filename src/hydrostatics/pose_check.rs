@@ -1,5 +1,5 @@
 //! A converged equilibrium is not yet a floating position of the hull: every solved pose is
-//! checked against the hull before it is used (physics.md §3).
+//! checked against the hull before it is used.
 //!
 //! * Every pose (any heel, calm water or a wave): finite; the hull pierces the surface (a
 //!   waterplane of positive area: neither clear of the water nor under it); and the trim

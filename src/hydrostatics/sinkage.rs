@@ -1,4 +1,4 @@
-//! Robust one-dimensional solves of the equilibrium (physics.md §3).
+//! Robust one-dimensional solves of the equilibrium.
 //!
 //! * Sinkage at a held heel and trim: the immersed volume V(d) is continuous and
 //!   non-decreasing in the depth d of the reference point (dV/dd = A_W ≥ 0), zero when the

@@ -1,6 +1,6 @@
-//! Integrals of the hull below a regular longitudinal wave (physics.md §2 and §4, sgisc.md
-//! §1.3): hydrostatic pressure under the wave profile (Froude–Krylov hypothesis, no Smith
-//! effect), for GM and GZ in waves.
+//! Integrals of the hull below a regular longitudinal wave (Matusiak, Dynamics of a Rigid
+//! Ship, eq. (7.27); MSC.1/Circ.1627 PR Level 1 method (b)): hydrostatic pressure under the wave
+//! profile (Froude–Krylov hypothesis, no Smith effect), for GM and GZ in waves.
 //!
 //! Surface ζ(X) = (H/2)·cos(2π(X − X_c)/λ) in the earth frame. The divergence-theorem trick of
 //! [`super::integrals`] still holds with fields that vanish on the surface Z = ζ(X):

@@ -1,4 +1,4 @@
-//! The hull cut by a longitudinal wave surface ζ(X) (physics.md §2, §4): the vertices are
+//! The hull cut by a longitudinal wave surface ζ(X): the vertices are
 //! moved to the earth frame once, h = Z − ζ(X) is evaluated once per vertex, and every wetted
 //! sub-triangle is handed to the caller. Shared by the quasi-static integrals
 //! ([`super::wave`]) and the Froude–Krylov pressure loads ([`super::froude_krylov`]).

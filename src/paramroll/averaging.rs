@@ -1,4 +1,5 @@
-//! Averaging-method steady amplitude of parametric roll (sgisc.md §2.5):
+//! Averaging-method steady amplitude of parametric roll (first-order averaging
+//! as in J. Mar. Sci. Technol., doi:10.1007/s00773-017-0490-6):
 //! φ̈ + 2αφ̇ + γφ̇³ + (ω_φ²/GM)·([GM_m + GM_a cos ω_e t]φ + Σ l_{2k+1} φ^{2k+1}) = 0,
 //! φ = A cos(ω_e t/2 + ε). With y = A² and c_k the first-harmonic factor of cos^{2k+1},
 //! F(y) = [ω² − (ω_φ²/GM)(GM_m + Σ c_k l_{2k+1} y^k)]² + [2αω + ¾γω³y]² − [ω_φ²GM_a/(2GM)]² = 0.
@@ -28,7 +29,7 @@ pub enum AveragingError {
     },
 }
 
-/// First-harmonic factors of cos^{2k+1}, k = 1..5 (sgisc.md §2.5).
+/// First-harmonic factors of cos^{2k+1}, k = 1..5.
 pub const HARMONIC_FACTORS: [f64; 5] = [
     3.0 / 4.0,
     5.0 / 8.0,
@@ -222,7 +223,7 @@ mod tests {
     use nalgebra::Vector2;
     use std::f64::consts::PI;
 
-    fn issue_case() -> AveragingInput {
+    fn reference_case() -> AveragingInput {
         let wphi = 2.0 * PI / 25.0;
         AveragingInput {
             omega_phi: wphi,
@@ -262,12 +263,12 @@ mod tests {
         amp.to_degrees()
     }
 
-    /// Issue requirement (sgisc.md §2.5, §7.2 item 5): T_φ = 25 s, GM_a/GM = 0.3,
+    /// Averaging against the time domain: T_φ = 25 s, GM_a/GM = 0.3,
     /// GZ = GM(φ − 0.8φ³), ζ = 0.01, ω_e = 2ω_φ: ≈ 28.5° by averaging, ≈ 28.9° by RK4
     /// (dt 0.05 s, 6000 s), within 2 %. Closed form here: 0.6y = √(0.15² − 0.02²).
     #[test]
-    fn issue_case_averaging_against_time_domain() {
-        let p = issue_case();
+    fn averaging_against_time_domain_reference_case() {
+        let p = reference_case();
         let r = steady_amplitude(&p).unwrap();
         assert!(r.trivial_unstable);
         assert_eq!(r.amplitudes_deg.len(), 1);
@@ -286,7 +287,7 @@ mod tests {
     /// Below the 4ζ threshold with no detuning: upright stable, no roots, amplitude 0.
     #[test]
     fn stable_upright_gives_zero() {
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.gm_amplitude_m = 0.03; // < 4ζ·GM = 0.04
         let r = steady_amplitude(&p).unwrap();
         assert!(!r.trivial_unstable);
@@ -294,10 +295,10 @@ mod tests {
     }
 
     /// Stiffening GZ (l3 > 0) with ω_e above 2ω_φ: detuned upright stable, but two
-    /// nontrivial branches exist (the jump case of sgisc.md §6); both are reported.
+    /// nontrivial branches exist (the jump case of a softening GZ); both are reported.
     #[test]
     fn multiple_branches_are_all_reported() {
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.nonlinear_coefficients_m = vec![0.8];
         p.omega_e = 2.0 * p.omega_phi * 1.1;
         let r = steady_amplitude(&p).unwrap();
@@ -312,7 +313,7 @@ mod tests {
     /// Linear restoring, upright unstable: no finite amplitude → None.
     #[test]
     fn unbounded_growth_is_reported_as_none() {
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.nonlinear_coefficients_m.clear();
         let r = steady_amplitude(&p).unwrap();
         assert!(r.trivial_unstable && r.max_roll_deg.is_none());
@@ -321,7 +322,7 @@ mod tests {
     /// The prepared equation gives F bit for bit as the formula of the module doc written out.
     #[test]
     fn prepared_residual_is_the_formula_bit_for_bit() {
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.nonlinear_coefficients_m = vec![-0.8, 0.3, -0.05];
         p.gamma_s = 0.7;
         let eq = AmplitudeEquation::new(&p);
@@ -347,10 +348,10 @@ mod tests {
 
     #[test]
     fn bad_input_is_an_error() {
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.gm_m = 0.0;
         assert!(steady_amplitude(&p).is_err());
-        let mut p = issue_case();
+        let mut p = reference_case();
         p.nonlinear_coefficients_m = vec![0.0; 6];
         assert!(matches!(
             steady_amplitude(&p),

@@ -1,4 +1,5 @@
-//! The direct route for a ship that fails Level 2 (issue 5, physics.md §5): heave, roll and
+//! The direct route for a ship that fails Level 2 (MSC.1/Circ.1627 ch. 3, direct
+//! stability assessment): heave, roll and
 //! pitch coupled ([`crate::dynamics::heave_roll_pitch`]) in a regular head or following wave,
 //! with the loads integrated over the instantaneous wetted mesh, beside the 1-DOF roll model
 //! with the quasi-static GZ(φ, crest) table in the same wave ([`super::onset`]).

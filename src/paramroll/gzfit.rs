@@ -1,5 +1,6 @@
 //! Least-squares odd-polynomial fit of a calm-water GZ curve up to the angle of vanishing
-//! stability, GZ(φ) ≈ a1·φ + a3·φ³ + … + a_n·φⁿ, φ in radians (sgisc.md §2.5).
+//! stability, GZ(φ) ≈ a1·φ + a3·φ³ + … + a_n·φⁿ, φ in radians (the restoring of the averaging
+//! method).
 
 use crate::hydrostatics::GzCurve;
 use nalgebra::{DMatrix, DVector};

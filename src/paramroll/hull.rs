@@ -1,10 +1,11 @@
 //! The ship's hull as the parametric-roll checks see it: [`WaveStability`] (GM and GZ in a
 //! longitudinal wave, the ship balanced in sinkage and trim at constant displacement,
-//! sgisc.md §1.3) and [`WaterplaneSource`] (calm-water waterplane at a draft and trim, §1.2),
+//! PR Level 1 method (b)) and [`WaterplaneSource`] (calm-water waterplane at a draft and trim,
+//! method (a)),
 //! both on the hydrostatics engine.
 //!
 //! **GM in a wave** is KB + BM − KG on the wave-cut hull at the balanced position
-//! (sgisc.md §1.3, first reading): KB the body height of the centre of buoyancy, BM = I_T/V
+//! (PR Level 1 method (b), first reading): KB the body height of the centre of buoyancy, BM = I_T/V
 //! with I_T the transverse second moment of the horizontal projection of the cut about its
 //! centre. For a wave that does not vary across the ship this is the exact initial slope of
 //! GZ: heeling about a longitudinal axis moves each section's wedge about its own waterline

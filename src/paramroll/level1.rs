@@ -1,5 +1,5 @@
-//! Parametric roll, Level 1 (sgisc.md §1): ΔGM1/GM ≤ R_PR, with ΔGM1 from the waterplane
-//! inertias at d_H and d_L (method a, §1.2) or from GM in a wave of λ = L (method b, §1.3).
+//! Parametric roll, Level 1 (MSC.1/Circ.1627): ΔGM1/GM ≤ R_PR, with ΔGM1 from the waterplane
+//! inertias at d_H and d_L (method a) or from GM in a wave of λ = L (method b).
 //! Hull quantities come through [`WaterplaneSource`] and [`WaveStability`].
 
 use super::rules::{Level1Rules, RprTable};
@@ -30,7 +30,7 @@ pub trait WaterplaneSource {
 }
 
 /// Stability in a longitudinal regular wave, the ship balanced in sinkage and trim at constant
-/// displacement (implemented by the engine; sgisc.md §1.3).
+/// displacement (implemented by the engine; method (b)).
 pub trait WaveStability {
     /// GM in the wave, m, with the crest at `crest_from_ap_m`.
     fn gm_in_wave(
@@ -120,7 +120,7 @@ pub enum Level1Error {
     },
 }
 
-/// Main particulars used by the R_PR table (sgisc.md §1.1).
+/// Main particulars used by the R_PR table.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct HullForm {
     pub length_m: f64,
@@ -140,7 +140,7 @@ pub struct Rpr {
     pub bilge_keel_ratio_capped: bool,
 }
 
-/// R_PR (sgisc.md §1.1), the bilge-keel ratio capped at `bilge_keel_ratio_cap`.
+/// R_PR, the bilge-keel ratio capped at `bilge_keel_ratio_cap`.
 pub fn r_pr(hull: &HullForm, t: &RprTable) -> Result<Rpr, Level1Error> {
     positive("length_m", hull.length_m)?;
     positive("breadth_m", hull.breadth_m)?;
@@ -199,7 +199,7 @@ pub enum Level1Method {
     DirectWave,
 }
 
-/// Method (a) precondition (V_D − V)/(A_W (D − d)) ≥ required (sgisc.md §1.2).
+/// Method (a) precondition (V_D − V)/(A_W (D − d)) ≥ required.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WaterplanePrecondition {
     pub value: f64,
@@ -285,7 +285,7 @@ fn waterplane(
         })
 }
 
-/// The method (a) precondition (sgisc.md §1.2).
+/// The method (a) precondition.
 pub fn waterplane_precondition(
     c: &Level1Condition,
     rules: &Level1Rules,
@@ -306,7 +306,7 @@ pub fn waterplane_precondition(
 }
 
 /// Method (a): ΔGM1 = (I_H − I_L)/(2V), d_H = d + min(D − d, L·S_W/2),
-/// d_L = d − min(d − f·d_full, L·S_W/2) (sgisc.md §1.2). Evaluated whatever the
+/// d_L = d − min(d − f·d_full, L·S_W/2) (method (a)). Evaluated whatever the
 /// precondition says; the precondition is recorded in the result.
 pub fn level1_waterplane(
     c: &Level1Condition,
@@ -356,7 +356,7 @@ pub fn level1_waterplane(
 }
 
 /// Crest positions amidships and then every `step_fraction·λ` over one wave length
-/// (sgisc.md §1.3). Positions are not wrapped: the wave is periodic.
+/// (method (b)). Positions are not wrapped: the wave is periodic.
 pub fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) -> Vec<f64> {
     let n = (1.0 / step_fraction).round().max(1.0) as usize;
     (0..n)
@@ -382,7 +382,7 @@ pub fn gm_over_crests(
 
 /// GM at each crest position ([`crest_positions_m`]) of each of `waves`: row i is wave i.
 /// Evaluated as one chain per crest phase running through the waves in the given order, so
-/// neighbouring waves should be close (e.g. rising heights; sgisc.md §2.2, §2.4).
+/// neighbouring waves should be close (e.g. rising heights; Level 2 C1 and C2).
 pub fn gm_over_crests_grid(
     ws: &dyn WaveStability,
     length_m: f64,
@@ -428,7 +428,7 @@ pub fn gm_over_crests_grid(
         .collect())
 }
 
-/// Method (b): ΔGM1 = (GM_max − GM_min)/2 in a wave λ = L, H = S_W·L (sgisc.md §1.3).
+/// Method (b): ΔGM1 = (GM_max − GM_min)/2 in a wave λ = L, H = S_W·L.
 pub fn level1_direct_wave(
     c: &Level1Condition,
     rules: &Level1Rules,

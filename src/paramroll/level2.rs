@@ -1,4 +1,4 @@
-//! Parametric roll, Level 2 (sgisc.md §2): not vulnerable if C1 ≤ its threshold or
+//! Parametric roll, Level 2 (MSC.1/Circ.1627): not vulnerable if C1 ≤ its threshold or
 //! C2 ≤ its threshold. C1 weighs the 16 regular-wave cases by GM variation and the
 //! principal-resonance speed (§2.2); C2 weighs the Rec.34 sea states in which the
 //! averaging-method roll amplitude in Grim's effective wave exceeds the limit angle (§2.4–2.5).
@@ -79,7 +79,7 @@ pub struct Level2Input<'a> {
     pub damping: RollDampingInput<'a>,
 }
 
-/// One C1 wave case (sgisc.md §2.2).
+/// One C1 wave case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct C1Case {
     pub tz_s: f64,
@@ -185,7 +185,8 @@ fn mean_and_half_range(g: &[CrestGm]) -> (f64, f64) {
     (mean, 0.5 * (max - min))
 }
 
-/// V_PR = |(2λ/T_φ)√(GM_w/GM) − √(gλ/2π)| (sgisc.md §2.2); `None` if GM_w ≤ 0.
+/// V_PR = |(2λ/T_φ)√(GM_w/GM) − √(gλ/2π)| (encounter period half the roll
+/// period in the wave, head seas ω_e = ω + kV); `None` if GM_w ≤ 0.
 pub fn resonance_speed_m_s(
     wave_length_m: f64,
     roll_period_s: f64,
@@ -199,7 +200,7 @@ pub fn resonance_speed_m_s(
     })
 }
 
-/// The first check, C1 = Σ W_i C_i (sgisc.md §2.2). The 16 cases run as one continuation
+/// The first check, C1 = Σ W_i C_i. The 16 cases run as one continuation
 /// per crest phase (λ_i and H_i rise from case to case).
 pub fn c1_cases(
     input: &Level2Input,
@@ -287,7 +288,7 @@ pub fn c2_gm_table(
         .collect())
 }
 
-/// Level 2 assessment (sgisc.md §2).
+/// Level 2 assessment.
 pub fn assess_level2(
     input: &Level2Input,
     rules: &ParamRollRules,

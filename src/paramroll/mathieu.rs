@@ -1,4 +1,4 @@
-//! Linear damped Mathieu equation φ̈ + 2ζω_φ φ̇ + ω_φ²(1 + h cos ω_e t) φ = 0 (sgisc.md §6):
+//! Linear damped Mathieu equation φ̈ + 2ζω_φ φ̇ + ω_φ²(1 + h cos ω_e t) φ = 0:
 //! Floquet stability from the monodromy matrix over one period 2π/ω_e (RK4), and the
 //! Ince–Strutt chart in ship coordinates (x = ω_e/ω_φ, y = h = ΔGM/GM), where a ship's
 //! operating point is (encounter/roll frequency, GM variation ratio). The principal region
@@ -42,7 +42,7 @@ fn check(
     }
 }
 
-/// Standard-form coordinates (sgisc.md §6): δ = (ω_φ/ω_e)², ε = h·δ.
+/// Standard-form coordinates (τ = ω_e t): δ = (ω_φ/ω_e)², ε = h·δ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StandardCoordinates {
     pub delta: f64,
@@ -369,7 +369,7 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
-    /// sgisc.md §7.2 item 4: at ω_e = 2ω_φ the roll grows for h = 4ζ·1.1, decays for 4ζ·0.9.
+    /// Onset at exact tuning: at ω_e = 2ω_φ the roll grows for h = 4ζ·1.1, decays for 4ζ·0.9.
     #[test]
     fn time_domain_growth_either_side_of_four_zeta() {
         let (zeta, wphi) = (0.05, 2.0 * PI / 20.0);
@@ -415,7 +415,7 @@ mod tests {
         );
     }
 
-    /// Undamped edges: ω_e/(2ω_φ) = √(1 ± h/2) (first order; sgisc.md §6) within a few % of
+    /// Undamped edges: ω_e/(2ω_φ) = √(1 ± h/2) (first order) within a few % of
     /// the width h/2.
     #[test]
     fn undamped_first_region_edges() {
@@ -460,7 +460,7 @@ mod tests {
         }
     }
 
-    /// Undamped, δ = 1/4 ± ε/2 − ε²/8 (sgisc.md §6) at ε = 0.05: edges in standard form.
+    /// Undamped, δ = 1/4 ± ε/2 − ε²/8 (second order) at ε = 0.05: edges in standard form.
     #[test]
     fn undamped_edges_in_standard_coordinates() {
         let h = 0.2;

@@ -1,6 +1,7 @@
-//! Parametric roll: SGISC Level 1 and Level 2 (sgisc.md §1–2), the Mathieu equation and its
-//! Ince–Strutt chart (§6), the averaging method (§2.5), a time-domain onset map, and the direct
-//! 3-DOF route ([`direct`]) beside the 1-DOF model.
+//! Parametric roll: SGISC Level 1 and Level 2 (MSC.1/Circ.1627 §2.5 as
+//! recalled; paragraph numbers and many values not checked against the Circular's text), the
+//! Mathieu equation and its Ince–Strutt chart, the averaging method, a time-domain onset map, and
+//! the direct 3-DOF route ([`direct`]) beside the 1-DOF model.
 //!
 //! The rule numbers are data (`rules/sgisc-parametric-roll.toml`, [`rules`]). Hull quantities
 //! come through the traits in [`level1`] ([`level1::WaterplaneSource`],

@@ -1,6 +1,6 @@
 //! One-degree-of-freedom roll in a regular longitudinal wave with the restoring read from a
-//! precomputed table GZ(φ, crest position) (physics.md §5–6, sgisc.md §2.5):
-//! φ̈ + 2αφ̇ + γφ̇³ + (ω_φ²/GM)·GZ(φ, x_c(t)) = 0.
+//! precomputed table GZ(φ, crest position) (Matusiak, Dynamics of a Rigid Ship, §11.2; the roll
+//! equation of the averaging method): φ̈ + 2αφ̇ + γφ̇³ + (ω_φ²/GM)·GZ(φ, x_c(t)) = 0.
 //!
 //! The crest passes the ship at the encounter frequency: head seas x_c = L/2 − (c + V)t,
 //! following seas x_c = L/2 + (c − V)t, c = √(gλ/2π). GZ is interpolated by a shape-preserving
@@ -323,7 +323,7 @@ mod tests {
     use super::*;
     use crate::paramroll::mathieu::{floquet, MathieuPoint};
 
-    /// GZ = GM(1 + h cos 2π·phase)·φ, the Mathieu form of sgisc.md §6.
+    /// GZ = GM(1 + h cos 2π·phase)·φ, the Mathieu form.
     fn mathieu_table(gm: f64, h: f64, lam: f64, crests: usize) -> GzWaveTable {
         let heels: Vec<f64> = (0..=18).map(|i| 5.0 * i as f64).collect();
         let gz = (0..crests)
@@ -432,7 +432,7 @@ mod tests {
         .unwrap();
         let a = run.steady_amplitude_deg.unwrap();
         eprintln!("table-driven steady amplitude {a:.3}°");
-        // averaging value for this equation (sgisc.md §2.5) is 28.5°; time domain ≈ 28.9°
+        // averaging value for this equation ([`super::averaging`]) is 28.5°; time domain ≈ 28.9°
         assert!((a - 28.9).abs() < 1.0, "{a}");
         assert!(run.onset_encounter_periods.is_some());
     }

@@ -1,4 +1,4 @@
-//! Parametric-roll rule data (sgisc.md §1–2, Appendix A), read from
+//! Parametric-roll rule data (MSC.1/Circ.1627 Levels 1–2, IACS Rec.34), read from
 //! `rules/sgisc-parametric-roll.toml`. The numbers are data, never code constants: the file is
 //! this implementation's (unconfirmed) reading of MSC.1/Circ.1627.
 
@@ -47,7 +47,7 @@ pub struct ParamRollRules {
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Level1Rules {
-    /// S_W (sgisc.md §1.2).
+    /// S_W, the Level 1 wave steepness.
     pub wave_steepness: f64,
     pub low_draft_floor_fraction_of_full_load: f64,
     pub waterplane_method_min_ratio: f64,
@@ -56,7 +56,7 @@ pub struct Level1Rules {
     pub r_pr: RprTable,
 }
 
-/// R_PR table parameters (sgisc.md §1.1).
+/// R_PR table parameters (Level 1).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct RprTable {
@@ -95,7 +95,7 @@ pub struct Level2Rules {
     pub wave_cases: Vec<WaveCase>,
 }
 
-/// One C1 wave case (sgisc.md §2.3).
+/// One C1 wave case (Level 2).
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct WaveCase {
@@ -103,11 +103,12 @@ pub struct WaveCase {
     pub weight: f64,
     pub wave_length_m: f64,
     pub wave_height_m: f64,
-    /// The recalled value is flagged unverified in sgisc.md §2.3.
+    /// The value is recalled, not checked against the Circular's table.
     pub recalled_unverified: bool,
 }
 
-/// Rec.34 scatter table: `occurrences[hs_row][tz_col]` per `total` (sgisc.md Appendix A).
+/// Rec.34 scatter table: `occurrences[hs_row][tz_col]` per `total` (IACS Rec.34 Rev.1, North
+/// Atlantic).
 #[derive(Debug, Clone, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScatterTable {
@@ -273,7 +274,7 @@ impl ParamRollRules {
         Ok(())
     }
 
-    /// Difference recalled λ − g(1.0864·Tz)²/2π for each wave case, m (sgisc.md §2.3).
+    /// Difference recalled λ − g(1.0864·Tz)²/2π for each wave case, m.
     pub fn wave_length_differences_m(&self) -> Vec<f64> {
         self.level2
             .wave_cases
@@ -302,8 +303,8 @@ mod tests {
     }
 
     /// W_i are given to 4 significant figures, so the column marginals must agree to half a unit
-    /// in that 4th figure. (sgisc.md quotes 0.012 % relative; case 8 is at 0.0124 % and is
-    /// still inside its rounding.)
+    /// in that 4th figure. (The reconstruction agrees to 0.012 % relative; case 8 is at 0.0124 %
+    /// and is still inside its rounding.)
     #[test]
     fn tz_marginals_equal_wave_case_weights_within_rounding() {
         let r = rules();

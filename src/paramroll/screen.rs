@@ -1,4 +1,4 @@
-//! Parametric-roll screening of one loading condition (issue 5): Level 1 by both methods,
+//! Parametric-roll screening of one loading condition: Level 1 by both methods,
 //! Level 2 (C1, C2), the time-domain onset map, the Ince–Strutt chart with the ship's
 //! operating points and one roll history, gathered into [`ParamRollSummary`].
 //!
@@ -7,15 +7,16 @@
 //! * service speed: the condition's `service_speed_kn`, else `[particulars]`; without one
 //!   Level 2 and the time domain are not evaluated (reason given);
 //! * roll period T_φ: the condition's `roll_period_s`, else the IS Code 2008 Part A 2.3.4
-//!   formula T = 2·C·B/√GM, C = 0.373 + 0.023·B/d − 0.043·L_wl/100 (sgisc.md §2.2, M);
+//!   formula T = 2·C·B/√GM, C = 0.373 + 0.023·B/d − 0.043·L_wl/100 (its use
+//!   for C1 is recalled, unconfirmed);
 //! * damping: the one policy of `dynamics::damping_policy` (given ζ, measured `[damping]`,
 //!   simplified Ikeda with its speed terms, else an ASSUMED ζ), converted to (α, γ) by
-//!   matching B_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and 25° (sgisc.md §2.5,
-//!   [`crate::dynamics::roll_setup::alpha_gamma`]). C2 computed with an assumed damping is shown for
-//!   information and is *not assessed*; the time domain and the chart use it, labelled;
+//!   matching B_eq/(I + A44) = 2α + ¾γω²φa² at φa = 10° and 25°
+//!   ([`crate::dynamics::roll_setup::alpha_gamma`]). C2 computed with an assumed damping is shown
+//!   for information and is *not assessed*; the time domain and the chart use it, labelled;
 //! * verdicts: typed ([`super::verdict`]); C1 and C2 not assessed without a service speed;
 //! * d_full: the deepest upright draft over the ship's conditions (no ship-file key exists);
-//! * R_PR uses the bilge-keel area only (sgisc.md §1.1), not the bar keel.
+//! * R_PR uses the bilge-keel area only (Level 1 R_PR), not the bar keel.
 
 use super::hull::{HullInWaves, HullWaveError};
 use super::level1::{
@@ -405,11 +406,11 @@ pub fn screen(
         .filter(|w| w.recalled_unverified)
         .count();
     unconfirmed.push(format!(
-        "{flagged} of the {} C1 wave cases carry recalled, unverified λ/H values (sgisc.md §2.3)",
+        "{flagged} of the {} C1 wave cases carry recalled, unverified λ/H values (not checked against MSC.1/Circ.1627)",
         rules.level2.wave_cases.len()
     ));
     unconfirmed.push(
-        "V_PR formula, the roll-period source of C1 and the choice of the largest averaging root are M items (sgisc.md §2.2, §2.5)".into(),
+        "V_PR formula, the roll-period source of C1 and the choice of the largest averaging root are recalled, unconfirmed choices (not checked against MSC.1/Circ.1627)".into(),
     );
     warnings.push(format!(
         "roll period T_φ = {period_s:.2} s from the {}",
@@ -440,7 +441,7 @@ fn run_amplitude(r: &OnsetRun) -> f64 {
     r.steady_amplitude_deg.unwrap_or(r.max_roll_deg)
 }
 
-/// The 7 C2 cases in the order of sgisc.md §2.4: head at K_i, zero speed, following at K_i.
+/// The 7 C2 cases in the order of Level 2 C2: head at K_i, zero speed, following at K_i.
 fn c2_speed_cases(rules: &ParamRollRules) -> Vec<(Heading, f64)> {
     let k = &rules.level2.speed_factors;
     let mut v: Vec<(Heading, f64)> = k.iter().map(|k| (Heading::Head, *k)).collect();

@@ -41,7 +41,7 @@ pub struct InceStruttSummary {
     pub operating_points: Vec<OperatingPoint>,
 }
 
-/// Parametric-roll screening (issue 5). `verdict` is the typed outcome (Level 1, Level 2 with
+/// Parametric-roll screening. `verdict` is the typed outcome (Level 1, Level 2 with
 /// C1 and C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain`
 /// hold the stages' own serialised results.
 #[derive(Debug, Clone, Serialize, PartialEq)]

@@ -1,12 +1,12 @@
-//! Typed parametric-roll verdicts (sgisc.md §0–2): each check, each level and the condition
-//! as a whole is not vulnerable, vulnerable, or not assessed with the reason. A check that was
-//! not evaluated, or that rests on an assumed input, is never "not vulnerable".
+//! Typed parametric-roll verdicts (MSC.1/Circ.1627 ch. 1–2): each check, each level and the
+//! condition as a whole is not vulnerable, vulnerable, or not assessed with the reason. A check
+//! that was not evaluated, or that rests on an assumed input, is never "not vulnerable".
 //!
 //! Combination rules:
-//! * Level 2 (sgisc.md §2.1): not vulnerable if C1 or C2 is not vulnerable; vulnerable if
+//! * Level 2: not vulnerable if C1 or C2 is not vulnerable; vulnerable if
 //!   both are vulnerable; otherwise not assessed (one or both checks could not decide).
-//! * The condition (sgisc.md §0): not vulnerable at the first level it passes (Level 1, else
-//!   Level 2); else the Level 2 outcome.
+//! * The condition (MSC.1/Circ.1627 ch. 1): not vulnerable at the first level it passes (Level 1,
+//!   else Level 2); else the Level 2 outcome.
 //!
 //! Exit code of `paramroll` ([`Vulnerability::exit_code`]): 0 not vulnerable, 1 vulnerable or
 //! not assessed (a verdict that could not be reached is not a pass), 2 bad input (elsewhere).

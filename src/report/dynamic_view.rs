@@ -1,4 +1,4 @@
-//! View of the dynamic results (issue 4 weather simulation, issue 5 parametric roll): their
+//! View of the dynamic results (weather simulation, parametric roll): their
 //! charts and rounded tables. Level 1 and Level 2 are the stages' own JSON, shown flattened.
 
 use super::charts::{paramroll as pr, weather_sim as ws};

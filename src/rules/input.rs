@@ -1,5 +1,5 @@
 //! What a criterion is evaluated on: the condition's GZ curve and the particulars the
-//! criteria read (IS Code 2008 Part A 2.2, 2.3.4 symbols; spec is-code-2008.md §2.4, §5).
+//! criteria read (IS Code 2008 Part A 2.2, 2.3.4 symbols).
 
 use super::angle::AngleContext;
 use super::outside_range::SimulatedRollBack;

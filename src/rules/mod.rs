@@ -1,5 +1,5 @@
 //! Rule sets as data and the criterion kinds that evaluate them (IS Code 2008 Part A 2.2,
-//! 2.3, 3.1; spec is-code-2008.md). Kinds are code (`kinds/`, `weather.rs`); numbers, angle
+//! 2.3, 3.1). Kinds are code (`kinds/`, `weather.rs`); numbers, angle
 //! limits and tables live in TOML rule files (`rules/*.toml`).
 
 pub mod angle;

@@ -53,7 +53,7 @@ impl RollTables {
 mod tests {
     use super::*;
 
-    /// IS Code 2008 Part A 2.3.4 table s (spec §2.4), typed from the spec here.
+    /// IS Code 2008 Part A 2.3.4 table s, typed here.
     fn s_table() -> LinearTable {
         LinearTable::new(
             vec![6.0, 7.0, 8.0, 12.0, 14.0, 16.0, 18.0, 20.0],

@@ -1,5 +1,5 @@
 //! Kind `weather`: the severe wind and rolling criterion, classical form (IS Code 2008
-//! Part A 2.3; spec is-code-2008.md §2.1–2.6). Every number — P, the gust factor, the φ0 and
+//! Part A 2.3.1–2.3.5). Every number — P, the gust factor, the φ0 and
 //! φ2 limits, the roll formula's constants, the four tables and the range of validity — comes
 //! from the rule file. Every intermediate value is kept in [`WeatherDetails`]. Outside the
 //! tables' range (2.3.5) the verdict follows the rule's [`OutsideRange`] policy.

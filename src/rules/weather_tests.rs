@@ -1,5 +1,5 @@
 //! Weather-criterion tests. Expected values are computed here by hand from the formulas and
-//! tables of IS Code 2008 Part A 2.3 (spec is-code-2008.md §2), typed in this file, on curves
+//! tables of IS Code 2008 Part A 2.3, typed in this file, on curves
 //! whose intercepts and areas are closed-form (or found by bisection on the closed form).
 
 use super::*;

@@ -1,6 +1,6 @@
 //! Measured roll damping in the ship file: `[damping]` for the whole ship and
 //! `[condition.damping]` for one condition, in the forms `intact damping fit` prints
-//! (sgisc.md §5.2). One form per table:
+//! (from a roll-decay record). One form per table:
 //!
 //! * `b1_per_inertia_1_s` with `b2_per_inertia` — the linear + quadratic moment per unit total
 //!   roll inertia I, M/I = (b1/I)·φ̇ + (b2/I)·φ̇|φ̇|; b1/I in 1/s at full scale, b2/I in 1/rad;

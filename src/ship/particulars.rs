@@ -17,9 +17,9 @@ pub struct Particulars {
     pub sharp_bilge: bool,
     /// Lateral projected area of a bar keel, m² (added to Ak in IS Code 2.3.4); 0 if not given.
     pub bar_keel_area_m2: f64,
-    /// Length of one bilge keel, m (simplified Ikeda damping, sgisc.md §5.1).
+    /// Length of one bilge keel, m (simplified Ikeda damping, ITTC 7.5-02-07-04.5 §4.3).
     pub bilge_keel_length_m: Option<f64>,
-    /// Breadth (depth of the plate) of one bilge keel, m (sgisc.md §5.1).
+    /// Breadth (depth of the plate) of one bilge keel, m (ITTC 7.5-02-07-04.5 §4.3).
     pub bilge_keel_breadth_m: Option<f64>,
     /// Service speed, knots (turning criterion, Ikeda speed terms, parametric roll).
     pub service_speed_kn: Option<f64>,

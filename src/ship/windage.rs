@@ -3,8 +3,8 @@
 //! The profile is a closed polygon in the ship's (x, z) plane. Measuring heights from the
 //! waterline, h = z − z_wl(x) with z_wl(x) = T_aft + (T_fwd − T_aft)·x/Lpp, is a shear of unit
 //! determinant, so area is unchanged and the area-mean of h is the centroid's height above the
-//! waterline (is-code-2008.md §7: A and its centroid at each condition's draught and trim). The
-//! sheared polygon is clipped exactly by h ≥ 0 (Sutherland–Hodgman against one line, which is
+//! waterline (IS Code 2008 Part A 2.3.2: A and its centroid at each condition's draught and trim).
+//! The sheared polygon is clipped exactly by h ≥ 0 (Sutherland–Hodgman against one line, which is
 //! exact for area and moments also for concave polygons).
 
 use serde::Serialize;

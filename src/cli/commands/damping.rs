@@ -1,5 +1,5 @@
 //! `intact damping fit`: period, ζ(φ), Bertin N(φ) and b1/b2 from a free roll-decay record
-//! (dynamics::decay::fit_decay_with; sgisc.md §5.2, is-code-2008.md §3.3 step 1), only from
+//! (dynamics::decay::fit_decay_with; MSC.1/Circ.1200 §4.6 step 1), only from
 //! its free half-cycles, with the ship-file `[damping]` table it gives. The fit's warnings
 //! (unphysical, weak, half-periods rejected) go to standard error; exit 0 unless the input
 //! is bad.

@@ -1,8 +1,8 @@
 //! `intact gz-wave`: the GZ curve in a longitudinal regular wave with the crest at a given
-//! position, or GM over a sweep of crest positions (mean and half range, sgisc.md §1.3, §2.2).
-//! The ship is balanced in sinkage and trim at constant displacement; hydrostatic pressure
-//! below the wave profile (Froude–Krylov, no Smith effect), or with `--smith` the linear wave
-//! pressure stretched to the surface.
+//! position, or GM over a sweep of crest positions (mean and half range, MSC.1/Circ.1627 PR Level 1
+//! method (b), Level 2 C1). The ship is balanced in sinkage and trim at constant displacement;
+//! hydrostatic pressure below the wave profile (Froude–Krylov, no Smith effect), or with `--smith`
+//! the linear wave pressure stretched to the surface.
 
 use crate::cli::config::CrestChoice;
 use crate::cli::Outcome;

@@ -1,6 +1,6 @@
-//! `intact paramroll`: parametric-roll screening of one condition (issue 5; sgisc.md §1, §2,
-//! §6): Level 1 (both methods), Level 2 (C1, C2), the time-domain onset map, the Ince–Strutt
-//! chart with the operating points. The exit code comes from the typed verdict
+//! `intact paramroll`: parametric-roll screening of one condition (MSC.1/Circ.1627,
+//! parametric rolling): Level 1 (both methods), Level 2 (C1, C2), the time-domain onset map, the
+//! Ince–Strutt chart with the operating points. The exit code comes from the typed verdict
 //! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
 use crate::cli::config::RuleSource;

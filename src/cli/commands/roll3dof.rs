@@ -1,5 +1,5 @@
 //! `intact roll3dof`: the direct 3-DOF heave–roll–pitch simulation in a regular longitudinal
-//! wave beside the 1-DOF roll model (issue 5, [`crate::paramroll::direct`]), at one speed or
+//! wave beside the 1-DOF roll model ([`crate::paramroll::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
 use crate::cli::Outcome;

@@ -1,5 +1,5 @@
 //! `intact weather-sim`: the classical weather criterion and its time-domain simulation side
-//! by side (issue 4). Informative: exit 0 whatever the verdicts (the rule verdict is
+//! by side. Informative: exit 0 whatever the verdicts (the rule verdict is
 //! `intact assess`'s job); exit 2 only on bad input. A capsize is a result, not an error.
 
 use super::assess::verdict_word;

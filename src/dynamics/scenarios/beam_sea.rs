@@ -1,5 +1,5 @@
 //! Roll in regular beam seas and the roll-back angle of MSC.1/Circ.1200 §4
-//! (is-code-2008.md §3.3): the simulated resonant response, φ1 = 0.7·φ1r, the three-step
+//! (with MSC.1/Circ.1227): the simulated resonant response, φ1 = 0.7·φ1r, the three-step
 //! estimate with Bertin's N, and the Table 4.5.1 steepness.
 //!
 //! Excitation: M(t) = Δ g GM · r · Θ(t), Θ(t) = π s sin ωt (wave slope amplitude k·A =
@@ -225,9 +225,9 @@ pub struct ThreeStepResult {
     pub n_clamped: bool,
 }
 
-/// Circ.1200 §4.6 three-step estimate (is-code-2008.md §3.3, marked M):
-/// φ1r = √(π r Θ / (2 N(φ1r))), Θ = 180 s (deg), N(φ) linear in the table, by fixed-point
-/// iteration (N depends on the amplitude).
+/// Circ.1200 §4.6 three-step estimate (formula reconstructed from the energy balance of Bertin's
+/// decrement, not checked against the Circular's text): φ1r = √(π r Θ / (2 N(φ1r))), Θ = 180 s
+/// (deg), N(φ) linear in the table, by fixed-point iteration (N depends on the amplitude).
 pub fn three_step_rollback(
     r: f64,
     steepness: f64,
@@ -349,7 +349,7 @@ mod tests {
 
     #[test]
     fn three_step_on_the_circ1227_example() {
-        // is-code-2008.md §3.3: N table of Circ.1227, s = 0.0383, r ≈ 0.73 → φ1r ≈ 27.6° was
+        // MSC.1/Circ.1227 example: N table, s = 0.0383, r ≈ 0.73 → φ1r ≈ 27.6° was
         // measured. With N clamped at its 25° value 0.0106: √(π·0.73·6.894/(2·0.0106)) = 27.31°.
         let table = crate::dynamics::damping::tests::circ1227_bertin_table();
         let t = three_step_rollback(0.73, 0.0383, &table).unwrap();

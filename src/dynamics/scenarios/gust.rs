@@ -1,6 +1,7 @@
-//! The gust after roll-back (is-code-2008.md §2.1 step 3; physics.md §6): the ship, at rest at
-//! the roll-back heel, is hit by the constant gust lever lw2. Simulated with the 1-DOF model,
-//! with the 2-DOF sway–roll model, and the classical energy-balance (dynamic lever) angle.
+//! The gust after roll-back (IS Code 2008 Part A 2.3.1; Matusiak, Dynamics of a Rigid Ship, §11.3):
+//! the ship, at rest at the roll-back heel, is hit by the constant gust lever lw2. Simulated with
+//! the 1-DOF model, with the 2-DOF sway–roll model, and the classical energy-balance (dynamic
+//! lever) angle.
 
 use super::{positive, ScenarioError};
 use crate::dynamics::march::Stop;

@@ -1,5 +1,6 @@
-//! The weather criterion's scenario simulated (is-code-2008.md §2.1; physics.md §4–6): the
-//! dead ship in irregular beam seas and gusty beam wind, many seeded realisations in parallel.
+//! The weather criterion's scenario simulated (IS Code 2008 Part A 2.3.1; Matusiak, Dynamics of a
+//! Rigid Ship, ch. 6 and §11.3): the dead ship in irregular beam seas and gusty beam wind, many
+//! seeded realisations in parallel.
 //!
 //! Roll moment: M(t) = Δ g GM · r · Θ(t) + M_w · (U(t)/U)², Θ the wave slope at the ship
 //! (waves.rs), M_w the moment of the mean wind (Δ g lw1), U(t) a Davenport gust realisation

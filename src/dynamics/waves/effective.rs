@@ -1,6 +1,7 @@
-//! Grim's effective wave (sgisc.md §2.4): the least-squares projection of a wave component
-//! onto a cosine of length L with the crest amidships, ρ(ω) = 2u·sin u/(π² − u²),
-//! u = ω²L/(2g), and the significant effective wave height H_eff = 4·√(∫ S(ω) ρ(ω)² dω).
+//! Grim's effective wave (MSC.1/Circ.1627, parametric rolling Level 2, C2): the least-squares
+//! projection of a wave component onto a cosine of length L with the crest amidships,
+//! ρ(ω) = 2u·sin u/(π² − u²), u = ω²L/(2g), and the significant effective wave height
+//! H_eff = 4·√(∫ S(ω) ρ(ω)² dω).
 
 use super::spectrum::TzSpectrum;
 #[cfg(test)]
@@ -68,7 +69,7 @@ mod tests {
         assert!(grim_ratio(omega_half, l).abs() < 1e-12);
     }
 
-    /// sgisc.md §7.2 item 2: H_eff/Hs = 0.681 for L = g(1.0864·Tz)²/2π, for any Tz.
+    /// Derived check: H_eff/Hs = 0.681 for L = g(1.0864·Tz)²/2π, for any Tz.
     #[test]
     fn effective_height_ratio_at_mean_period_length() {
         for tz in [6.5, 9.5, 13.5] {

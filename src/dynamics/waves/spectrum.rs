@@ -17,7 +17,7 @@ fn positive(name: &'static str, value: f64) -> Result<f64, WaveError> {
     }
 }
 
-/// A wave spectrum S(ω), m²·s/rad (physics.md §4, [6.41–6.44]).
+/// A wave spectrum S(ω), m²·s/rad (Matusiak, Dynamics of a Rigid Ship, eqs. (6.41)–(6.44)).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub enum WaveSpectrum {
     /// ITTC/ISSC two-parameter: 173 Hs² T1⁻⁴ ω⁻⁵ exp(−691 T1⁻⁴ ω⁻⁴).

@@ -1,4 +1,4 @@
-//! Parametric roll (issue 5): GM against the wave-crest position, the Ince–Strutt chart with
+//! Parametric roll: GM against the wave-crest position, the Ince–Strutt chart with
 //! the ship's operating points, the onset map (speed × wave height) and a roll time history.
 
 use super::frame::{nice_range, Axes};

@@ -1,4 +1,4 @@
-//! The weather criterion simulated (issue 4): the gust roll history with the classical
+//! The weather criterion simulated: the gust roll history with the classical
 //! maximum heel marked, the beam-sea response curve with the simulated and the rule roll-back
 //! angles, and the maximum heel of each irregular-sea realisation against φ2.
 

@@ -1,7 +1,8 @@
 //! Kind `area`: area under the GZ curve between two angle expressions, at least a minimum
 //! (IS Code 2008 Part A 2.2.1 a–c; φ in radians, m·rad). The minimum is either a number
 //! (`min_mrad`) or a table against an angle (`min_mrad_table` read at `min_mrad_against_deg`),
-//! e.g. 0.070 at 15° to 0.055 at 30° against `max_gz` (spec is-code-2008.md §1.2, §4.4).
+//! e.g. 0.070 at 15° to 0.055 at 30° against `max_gz` (IS Code 2008 Part B 2.4, the
+//! offshore supply vessel alternative).
 
 use super::{check_in_curve, eval_angle};
 use crate::numeric::LinearTable;

@@ -1,7 +1,7 @@
 //! Kind `heel_under_moment`: heel under a heeling moment against a limit (IS Code 2008
 //! Part A 3.1: passenger crowding, turning). The lever M/Δ, constant or × cos φ, is
 //! intersected with GZ on both sides from the static heel; the larger heel is the value. The
-//! GM-based heel atan(lever/GM0) is reported as a detail (spec is-code-2008.md §4.1).
+//! GM-based heel atan(lever/GM0) is reported as a detail (IS Code 2008 Part A 3.1).
 
 use super::eval_angle;
 use crate::rules::angle::AngleExpr;
