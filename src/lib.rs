@@ -49,3 +49,6 @@ pub mod snippet;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).
 pub const G_M_S2: f64 = 9.81;
+
+/// One knot in m/s (1852 m per hour).
+pub const KNOT_M_S: f64 = 1852.0 / 3600.0;

@@ -3,14 +3,14 @@
 mod common;
 
 use common::{intact, num, roll3dof_json, ship};
+use intact::dynamics::in_waves::direct::{DirectCase, DirectSetup};
+use intact::dynamics::in_waves::onset::OnsetSettings;
 use intact::dynamics::waves::Heading;
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::wave::LongitudinalWave;
-use intact::paramroll::direct::{DirectCase, DirectSetup};
-use intact::paramroll::onset::OnsetSettings;
-use intact::paramroll::screen::KNOT_M_S;
 use intact::ship::load_ship;
 use intact::G_M_S2;
+use intact::KNOT_M_S;
 use std::f64::consts::PI;
 
 fn s175() -> intact::ship::Ship {

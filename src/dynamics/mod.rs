@@ -17,6 +17,8 @@
 //! * [`heave_roll_pitch`] — the 3-DOF model with pressure-integrated loads on the
 //!   instantaneous wetted hull (the direct parametric-roll route).
 //! * [`radiation`] — heave–pitch added mass and damping by strip theory (Lewis sections).
+//! * [`in_waves`] — roll in a longitudinal regular wave: the 1-DOF model on a GZ-in-waves
+//!   table, its onset map, and the 3-DOF model beside it.
 
 pub mod damping;
 pub mod damping_policy;
@@ -24,6 +26,7 @@ pub mod decay;
 pub mod heave_roll_pitch;
 pub mod history;
 pub mod ikeda;
+pub mod in_waves;
 pub mod integrate;
 pub mod march;
 pub mod radiation;

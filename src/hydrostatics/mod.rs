@@ -5,6 +5,7 @@ pub mod curve;
 pub mod equilibrium;
 pub mod froude_krylov;
 pub mod gz;
+pub mod in_waves;
 pub mod integrals;
 pub mod model;
 pub mod pose;

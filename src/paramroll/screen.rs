@@ -18,7 +18,6 @@
 //! * d_full: the deepest upright draft over the ship's conditions (no ship-file key exists);
 //! * R_PR uses the bilge-keel area only (Level 1 R_PR), not the bar keel.
 
-use super::hull::{HullInWaves, HullWaveError};
 use super::level1::{
     level1_direct_wave, level1_waterplane, waterplane_precondition, HullForm, Level1Condition,
     Level1Error, Level1Result,
@@ -27,15 +26,15 @@ use super::level2::{
     assess_level2, c1_cases, DampingQuery, Level2Error, Level2Input, Level2Result, RollDampingInput,
 };
 use super::mathieu::{ince_strutt_chart, MathieuError};
-use super::onset::{
-    simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
-    RollParameters,
-};
 use super::rules::ParamRollRules;
 use super::summary::{CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary};
 use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use crate::dynamics::damping_policy::ASSUMED_ZETA;
 use crate::dynamics::history::TimeHistory;
+use crate::dynamics::in_waves::onset::{
+    simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
+    RollParameters,
+};
 use crate::dynamics::roll_setup::{
     RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
 };
@@ -44,6 +43,7 @@ use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };
 use crate::hydrostatics::gz::upright_equilibrium;
+use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
 use crate::rules::RollPeriodFormula;
 use crate::ship::{Ship, ShipError};
 use serde::Serialize;
@@ -52,7 +52,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Knots to m/s.
-pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
+pub use crate::KNOT_M_S;
 
 #[derive(Debug, Error)]
 pub enum ScreenError {

@@ -1,12 +1,12 @@
 //! `intact roll3dof`: the direct 3-DOF heave–roll–pitch simulation in a regular longitudinal
-//! wave beside the 1-DOF roll model ([`crate::paramroll::direct`]), at one speed or
+//! wave beside the 1-DOF roll model ([`crate::dynamics::in_waves::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
 use crate::cli::Outcome;
+use crate::dynamics::in_waves::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
+use crate::dynamics::in_waves::onset::OnsetSettings;
 use crate::dynamics::waves::Heading;
 use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::paramroll::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
-use crate::paramroll::onset::OnsetSettings;
 use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;

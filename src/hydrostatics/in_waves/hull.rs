@@ -18,7 +18,7 @@
 //! its characteristic angles ([`HullInWaves::gz_curve`], `gz_curve`), or a plain continuation
 //! in heel for the time-domain tables ([`WaveStability::gz_in_wave`]).
 
-use super::level1::{
+use super::sources::{
     ChainFailure, SourceError, WaterplaneAtDraft, WaterplaneSource, WavePoint, WaveStability,
 };
 use crate::hydrostatics::equilibrium::{
@@ -465,97 +465,8 @@ impl WaterplaneSource for HullInWaves<'_> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::primitives::{box_mesh, wigley};
-    use crate::paramroll::level1::{
-        level1_direct_wave, level1_waterplane, HullForm, Level1Condition,
-    };
-    use crate::paramroll::rules::ParamRollRules;
+    use crate::geometry::primitives::wigley;
     use nalgebra::Point3;
-    use std::f64::consts::PI;
-
-    const L: f64 = 100.0;
-    const B: f64 = 20.0;
-    const D: f64 = 10.0;
-    const T: f64 = 5.0;
-    const KG: f64 = 6.0;
-
-    fn box_loading() -> Loading {
-        Loading {
-            displacement_t: 1.025 * L * B * T,
-            water_density_t_m3: 1.025,
-            gravity: Point3::new(0.5 * L, 0.0, KG),
-            deck_immersion_allowed: false,
-        }
-    }
-
-    fn level1_condition(gm: f64) -> Level1Condition {
-        Level1Condition {
-            hull: HullForm {
-                length_m: L,
-                breadth_m: B,
-                midship_coefficient: 1.0,
-                bilge_keel_area_m2: 0.0,
-                sharp_bilge: false,
-            },
-            depth_m: D,
-            draft_m: T,
-            full_load_draft_m: T,
-            trim_m: 0.0,
-            gm_m: gm,
-        }
-    }
-
-    /// Wall-sided box: I_T = B³L/12 at every draft, so method (a) gives ΔGM1 = 0 exactly, and
-    /// in a wave λ = L only KB changes. Small-angle balance (columns T + θx + ζ, ∫ζ = 0,
-    /// ∫x(θx + ζ) = 0) gives KB = T/2 + [∫ζ² − (∫xζ)²/∫x²]/(2LT)
-    ///    = T/2 + a²·(1/2 − (3/π²)·sin²(k·x_c))/(2T), x_c the crest from amidships,
-    /// so GM − GM_calm = a²/(4T) with the crest or the trough amidships (no trim: exact), and
-    /// the half range over crest positions is (3/π²)·a²/(4T).
-    #[test]
-    fn wall_sided_box_only_kb_changes_in_a_wave() {
-        let hull = HullModel::new(&box_mesh(L, B, D, 100, 4, 4), L, B, D);
-        let s = HullInWaves::new(&hull, box_loading()).unwrap();
-        let calm = s.calm_gm();
-        let gm0 = T / 2.0 + B * B / (12.0 * T) - KG;
-        assert!((calm.gm_m - gm0).abs() < 1e-9);
-
-        let rules = ParamRollRules::builtin().unwrap();
-        let a_res = level1_waterplane(&level1_condition(calm.gm_m), &rules.level1, &s).unwrap();
-        assert_eq!(a_res.delta_gm_m, 0.0);
-
-        let h = rules.level1.wave_steepness * L;
-        let a = 0.5 * h;
-        let k = 2.0 * PI / L;
-        for (crest, expect) in [(0.5 * L, a * a / (4.0 * T)), (L, a * a / (4.0 * T))] {
-            let g = s.gm(&LongitudinalWave::new(L, h, crest).unwrap()).unwrap();
-            assert!(
-                (g.gm_m - calm.gm_m - expect).abs() < 2e-4,
-                "crest {crest}: ΔGM {} vs {expect}",
-                g.gm_m - calm.gm_m
-            );
-            assert!((g.bm_m - calm.bm_m).abs() < 1e-9, "BM is unchanged");
-        }
-        for i in 0..10 {
-            let xc = 0.1 * L * i as f64;
-            let g = s
-                .gm(&LongitudinalWave::new(L, h, 0.5 * L + xc).unwrap())
-                .unwrap();
-            let expect = a * a * (0.5 - 3.0 / (PI * PI) * (k * xc).sin().powi(2)) / (2.0 * T);
-            assert!(
-                (g.gm_m - calm.gm_m - expect).abs() < 1.5e-3,
-                "crest +{xc}: {} vs {expect}",
-                g.gm_m - calm.gm_m
-            );
-        }
-        let b_res = level1_direct_wave(&level1_condition(calm.gm_m), &rules.level1, &s).unwrap();
-        let half = 3.0 / (PI * PI) * a * a / (4.0 * T);
-        assert!(
-            (b_res.delta_gm_m - half).abs() < 0.15 * half,
-            "{} vs {half}",
-            b_res.delta_gm_m
-        );
-        assert!(b_res.ratio < 0.01, "tiny compared with GM");
-    }
 
     fn wigley_in_waves(hull: &HullModel) -> HullInWaves<'_> {
         let (l, b, t) = (100.0, 10.0, 6.25);

@@ -10,9 +10,9 @@
 //! encounter periods from the start (initial roll `initial_roll_deg`, zero rate). The
 //! **steady amplitude** is the largest |φ| over the last `steady_window_periods` periods.
 
-use super::level1::{SourceError, WaveStability};
 use crate::dynamics::integrate::rk4_step;
 use crate::dynamics::waves::{crest_velocity, Heading};
+use crate::hydrostatics::in_waves::{SourceError, WaveStability};
 use crate::numeric::ShapePreservingCubic;
 use nalgebra::Vector2;
 use serde::Serialize;
@@ -321,78 +321,6 @@ pub fn onset_map(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::paramroll::mathieu::{floquet, MathieuPoint};
-
-    /// GZ = GM(1 + h cos 2π·phase)·φ, the Mathieu form.
-    fn mathieu_table(gm: f64, h: f64, lam: f64, crests: usize) -> GzWaveTable {
-        let heels: Vec<f64> = (0..=18).map(|i| 5.0 * i as f64).collect();
-        let gz = (0..crests)
-            .map(|k| {
-                let c = 1.0 + h * (2.0 * PI * k as f64 / crests as f64).cos();
-                heels.iter().map(|d| gm * c * d.to_radians()).collect()
-            })
-            .collect();
-        GzWaveTable::new(lam, 4.0, heels, gz).unwrap()
-    }
-
-    /// Onset (|φ| from 0.5° past 5° within 300 encounter periods) happens exactly where the
-    /// Floquet analysis says the upright state is unstable; points within 1 % of a unit
-    /// multiplier are skipped (growth too slow to decide in a finite run).
-    #[test]
-    fn onset_agrees_with_floquet_stability() {
-        let (gm, h, zeta, lam) = (1.5, 0.3, 0.03, 200.0);
-        let t_phi = 2.0 * PI / 0.25;
-        let wphi = 2.0 * PI / t_phi;
-        let table = mathieu_table(gm, h, lam, 72);
-        let ship = RollParameters {
-            gm_m: gm,
-            roll_period_s: t_phi,
-            alpha_per_s: zeta * wphi,
-            gamma_s: 0.0,
-        };
-        let speeds: Vec<f64> = (0..12).map(|i| 0.5 * i as f64).collect();
-        let map = onset_map(
-            &[table],
-            &ship,
-            &speeds,
-            Heading::Following,
-            &OnsetSettings::default(),
-        )
-        .unwrap();
-        let (mut n_unstable, mut n_stable) = (0, 0);
-        for run in &map.cells[0] {
-            let fq = floquet(
-                &MathieuPoint {
-                    zeta,
-                    frequency_ratio: run.omega_e / wphi,
-                    h,
-                },
-                400,
-            )
-            .unwrap();
-            if (fq.spectral_radius - 1.0).abs() < 0.01 {
-                continue;
-            }
-            assert_eq!(
-                run.onset_encounter_periods.is_some(),
-                fq.unstable,
-                "ratio {}: {run:?}",
-                run.omega_e / wphi
-            );
-            if fq.unstable {
-                n_unstable += 1;
-                // linear growth: ln(5/0.5)/ln ρ periods, within the transient's slack
-                let want = (10f64).ln() / fq.spectral_radius.ln();
-                let got = run.onset_encounter_periods.unwrap();
-                assert!((got - want).abs() < 0.3 * want + 3.0, "{got} vs {want}");
-            } else {
-                n_stable += 1;
-                assert!(run.steady_amplitude_deg.unwrap() < 0.5);
-            }
-        }
-        eprintln!("{n_unstable} unstable, {n_stable} stable points checked");
-        assert!(n_unstable >= 2 && n_stable >= 2, "{n_unstable} {n_stable}");
-    }
 
     /// Softening GZ bounds the growth: a steady amplitude inside the table.
     #[test]

@@ -14,7 +14,6 @@
 //!   damping at the encounter frequency ([`crate::dynamics::radiation`]);
 //! * G at the free-surface-corrected KG (as the statics use).
 
-use super::hull::{HullInWaves, HullWaveError};
 use super::onset::{
     simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings, RollParameters,
 };
@@ -29,6 +28,7 @@ use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::Loading;
+use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::wave::LongitudinalWave;
@@ -38,7 +38,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
 
-use super::screen::KNOT_M_S;
+use crate::KNOT_M_S;
 
 #[derive(Debug, Error)]
 pub enum DirectError {
