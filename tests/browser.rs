@@ -3,8 +3,11 @@
 //! must not be blank, and its DOM (`--dump-dom`) must hold the criteria tables and every chart.
 //! Skips with a message when chromium is absent, except in CI (`CI=true`), where it fails.
 
+mod common;
+
+use common::demo;
 use intact::assessment::assess_ship;
-use intact::report::{demo, render, Extras};
+use intact::report::{render, Extras};
 use intact::rules::load_rule_set;
 use intact::ship::load_ship;
 use std::path::{Path, PathBuf};

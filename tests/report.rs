@@ -2,10 +2,13 @@
 //! units, the GZ curve drawn where the axis mapping puts the JSON's numbers, every dynamic
 //! section drawn when present, and the `assess` text output pinned by a snapshot.
 
+mod common;
+
+use common::demo;
 use intact::assessment::kg_limit::kg_limits;
 use intact::assessment::{assess_ship, Assessment};
 use intact::report::charts::gz::gz_axes;
-use intact::report::{demo, render, Extras};
+use intact::report::{render, Extras};
 use intact::rules::load_rule_set;
 use intact::ship::load_ship;
 use std::path::Path;

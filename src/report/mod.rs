@@ -5,7 +5,6 @@
 pub mod charts;
 pub mod compare;
 pub mod date;
-pub mod demo;
 mod dynamic_view;
 pub mod view;
 mod warnings;

@@ -1,6 +1,8 @@
 //! Helpers shared by the integration tests: the sample ships and the `intact` binary.
 #![allow(dead_code)]
 
+pub mod demo;
+
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -2,11 +2,11 @@
 //! browser check exercise every chart of the report before the simulation stages fill them.
 //! Not physics results: the curves are closed forms chosen to look like real ones.
 
-use crate::assessment::dynamic::*;
-use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
-use crate::dynamics::history::TimeHistory;
-use crate::paramroll::summary::*;
-use crate::paramroll::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
+use intact::assessment::dynamic::*;
+use intact::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+use intact::dynamics::history::TimeHistory;
+use intact::paramroll::summary::*;
+use intact::paramroll::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use serde_json::json;
 
 /// Demo damping: a given linear ζ = 0.05.
@@ -73,7 +73,7 @@ pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
             roll_amplitude_deg: Some(peak.min(30.0)),
             rollback_deg: Some(0.7 * peak.min(30.0)),
             peak_omega_ratio: Some(1.0),
-            simulated_rollback: crate::rules::SimulatedRollBack::Computed {
+            simulated_rollback: intact::rules::SimulatedRollBack::Computed {
                 phi1_deg: 0.7 * peak.min(30.0),
                 phi1r_deg: peak.min(30.0),
                 peak_omega_ratio: 1.0,
@@ -106,7 +106,7 @@ pub fn weather_sim(phi2_deg: f64) -> WeatherSimSummary {
         damping: demo_damping(),
         warnings: vec!["demo values, not a simulation".into()],
     };
-    s.findings = crate::assessment::findings::findings(&s);
+    s.findings = intact::assessment::findings::findings(&s);
     s
 }
 
