@@ -1,13 +1,45 @@
 //! `intact` — ship intact-stability assessment.
 //!
 //! The pipeline, one folder per stage: [`geometry`] (mesh, STL, offsets, validation) →
-//! [`hydrostatics`] (exact clipped integrals, equilibrium, GZ) → [`rules`] (criterion kinds,
-//! rule sets, the weather criterion) → [`dynamics`] (waves, roll model, damping, integrators,
-//! the 3-DOF heave–roll–pitch model) → [`paramroll`] (GM/GZ in waves, SGISC levels, Mathieu,
-//! the direct 3-DOF route) → [`report`].
+//! [`ship`] (the ship file) → [`hydrostatics`] (exact clipped integrals, equilibrium, GZ, GM and
+//! GZ in waves) → [`rules`] (criterion kinds, rule sets, the weather criterion) → [`dynamics`]
+//! (waves, roll models, damping, integrators, roll in waves, the 3-DOF heave–roll–pitch model)
+//! → [`paramroll`] (the SGISC parametric-roll levels, Mathieu, averaging) → [`assessment`] (one
+//! assessment of every condition) → [`report`] and [`cli`].
 //!
 //! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
 //! (what an error message may quote of a file).
+//!
+//! # Example
+//!
+//! Load the box-barge sample, assess its design condition with the built-in IS Code 2008 rule
+//! set, and read the typed result. The box (100 × 20 m, 5 m draft, KG 6 m) has the closed-form
+//! GM = T/2 + B²/(12 T) − KG = 3.1667 m, which the GM criterion (Part A 2.2.4) reads.
+//!
+//! ```
+//! use intact::assessment::assess_ship;
+//! use intact::rules::builtin::default_rule_set;
+//! use intact::ship::load_ship;
+//! use std::path::Path;
+//!
+//! let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+//! let ship = load_ship(&root.join("ships/box-barge/ship.toml"))?;
+//! let rules = default_rule_set()?;
+//! let assessment = assess_ship(&ship, &rules, &["design".to_string()])?;
+//!
+//! let design = &assessment.conditions[0];
+//! let (t_m, b_m, kg_m) = (5.0, 20.0, 6.0);
+//! let gm_m = t_m / 2.0 + b_m * b_m / (12.0 * t_m) - kg_m;
+//! assert!((design.gz.gm_m - gm_m).abs() < 1e-6);
+//!
+//! let gm_criterion = design.criteria.iter().find(|c| c.id == "IS2008-A2.2.4").unwrap();
+//! assert!((gm_criterion.value.unwrap() - gm_m).abs() < 1e-6);
+//! assert!(gm_criterion.pass);
+//! for c in &design.criteria {
+//!     println!("{:<18} {:?} (required {:?}): {:?}", c.id, c.value, c.required, c.verdict);
+//! }
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 //!
 //! # Conventions (the only place they are written)
 //!

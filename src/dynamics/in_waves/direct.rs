@@ -7,8 +7,9 @@
 //! Both start from the same state: the ship balanced quasi-statically in the wave with the crest
 //! amidships, heeled by `initial_roll_deg`, at rest. Onset and steady amplitude are defined as
 //! in [`super::onset`]. Inputs and the choices made where the ship file is silent:
-//! * roll inertia I + A₄₄ = Δ·g·GM·(T_φ/2π)² and damping (α, γ) from [`super::roll_data`]
-//!   (the 1-DOF model's values, so the two models differ only in their restoring);
+//! * roll inertia I + A₄₄ = Δ·g·GM·(T_φ/2π)² and damping (α, γ) from
+//!   [`crate::dynamics::roll_setup`] (the 1-DOF model's values, so the two models differ only in
+//!   their restoring);
 //! * pitch gyradius: `pitch_gyradius_m`, else 0.25·Lpp (warned); yaw inertia = pitch inertia;
 //! * heave–pitch radiation: strip theory with Lewis sections, added mass at ω → ∞ and wave
 //!   damping at the encounter frequency ([`crate::dynamics::radiation`]);
