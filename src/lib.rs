@@ -7,7 +7,8 @@
 //! the direct 3-DOF route) → [`report`].
 //!
 //! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
-//! (what an error message may quote of a file).
+//! (what an error message may quote of a file); the long computations tell a [`progress`]
+//! observer how far they are.
 //!
 //! # Conventions (the only place they are written)
 //!
@@ -39,6 +40,7 @@ pub mod geometry;
 pub mod hydrostatics;
 pub mod numeric;
 pub mod paramroll;
+pub mod progress;
 pub mod read_limit;
 pub mod report;
 pub mod rules;

@@ -3,6 +3,7 @@
 //!
 //! A reader that stops reading (`intact … | head`) is not an error: the output ends quietly
 //! and the exit code is the command's own (0 on success; a failed criterion keeps its 1).
+//! `--quiet` leaves the warnings out of standard error (the JSON still carries them).
 
 use clap::Parser;
 use std::io::{ErrorKind, Write};
@@ -15,10 +16,13 @@ fn to_stderr(text: &str) {
 
 fn main() -> ExitCode {
     let cli = intact::cli::Cli::parse();
+    let quiet = cli.quiet;
     match intact::cli::run(cli) {
         Ok(out) => {
-            for w in &out.warnings {
-                to_stderr(&format!("warning: {w}\n"));
+            if !quiet {
+                for w in &out.warnings {
+                    to_stderr(&format!("warning: {w}\n"));
+                }
             }
             let mut stdout = std::io::stdout().lock();
             match stdout

@@ -166,7 +166,7 @@ fn rule_files_on_disk_are_named_relative_to_the_ship_file() {
     assert_eq!(v["inputs"][2]["path"], "../rules/mine.toml");
     let sha = intact(&["rules", "list", "--json"]);
     let listed = json(&sha);
-    let general = listed
+    let general = listed["rule_sets"]
         .as_array()
         .unwrap()
         .iter()
@@ -195,7 +195,7 @@ fn rules_list_and_show_print_the_built_in_sets() {
     assert!(t.contains("International Code on Intact Stability, 2008"));
     assert!(t.contains("Part A 2.2.1") && t.contains("Part A 3.1"));
     let v = json(&intact(&["rules", "list", "--json"]));
-    let names: Vec<&str> = v
+    let names: Vec<&str> = v["rule_sets"]
         .as_array()
         .unwrap()
         .iter()
@@ -406,7 +406,7 @@ fn a_broken_pipe_ends_quietly() {
         .unwrap()
         .read_exact(&mut first)
         .unwrap();
-    assert_eq!(&first[..1], b"[");
+    assert_eq!(&first[..1], b"{");
     drop(child.stdout.take());
     let out = child.wait_with_output().unwrap();
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
@@ -449,4 +449,253 @@ fn completions_for_every_shell_and_man_pages() {
     let o = intact(&["man", "nosuch"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("no command `intact nosuch`"));
+}
+
+/// Every string leaf of `v`.
+fn texts(v: &serde_json::Value, out: &mut Vec<String>) {
+    match v {
+        serde_json::Value::String(s) => out.push(s.clone()),
+        serde_json::Value::Array(a) => a.iter().for_each(|x| texts(x, out)),
+        serde_json::Value::Object(m) => m.values().for_each(|x| texts(x, out)),
+        _ => {}
+    }
+}
+
+/// Standard error is not a terminal here: the long commands draw no progress, standard error
+/// holds the warnings only, one a line; `--quiet` leaves those out too (and changes nothing
+/// else), while the JSON still carries every one of them.
+#[test]
+fn no_progress_off_a_terminal_and_quiet_silences_warnings_not_the_json() {
+    let s175 = common::ship("s175");
+    let bx = common::ship("box-barge");
+    let (s175, bx) = (s175.to_str().unwrap(), bx.to_str().unwrap());
+    let cases: [&[&str]; 3] = [
+        &["kg-limit", s175, "--drafts", "9:9:1", "--json"],
+        &[
+            "weather-sim",
+            bx,
+            "--condition",
+            "design",
+            "--realisations",
+            "2",
+            "--duration",
+            "600",
+            "--json",
+        ],
+        &[
+            "gz",
+            s175,
+            "--condition",
+            "design",
+            "--heels",
+            "0:30:10",
+            "--json",
+        ],
+    ];
+    for args in cases {
+        let o = intact(args);
+        let err = stderr(&o);
+        assert!(!err.is_empty(), "{args:?}: these inputs warn");
+        assert!(
+            !err.contains('\r') && err.lines().all(|l| l.starts_with("warning: ")),
+            "{args:?}: more than warnings on standard error: {err:?}"
+        );
+        let mut quiet = args.to_vec();
+        quiet.push("--quiet");
+        let q = intact(&quiet);
+        assert_eq!(stderr(&q), "", "{quiet:?}");
+        assert_eq!(q.status.code(), o.status.code(), "{quiet:?}");
+        assert_eq!(stdout(&q), stdout(&o), "{quiet:?}");
+        let mut leaves = vec![];
+        texts(&json(&q), &mut leaves);
+        for w in err.lines().map(|l| &l["warning: ".len()..]) {
+            assert!(
+                leaves.iter().any(|t| t == w),
+                "{quiet:?}: the JSON does not carry the warning {w:?}"
+            );
+        }
+    }
+}
+
+/// Every command that prints a result prints it as JSON with `--json`, under the same leading
+/// keys: the schema version, the tool and its version, the command, the files read (each
+/// with its SHA-256) and every warning the command gave — exactly the warnings of standard
+/// error, in their order.
+#[test]
+fn every_command_prints_json_under_the_same_leading_keys() {
+    let dir = scratch("json-everywhere");
+    let bx = "ships/box-barge/ship.toml";
+    let s175 = "ships/s175/ship.toml";
+    let old = dir.join("old.json");
+    let new = dir.join("new.json");
+    for (ship, file) in [(bx, &old), (s175, &new)] {
+        let o = intact(&["assess", ship, "--json"]);
+        std::fs::write(file, &o.stdout).unwrap();
+    }
+    let (old, new) = (old.to_str().unwrap(), new.to_str().unwrap());
+    let decay = "tests/data/kvlcc2/model_test_21337.csv";
+    let cases: Vec<(&str, Vec<&str>)> = vec![
+        ("hydrostatics", vec!["hydrostatics", bx, "--draft", "2"]),
+        (
+            "hydrostatics",
+            vec!["hydrostatics", bx, "--drafts", "1:3:1"],
+        ),
+        (
+            "hydrostatics",
+            vec!["hydrostatics", s175, "--condition", "design"],
+        ),
+        (
+            "gz",
+            vec!["gz", s175, "--condition", "design", "--heels", "0:20:10"],
+        ),
+        (
+            "kn",
+            vec![
+                "kn",
+                bx,
+                "--displacements",
+                "1000:2000:1000",
+                "--heels",
+                "0:10:10",
+            ],
+        ),
+        ("check-hull", vec!["check-hull", bx]),
+        (
+            "gz-wave",
+            vec![
+                "gz-wave",
+                bx,
+                "--condition",
+                "design",
+                "--wave-length",
+                "50",
+                "--wave-height",
+                "1",
+                "--crest",
+                "25",
+                "--heels",
+                "0:10:5",
+            ],
+        ),
+        (
+            "gz-wave",
+            vec![
+                "gz-wave",
+                bx,
+                "--condition",
+                "design",
+                "--wave-length",
+                "50",
+                "--wave-height",
+                "1",
+                "--crests",
+                "4",
+            ],
+        ),
+        (
+            "damping fit",
+            vec!["damping", "fit", decay, "--scale", "68"],
+        ),
+        (
+            "tanks",
+            vec!["tanks", "ships/s175/loading.toml", "--soundings", "0:1:0.5"],
+        ),
+        ("rules list", vec!["rules", "list"]),
+        ("assess", vec!["assess", bx]),
+        ("compare", vec!["compare", old, new]),
+        ("kg-limit", vec!["kg-limit", bx, "--drafts", "2:3:1"]),
+        (
+            "weather-sim",
+            vec![
+                "weather-sim",
+                bx,
+                "--condition",
+                "design",
+                "--realisations",
+                "2",
+                "--duration",
+                "600",
+            ],
+        ),
+        ("paramroll", vec!["paramroll", bx, "--condition", "design"]),
+        (
+            "roll3dof",
+            vec![
+                "roll3dof",
+                bx,
+                "--condition",
+                "design",
+                "--speed",
+                "0",
+                "--heading",
+                "head",
+                "--wave-height",
+                "0.5",
+                "--periods",
+                "10",
+            ],
+        ),
+        (
+            "roll3dof",
+            vec![
+                "roll3dof",
+                bx,
+                "--condition",
+                "design",
+                "--speed",
+                "0:2:2",
+                "--heading",
+                "head",
+                "--wave-height",
+                "0.5",
+                "--periods",
+                "10",
+            ],
+        ),
+    ];
+    for (command, mut args) in cases {
+        args.push("--json");
+        let o = intact(&args);
+        let code = o.status.code().unwrap();
+        assert!(
+            code == 0 || code == 1,
+            "{args:?}: exit {code}: {}",
+            stderr(&o)
+        );
+        let v = json(&o);
+        assert_eq!(v["command"], command, "{args:?}");
+        assert_eq!(v["schema_version"].as_u64(), Some(1), "{args:?}");
+        assert_eq!(v["tool"]["name"], "intact", "{args:?}");
+        assert_eq!(v["tool"]["version"], env!("CARGO_PKG_VERSION"), "{args:?}");
+        let inputs = v["inputs"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{args:?}: no inputs"));
+        assert_eq!(
+            inputs.is_empty(),
+            command == "rules list",
+            "{args:?}: {inputs:?}"
+        );
+        for i in inputs {
+            let sha = i["sha256"].as_str().unwrap_or_default();
+            assert!(sha.len() == 64 && i["path"].is_string(), "{args:?}: {i}");
+        }
+        let all: Vec<&str> = v["all_warnings"]
+            .as_array()
+            .unwrap_or_else(|| panic!("{args:?}: no all_warnings"))
+            .iter()
+            .map(|w| w.as_str().unwrap())
+            .collect();
+        let err = stderr(&o);
+        let printed: Vec<&str> = err
+            .lines()
+            .map(|l| l.strip_prefix("warning: ").unwrap_or(l))
+            .collect();
+        if command == "check-hull" {
+            // with --json the mesh warnings are in the JSON only
+            assert!(err.is_empty(), "{err}");
+        } else {
+            assert_eq!(all, printed, "{args:?}");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -18,6 +18,15 @@ fn box_variant(tag: &str, edit: impl Fn(String) -> String, stl: Option<String>) 
     dir.join("ship.toml")
 }
 
+/// The keys every command's JSON leads with.
+const LEADING_KEYS: [&str; 5] = [
+    "schema_version",
+    "tool",
+    "command",
+    "inputs",
+    "all_warnings",
+];
+
 #[test]
 fn hydrostatics_json_has_exactly_the_documented_keys_and_exact_box_values() {
     let o = intact(&[
@@ -54,6 +63,7 @@ fn hydrostatics_json_has_exactly_the_documented_keys_and_exact_box_values() {
         "tpc_t_per_cm",
         "mct_tm_per_cm",
     ];
+    want.extend(LEADING_KEYS);
     want.sort();
     assert_eq!(keys, want);
     // 10 250 t in 1.025 t/m³ on a 100 × 20 m box: T = 5 m, KB = 2.5, BM = B²/12T, GM = KB + BM − KG.
@@ -82,8 +92,8 @@ fn hydrostatic_table_over_drafts() {
         "--json",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let rows = json(&o);
-    let rows = rows.as_array().unwrap();
+    let v = json(&o);
+    let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 4);
     for (r, t) in rows.iter().zip([2.0, 4.0, 6.0, 8.0]) {
         assert!((r["volume_m3"].as_f64().unwrap() - 2000.0 * t).abs() < 1e-8);
@@ -128,6 +138,7 @@ fn gz_json_keys_and_wall_sided_values() {
         "area_0_40_mrad",
         "area_30_40_mrad",
     ];
+    want.extend(LEADING_KEYS);
     want.sort();
     assert_eq!(keys, want);
     let heels = v["heel_deg"].as_array().unwrap();

@@ -20,7 +20,7 @@ const PIPELINE: [&str; 9] = [
 ];
 
 /// Usable by every module; they use no pipeline module.
-const UTILITIES: [&str; 3] = ["numeric", "snippet", "read_limit"];
+const UTILITIES: [&str; 4] = ["numeric", "snippet", "read_limit", "progress"];
 
 /// Rank of a top-level module: its place in the pipeline, utilities first (−1); `None` for a
 /// module in neither list.

@@ -87,7 +87,7 @@ fn hydrostatic_rows(s: &Sample, drafts: &str) -> Vec<Value> {
         intact(&["hydrostatics", arg(&s.path), "--drafts", drafts, "--json"]),
         0,
     );
-    json(&o).as_array().unwrap().clone()
+    json(&o)["rows"].as_array().unwrap().clone()
 }
 
 /// One row of `kn --displacements Δ --heels HEELS --json` (LCG by the default policy).

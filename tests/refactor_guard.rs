@@ -283,6 +283,21 @@ fn check(sample: &Sample, what: &str, new: Value, failures: &mut Vec<String>) {
     let mut old = baseline(&file);
     reword(&mut old, &MAPPING);
     let mut new = map_new(new, &MAPPING);
+    // The leading keys every command's JSON has now: compared where the baseline has them
+    // (an assessment's), else left out.
+    if let (Value::Object(o), Value::Object(n)) = (&old, &mut new) {
+        for k in [
+            "schema_version",
+            "tool",
+            "command",
+            "inputs",
+            "all_warnings",
+        ] {
+            if !o.contains_key(k) {
+                n.remove(k);
+            }
+        }
+    }
     normalise(&mut old, sample.in_project);
     normalise(&mut new, sample.in_project);
     let mut diffs = Vec::new();

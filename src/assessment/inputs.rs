@@ -85,20 +85,9 @@ fn relative_path(from: &Path, to: &Path) -> Option<PathBuf> {
     Some(r)
 }
 
+/// The ship file, its hull geometry and its rule files.
 pub fn input_files(ship: &Ship, rules: &RuleSet) -> Vec<InputFile> {
-    let mut v = vec![InputFile {
-        role: "ship file",
-        path: shown_path(&ship.path),
-        sha256: sha256_hex(&ship.path),
-    }];
-    let hull = match &ship.hull.source {
-        HullSource::Stl { path } | HullSource::Offsets { path } => path.clone(),
-    };
-    v.push(InputFile {
-        role: "hull geometry",
-        path: relative_to_ship(&ship.path, &hull),
-        sha256: sha256_hex(&hull),
-    });
+    let mut v = ship_input_files(ship);
     for f in &rules.source_files {
         v.push(match builtin::of_path(f) {
             Some(b) => InputFile {
@@ -113,6 +102,24 @@ pub fn input_files(ship: &Ship, rules: &RuleSet) -> Vec<InputFile> {
             },
         });
     }
+    v
+}
+
+/// The ship file and its hull geometry.
+pub fn ship_input_files(ship: &Ship) -> Vec<InputFile> {
+    let mut v = vec![InputFile {
+        role: "ship file",
+        path: shown_path(&ship.path),
+        sha256: sha256_hex(&ship.path),
+    }];
+    let hull = match &ship.hull.source {
+        HullSource::Stl { path } | HullSource::Offsets { path } => path.clone(),
+    };
+    v.push(InputFile {
+        role: "hull geometry",
+        path: relative_to_ship(&ship.path, &hull),
+        sha256: sha256_hex(&hull),
+    });
     v
 }
 

@@ -16,6 +16,7 @@ use crate::hydrostatics::condition::{hull_model, ConditionError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::hydrostatics_at;
+use crate::progress::{Progress, Silent};
 use crate::rules::{ConditionAssessment, CriterionResult, OutsideRange, PolicyUse, RuleSet};
 use crate::ship::{Condition, Loading, Ship};
 use rayon::prelude::*;
@@ -207,6 +208,18 @@ pub fn kg_limits(
     trim_m: f64,
     base: &Condition,
 ) -> Result<KgLimits, ConditionError> {
+    kg_limits_observed(ship, rules, drafts_m, trim_m, base, &Silent)
+}
+
+/// [`kg_limits`], telling `progress` of each draft done (one stage, a step per draft).
+pub fn kg_limits_observed(
+    ship: &Ship,
+    rules: &RuleSet,
+    drafts_m: &[f64],
+    trim_m: f64,
+    base: &Condition,
+    progress: &dyn Progress,
+) -> Result<KgLimits, ConditionError> {
     let hull = hull_model(ship);
     let mut warnings = Vec::new();
     if base.roll_period_s.is_some() {
@@ -221,9 +234,14 @@ pub fn kg_limits(
             base.name
         ));
     }
+    progress.begin("limiting KG, drafts", drafts_m.len() as u64);
     let rows = drafts_m
         .par_iter()
-        .map(|&d| limit_at(ship, &hull, rules, base, d, trim_m))
+        .map(|&d| {
+            let row = limit_at(ship, &hull, rules, base, d, trim_m);
+            progress.step();
+            row
+        })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(KgLimits {
         rule_set: rules.name.clone(),
@@ -388,5 +406,28 @@ mod tests {
         assert!((score(&b) + 0.5).abs() < 1e-12);
         let c = assessment(vec![result("ok", true, Some(f64::NAN), Some(0.1))]);
         assert_eq!(score(&c), f64::INFINITY);
+    }
+
+    /// The observer is told of every draft, and observing changes no result: the rows are
+    /// bit-identical to the unobserved run's, in the drafts' order.
+    #[test]
+    fn an_observer_sees_each_draft_and_changes_nothing() {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/box-barge/ship.toml");
+        let ship = crate::ship::load_ship(&path).unwrap();
+        let rules = crate::rules::builtin::default_rule_set().unwrap();
+        let drafts = [1.5, 2.5, 3.5];
+        let base = &ship.conditions[0];
+        let plain = kg_limits(&ship, &rules, &drafts, 0.0, base).unwrap();
+        let seen = crate::progress::counting::Counting::default();
+        let observed = kg_limits_observed(&ship, &rules, &drafts, 0.0, base, &seen).unwrap();
+        assert_eq!(
+            serde_json::to_string(&plain).unwrap(),
+            serde_json::to_string(&observed).unwrap()
+        );
+        let drafts_out: Vec<f64> = observed.limits.iter().map(|r| r.draft_m).collect();
+        assert_eq!(drafts_out, drafts);
+        let stages = seen.stages.lock().unwrap();
+        assert_eq!(*stages, vec![("limiting KG, drafts".to_string(), 3, 3)]);
     }
 }

@@ -266,11 +266,22 @@ fn assess_condition(
 /// of `a` (the report shows them beside the classical results). A stage that cannot run for
 /// a condition leaves its field empty and says why in the condition's warnings.
 pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
+    add_dynamics_observed(ship, rules, a, &crate::progress::Silent);
+}
+
+/// [`add_dynamics`], telling `progress` of each condition's simulation and screening (their
+/// own stages).
+pub fn add_dynamics_observed(
+    ship: &Ship,
+    rules: &RuleSet,
+    a: &mut Assessment,
+    progress: &dyn crate::progress::Progress,
+) {
     let pr_rules = crate::paramroll::rules::ParamRollRules::builtin();
     let opts = weather_sim::WeatherSimOptions::default();
     let td = crate::paramroll::screen::TimeDomainSettings::default();
     for c in &mut a.conditions {
-        match weather_sim::weather_sim(ship, rules, &c.name, &opts) {
+        match weather_sim::weather_sim_observed(ship, rules, &c.name, &opts, progress) {
             Ok(o) => {
                 c.weather_sim = Some(o.summary);
                 c.weather_sim_status = dynamic::StageStatus::Run;
@@ -284,9 +295,8 @@ pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
             }
         }
         let screened = match &pr_rules {
-            Ok(r) => {
-                crate::paramroll::screen::screen(ship, &c.name, r, &td).map_err(|e| e.to_string())
-            }
+            Ok(r) => crate::paramroll::screen::screen_observed(ship, &c.name, r, &td, progress)
+                .map_err(|e| e.to_string()),
             Err(e) => Err(format!("the rule data did not load: {e}")),
         };
         match screened {

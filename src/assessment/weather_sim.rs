@@ -33,13 +33,14 @@ use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::march::Stop;
 use crate::dynamics::scenarios::{
-    dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea,
-    three_step_rollback, GustResult, GustSpec, IrregularInput, ScenarioError,
+    dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea_observed,
+    three_step_rollback, GustResult, GustSpec, IrregularInput, Realisations, ScenarioError,
 };
 use crate::dynamics::sway_roll::{SwayRollError, SwayRollModel};
 use crate::dynamics::waves::spectrum::WaveSpectrum;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
 use crate::hydrostatics::upright::Hydrostatics;
+use crate::progress::{Progress, Silent};
 use crate::rules::{OutsideRangePolicy, PolicyUse, RuleSet, Verdict, WeatherDetails, WeatherRule};
 use crate::ship::{Condition, Ship};
 use serde::Serialize;
@@ -299,6 +300,18 @@ pub fn weather_sim(
     condition: &str,
     opt: &WeatherSimOptions,
 ) -> Result<WeatherSimOutput, WeatherSimError> {
+    weather_sim_observed(ship, rules, condition, opt, &Silent)
+}
+
+/// [`weather_sim`], telling `progress` how far it is: one stage, a step for each of the
+/// gust, sway–roll and beam-sea scenarios and one for each irregular realisation.
+pub fn weather_sim_observed(
+    ship: &Ship,
+    rules: &RuleSet,
+    condition: &str,
+    opt: &WeatherSimOptions,
+    progress: &dyn Progress,
+) -> Result<WeatherSimOutput, WeatherSimError> {
     let cond = ship.condition(condition)?;
     let c = classical(ship, rules, cond)?;
     let name = cond.name.as_str();
@@ -331,6 +344,10 @@ pub fn weather_sim(
         });
     }
     let mut warnings = c.warnings.clone();
+    progress.begin(
+        &format!("weather simulation, condition {name:?}"),
+        3 + opt.realisations as u64,
+    );
 
     let crm = condition_roll_model(
         ship,
@@ -376,6 +393,7 @@ pub fn weather_sim(
     let dt = period / 400.0;
     let gust_duration = 3.0 * period;
     let g1 = gust_from_rollback(model, phir, lw2, gust_duration, dt).map_err(scen("gust"))?;
+    progress.step();
     let phi_dyn = dynamic_lever_angle(&model.restoring, phir, lw2).map_err(|e| {
         warnings.push(format!("classical dynamic-lever angle: {e}"));
         e.to_string()
@@ -399,6 +417,7 @@ pub fn weather_sim(
     let v0 = sway.steady_drift_m_s(force / d.gust_factor);
     let g2 = gust_sway_roll(&sway, phir, force, z_w, v0, gust_duration, dt)
         .map_err(scen("sway–roll gust"))?;
+    progress.step();
     warnings.extend(stop_warning("gust", &g1));
     warnings.extend(stop_warning("sway–roll gust", &g2));
     let gust = summary_of(&g1, &phi_dyn, phi2, phir, &damping_text);
@@ -406,6 +425,7 @@ pub fn weather_sim(
 
     // Scenario 3: resonant beam seas, the roll-back angle the `simulated` policy uses.
     let run = beam_sea_rollback(&crm, period, r_coef).map_err(scen("beam seas"))?;
+    progress.step();
     let steepness = run.steepness;
     let mut beam_capsized = Vec::new();
     let (beam_sea, beam_sea_status, peak_ratio, n_three) = match &run.result {
@@ -500,14 +520,17 @@ pub fn weather_sim(
         mean_moment_nm: model.weight_n() * lw1,
         n_components: 200,
     };
-    let irr = irregular_beam_sea(
+    let irr = irregular_beam_sea_observed(
         model,
         &input,
         Some(&gust_spec),
-        opt.realisations,
-        opt.duration_s,
-        opt.seed,
+        &Realisations {
+            count: opt.realisations,
+            duration_s: opt.duration_s,
+            seed: opt.seed,
+        },
         phi2,
+        &|| progress.step(),
     )
     .map_err(scen("irregular beam seas"))?;
     if !irr.out_of_range.is_empty() {
@@ -839,5 +862,30 @@ mod tests {
         );
         assert!(g.pass && g.capsize_time_s.is_none());
         assert!(o.summary.beam_sea.is_none());
+    }
+
+    /// One stage with a step per scenario and per realisation, all of them ended; the output
+    /// bit-identical to the unobserved run's.
+    #[test]
+    fn an_observer_sees_each_scenario_and_realisation_and_changes_nothing() {
+        let rules = crate::rules::builtin::default_rule_set().unwrap();
+        let opt = WeatherSimOptions {
+            realisations: 3,
+            duration_s: 300.0,
+            seed: 7,
+        };
+        let s = ship("box-barge");
+        let plain = weather_sim(&s, &rules, "design", &opt).unwrap();
+        let seen = crate::progress::counting::Counting::default();
+        let observed = weather_sim_observed(&s, &rules, "design", &opt, &seen).unwrap();
+        assert_eq!(
+            serde_json::to_string(&plain).unwrap(),
+            serde_json::to_string(&observed).unwrap()
+        );
+        let stages = seen.stages.lock().unwrap();
+        assert_eq!(
+            *stages,
+            vec![("weather simulation, condition \"design\"".to_string(), 6, 6)]
+        );
     }
 }

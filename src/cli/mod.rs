@@ -5,6 +5,8 @@
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod json;
+pub mod progress;
 pub mod text;
 pub mod write;
 
@@ -81,7 +83,10 @@ pub fn error_chain_text(e: &anyhow::Error) -> String {
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     let cmd = config::Command::from_args(cli.command)?;
     let prints_file = cmd.prints_file();
-    commands::run(cmd).map(|o| {
+    let observer = progress::observer(cli.quiet);
+    let outcome = commands::run(cmd, observer.as_ref());
+    drop(observer); // the last bar is cleared before anything is printed
+    outcome.map(|o| {
         if prints_file {
             // a file's bytes, exactly as they would be written to disk
             let clean = o.without_negative_zeros();

@@ -13,7 +13,10 @@ pub use beam_sea::{
 pub use gust::{
     dynamic_lever_angle, gust_from_rollback, gust_sway_roll, DynamicLeverError, GustResult,
 };
-pub use irregular::{irregular_beam_sea, GustSpec, IrregularInput, IrregularResult};
+pub use irregular::{
+    irregular_beam_sea, irregular_beam_sea_observed, GustSpec, IrregularInput, IrregularResult,
+    Realisations,
+};
 
 use thiserror::Error;
 

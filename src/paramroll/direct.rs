@@ -31,6 +31,7 @@ use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::wave::LongitudinalWave;
+use crate::progress::{Progress, Silent};
 use crate::rules::RollPeriodFormula;
 use crate::ship::{Ship, ShipError};
 use serde::Serialize;
@@ -523,9 +524,27 @@ pub fn direct_sweep(
     condition: &str,
     cases: &[DirectCase],
 ) -> Result<Vec<DirectComparison>, DirectError> {
+    direct_sweep_observed(ship, condition, cases, &Silent)
+}
+
+/// [`direct_sweep`], telling `progress` of each case done (one stage, a step per case).
+pub fn direct_sweep_observed(
+    ship: &Ship,
+    condition: &str,
+    cases: &[DirectCase],
+    progress: &dyn Progress,
+) -> Result<Vec<DirectComparison>, DirectError> {
     use rayon::prelude::*;
+    progress.begin(
+        &format!("direct 3-DOF runs, condition {condition:?}"),
+        cases.len() as u64,
+    );
     cases
         .par_iter()
-        .map(|c| direct_comparison(ship, condition, c))
+        .map(|c| {
+            let run = direct_comparison(ship, condition, c);
+            progress.step();
+            run
+        })
         .collect()
 }

@@ -43,6 +43,7 @@ use crate::hydrostatics::condition::{
     condition_gz, condition_upright, hull_model, resolve, ConditionError,
 };
 use crate::hydrostatics::gz::upright_equilibrium;
+use crate::progress::{Progress, Silent};
 use crate::rules::RollPeriodFormula;
 use crate::ship::{Ship, ShipError};
 use serde::Serialize;
@@ -122,8 +123,26 @@ pub fn screen(
     rules: &ParamRollRules,
     td: &TimeDomainSettings,
 ) -> Result<ParamRollSummary, ScreenError> {
+    screen_observed(ship, condition, rules, td, &Silent)
+}
+
+/// [`screen`], telling `progress` how far it is: one stage, a step for Level 1, one for
+/// Level 2 and one for each time-domain onset run (head and following seas × wave heights ×
+/// speeds).
+pub fn screen_observed(
+    ship: &Ship,
+    condition: &str,
+    rules: &ParamRollRules,
+    td: &TimeDomainSettings,
+    progress: &dyn Progress,
+) -> Result<ParamRollSummary, ScreenError> {
     let hull = hull_model(ship);
     let cond = ship.condition(condition)?;
+    let onset_runs = 2 * td.height_fractions_of_length.len() * td.speed_fractions.len();
+    progress.begin(
+        &format!("parametric roll, condition {:?}", cond.name),
+        2 + onset_runs as u64,
+    );
     let rc = resolve(ship, &hull, cond)?;
     let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
     let hw = HullInWaves::new(&hull, rc.loading.clone())?;
@@ -187,6 +206,7 @@ pub fn screen(
     let pre = waterplane_precondition(&l1c, &rules.level1, &hw)?;
     let l1a = level1_waterplane(&l1c, &rules.level1, &hw);
     let l1b = level1_direct_wave(&l1c, &rules.level1, &hw)?;
+    progress.step();
     let gov = match (&l1a, pre.met) {
         (Ok(a), true) => a,
         _ => &l1b,
@@ -258,6 +278,7 @@ pub fn screen(
         }
         Some(vs_kn) => level2_json(&hw, &form, gm, &roll, vs_kn * KNOT_M_S, &calm_gz, rules)?,
     };
+    progress.step();
     let level1_verdict = Vulnerability::from_vulnerable(gov.vulnerable);
     let verdict = ParamRollVerdict::new(level1_verdict, level2_verdict, roll.damping.clone());
 
@@ -326,6 +347,7 @@ pub fn screen(
                             gamma_s: d.gamma_s,
                         };
                         let r = simulate_onset(t, &ship_roll, v, heading, &td.onset)?;
+                        progress.step();
                         onset_points.push(OnsetPoint {
                             heading: heading.name().into(),
                             speed_kn: sf * vs_kn,

@@ -6,6 +6,7 @@ use super::RulesArg;
 use crate::assessment::dynamic::StageStatus;
 use crate::assessment::findings::summary_line;
 use crate::assessment::{assess_ship, Assessment};
+use crate::cli::json::json_text_of_assessment;
 use crate::cli::{Outcome, Status};
 use crate::hydrostatics::curve::LollStatus;
 use crate::rules::Verdict;
@@ -26,8 +27,12 @@ pub fn run(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
+    let warnings: Vec<String> = rule_warnings
+        .into_iter()
+        .chain(a.warnings.iter().cloned())
+        .collect();
     let stdout = if json {
-        serde_json::to_string_pretty(&a)? + "\n"
+        json_text_of_assessment("assess", &warnings, &a)? + "\n"
     } else {
         text(&a)
     };
@@ -38,10 +43,7 @@ pub fn run(
     };
     Ok(Outcome {
         stdout,
-        warnings: rule_warnings
-            .into_iter()
-            .chain(a.warnings.clone())
-            .collect(),
+        warnings,
         status,
     })
 }

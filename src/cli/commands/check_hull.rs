@@ -1,7 +1,8 @@
 //! `intact check-hull`: the mesh report (closed, manifold, oriented, sized). Exit code 2 when
 //! the mesh has a defect that the engine would refuse.
 
-use crate::assessment::inputs::relative_to_ship;
+use crate::assessment::inputs::{relative_to_ship, sha256_hex, InputFile};
+use crate::cli::json::{input_file, json_text};
 use crate::cli::{Outcome, Status};
 use crate::geometry::validate::{inspect, validate};
 use crate::ship::read_hull;
@@ -25,13 +26,26 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
     // named relative to the ship file, never by an absolute path
     let hull = relative_to_ship(ship_path, &raw.hull_path);
     let stdout = if json {
-        serde_json::to_string_pretty(&CheckJson {
-            hull,
-            valid: defect.is_none(),
-            defect: defect.clone(),
-            report: &report,
-            warnings: &raw.warnings,
-        })? + "\n"
+        let inputs = [
+            input_file("ship file", ship_path),
+            InputFile {
+                role: "hull geometry",
+                path: hull.clone(),
+                sha256: sha256_hex(&raw.hull_path),
+            },
+        ];
+        json_text(
+            "check-hull",
+            &inputs,
+            &raw.warnings,
+            &CheckJson {
+                hull,
+                valid: defect.is_none(),
+                defect: defect.clone(),
+                report: &report,
+                warnings: &raw.warnings,
+            },
+        )? + "\n"
     } else {
         let verdict = match &defect {
             None => "VALID: closed, manifold, consistently outward, plausible size, extents match the particulars".to_string(),

@@ -4,6 +4,7 @@
 
 use super::opt;
 use crate::assessment::inputs::shown_path;
+use crate::cli::json::{input_file, json_text_own_version};
 use crate::cli::{Outcome, Status};
 use crate::report::compare::{compare, read, Side};
 use std::fmt::Write;
@@ -48,7 +49,12 @@ pub fn run(
         let mut report = c.report(margin_drop_limit);
         report.warnings = &warnings;
         return Ok(Outcome {
-            stdout: serde_json::to_string_pretty(&report)? + "\n",
+            stdout: json_text_own_version(
+                "compare",
+                &[input_file("old result", old), input_file("new result", new)],
+                &warnings,
+                &report,
+            )? + "\n",
             warnings,
             status,
         });

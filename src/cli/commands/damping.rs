@@ -4,6 +4,7 @@
 //! (unphysical, weak, half-periods rejected) go to standard error; exit 0 unless the input
 //! is bad.
 
+use crate::cli::json::{input_file, json_text};
 use crate::cli::Outcome;
 use crate::dynamics::decay::{fit_decay_with, read_decay_csv, AngleUnit, DecayFit, DecayOptions};
 use std::fmt::Write;
@@ -24,7 +25,12 @@ pub fn run(
     let fit = fit_decay_with(&rec, scale, options)
         .map_err(|e| anyhow::anyhow!("{}: {e}", decay.display()))?;
     let stdout = if json {
-        serde_json::to_string_pretty(&fit)? + "\n"
+        json_text(
+            "damping fit",
+            &[input_file("decay record", decay)],
+            &fit.warnings,
+            &fit,
+        )? + "\n"
     } else {
         text(decay, &fit)
     };

@@ -1,6 +1,8 @@
 //! `intact gz`: the righting-lever curve of a loading condition.
 
 use super::opt;
+use crate::assessment::inputs::ship_input_files;
+use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve};
 use crate::hydrostatics::curve::{
@@ -53,28 +55,33 @@ pub fn run(
     warnings.extend(w);
     let c = &r.curve;
     let stdout = if json {
-        serde_json::to_string_pretty(&GzJson {
-            heel_deg: &c.heel_deg,
-            gz_m: &c.gz_m,
-            kn_m: &c.kn_m,
-            draft_m: &c.draft_m,
-            trim_m: &c.trim_m,
-            gm_m: c.gm_m,
-            max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
-            angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
-            max_gz_status: c.max_gz_status,
-            angle_vanishing_deg: c.angle_vanishing_deg,
-            angle_vanishing_status: c.angle_vanishing_status,
-            deck_edge_immersion_deg: c.deck_edge_immersion_deg,
-            deck_edge_immersion_status: c.deck_edge_immersion_status,
-            downflooding_deg: c.downflooding_deg,
-            downflooding_status: c.downflooding_status,
-            angle_of_loll_deg: c.angle_of_loll_deg,
-            loll_status: c.loll_status,
-            area_0_30_mrad: c.area_0_30_mrad,
-            area_0_40_mrad: c.area_0_40_mrad,
-            area_30_40_mrad: c.area_30_40_mrad,
-        })?
+        json_text(
+            "gz",
+            &ship_input_files(&ship),
+            &warnings,
+            &GzJson {
+                heel_deg: &c.heel_deg,
+                gz_m: &c.gz_m,
+                kn_m: &c.kn_m,
+                draft_m: &c.draft_m,
+                trim_m: &c.trim_m,
+                gm_m: c.gm_m,
+                max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
+                angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
+                max_gz_status: c.max_gz_status,
+                angle_vanishing_deg: c.angle_vanishing_deg,
+                angle_vanishing_status: c.angle_vanishing_status,
+                deck_edge_immersion_deg: c.deck_edge_immersion_deg,
+                deck_edge_immersion_status: c.deck_edge_immersion_status,
+                downflooding_deg: c.downflooding_deg,
+                downflooding_status: c.downflooding_status,
+                angle_of_loll_deg: c.angle_of_loll_deg,
+                loll_status: c.loll_status,
+                area_0_30_mrad: c.area_0_30_mrad,
+                area_0_40_mrad: c.area_0_40_mrad,
+                area_30_40_mrad: c.area_30_40_mrad,
+            },
+        )?
     } else {
         text(&ship.name, &rc.name, rc.kg_fluid_m, &r)
     };

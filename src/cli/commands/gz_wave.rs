@@ -4,7 +4,9 @@
 //! below the wave profile (Froude–Krylov, no Smith effect), or with `--smith` the linear wave
 //! pressure stretched to the surface.
 
+use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::CrestChoice;
+use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{hull_model, resolve};
 use crate::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
@@ -109,28 +111,33 @@ pub fn run(
             let r = hw.gz_curve(&w, &base)?;
             let c = &r.curve;
             if json {
-                serde_json::to_string_pretty(&CurveJson {
-                    wave_length_m,
-                    wave_height_m,
-                    crest_from_ap_m: x,
-                    calm,
-                    in_wave: g,
-                    heel_deg: &c.heel_deg,
-                    gz_m: &c.gz_m,
-                    draft_m: &c.draft_m,
-                    trim_m: &c.trim_m,
-                    max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
-                    angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
-                    max_gz_status: c.max_gz_status,
-                    angle_vanishing_deg: c.angle_vanishing_deg,
-                    angle_vanishing_status: c.angle_vanishing_status,
-                    deck_edge_immersion_deg: c.deck_edge_immersion_deg,
-                    deck_edge_immersion_status: c.deck_edge_immersion_status,
-                    downflooding_deg: c.downflooding_deg,
-                    downflooding_status: c.downflooding_status,
-                    angle_of_loll_deg: c.angle_of_loll_deg,
-                    loll_status: c.loll_status,
-                })?
+                json_text(
+                    "gz-wave",
+                    &ship_input_files(&ship),
+                    &warnings,
+                    &CurveJson {
+                        wave_length_m,
+                        wave_height_m,
+                        crest_from_ap_m: x,
+                        calm,
+                        in_wave: g,
+                        heel_deg: &c.heel_deg,
+                        gz_m: &c.gz_m,
+                        draft_m: &c.draft_m,
+                        trim_m: &c.trim_m,
+                        max_gz_m: Some(c.max_gz_m).filter(|v| v.is_finite()),
+                        angle_max_gz_deg: Some(c.angle_max_gz_deg).filter(|v| v.is_finite()),
+                        max_gz_status: c.max_gz_status,
+                        angle_vanishing_deg: c.angle_vanishing_deg,
+                        angle_vanishing_status: c.angle_vanishing_status,
+                        deck_edge_immersion_deg: c.deck_edge_immersion_deg,
+                        deck_edge_immersion_status: c.deck_edge_immersion_status,
+                        downflooding_deg: c.downflooding_deg,
+                        downflooding_status: c.downflooding_status,
+                        angle_of_loll_deg: c.angle_of_loll_deg,
+                        loll_status: c.loll_status,
+                    },
+                )?
             } else {
                 let mut s = head;
                 let how = if g.kb_m.is_nan() {
@@ -180,7 +187,7 @@ pub fn run(
                 crests,
             };
             if json {
-                serde_json::to_string_pretty(&sweep)?
+                json_text("gz-wave", &ship_input_files(&ship), &warnings, &sweep)?
             } else {
                 let mut s = head;
                 let _ = writeln!(

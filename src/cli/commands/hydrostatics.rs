@@ -1,6 +1,8 @@
 //! `intact hydrostatics`: particulars of a condition, a draft, or a table over drafts.
 
+use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::HydroMode;
+use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve};
 use crate::hydrostatics::table::hydrostatic_table;
@@ -98,10 +100,11 @@ pub fn run(ship_path: &Path, mode: &HydroMode, json: bool) -> anyhow::Result<Out
     };
     let stdout = if json {
         let recs: Vec<HydroJson> = rows.iter().map(HydroJson::from).collect();
+        let inputs = ship_input_files(&ship);
         if let (HydroMode::Table { .. }, _) = (mode, ()) {
-            serde_json::to_string_pretty(&recs)?
+            json_text("hydrostatics", &inputs, &warnings, &listed("rows", &recs))?
         } else {
-            serde_json::to_string_pretty(&recs[0])?
+            json_text("hydrostatics", &inputs, &warnings, &recs[0])?
         }
     } else if rows.len() == 1 {
         single(&ship.name, &title, &rows[0])

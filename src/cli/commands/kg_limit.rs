@@ -2,8 +2,11 @@
 
 use super::opt;
 use super::RulesArg;
-use crate::assessment::kg_limit::{kg_limits, LimitStatus};
+use crate::assessment::inputs::input_files;
+use crate::assessment::kg_limit::{kg_limits_observed, LimitStatus};
+use crate::cli::json::json_text;
 use crate::cli::Outcome;
+use crate::progress::Progress;
 use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
@@ -15,6 +18,7 @@ pub fn run(
     trim_m: f64,
     condition: Option<&str>,
     json: bool,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
@@ -22,9 +26,12 @@ pub fn run(
         Some(n) => ship.condition(n)?,
         None => &ship.conditions[0],
     };
-    let k = kg_limits(&ship, &rules, drafts_m, trim_m, base)?;
+    let k = kg_limits_observed(&ship, &rules, drafts_m, trim_m, base, progress)?;
+    let mut warnings = rule_warnings;
+    warnings.extend(ship.warnings.iter().cloned());
+    warnings.extend(k.warnings.iter().cloned());
     let stdout = if json {
-        serde_json::to_string_pretty(&k)? + "\n"
+        json_text("kg-limit", &input_files(&ship, &rules), &warnings, &k)? + "\n"
     } else {
         let mut s = String::new();
         let _ = writeln!(
@@ -73,8 +80,5 @@ pub fn run(
         let _ = writeln!(s, "  method: {}", k.method);
         s
     };
-    let mut warnings = rule_warnings;
-    warnings.extend(ship.warnings.iter().cloned());
-    warnings.extend(k.warnings);
     Ok(Outcome::success(stdout, warnings))
 }

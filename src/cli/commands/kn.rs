@@ -1,5 +1,7 @@
 //! `intact kn`: KN cross curves.
 
+use crate::assessment::inputs::ship_input_files;
+use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::hull_model;
 use crate::hydrostatics::table::kn_cross_curves;
@@ -19,7 +21,7 @@ pub fn run(
     let hull = hull_model(&ship);
     let t = kn_cross_curves(&hull, displacements_t, heels_deg, density, lcg_m)?;
     let stdout = if json {
-        serde_json::to_string_pretty(&t)?
+        json_text("kn", &ship_input_files(&ship), &ship.warnings, &t)?
     } else {
         let mut s = String::new();
         let _ = writeln!(

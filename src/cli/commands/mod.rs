@@ -20,9 +20,10 @@ mod weather_sim;
 
 use super::config::{Command, RuleSource};
 use super::Outcome;
+use crate::progress::Progress;
 use crate::rules::{load_rule_set, OutsideRangePolicy, RuleSet};
 
-pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
+pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
     match cmd {
         Command::Hydrostatics { ship, mode, json } => hydrostatics::run(&ship, &mode, json),
         Command::Gz {
@@ -91,13 +92,14 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
                 smith,
             },
             json,
+            progress,
         ),
         Command::Paramroll {
             ship,
             condition,
             rules,
             json,
-        } => paramroll::run(&ship, &condition, &rules, json),
+        } => paramroll::run(&ship, &condition, &rules, json, progress),
         Command::Assess {
             ship,
             rules,
@@ -138,6 +140,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &conditions,
             &out,
             &kg_drafts,
+            progress,
         ),
         Command::Compare {
             old,
@@ -160,6 +163,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             trim_m,
             condition.as_deref(),
             json,
+            progress,
         ),
         Command::WeatherSim {
             ship,
@@ -176,6 +180,7 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             &options,
             timeseries.as_ref(),
             json,
+            progress,
         ),
         Command::DampingFit {
             decay,

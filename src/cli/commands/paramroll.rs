@@ -3,11 +3,14 @@
 //! chart with the operating points. The exit code comes from the typed verdict
 //! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
+use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::RuleSource;
+use crate::cli::json::{input_file, json_text};
 use crate::cli::{Outcome, Status};
 use crate::paramroll::rules::ParamRollRules;
-use crate::paramroll::screen::{screen, TimeDomainSettings};
+use crate::paramroll::screen::{screen_observed, TimeDomainSettings};
 use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
+use crate::progress::Progress;
 use crate::ship::load_ship;
 use serde_json::Value;
 use std::fmt::Write;
@@ -18,17 +21,37 @@ pub fn run(
     condition: &str,
     rules: &RuleSource,
     json: bool,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
+    let rules_source = rules;
     let rules = match rules {
         RuleSource::File(p) => ParamRollRules::load(p)?,
         RuleSource::Builtin(_) => ParamRollRules::builtin()?,
     };
     let ship = load_ship(ship_path)?;
-    let s = screen(&ship, condition, &rules, &TimeDomainSettings::default())?;
+    let s = screen_observed(
+        &ship,
+        condition,
+        &rules,
+        &TimeDomainSettings::default(),
+        progress,
+    )?;
     let mut warnings = ship.warnings.clone();
     warnings.extend(s.warnings.iter().cloned());
     let stdout = if json {
-        serde_json::to_string_pretty(&s)?
+        let mut inputs = ship_input_files(&ship);
+        inputs.push(match rules_source {
+            RuleSource::File(p) => input_file("rule file", p),
+            RuleSource::Builtin(_) => {
+                let b = crate::rules::builtin::find(crate::rules::builtin::PARAMETRIC_ROLL)?;
+                crate::assessment::inputs::InputFile {
+                    role: "rule file",
+                    path: b.label(),
+                    sha256: Some(b.sha256()),
+                }
+            }
+        });
+        json_text("paramroll", &inputs, &warnings, &s)?
     } else {
         let num = |v: &Value, k: &str| {
             v.get(k)

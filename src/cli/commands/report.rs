@@ -4,11 +4,12 @@
 use super::assess;
 use super::RulesArg;
 use crate::assessment::inputs::shown_path;
-use crate::assessment::kg_limit::{kg_limits, KgLimits};
+use crate::assessment::kg_limit::{kg_limits_observed, KgLimits};
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
+use crate::progress::Progress;
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::RuleSet;
 use crate::ship::{load_ship, Ship};
@@ -26,6 +27,7 @@ fn kg_curve(
     rules: &RuleSet,
     a: &Assessment,
     k: &KgDrafts,
+    progress: &dyn Progress,
 ) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
     let Some(first) = a.conditions.first() else {
         return Ok((None, vec![]));
@@ -39,7 +41,12 @@ fn kg_curve(
         },
     };
     let base = ship.condition(&first.name)?;
-    Ok((Some(kg_limits(ship, rules, &drafts, 0.0, base)?), vec![]))
+    Ok((
+        Some(kg_limits_observed(
+            ship, rules, &drafts, 0.0, base, progress,
+        )?),
+        vec![],
+    ))
 }
 
 /// Writes the report; the note for the table, or the report itself for standard output.
@@ -90,6 +97,7 @@ pub fn run(
     names: &[String],
     out: &Destination,
     k: &KgDrafts,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
     out.check("the report")?;
     let ship = load_ship(ship_path)?;
@@ -98,8 +106,8 @@ pub fn run(
         ship.condition(n)?;
     }
     let mut a = assess_ship(&ship, &rules, names)?;
-    crate::assessment::add_dynamics(&ship, &rules, &mut a);
-    let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k)?;
+    crate::assessment::add_dynamics_observed(&ship, &rules, &mut a, progress);
+    let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k, progress)?;
     let mut warnings = rule_warnings;
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());

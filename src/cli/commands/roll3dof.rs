@@ -2,11 +2,14 @@
 //! wave beside the 1-DOF roll model (issue 5, [`crate::paramroll::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
+use crate::assessment::inputs::ship_input_files;
+use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
 use crate::dynamics::waves::Heading;
 use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::paramroll::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
+use crate::paramroll::direct::{direct_sweep_observed, DirectCase, DirectComparison, RunSummary};
 use crate::paramroll::onset::OnsetSettings;
+use crate::progress::Progress;
 use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
@@ -137,7 +140,13 @@ fn table(runs: &[DirectComparison], name: &str) -> String {
     t
 }
 
-pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow::Result<Outcome> {
+pub fn run(
+    ship_path: &Path,
+    condition: &str,
+    r: Request,
+    json: bool,
+    progress: &dyn Progress,
+) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
     let onset = OnsetSettings {
         encounter_periods: r.periods,
@@ -161,7 +170,7 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
             strips: STRIPS,
         })
         .collect();
-    let runs = direct_sweep(&ship, condition, &cases)?;
+    let runs = direct_sweep_observed(&ship, condition, &cases, progress)?;
     let mut warnings = ship.warnings.clone();
     for d in &runs {
         for w in &d.warnings {
@@ -171,8 +180,13 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
         }
     }
     let stdout = match (json, runs.as_slice()) {
-        (true, [one]) => serde_json::to_string_pretty(one)?,
-        (true, many) => serde_json::to_string_pretty(many)?,
+        (true, [one]) => json_text("roll3dof", &ship_input_files(&ship), &warnings, one)?,
+        (true, many) => json_text(
+            "roll3dof",
+            &ship_input_files(&ship),
+            &warnings,
+            &listed("runs", many),
+        )?,
         (false, [one]) => detail(one, &ship.name),
         (false, many) => table(many, &ship.name),
     };

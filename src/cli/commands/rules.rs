@@ -95,7 +95,12 @@ pub fn run(cmd: &RulesCommand) -> anyhow::Result<Outcome> {
                 .collect::<anyhow::Result<Vec<_>>>()?;
             if *json {
                 return Ok(Outcome::success(
-                    serde_json::to_string_pretty(&all)? + "\n",
+                    crate::cli::json::json_text(
+                        "rules list",
+                        &[],
+                        &[],
+                        &crate::cli::json::listed("rule_sets", &all),
+                    )? + "\n",
                     vec![],
                 ));
             }

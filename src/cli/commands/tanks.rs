@@ -1,5 +1,7 @@
 //! `intact tanks`: capacity and sounding tables of the ship's tanks.
 
+use crate::assessment::inputs::ship_input_files;
+use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use crate::hydrostatics::tanks::{default_soundings, sounding_table, SoundingTable, TankModel};
 use crate::ship::load_ship_with_tanks;
@@ -68,11 +70,16 @@ pub fn run(
         })
         .collect::<Result<Vec<_>, _>>()?;
     let stdout = if json {
-        serde_json::to_string_pretty(&TankTables {
-            ship: &ship.name,
-            trim_m,
-            tanks: tables,
-        })? + "\n"
+        json_text(
+            "tanks",
+            &ship_input_files(&ship),
+            &ship.warnings,
+            &TankTables {
+                ship: &ship.name,
+                trim_m,
+                tanks: tables,
+            },
+        )? + "\n"
     } else {
         text(&ship.name, trim_m, &tables)
     };

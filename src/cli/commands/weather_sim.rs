@@ -7,9 +7,12 @@ use super::opt;
 use super::RulesArg;
 use crate::assessment::dynamic::{GustSummary, RunEnd};
 use crate::assessment::findings::{summary_line, DynamicFinding};
-use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
+use crate::assessment::inputs::input_files;
+use crate::assessment::weather_sim::{weather_sim_observed, WeatherSimOptions, WeatherSimOutput};
+use crate::cli::json::json_text;
 use crate::cli::write::Destination;
 use crate::cli::Outcome;
+use crate::progress::Progress;
 use crate::rules::{PolicyUse, SimulatedRollBack, Verdict};
 use crate::ship::load_ship;
 use std::fmt::Write;
@@ -22,25 +25,26 @@ pub fn run(
     options: &WeatherSimOptions,
     timeseries: Option<&Destination>,
     json: bool,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
     if let Some(d) = timeseries {
         d.check("the time series")?;
     }
     let ship = load_ship(ship_path)?;
     let (rules, mut warnings) = rules_arg.load()?;
-    let out = weather_sim(&ship, &rules, condition, options)?;
+    let out = weather_sim_observed(&ship, &rules, condition, options, progress)?;
     let csv = match timeseries {
         Some(d) => d.write(timeseries_csv(&out), "the time series")?,
         None => None,
     };
+    warnings.extend(out.summary.warnings.iter().cloned());
     let stdout = if let Some(csv) = csv {
         csv
     } else if json {
-        serde_json::to_string_pretty(&out)? + "\n"
+        json_text("weather-sim", &input_files(&ship, &rules), &warnings, &out)? + "\n"
     } else {
         text(&out)
     };
-    warnings.extend(out.summary.warnings.iter().cloned());
     Ok(Outcome::success(stdout, warnings))
 }
 

@@ -71,6 +71,36 @@ pub fn irregular_beam_sea(
     seed: u64,
     phi2_deg: f64,
 ) -> Result<IrregularResult, ScenarioError> {
+    let runs = Realisations {
+        count: n_realisations,
+        duration_s,
+        seed,
+    };
+    irregular_beam_sea_observed(model, input, gust, &runs, phi2_deg, &|| {})
+}
+
+/// How many seeded realisations, of what length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Realisations {
+    pub count: usize,
+    pub duration_s: f64,
+    pub seed: u64,
+}
+
+/// [`irregular_beam_sea`], calling `run_done` (on any thread) as each realisation ends.
+pub fn irregular_beam_sea_observed(
+    model: &RollModel,
+    input: &IrregularInput,
+    gust: Option<&GustSpec>,
+    runs: &Realisations,
+    phi2_deg: f64,
+    run_done: &(dyn Fn() + Sync),
+) -> Result<IrregularResult, ScenarioError> {
+    let Realisations {
+        count: n_realisations,
+        duration_s,
+        seed,
+    } = *runs;
     positive("duration_s", duration_s)?;
     positive("dt_s", input.dt_s)?;
     positive("r", input.r)?;
@@ -159,6 +189,7 @@ pub fn irregular_beam_sea(
                 |t| moment[((t / half).round() as usize).min(n_samples - 1)],
                 0,
             );
+            run_done();
             Ok((run.max_heel_deg, run.min_heel_deg, run.stop))
         })
         .collect();

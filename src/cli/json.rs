@@ -1,0 +1,98 @@
+//! The one top-level shape of every command's JSON: the same leading keys —
+//! `schema_version`, `tool` (name and version), `command`, `inputs` (the files read, each
+//! with its SHA-256) and `all_warnings` (every warning the command gave, printed on standard
+//! error unless `--quiet`) — then the result's own keys. An assessment carries the
+//! schema version, the tool and the inputs itself, a comparison its own schema version.
+
+use crate::assessment::inputs::{sha256_hex, shown_path, InputFile};
+use crate::assessment::{ToolInfo, SCHEMA_VERSION};
+use serde::Serialize;
+use std::path::Path;
+
+#[derive(Serialize)]
+struct Envelope<'a, T: Serialize + ?Sized> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    schema_version: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    tool: Option<ToolInfo>,
+    command: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    inputs: Option<&'a [InputFile]>,
+    all_warnings: &'a [String],
+    #[serde(flatten)]
+    result: &'a T,
+}
+
+/// Pretty JSON of `result` (a struct or map) under the leading keys, without a final newline.
+pub fn json_text<T: Serialize + ?Sized>(
+    command: &str,
+    inputs: &[InputFile],
+    warnings: &[String],
+    result: &T,
+) -> serde_json::Result<String> {
+    serde_json::to_string_pretty(&Envelope {
+        schema_version: Some(SCHEMA_VERSION),
+        tool: Some(ToolInfo {
+            name: "intact",
+            version: env!("CARGO_PKG_VERSION"),
+        }),
+        command,
+        inputs: Some(inputs),
+        all_warnings: warnings,
+        result,
+    })
+}
+
+/// [`json_text`] for a result that carries its own `schema_version` (a comparison).
+pub fn json_text_own_version<T: Serialize + ?Sized>(
+    command: &str,
+    inputs: &[InputFile],
+    warnings: &[String],
+    result: &T,
+) -> serde_json::Result<String> {
+    serde_json::to_string_pretty(&Envelope {
+        schema_version: None,
+        tool: Some(ToolInfo {
+            name: "intact",
+            version: env!("CARGO_PKG_VERSION"),
+        }),
+        command,
+        inputs: Some(inputs),
+        all_warnings: warnings,
+        result,
+    })
+}
+
+/// [`json_text`] for a result that already carries the schema version, the tool and the
+/// inputs (an assessment).
+pub fn json_text_of_assessment<T: Serialize + ?Sized>(
+    command: &str,
+    warnings: &[String],
+    result: &T,
+) -> serde_json::Result<String> {
+    serde_json::to_string_pretty(&Envelope {
+        schema_version: None,
+        tool: None,
+        command,
+        inputs: None,
+        all_warnings: warnings,
+        result,
+    })
+}
+
+/// A file read by a command, named as given (its file name when absolute).
+pub fn input_file(role: &'static str, path: &Path) -> InputFile {
+    InputFile {
+        role,
+        path: shown_path(path),
+        sha256: sha256_hex(path),
+    }
+}
+
+/// A list result under one key (`{name: items}`), for the leading keys to sit beside it.
+pub fn listed<'a, T: Serialize>(
+    name: &'static str,
+    items: &'a [T],
+) -> std::collections::BTreeMap<&'static str, &'a [T]> {
+    [(name, items)].into_iter().collect()
+}
