@@ -8,7 +8,8 @@
 //!
 //! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
 //! (what an error message may quote of a file); the long computations tell a [`progress`]
-//! observer how far they are.
+//! observer how far they are. The command line (`src/cli`, parsing and printing only)
+//! belongs to the `intact` binary, not to the library.
 //!
 //! # Conventions (the only place they are written)
 //!
@@ -34,7 +35,6 @@
 //! * Free-surface correction: solid-equivalent method, KG_fluid = KG + ΣFSM/Δ.
 
 pub mod assessment;
-pub mod cli;
 pub mod dynamics;
 pub mod geometry;
 pub mod hydrostatics;

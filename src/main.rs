@@ -5,6 +5,8 @@
 //! and the exit code is the command's own (0 on success; a failed criterion keeps its 1).
 //! `--quiet` leaves the warnings out of standard error (the JSON still carries them).
 
+mod cli;
+
 use clap::Parser;
 use std::io::{ErrorKind, Write};
 use std::process::ExitCode;
@@ -15,9 +17,9 @@ fn to_stderr(text: &str) {
 }
 
 fn main() -> ExitCode {
-    let cli = intact::cli::Cli::parse();
+    let cli = cli::Cli::parse();
     let quiet = cli.quiet;
-    match intact::cli::run(cli) {
+    match cli::run(cli) {
         Ok(out) => {
             if !quiet {
                 for w in &out.warnings {
@@ -39,7 +41,7 @@ fn main() -> ExitCode {
             ExitCode::from(out.status.code())
         }
         Err(e) => {
-            to_stderr(&format!("error: {}\n", intact::cli::error_chain_text(&e)));
+            to_stderr(&format!("error: {}\n", cli::error_chain_text(&e)));
             ExitCode::from(2)
         }
     }

@@ -307,7 +307,7 @@ pub enum CommandArgs {
         #[arg(long, default_value_t = 3600.0, allow_negative_numbers = true)]
         duration: f64,
         /// Seed of the irregular realisations (default 2008).
-        #[arg(long, default_value_t = crate::assessment::weather_sim::DEFAULT_SEED)]
+        #[arg(long, default_value_t = intact::assessment::weather_sim::DEFAULT_SEED)]
         seed: u64,
         /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
         /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back

@@ -2,10 +2,10 @@
 
 use super::args::{CommandArgs, DampingArgs, RulesCommandArgs};
 use super::write::Destination;
-use crate::assessment::weather_sim::WeatherSimOptions;
-use crate::dynamics::decay::{AngleUnit, DecayOptions};
-use crate::rules::builtin::{self, BuiltinKind, BuiltinRuleFile};
-use crate::rules::OutsideRangePolicy;
+use intact::assessment::weather_sim::WeatherSimOptions;
+use intact::dynamics::decay::{AngleUnit, DecayOptions};
+use intact::rules::builtin::{self, BuiltinKind, BuiltinRuleFile};
+use intact::rules::OutsideRangePolicy;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -202,7 +202,7 @@ pub enum Command {
         ship: PathBuf,
         condition: String,
         speeds_kn: Vec<f64>,
-        heading: crate::dynamics::waves::Heading,
+        heading: intact::dynamics::waves::Heading,
         wave_height_m: f64,
         /// `None`: Lpp.
         wave_length_m: Option<f64>,
@@ -319,13 +319,6 @@ pub enum KgDrafts {
     Auto,
     Given(Vec<f64>),
     Off,
-}
-
-/// The combined IS Code 2008 set in the source tree's `rules/` (tests; the binary uses the
-/// built-in copy, [`builtin::default_rule_set`]).
-#[cfg(test)]
-pub fn default_rules_path() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("rules/default.toml")
 }
 
 fn criteria_rules(value: Option<PathBuf>) -> Result<RuleSource, ConfigError> {
@@ -483,7 +476,7 @@ impl Command {
                 if !(10..=MAX_PERIODS).contains(&periods) {
                     return Err(ConfigError::BadPeriods(periods));
                 }
-                use crate::dynamics::waves::Heading;
+                use intact::dynamics::waves::Heading;
                 Command::Roll3dof {
                     ship,
                     condition,

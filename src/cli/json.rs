@@ -4,8 +4,8 @@
 //! error unless `--quiet`) — then the result's own keys. An assessment carries the
 //! schema version, the tool and the inputs itself, a comparison its own schema version.
 
-use crate::assessment::inputs::{sha256_hex, shown_path, InputFile};
-use crate::assessment::{ToolInfo, SCHEMA_VERSION};
+use intact::assessment::inputs::{sha256_hex, shown_path, InputFile};
+use intact::assessment::{ToolInfo, SCHEMA_VERSION};
 use serde::Serialize;
 use std::path::Path;
 

@@ -1,6 +1,6 @@
-//! The command line: argument types (clap), their checked configuration, and one function
-//! per command that returns the text to print and the exit status. `main.rs` only parses
-//! and maps the outcome to an exit code.
+//! The command line, a module of the binary (not of the library): argument types (clap),
+//! their checked configuration, and one function per command that returns the text to print
+//! and the exit status. `main.rs` only parses and maps the outcome to an exit code.
 
 pub mod args;
 pub mod commands;
@@ -114,7 +114,7 @@ mod tests {
             "writing the report to r.html: no such file"
         );
         // a library error whose message already writes its source: not repeated
-        let r = crate::rules::RuleError::Io {
+        let r = intact::rules::RuleError::Io {
             path: "x.toml".into(),
             source: Error::new(ErrorKind::NotFound, "no such file"),
         };

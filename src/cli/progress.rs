@@ -1,8 +1,8 @@
 //! Progress bars on standard error (indicatif) while a long command runs, only when standard
 //! error is a terminal and `--quiet` is not given; otherwise nothing is drawn.
 
-use crate::progress::{Progress, Silent};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use intact::progress::{Progress, Silent};
 use std::io::IsTerminal;
 use std::sync::Mutex;
 

@@ -3,14 +3,14 @@
 use super::opt;
 use super::weather_sim::findings_text;
 use super::RulesArg;
-use crate::assessment::dynamic::StageStatus;
-use crate::assessment::findings::summary_line;
-use crate::assessment::{assess_ship, Assessment};
 use crate::cli::json::json_text_of_assessment;
 use crate::cli::{Outcome, Status};
-use crate::hydrostatics::curve::LollStatus;
-use crate::rules::Verdict;
-use crate::ship::load_ship;
+use intact::assessment::dynamic::StageStatus;
+use intact::assessment::findings::summary_line;
+use intact::assessment::{assess_ship, Assessment};
+use intact::hydrostatics::curve::LollStatus;
+use intact::rules::Verdict;
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

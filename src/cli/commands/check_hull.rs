@@ -1,11 +1,11 @@
 //! `intact check-hull`: the mesh report (closed, manifold, oriented, sized). Exit code 2 when
 //! the mesh has a defect that the engine would refuse.
 
-use crate::assessment::inputs::{relative_to_ship, sha256_hex, InputFile};
 use crate::cli::json::{input_file, json_text};
 use crate::cli::{Outcome, Status};
-use crate::geometry::validate::{inspect, validate};
-use crate::ship::read_hull;
+use intact::assessment::inputs::{relative_to_ship, sha256_hex, InputFile};
+use intact::geometry::validate::{inspect, validate};
+use intact::ship::read_hull;
 use serde::Serialize;
 use std::path::Path;
 
@@ -14,7 +14,7 @@ struct CheckJson<'a> {
     hull: String,
     valid: bool,
     defect: Option<String>,
-    report: &'a crate::geometry::validate::MeshReport,
+    report: &'a intact::geometry::validate::MeshReport,
     warnings: &'a [String],
 }
 

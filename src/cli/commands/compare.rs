@@ -3,10 +3,10 @@
 //! fail (or lost more margin than `--fail-on-margin-drop`), 2 on bad input.
 
 use super::opt;
-use crate::assessment::inputs::shown_path;
 use crate::cli::json::{input_file, json_text_own_version};
 use crate::cli::{Outcome, Status};
-use crate::report::compare::{compare, read, Side};
+use intact::assessment::inputs::shown_path;
+use intact::report::compare::{compare, read, Side};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -126,7 +126,7 @@ pub fn run(
 }
 
 /// The note after a row: a lost pass, or a margin drop beyond the limit.
-fn mark(ch: &crate::report::compare::Change, limit: Option<f64>) -> String {
+fn mark(ch: &intact::report::compare::Change, limit: Option<f64>) -> String {
     if ch.newly_failed() {
         return "  ← PASS → FAIL".into();
     }

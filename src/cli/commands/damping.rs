@@ -6,7 +6,7 @@
 
 use crate::cli::json::{input_file, json_text};
 use crate::cli::Outcome;
-use crate::dynamics::decay::{fit_decay_with, read_decay_csv, AngleUnit, DecayFit, DecayOptions};
+use intact::dynamics::decay::{fit_decay_with, read_decay_csv, AngleUnit, DecayFit, DecayOptions};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -62,7 +62,7 @@ pub fn text(file: &Path, f: &DecayFit) -> String {
     let _ = writeln!(
         s,
         "{}: free roll decay, scale 1:{}, analysed {:.2}–{:.2} s",
-        crate::assessment::inputs::shown_path(file),
+        intact::assessment::inputs::shown_path(file),
         f.scale_factor,
         f.window_s[0],
         f.window_s[1]

@@ -1,15 +1,15 @@
 //! `intact gz`: the righting-lever curve of a loading condition.
 
 use super::opt;
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::json::json_text;
 use crate::cli::Outcome;
-use crate::hydrostatics::condition::{condition_gz, hull_model, resolve};
-use crate::hydrostatics::curve::{
+use intact::assessment::inputs::ship_input_files;
+use intact::hydrostatics::condition::{condition_gz, hull_model, resolve};
+use intact::hydrostatics::curve::{
     GzCurve, ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus,
 };
-use crate::hydrostatics::gz::GzResult;
-use crate::ship::load_ship;
+use intact::hydrostatics::gz::GzResult;
+use intact::ship::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

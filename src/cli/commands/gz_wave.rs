@@ -4,17 +4,17 @@
 //! below the wave profile (Froude–Krylov, no Smith effect), or with `--smith` the linear wave
 //! pressure stretched to the surface.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::CrestChoice;
 use crate::cli::json::json_text;
 use crate::cli::Outcome;
-use crate::hydrostatics::condition::{hull_model, resolve};
-use crate::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
-use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::hydrostatics::gz::GzOptions;
-use crate::hydrostatics::water::{LongitudinalWave, Water};
-use crate::paramroll::hull::{BalancedGm, HullInWaves};
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::hydrostatics::condition::{hull_model, resolve};
+use intact::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
+use intact::hydrostatics::froude_krylov::FkPressure;
+use intact::hydrostatics::gz::GzOptions;
+use intact::hydrostatics::water::{LongitudinalWave, Water};
+use intact::paramroll::hull::{BalancedGm, HullInWaves};
+use intact::ship::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

@@ -1,13 +1,13 @@
 //! `intact hydrostatics`: particulars of a condition, a draft, or a table over drafts.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::HydroMode;
 use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
-use crate::hydrostatics::condition::{condition_upright, hull_model, resolve};
-use crate::hydrostatics::table::hydrostatic_table;
-use crate::hydrostatics::upright::Hydrostatics;
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::hydrostatics::condition::{condition_upright, hull_model, resolve};
+use intact::hydrostatics::table::hydrostatic_table;
+use intact::hydrostatics::upright::Hydrostatics;
+use intact::ship::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

@@ -2,12 +2,12 @@
 
 use super::opt;
 use super::RulesArg;
-use crate::assessment::inputs::input_files;
-use crate::assessment::kg_limit::{kg_limits_observed, LimitStatus};
 use crate::cli::json::json_text;
 use crate::cli::Outcome;
-use crate::progress::Progress;
-use crate::ship::load_ship;
+use intact::assessment::inputs::input_files;
+use intact::assessment::kg_limit::{kg_limits_observed, LimitStatus};
+use intact::progress::Progress;
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

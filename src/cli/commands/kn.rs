@@ -1,11 +1,11 @@
 //! `intact kn`: KN cross curves.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::json::json_text;
 use crate::cli::Outcome;
-use crate::hydrostatics::condition::hull_model;
-use crate::hydrostatics::table::kn_cross_curves;
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::hydrostatics::condition::hull_model;
+use intact::hydrostatics::table::kn_cross_curves;
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -20,8 +20,8 @@ mod weather_sim;
 
 use super::config::{Command, RuleSource};
 use super::Outcome;
-use crate::progress::Progress;
-use crate::rules::{load_rule_set, OutsideRangePolicy, RuleSet};
+use intact::progress::Progress;
+use intact::rules::{load_rule_set, OutsideRangePolicy, RuleSet};
 
 pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
     match cmd {

@@ -1,17 +1,17 @@
 //! `intact paramroll`: parametric-roll screening of one condition (issue 5; sgisc.md §1, §2,
 //! §6): Level 1 (both methods), Level 2 (C1, C2), the time-domain onset map, the Ince–Strutt
 //! chart with the operating points. The exit code comes from the typed verdict
-//! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
+//! ([`intact::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::config::RuleSource;
 use crate::cli::json::{input_file, json_text};
 use crate::cli::{Outcome, Status};
-use crate::paramroll::rules::ParamRollRules;
-use crate::paramroll::screen::{screen_observed, TimeDomainSettings};
-use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
-use crate::progress::Progress;
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::paramroll::rules::ParamRollRules;
+use intact::paramroll::screen::{screen_observed, TimeDomainSettings};
+use intact::paramroll::verdict::{CheckVerdict, Vulnerability};
+use intact::progress::Progress;
+use intact::ship::load_ship;
 use serde_json::Value;
 use std::fmt::Write;
 use std::path::Path;
@@ -43,8 +43,8 @@ pub fn run(
         inputs.push(match rules_source {
             RuleSource::File(p) => input_file("rule file", p),
             RuleSource::Builtin(_) => {
-                let b = crate::rules::builtin::find(crate::rules::builtin::PARAMETRIC_ROLL)?;
-                crate::assessment::inputs::InputFile {
+                let b = intact::rules::builtin::find(intact::rules::builtin::PARAMETRIC_ROLL)?;
+                intact::assessment::inputs::InputFile {
                     role: "rule file",
                     path: b.label(),
                     sha256: Some(b.sha256()),
@@ -171,8 +171,8 @@ pub fn run(
             "Verdict: {} (decided by {})",
             v.overall.words(),
             match v.decided_by {
-                crate::paramroll::verdict::DecidedBy::Level1 => "Level 1",
-                crate::paramroll::verdict::DecidedBy::Level2 => "Level 2",
+                intact::paramroll::verdict::DecidedBy::Level1 => "Level 1",
+                intact::paramroll::verdict::DecidedBy::Level2 => "Level 2",
             }
         );
         let _ = writeln!(t, "Unconfirmed:");

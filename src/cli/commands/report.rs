@@ -3,16 +3,16 @@
 
 use super::assess;
 use super::RulesArg;
-use crate::assessment::inputs::shown_path;
-use crate::assessment::kg_limit::{kg_limits_observed, KgLimits};
-use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
-use crate::progress::Progress;
-use crate::report::{date::report_date, render, Extras};
-use crate::rules::RuleSet;
-use crate::ship::{load_ship, Ship};
+use intact::assessment::inputs::shown_path;
+use intact::assessment::kg_limit::{kg_limits_observed, KgLimits};
+use intact::assessment::{assess_ship, Assessment};
+use intact::progress::Progress;
+use intact::report::{date::report_date, render, Extras};
+use intact::rules::RuleSet;
+use intact::ship::{load_ship, Ship};
 use std::path::Path;
 use std::time::Instant;
 
@@ -106,7 +106,7 @@ pub fn run(
         ship.condition(n)?;
     }
     let mut a = assess_ship(&ship, &rules, names)?;
-    crate::assessment::add_dynamics_observed(&ship, &rules, &mut a, progress);
+    intact::assessment::add_dynamics_observed(&ship, &rules, &mut a, progress);
     let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k, progress)?;
     let mut warnings = rule_warnings;
     warnings.extend(kg_warnings);

@@ -1,16 +1,16 @@
 //! `intact roll3dof`: the direct 3-DOF heave–roll–pitch simulation in a regular longitudinal
-//! wave beside the 1-DOF roll model (issue 5, [`crate::paramroll::direct`]), at one speed or
+//! wave beside the 1-DOF roll model (issue 5, [`intact::paramroll::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
-use crate::dynamics::waves::Heading;
-use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::paramroll::direct::{direct_sweep_observed, DirectCase, DirectComparison, RunSummary};
-use crate::paramroll::onset::OnsetSettings;
-use crate::progress::Progress;
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::dynamics::waves::Heading;
+use intact::hydrostatics::froude_krylov::FkPressure;
+use intact::paramroll::direct::{direct_sweep_observed, DirectCase, DirectComparison, RunSummary};
+use intact::paramroll::onset::OnsetSettings;
+use intact::progress::Progress;
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -2,8 +2,8 @@
 
 use crate::cli::config::RulesCommand;
 use crate::cli::Outcome;
-use crate::paramroll::rules::ParamRollRules;
-use crate::rules::builtin::{self, BuiltinKind, BuiltinRuleFile, BUILTIN};
+use intact::paramroll::rules::ParamRollRules;
+use intact::rules::builtin::{self, BuiltinKind, BuiltinRuleFile, BUILTIN};
 use serde::Serialize;
 use std::fmt::Write;
 

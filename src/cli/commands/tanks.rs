@@ -1,11 +1,11 @@
 //! `intact tanks`: capacity and sounding tables of the ship's tanks.
 
-use crate::assessment::inputs::ship_input_files;
 use crate::cli::json::json_text;
 use crate::cli::Outcome;
-use crate::hydrostatics::tanks::{default_soundings, sounding_table, SoundingTable, TankModel};
-use crate::ship::load_ship_with_tanks;
 use anyhow::bail;
+use intact::assessment::inputs::ship_input_files;
+use intact::hydrostatics::tanks::{default_soundings, sounding_table, SoundingTable, TankModel};
+use intact::ship::load_ship_with_tanks;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::fmt::Write;
@@ -57,7 +57,7 @@ pub fn run(
         None => tanks.iter().collect(),
     };
     let lpp = ship.particulars.lpp_m;
-    let att = crate::hydrostatics::tanks::Attitude::trimmed(trim_m, lpp);
+    let att = intact::hydrostatics::tanks::Attitude::trimmed(trim_m, lpp);
     let tables = selected
         .par_iter()
         .map(|t| {

@@ -5,16 +5,16 @@
 use super::assess::verdict_word;
 use super::opt;
 use super::RulesArg;
-use crate::assessment::dynamic::{GustSummary, RunEnd};
-use crate::assessment::findings::{summary_line, DynamicFinding};
-use crate::assessment::inputs::input_files;
-use crate::assessment::weather_sim::{weather_sim_observed, WeatherSimOptions, WeatherSimOutput};
 use crate::cli::json::json_text;
 use crate::cli::write::Destination;
 use crate::cli::Outcome;
-use crate::progress::Progress;
-use crate::rules::{PolicyUse, SimulatedRollBack, Verdict};
-use crate::ship::load_ship;
+use intact::assessment::dynamic::{GustSummary, RunEnd};
+use intact::assessment::findings::{summary_line, DynamicFinding};
+use intact::assessment::inputs::input_files;
+use intact::assessment::weather_sim::{weather_sim_observed, WeatherSimOptions, WeatherSimOutput};
+use intact::progress::Progress;
+use intact::rules::{PolicyUse, SimulatedRollBack, Verdict};
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 
