@@ -8,7 +8,9 @@
 //! assessment of every condition) → [`report`] and [`cli`].
 //!
 //! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
-//! (what an error message may quote of a file).
+//! (what an error message may quote of a file); the long computations tell a [`progress`]
+//! observer how far they are. The command line (`src/cli`, parsing and printing only)
+//! belongs to the `intact` binary, not to the library.
 //!
 //! # Example
 //!
@@ -67,12 +69,12 @@
 //! * Free-surface correction: solid-equivalent method, KG_fluid = KG + ΣFSM/Δ.
 
 pub mod assessment;
-pub mod cli;
 pub mod dynamics;
 pub mod geometry;
 pub mod hydrostatics;
 pub mod numeric;
 pub mod paramroll;
+pub mod progress;
 pub mod read_limit;
 pub mod report;
 pub mod rules;

@@ -3,6 +3,9 @@
 //!
 //! A reader that stops reading (`intact … | head`) is not an error: the output ends quietly
 //! and the exit code is the command's own (0 on success; a failed criterion keeps its 1).
+//! `--quiet` leaves the warnings out of standard error (the JSON still carries them).
+
+mod cli;
 
 use clap::Parser;
 use std::io::{ErrorKind, Write};
@@ -14,11 +17,14 @@ fn to_stderr(text: &str) {
 }
 
 fn main() -> ExitCode {
-    let cli = intact::cli::Cli::parse();
-    match intact::cli::run(cli) {
+    let cli = cli::Cli::parse();
+    let quiet = cli.quiet;
+    match cli::run(cli) {
         Ok(out) => {
-            for w in &out.warnings {
-                to_stderr(&format!("warning: {w}\n"));
+            if !quiet {
+                for w in &out.warnings {
+                    to_stderr(&format!("warning: {w}\n"));
+                }
             }
             let mut stdout = std::io::stdout().lock();
             match stdout
@@ -35,7 +41,7 @@ fn main() -> ExitCode {
             ExitCode::from(out.status.code())
         }
         Err(e) => {
-            to_stderr(&format!("error: {}\n", intact::cli::error_chain_text(&e)));
+            to_stderr(&format!("error: {}\n", cli::error_chain_text(&e)));
             ExitCode::from(2)
         }
     }

@@ -1,10 +1,12 @@
-//! The command line: argument types (clap), their checked configuration, and one function
-//! per command that returns the text to print and the exit status. `main.rs` only parses
-//! and maps the outcome to an exit code.
+//! The command line, a module of the binary (not of the library): argument types (clap),
+//! their checked configuration, and one function per command that returns the text to print
+//! and the exit status. `main.rs` only parses and maps the outcome to an exit code.
 
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod json;
+pub mod progress;
 pub mod text;
 pub mod write;
 
@@ -81,7 +83,10 @@ pub fn error_chain_text(e: &anyhow::Error) -> String {
 pub fn run(cli: Cli) -> anyhow::Result<Outcome> {
     let cmd = config::Command::from_args(cli.command)?;
     let prints_file = cmd.prints_file();
-    commands::run(cmd).map(|o| {
+    let observer = progress::observer(cli.quiet);
+    let outcome = commands::run(cmd, observer.as_ref());
+    drop(observer); // the last bar is cleared before anything is printed
+    outcome.map(|o| {
         if prints_file {
             // a file's bytes, exactly as they would be written to disk
             let clean = o.without_negative_zeros();
@@ -109,7 +114,7 @@ mod tests {
             "writing the report to r.html: no such file"
         );
         // a library error whose message already writes its source: not repeated
-        let r = crate::rules::RuleError::Io {
+        let r = intact::rules::RuleError::Io {
             path: "x.toml".into(),
             source: Error::new(ErrorKind::NotFound, "no such file"),
         };

@@ -3,9 +3,10 @@
 //! fail (or lost more margin than `--fail-on-margin-drop`), 2 on bad input.
 
 use super::opt;
-use crate::assessment::inputs::shown_path;
+use crate::cli::json::{input_file, json_text_own_version};
 use crate::cli::{Outcome, Status};
-use crate::report::compare::{compare, read, Side};
+use intact::assessment::inputs::shown_path;
+use intact::report::compare::{compare, read, Side};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -48,7 +49,12 @@ pub fn run(
         let mut report = c.report(margin_drop_limit);
         report.warnings = &warnings;
         return Ok(Outcome {
-            stdout: serde_json::to_string_pretty(&report)? + "\n",
+            stdout: json_text_own_version(
+                "compare",
+                &[input_file("old result", old), input_file("new result", new)],
+                &warnings,
+                &report,
+            )? + "\n",
             warnings,
             status,
         });
@@ -120,7 +126,7 @@ pub fn run(
 }
 
 /// The note after a row: a lost pass, or a margin drop beyond the limit.
-fn mark(ch: &crate::report::compare::Change, limit: Option<f64>) -> String {
+fn mark(ch: &intact::report::compare::Change, limit: Option<f64>) -> String {
     if ch.newly_failed() {
         return "  ← PASS → FAIL".into();
     }

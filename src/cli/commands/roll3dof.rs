@@ -1,13 +1,18 @@
 //! `intact roll3dof`: the direct 3-DOF heave–roll–pitch simulation in a regular longitudinal
-//! wave beside the 1-DOF roll model ([`crate::dynamics::in_waves::direct`]), at one speed or
+//! wave beside the 1-DOF roll model ([`intact::dynamics::in_waves::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
+use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
-use crate::dynamics::in_waves::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
-use crate::dynamics::in_waves::onset::OnsetSettings;
-use crate::dynamics::waves::Heading;
-use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::ship::load_ship;
+use intact::assessment::inputs::ship_input_files;
+use intact::dynamics::in_waves::direct::{
+    direct_sweep_observed, DirectCase, DirectComparison, RunSummary,
+};
+use intact::dynamics::in_waves::onset::OnsetSettings;
+use intact::dynamics::waves::Heading;
+use intact::hydrostatics::froude_krylov::FkPressure;
+use intact::progress::Progress;
+use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -137,7 +142,13 @@ fn table(runs: &[DirectComparison], name: &str) -> String {
     t
 }
 
-pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow::Result<Outcome> {
+pub fn run(
+    ship_path: &Path,
+    condition: &str,
+    r: Request,
+    json: bool,
+    progress: &dyn Progress,
+) -> anyhow::Result<Outcome> {
     let ship = load_ship(ship_path)?;
     let onset = OnsetSettings {
         encounter_periods: r.periods,
@@ -161,7 +172,7 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
             strips: STRIPS,
         })
         .collect();
-    let runs = direct_sweep(&ship, condition, &cases)?;
+    let runs = direct_sweep_observed(&ship, condition, &cases, progress)?;
     let mut warnings = ship.warnings.clone();
     for d in &runs {
         for w in &d.warnings {
@@ -171,8 +182,13 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
         }
     }
     let stdout = match (json, runs.as_slice()) {
-        (true, [one]) => serde_json::to_string_pretty(one)?,
-        (true, many) => serde_json::to_string_pretty(many)?,
+        (true, [one]) => json_text("roll3dof", &ship_input_files(&ship), &warnings, one)?,
+        (true, many) => json_text(
+            "roll3dof",
+            &ship_input_files(&ship),
+            &warnings,
+            &listed("runs", many),
+        )?,
         (false, [one]) => detail(one, &ship.name),
         (false, many) => table(many, &ship.name),
     };

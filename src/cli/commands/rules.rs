@@ -2,8 +2,8 @@
 
 use crate::cli::config::RulesCommand;
 use crate::cli::Outcome;
-use crate::paramroll::rules::ParamRollRules;
-use crate::rules::builtin::{self, BuiltinKind, BuiltinRuleFile, BUILTIN};
+use intact::paramroll::rules::ParamRollRules;
+use intact::rules::builtin::{self, BuiltinKind, BuiltinRuleFile, BUILTIN};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -95,7 +95,12 @@ pub fn run(cmd: &RulesCommand) -> anyhow::Result<Outcome> {
                 .collect::<anyhow::Result<Vec<_>>>()?;
             if *json {
                 return Ok(Outcome::success(
-                    serde_json::to_string_pretty(&all)? + "\n",
+                    crate::cli::json::json_text(
+                        "rules list",
+                        &[],
+                        &[],
+                        &crate::cli::json::listed("rule_sets", &all),
+                    )? + "\n",
                     vec![],
                 ));
             }
