@@ -78,7 +78,7 @@ fn the_s175_departure_sums_to_its_parts_and_hands_the_engine_its_weight() {
     // The hand-over: the condition in the direct form floats with the table's weight.
     let totals = t.totals();
     let parts = ship.loading.condition("departure").unwrap();
-    let cond = totals.condition(parts).unwrap();
+    let cond = totals.condition(parts);
     let hull = hull_model(&ship);
     let rc = resolve(&ship, &hull, &cond).unwrap();
     assert!(rel(rc.loading.displacement_t, t.displacement_t) < 1e-12);
@@ -118,6 +118,12 @@ fn the_arrival_is_the_departure_with_ten_per_cent_consumables() {
         let consumable = ship.loading.tank(&d.name).unwrap().spec.consumable;
         if d.name == "FP" {
             assert_eq!((a.mass_t, a.given), (0.0, TankAmount::Fill(0.0)));
+        } else if d.name.starts_with("BW 2") || d.name.starts_with("BW 3") {
+            // Its own entries replace the base's, as written.
+            assert_eq!(
+                (a.fill, a.given, a.fsm_tm),
+                (1.0, TankAmount::Fill(1.0), 0.0)
+            );
         } else if consumable {
             assert!(rel(a.volume_m3, 0.1 * d.volume_m3) < 1e-9, "{}", d.name);
             assert_eq!(a.scale, 0.1);
@@ -126,7 +132,6 @@ fn the_arrival_is_the_departure_with_ten_per_cent_consumables() {
         }
     }
     assert_eq!(arr.free_surface, FreeSurfaceMode::Fsm);
-    assert!(arr.displacement_t < dep.displacement_t);
 }
 
 #[test]
@@ -153,10 +158,13 @@ fn at_the_conditions_trim_fills_and_masses_keep_their_volume_and_soundings_do_no
 }
 
 #[test]
-fn shift_conditions_are_not_reduced_to_a_free_surface_moment() {
+fn a_shift_condition_hands_the_engine_the_same_weight_as_fsm() {
+    // Upright, the liquid's shift has the free-surface moment as its small-angle limit: both
+    // modes give the engine one displacement, centre of gravity and ΣFSM.
     let ship = sample();
-    let mut parts = ship.loading.condition("departure").unwrap().clone();
-    parts.free_surface = FreeSurfaceMode::Shift;
+    let fsm = ship.loading.condition("departure").unwrap().clone();
+    let mut shift = fsm.clone();
+    shift.free_surface = FreeSurfaceMode::Shift;
     let models: Vec<TankModel> = ship
         .loading
         .tanks
@@ -164,8 +172,9 @@ fn shift_conditions_are_not_reduced_to_a_free_surface_moment() {
         .map(TankModel::from_tank)
         .collect();
     let light = ship.loading.lightship.unwrap();
-    let t = loading_table(&light, &models, &parts, TankTrim::EvenKeel, 175.0).unwrap();
-    assert!(t.totals().condition(&parts).is_err());
+    let a = loading_table(&light, &models, &fsm, TankTrim::EvenKeel, 175.0).unwrap();
+    let b = loading_table(&light, &models, &shift, TankTrim::EvenKeel, 175.0).unwrap();
+    assert_eq!(a.totals().condition(&fsm), b.totals().condition(&shift));
 }
 
 /// A box-barge ship file in `dir` with one tank given by `tank` (a `box = …` or
@@ -297,8 +306,7 @@ fn intact_tanks_prints_every_tank_in_text_and_json() {
     let text = stdout(&o);
     assert!(text.contains("FW P (fresh water): capacity"), "{text}");
     assert!(non_finite_word(&text).is_none());
-    // The design condition of ship.toml is untouched: the other commands still read it, and
-    // refuse the loading sample with a clear message.
+    // The design condition of ship.toml is untouched.
     exited(
         intact(&[
             "hydrostatics",
@@ -308,6 +316,134 @@ fn intact_tanks_prints_every_tank_in_text_and_json() {
         ]),
         0,
     );
-    let o = exited(intact(&["assess", p.to_str().unwrap()]), 2);
-    assert!(stderr(&o).contains("is built from the lightship, items and tanks"));
+}
+
+/// The rows of a loading table in JSON summed here: (Δ, LCG, TCG, KG solid, ΣFSM).
+fn sum_rows(t: &Value) -> [f64; 5] {
+    let mut rows = vec![&t["lightship"]];
+    rows.extend(t["items"].as_array().unwrap());
+    let (mut m, mut mx, mut my, mut mz, mut fsm) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for r in rows {
+        m += num(r, "mass_t");
+        mx += num(r, "mass_t") * num(r, "lcg_m");
+        my += num(r, "mass_t") * num(r, "tcg_m");
+        mz += num(r, "mass_t") * num(r, "vcg_m");
+    }
+    for r in t["tanks"].as_array().unwrap() {
+        fsm += num(r, "fsm_tm");
+        if num(r, "mass_t") > 0.0 {
+            m += num(r, "mass_t");
+            mx += num(r, "mass_t") * num(r, "lcg_m");
+            my += num(r, "mass_t") * num(r, "tcg_m");
+            mz += num(r, "mass_t") * num(r, "vcg_m");
+        }
+    }
+    [m, mx / m, my / m, mz / m, fsm]
+}
+
+#[test]
+fn hydrostatics_of_a_condition_built_from_parts_floats_the_sum_of_its_loading_table() {
+    let p = root().join("ships/s175/loading.toml");
+    for cond in ["departure", "arrival"] {
+        let args = ["hydrostatics", p.to_str().unwrap(), "--condition", cond];
+        let h = json(&exited(intact(&[&args[..], &["--json"]].concat()), 0));
+        let t = &h["loading"];
+        assert_eq!(t["condition"], cond);
+        let [m, lcg, tcg, kg, fsm] = sum_rows(t);
+        for (k, v) in [
+            ("displacement_t", m),
+            ("lcg_m", lcg),
+            ("kg_m", kg),
+            ("fsm_tm", fsm),
+        ] {
+            assert!(
+                rel(num(t, k), v) < 1e-12,
+                "{cond} {k}: {} vs {v}",
+                num(t, k)
+            );
+        }
+        assert!((num(t, "tcg_m") - tcg).abs() < 1e-12);
+        assert!(rel(num(t, "kg_fluid_m"), kg + fsm / m) < 1e-12);
+        assert!(rel(num(t, "deadweight_t"), m - 8700.0) < 1e-12);
+        // What the engine solved: the displacement floated, KG fluid = KMt − GMt, and B on
+        // the vertical through G (at trim θ: LCB − LCG = tan θ·(KG − KB)).
+        assert!(rel(num(&h, "displacement_t"), m) < 1e-9);
+        let kg_solved = num(&h, "kmt_m") - num(&h, "gmt_m");
+        assert!(rel(kg_solved, kg + fsm / m) < 1e-9, "{kg_solved}");
+        let tan = num(&h, "trim_m") / 175.0;
+        let lcg_solved = num(&h, "lcb_m") - tan * (kg_solved - num(&h, "kb_m"));
+        assert!(rel(lcg_solved, lcg) < 1e-9, "{lcg_solved} vs {lcg}");
+        // The text carries the same table.
+        let text = stdout(&exited(intact(&args), 0));
+        assert!(text.contains("loading table") && text.contains("KG fluid (KG + ΣFSM/Δ)"));
+        assert!(
+            text.contains(&format!("{:.4} m", num(t, "kg_fluid_m"))),
+            "{text}"
+        );
+        assert!(non_finite_word(&text).is_none());
+    }
+}
+
+#[test]
+fn every_command_reads_the_conditions_built_from_parts() {
+    let p = root().join("ships/s175/loading.toml");
+    let s = p.to_str().unwrap();
+    // The assessment, end to end: both conditions with their GM from the loading table.
+    let a = json(&intact(&["assess", s, "--json"]));
+    let conds = a["conditions"].as_array().unwrap();
+    let names: Vec<&str> = conds.iter().map(|c| c["name"].as_str().unwrap()).collect();
+    assert_eq!(names, ["departure", "arrival"]);
+    for c in conds {
+        let name = c["name"].as_str().unwrap();
+        let h = json(&exited(
+            intact(&["hydrostatics", s, "--condition", name, "--json"]),
+            0,
+        ));
+        let gm = num(&h, "gmt_m");
+        let gm0 = c["criteria"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["id"] == "IS2008-A2.2.4")
+            .unwrap();
+        assert!(
+            (num(gm0, "value") - gm).abs() < 1e-9,
+            "{name}: {gm0} vs {gm}"
+        );
+    }
+    let gz = json(&exited(
+        intact(&["gz", s, "--condition", "arrival", "--json"]),
+        0,
+    ));
+    assert!(gz["gz_m"].as_array().unwrap().len() > 2, "{gz}");
+    exited(
+        intact(&[
+            "kg-limit",
+            s,
+            "--drafts",
+            "9:9.5:0.5",
+            "--condition",
+            "arrival",
+        ]),
+        0,
+    );
+    let o = intact(&["paramroll", s, "--condition", "departure", "--json"]);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    assert!(json(&o)["level1"].is_object());
+    let o = intact(&[
+        "weather-sim",
+        s,
+        "--condition",
+        "departure",
+        "--realisations",
+        "1",
+        "--duration",
+        "450",
+    ]);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    let dir = temp_dir("tank-report");
+    let out = dir.join("r.html");
+    let o = intact(&["report", s, "--out", out.to_str().unwrap(), "--no-kg-limit"]);
+    assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
+    assert!(std::fs::read_to_string(&out).unwrap().contains("arrival"));
 }

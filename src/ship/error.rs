@@ -55,12 +55,12 @@ pub enum ShipError {
         #[source]
         source: Box<MeshDefect>,
     },
-    /// A condition built from the lightship, items and tanks, given to a command that reads
+    /// A condition built from the lightship, items and tanks, read by a loader that takes
     /// only conditions given directly.
     #[error(
-        "{}: condition '{condition}' is built from the lightship, items and tanks; only the tank \
-         tables read such conditions so far (hydrostatics, GZ and the assessment need its \
-         displacement, KG and LCG given directly)", location(.path, *.at)
+        "{}: condition '{condition}' is built from the lightship, items and tanks; this reader \
+         takes only conditions given directly (load the ship with the tank engine to resolve \
+         it)", location(.path, *.at)
     )]
     PartsCondition {
         path: PathBuf,

@@ -164,9 +164,9 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
 }
 
 /// Read, check and assemble the ship described by the TOML file at `path`. Its conditions
-/// must all be given directly (displacement or draft, KG, LCG): the engine does not yet
-/// resolve a condition built from the lightship, items and tanks, and refuses it rather than
-/// leave it out ([`load_ship_with_tanks`] reads such a file).
+/// must all be given directly (displacement or draft, KG, LCG): a condition built from the
+/// lightship, items and tanks needs the tank engine to be resolved, and is refused rather
+/// than left out (`hydrostatics::tanks::load_ship` reads and resolves such a file).
 pub fn load_ship(path: &Path) -> Result<Ship, ShipError> {
     let ship = load_ship_with_tanks(path)?;
     if let Some(c) = ship.loading.conditions.first() {

@@ -8,8 +8,8 @@ use crate::assessment::findings::summary_line;
 use crate::assessment::{assess_ship, Assessment};
 use crate::cli::{Outcome, Status};
 use crate::hydrostatics::curve::LollStatus;
+use crate::hydrostatics::tanks::load_ship;
 use crate::rules::Verdict;
-use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

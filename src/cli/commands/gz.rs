@@ -7,7 +7,7 @@ use crate::hydrostatics::curve::{
     GzCurve, ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus,
 };
 use crate::hydrostatics::gz::GzResult;
-use crate::ship::load_ship;
+use crate::hydrostatics::tanks::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

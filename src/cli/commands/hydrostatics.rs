@@ -4,8 +4,8 @@ use crate::cli::config::HydroMode;
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::{condition_upright, hull_model, resolve};
 use crate::hydrostatics::table::hydrostatic_table;
+use crate::hydrostatics::tanks::{load_ship, parts_table, tank_models, LoadingTable};
 use crate::hydrostatics::upright::Hydrostatics;
-use crate::ship::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
@@ -34,6 +34,9 @@ struct HydroJson {
     bwl_m: f64,
     tpc_t_per_cm: f64,
     mct_tm_per_cm: f64,
+    /// The loading table of a condition built from parts.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    loading: Option<LoadingTable>,
 }
 
 impl From<&Hydrostatics> for HydroJson {
@@ -60,6 +63,7 @@ impl From<&Hydrostatics> for HydroJson {
             bwl_m: h.bwl_m,
             tpc_t_per_cm: h.tpc_t_per_cm,
             mct_tm_per_cm: h.mct_tm_per_cm,
+            loading: None,
         }
     }
 }
@@ -68,9 +72,13 @@ pub fn run(ship_path: &Path, mode: &HydroMode, json: bool) -> anyhow::Result<Out
     let ship = load_ship(ship_path)?;
     let hull = hull_model(&ship);
     let mut warnings = ship.warnings.clone();
+    let mut loading = None;
     let (rows, title) = match mode {
         HydroMode::Condition(name) => {
             let cond = ship.condition(name)?;
+            if let Some(parts) = ship.loading.condition(name) {
+                loading = Some(parts_table(&ship, &tank_models(&ship), parts)?);
+            }
             let rc = resolve(&ship, &hull, cond)?;
             let (h, w) = condition_upright(&hull, cond, &rc)?;
             warnings.extend(w);
@@ -101,10 +109,16 @@ pub fn run(ship_path: &Path, mode: &HydroMode, json: bool) -> anyhow::Result<Out
         if let (HydroMode::Table { .. }, _) = (mode, ()) {
             serde_json::to_string_pretty(&recs)?
         } else {
-            serde_json::to_string_pretty(&recs[0])?
+            let mut one = HydroJson::from(&rows[0]);
+            one.loading = loading;
+            serde_json::to_string_pretty(&one)?
         }
     } else if rows.len() == 1 {
-        single(&ship.name, &title, &rows[0])
+        let mut s = single(&ship.name, &title, &rows[0]);
+        if let Some(t) = &loading {
+            s.push_str(&loading_text(t));
+        }
+        s
     } else {
         table(&ship.name, &title, &rows)
     };
@@ -182,5 +196,71 @@ fn table(ship: &str, title: &str, rows: &[Hydrostatics]) -> String {
             h.tpc_t_per_cm, h.mct_tm_per_cm
         );
     }
+    s
+}
+
+/// The loading table: every weight with its centre of gravity and free-surface moment, and
+/// the sums (IS Code 2008 Part B 3.3 for KG fluid).
+fn loading_text(t: &LoadingTable) -> String {
+    let mut s = String::new();
+    let mode = match t.free_surface {
+        crate::ship::FreeSurfaceMode::Fsm => "fsm (ΣFSM/Δ added to KG)",
+        crate::ship::FreeSurfaceMode::Shift => {
+            "shift (the GZ curve moves the liquid; ΣFSM/Δ is its small-angle limit)"
+        }
+    };
+    let _ = writeln!(
+        s,
+        "\n  loading table (tank contents at even keel), free surface: {mode}"
+    );
+    let _ = writeln!(
+        s,
+        "  {:<26} {:>10} {:>9} {:>8} {:>8} {:>10}",
+        "item", "mass [t]", "LCG [m]", "TCG [m]", "VCG [m]", "FSM [t·m]"
+    );
+    let line = |s: &mut String, name: &str, m: f64, c: [Option<f64>; 3], fsm: f64| {
+        let _ = writeln!(
+            s,
+            "  {:<26} {:>10.2} {:>9} {:>8} {:>8} {:>10.2}",
+            name,
+            m,
+            super::opt(c[0], 3),
+            super::opt(c[1], 3),
+            super::opt(c[2], 3),
+            fsm
+        );
+    };
+    for w in std::iter::once(&t.lightship).chain(&t.items) {
+        line(
+            &mut s,
+            &w.name,
+            w.mass_t,
+            [Some(w.lcg_m), Some(w.tcg_m), Some(w.vcg_m)],
+            0.0,
+        );
+    }
+    for r in &t.tanks {
+        line(
+            &mut s,
+            &format!("tank {} ({:.1} %)", r.name, 100.0 * r.fill),
+            r.mass_t,
+            [r.lcg_m, r.tcg_m, r.vcg_m],
+            r.fsm_tm,
+        );
+    }
+    let _ = writeln!(s, "  {:<26} {:>10.2}", "deadweight", t.deadweight_t);
+    line(
+        &mut s,
+        "displacement",
+        t.displacement_t,
+        [Some(t.lcg_m), Some(t.tcg_m), Some(t.kg_m)],
+        t.fsm_tm,
+    );
+    let _ = writeln!(s, "  {:<26} {:>10.4} m", "KG solid", t.kg_m);
+    let _ = writeln!(
+        s,
+        "  {:<26} {:>10.4} m",
+        "KG fluid (KG + ΣFSM/Δ)", t.kg_fluid_m
+    );
     s
 }

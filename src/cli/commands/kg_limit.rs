@@ -4,7 +4,7 @@ use super::opt;
 use super::RulesArg;
 use crate::assessment::kg_limit::{kg_limits, LimitStatus};
 use crate::cli::Outcome;
-use crate::ship::load_ship;
+use crate::hydrostatics::tanks::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

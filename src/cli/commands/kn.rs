@@ -3,7 +3,7 @@
 use crate::cli::Outcome;
 use crate::hydrostatics::condition::hull_model;
 use crate::hydrostatics::table::kn_cross_curves;
-use crate::ship::load_ship;
+use crate::hydrostatics::tanks::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -5,10 +5,10 @@
 
 use crate::cli::config::RuleSource;
 use crate::cli::{Outcome, Status};
+use crate::hydrostatics::tanks::load_ship;
 use crate::paramroll::rules::ParamRollRules;
 use crate::paramroll::screen::{screen, TimeDomainSettings};
 use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
-use crate::ship::load_ship;
 use serde_json::Value;
 use std::fmt::Write;
 use std::path::Path;

@@ -9,9 +9,10 @@ use crate::assessment::{assess_ship, Assessment};
 use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
+use crate::hydrostatics::tanks::load_ship;
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::RuleSet;
-use crate::ship::{load_ship, Ship};
+use crate::ship::Ship;
 use std::path::Path;
 use std::time::Instant;
 

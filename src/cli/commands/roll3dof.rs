@@ -5,9 +5,9 @@
 use crate::cli::Outcome;
 use crate::dynamics::waves::Heading;
 use crate::hydrostatics::froude_krylov::FkPressure;
+use crate::hydrostatics::tanks::load_ship;
 use crate::paramroll::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
 use crate::paramroll::onset::OnsetSettings;
-use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

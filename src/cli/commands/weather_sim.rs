@@ -10,8 +10,8 @@ use crate::assessment::findings::{summary_line, DynamicFinding};
 use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
 use crate::cli::write::Destination;
 use crate::cli::Outcome;
+use crate::hydrostatics::tanks::load_ship;
 use crate::rules::{PolicyUse, SimulatedRollBack, Verdict};
-use crate::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -41,9 +41,6 @@ pub enum TankError {
         trim_deg: f64,
         iterations: usize,
     },
-    #[error(
-        "condition '{condition}': the liquid moving with heel (free_surface = \"shift\") acts in \
-         the GZ curve, so it cannot be reduced to a displacement, KG and free-surface moment"
-    )]
-    ShiftNeedsCurve { condition: String },
+    #[error("condition '{condition}' is built from parts but the ship file has no [lightship]")]
+    NoLightship { condition: String },
 }

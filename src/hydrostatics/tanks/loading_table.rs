@@ -207,15 +207,11 @@ impl LoadingTable {
 
 impl LoadingTotals {
     /// The condition in the direct form: its displacement (the trim follows from the LCG),
-    /// KG solid, LCG, TCG and ΣFSM, with `parts`' other keys. Refused for
-    /// `free_surface = "shift"`, whose liquid moves in the GZ curve itself.
-    pub fn condition(&self, parts: &PartsCondition) -> Result<Condition, TankError> {
-        if self.free_surface == FreeSurfaceMode::Shift {
-            return Err(TankError::ShiftNeedsCurve {
-                condition: parts.name.clone(),
-            });
-        }
-        Ok(parts.settings.clone().into_condition(
+    /// KG solid, LCG, TCG and ΣFSM, with `parts`' other keys. With `free_surface = "shift"`
+    /// ΣFSM is the small-angle limit of the liquid's shift: the upright GM and every stage
+    /// that reads one KG use it, and the GZ curve moves the liquid itself.
+    pub fn condition(&self, parts: &PartsCondition) -> Condition {
+        parts.settings.clone().into_condition(
             parts.name.clone(),
             Weight {
                 loading: Loading::Displacement {
@@ -226,6 +222,6 @@ impl LoadingTotals {
                 tcg_m: self.tcg_m,
                 free_surface_moment_tm: self.fsm_tm,
             },
-        ))
+        )
     }
 }

@@ -7,18 +7,24 @@
 //! * [`liquid`]: the liquid at a sounding, or holding a volume (the plane found by a
 //!   bracketed solve on its level) at any heel and trim;
 //! * [`sounding_table`]: capacity and sounding tables;
-//! * [`loading_table`]: a condition's lightship, items and tanks summed.
+//! * [`loading_table`]: a condition's lightship, items and tanks summed;
+//! * [`resolve`]: a ship's conditions built from parts handed to the engine in the direct form;
+//! * [`shift`]: the liquid re-settled at every heel and trim of the GZ curve.
 
 pub mod error;
 pub mod liquid;
 pub mod loading_table;
 pub mod model;
+pub mod resolve;
+pub mod shift;
 pub mod sounding_table;
 
 pub use error::TankError;
 pub use liquid::Liquid;
 pub use loading_table::{loading_table, LoadingTable, LoadingTotals, TankTrim};
 pub use model::{Attitude, TankModel};
+pub use resolve::{load_ship, parts_table, shift_for, tank_models, LoadError};
+pub use shift::{LiquidShift, ShiftedGravity};
 pub use sounding_table::{default_soundings, sounding_table, SoundingRow, SoundingTable};
 
 #[cfg(test)]

@@ -1,0 +1,106 @@
+//! The liquid moving with the ship (`free_surface = "shift"`): each slack tank holds its
+//! volume and its liquid settles below a horizontal free surface at every heel and trim, so
+//! its centroid is that of the tank clipped at its own heeled surface. The ship's centre of
+//! gravity at an attitude is the solid G plus every liquid's move from where the loading
+//! table put it,
+//!
+//! `G(φ, θ) = G_solid + Σ mᵢ·(cᵢ(φ, θ) − cᵢ,table) / Δ`,
+//!
+//! whose small-angle limit is the free-surface moment's virtual rise ΣFSM/Δ
+//! (IS Code 2008 Part B 3.3).
+
+use super::error::TankError;
+use super::loading_table::LoadingTable;
+use super::model::{Attitude, TankModel};
+use nalgebra::{Point3, Vector3};
+
+/// One slack tank: its liquid and where the loading table put it.
+#[derive(Debug, Clone)]
+struct SlackTank {
+    model: TankModel,
+    volume_m3: f64,
+    density_t_m3: f64,
+    mass_t: f64,
+    centroid_m: Point3<f64>,
+}
+
+/// The slack tanks of a condition, ready to be re-settled at any attitude.
+#[derive(Debug, Clone)]
+pub struct LiquidShift {
+    tanks: Vec<SlackTank>,
+    displacement_t: f64,
+    /// ΣFSM of the table, t·m: its virtual rise ΣFSM/Δ is what the shift replaces.
+    pub table_fsm_tm: f64,
+}
+
+/// The centre of gravity at an attitude, and the slack tanks' free-surface moment there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShiftedGravity {
+    /// Ship frame, solid (the liquid at its settled centroid), m.
+    pub gravity: Point3<f64>,
+    /// Σρ·μ·i_t of the free surfaces at that attitude, t·m.
+    pub fsm_tm: f64,
+}
+
+impl LiquidShift {
+    /// The slack tanks of `table` (those neither empty nor full), with `models` the tanks it
+    /// names. `None` when no tank is slack: nothing moves.
+    pub fn new(models: &[TankModel], table: &LoadingTable) -> Result<Option<Self>, TankError> {
+        let mut tanks = Vec::new();
+        for r in &table.tanks {
+            let model = models
+                .iter()
+                .find(|m| m.name == r.name)
+                .ok_or_else(|| TankError::UnknownTank(r.name.clone()))?;
+            let (Some(x), Some(y), Some(z)) = (r.lcg_m, r.tcg_m, r.vcg_m) else {
+                continue;
+            };
+            if r.volume_m3 <= 0.0 || r.volume_m3 >= model.capacity_m3() {
+                continue;
+            }
+            tanks.push(SlackTank {
+                model: model.clone(),
+                volume_m3: r.volume_m3,
+                density_t_m3: r.density_t_m3,
+                mass_t: r.mass_t,
+                centroid_m: Point3::new(x, y, z),
+            });
+        }
+        Ok((!tanks.is_empty()).then(|| Self {
+            tanks,
+            displacement_t: table.displacement_t,
+            table_fsm_tm: table.fsm_tm,
+        }))
+    }
+
+    /// Number of slack tanks.
+    pub fn len(&self) -> usize {
+        self.tanks.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.tanks.is_empty()
+    }
+
+    /// Virtual rise of G by the table's free-surface moment, ΣFSM/Δ, m.
+    pub fn table_rise_m(&self) -> f64 {
+        self.table_fsm_tm / self.displacement_t
+    }
+
+    /// `solid` (the centre of gravity with every liquid where the table put it) with each
+    /// slack tank's liquid re-settled at `att`.
+    pub fn at(&self, solid: Point3<f64>, att: &Attitude) -> Result<ShiftedGravity, TankError> {
+        let mut moved = Vector3::zeros();
+        let mut fsm_tm = 0.0;
+        for t in &self.tanks {
+            let l = t.model.liquid_of_volume(att, t.volume_m3, t.density_t_m3)?;
+            let c = l.centroid_m.expect("a slack tank has liquid");
+            moved += t.mass_t * (Point3::from(c) - t.centroid_m);
+            fsm_tm += l.fsm_tm;
+        }
+        Ok(ShiftedGravity {
+            gravity: solid + moved / self.displacement_t,
+            fsm_tm,
+        })
+    }
+}
