@@ -2,13 +2,17 @@
 //! draft and trim), the free-surface-corrected centre of gravity, deck edge and openings.
 
 use super::equilibrium::EquilibriumError;
-use super::gz::{gz_curve, upright_equilibrium, FloodPoint, GzError, GzOptions, GzResult, Loading};
+use super::gz::{
+    gz_curve_with, upright_equilibrium, FloodPoint, GzError, GzOptions, GzResult, Loading,
+};
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::pose_check::{check_upright, PoseDefect};
+use super::tanks::{shift_for, LiquidShift, TankError};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use crate::ship::{self, deck_edge_both_sides, Condition, Ship};
 use nalgebra::Point3;
+use std::sync::Arc;
 use thiserror::Error;
 
 #[derive(Debug, Clone, Error, PartialEq)]
@@ -29,6 +33,11 @@ pub enum ConditionError {
         trim_m: f64,
         defect: PoseDefect,
     },
+    #[error("condition {condition:?}: {source}")]
+    Tank {
+        condition: String,
+        source: TankError,
+    },
 }
 
 /// The engine's view of a condition.
@@ -43,6 +52,9 @@ pub struct ResolvedCondition {
     pub deck_points: Vec<Point3<f64>>,
     pub openings: Vec<FloodPoint>,
     pub warnings: Vec<String>,
+    /// The slack tanks' liquid, moved at every heel of the GZ curve (a condition built from
+    /// parts with `free_surface = "shift"`); `None`: G is fixed.
+    pub liquids: Option<Arc<LiquidShift>>,
 }
 
 /// The hull of a ship prepared for the engine.
@@ -127,6 +139,10 @@ pub fn resolve(
             })
         })
         .collect();
+    let liquids = shift_for(ship, &cond.name).map_err(|source| ConditionError::Tank {
+        condition: cond.name.clone(),
+        source,
+    })?;
     Ok(ResolvedCondition {
         name: cond.name.clone(),
         loading: Loading {
@@ -141,6 +157,7 @@ pub fn resolve(
         deck_points,
         openings,
         warnings,
+        liquids: liquids.map(Arc::new),
     })
 }
 
@@ -198,9 +215,11 @@ pub fn condition_gz(
         openings: rc.openings.clone(),
         water: Default::default(),
     };
-    let r = gz_curve(hull, &rc.loading, &opts).map_err(|source| ConditionError::Gz {
-        condition: rc.name.clone(),
-        source,
+    let r = gz_curve_with(hull, &rc.loading, &opts, rc.liquids.as_deref()).map_err(|source| {
+        ConditionError::Gz {
+            condition: rc.name.clone(),
+            source,
+        }
     })?;
     let mut warnings = rc.warnings.clone();
     warnings.extend(trim_warning(cond, &r.upright));

@@ -72,6 +72,9 @@ pub enum EquilibriumError {
     EvenKeelOutsideHull { defect: PoseDefect },
     #[error("{0}")]
     LcgOutOfReach(Box<OutOfReach>),
+    /// The liquid of a slack tank could not be settled at a heel (`free_surface = "shift"`).
+    #[error("{0}")]
+    Tank(Box<super::tanks::TankError>),
 }
 
 /// Tolerances and limits of the Newton solution.

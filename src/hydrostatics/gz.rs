@@ -6,6 +6,12 @@
 //! in parallel; each is deterministic, so results are bit-identical from run to run. The
 //! angles that end the curve (maximum, vanishing, deck-edge immersion, down-flooding) are
 //! refined on the engine itself, not read off the grid.
+//!
+//! With moving liquid ([`gz_curve_with`], `free_surface = "shift"`) the centre of gravity
+//! depends on the attitude: at each heel the trim is solved with G at the trim found, until
+//! the trim no longer moves (a contraction: the liquid's longitudinal shift is small beside
+//! the hull's trimming moment), and the upright G loses the virtual rise ΣFSM/Δ, which the
+//! shift replaces.
 
 use super::curve::{GzCurve, ImmersionStatus};
 use super::equilibrium::{
@@ -15,6 +21,7 @@ use super::equilibrium::{
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::pose_check::check_floating;
+use super::tanks::{Attitude, LiquidShift};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use super::water::Water;
 use crate::numeric::brent;
@@ -87,6 +94,49 @@ pub enum GzError {
     Heel(EquilibriumError),
 }
 
+/// Moving liquid: the slack tanks and the centre of gravity they move from.
+struct Moving<'a> {
+    liquids: &'a LiquidShift,
+    /// G with every liquid where the loading table put it, without the virtual rise.
+    solid: Point3<f64>,
+    /// Centres of gravity at the attitudes last solved (heel, trim), newest last: the heel
+    /// chains and the refinements ask again for the G of a solution they were given.
+    recent: std::sync::Mutex<Vec<([u64; 2], Point3<f64>)>>,
+}
+
+/// Most solutions of one heel while the liquid settles with the trim.
+const MAX_TRIM_PASSES: usize = 50;
+
+impl Moving<'_> {
+    fn gravity(
+        &self,
+        displacement_t: f64,
+        heel_rad: f64,
+        trim_rad: f64,
+    ) -> Result<Point3<f64>, EquilibriumError> {
+        let key = [heel_rad.to_bits(), trim_rad.to_bits()];
+        if let Some(g) = self.recent.lock().unwrap().iter().find(|r| r.0 == key) {
+            return Ok(g.1);
+        }
+        let att = Attitude { heel_rad, trim_rad };
+        let g = self
+            .liquids
+            .at(self.solid, displacement_t, &att)
+            .map_err(|e| EquilibriumError::Tank(Box::new(e)))?
+            .gravity;
+        self.remember(heel_rad, trim_rad, g);
+        Ok(g)
+    }
+
+    fn remember(&self, heel_rad: f64, trim_rad: f64, g: Point3<f64>) {
+        let mut recent = self.recent.lock().unwrap();
+        if recent.len() >= 8 {
+            recent.remove(0);
+        }
+        recent.push(([heel_rad.to_bits(), trim_rad.to_bits()], g));
+    }
+}
+
 /// Everything needed to re-solve a heel near a known solution.
 struct Solver<'a> {
     hull: &'a HullModel,
@@ -94,6 +144,8 @@ struct Solver<'a> {
     mode_trim: Option<f64>,
     settings: SolverSettings,
     water: Water,
+    moving: Option<Moving<'a>>,
+    displacement_t: f64,
 }
 
 impl Solver<'_> {
@@ -106,22 +158,70 @@ impl Solver<'_> {
             Some(trim_rad) => TrimMode::Fixed { trim_rad },
             None => TrimMode::Free,
         };
-        let p = Problem {
-            hull: &self.hull.prepared,
-            target: &self.target,
-            settings: &self.settings,
-            length_m: self.hull.lpp_m,
-            water: &self.water,
+        let heel_rad = heel_deg.to_radians();
+        let solve = |target: &Target, guess: FloatingPosition| {
+            let p = Problem {
+                hull: &self.hull.prepared,
+                target,
+                settings: &self.settings,
+                length_m: self.hull.lpp_m,
+                water: &self.water,
+            };
+            solve_at_heel(&p, heel_rad, mode, guess)
         };
-        let e = solve_at_heel(&p, heel_deg.to_radians(), mode, guess)?;
+        let e = match &self.moving {
+            None => solve(&self.target, guess)?,
+            Some(m) => {
+                // Solve with G at the trim last found, until G at the new trim is the G
+                // solved for (to the lever tolerance): the balance and G then agree.
+                let mut target = self.target;
+                target.gravity = m.gravity(self.displacement_t, heel_rad, guess.trim_rad)?;
+                let mut e = solve(&target, guess)?;
+                let mut passes = 1;
+                loop {
+                    let pos = e.position;
+                    let g = m.gravity(self.displacement_t, heel_rad, pos.trim_rad)?;
+                    let moved = (g - target.gravity).norm();
+                    if self.mode_trim.is_some() || moved <= self.settings.lever_tol_m {
+                        m.remember(pos.heel_rad, pos.trim_rad, g);
+                        break e;
+                    }
+                    if passes >= MAX_TRIM_PASSES {
+                        return Err(EquilibriumError::NoConvergence {
+                            heel_deg,
+                            iterations: passes,
+                            residual_volume_m3: e.residual_volume_m3,
+                            residual_lever_m: moved,
+                        });
+                    }
+                    target.gravity = g;
+                    e = solve(&target, pos)?;
+                    passes += 1;
+                }
+            }
+        };
         check_floating(self.hull, &e.position, &e.integrals)
             .map_err(|defect| EquilibriumError::OutsideHull { heel_deg, defect })?;
         Ok(e)
     }
 
+    /// G of a solution, ship frame: fixed, or with the liquid settled at its attitude.
+    fn gravity(&self, e: &Equilibrium) -> Point3<f64> {
+        match &self.moving {
+            None => self.target.gravity,
+            Some(m) => m
+                .gravity(
+                    self.displacement_t,
+                    e.position.heel_rad,
+                    e.position.trim_rad,
+                )
+                .unwrap_or(Point3::new(f64::NAN, f64::NAN, f64::NAN)),
+        }
+    }
+
     fn gz(&self, e: &Equilibrium) -> f64 {
         let pl = e.position.placement(self.hull.reference());
-        let g = pl.to_earth(&self.target.gravity);
+        let g = pl.to_earth(&self.gravity(e));
         g.y - e.integrals.centroid().y
     }
 
@@ -255,6 +355,19 @@ pub fn gz_curve(
     loading: &Loading,
     opts: &GzOptions,
 ) -> Result<GzResult, GzError> {
+    gz_curve_with(hull, loading, opts, None)
+}
+
+/// As [`gz_curve`], with the liquid of `liquids`' slack tanks settled at every heel and trim
+/// (`free_surface = "shift"`): `loading.gravity` is the free-surface-corrected G of the
+/// loading table, whose virtual rise ΣFSM/Δ the liquids' own shift replaces. The upright GM
+/// is KMt − KG − ΣFSM/Δ with ΣFSM at the upright attitude: the curve's slope at 0.
+pub fn gz_curve_with(
+    hull: &HullModel,
+    loading: &Loading,
+    opts: &GzOptions,
+    liquids: Option<&LiquidShift>,
+) -> Result<GzResult, GzError> {
     if opts.heels_deg.len() < 2 {
         return Err(GzError::TooFewHeels);
     }
@@ -271,7 +384,18 @@ pub fn gz_curve(
     if heels.len() < 2 {
         return Err(GzError::TooFewHeels);
     }
-    let up = upright_equilibrium_in(hull, loading, &opts.water).map_err(GzError::Upright)?;
+    let moving = liquids.map(|l| Moving {
+        liquids: l,
+        solid: loading.gravity - nalgebra::Vector3::z() * (l.table_fsm_tm / loading.displacement_t),
+        recent: Default::default(),
+    });
+    let (up, kg) = match &moving {
+        None => (
+            upright_equilibrium_in(hull, loading, &opts.water).map_err(GzError::Upright)?,
+            loading.gravity.z,
+        ),
+        Some(m) => upright_moving(hull, loading, &opts.water, m)?,
+    };
     let target = Target {
         volume_m3: loading.displacement_t / loading.water_density_t_m3,
         gravity: loading.gravity,
@@ -286,6 +410,8 @@ pub fn gz_curve(
         },
         settings: SolverSettings::for_length(hull.lpp_m),
         water: opts.water,
+        moving,
+        displacement_t: loading.displacement_t,
     };
     let pos: Vec<f64> = heels.iter().copied().filter(|h| *h >= 0.0).collect();
     let neg: Vec<f64> = heels.iter().rev().copied().filter(|h| *h < 0.0).collect();
@@ -302,7 +428,7 @@ pub fn gz_curve(
         &up.position,
         &up.integrals,
         loading.water_density_t_m3,
-        Some(loading.gravity.z),
+        Some(kg),
     );
     // Draft and trim of a heeled state: keel depth at Lpp/2 below the surface (vertical)
     // over cos θ, and Lpp·tan θ; both equal the moulded draft and T_fwd − T_aft upright and
@@ -326,7 +452,6 @@ pub fn gz_curve(
             }
         })
         .collect();
-    let kg = loading.gravity.z;
     let gm = upright.gmt_m.unwrap_or(f64::NAN);
     let mut curve = GzCurve::from_samples(
         heels.clone(),
@@ -348,6 +473,45 @@ pub fn gz_curve(
         points,
         max_iterations_used,
     })
+}
+
+/// Upright equilibrium with the liquid settled at its trim (the trim solved again with G at
+/// the trim found until it stays), and the KG that gives its GM: G's height plus the slack
+/// tanks' ΣFSM/Δ at that attitude, the small-angle limit of their shift.
+fn upright_moving(
+    hull: &HullModel,
+    loading: &Loading,
+    water: &Water,
+    m: &Moving,
+) -> Result<(Equilibrium, f64), GzError> {
+    let tank = |e| GzError::Upright(EquilibriumError::Tank(Box::new(e)));
+    let tol = SolverSettings::for_length(hull.lpp_m).lever_tol_m;
+    let at = |trim_rad: f64| {
+        let att = Attitude {
+            heel_rad: 0.0,
+            trim_rad,
+        };
+        m.liquids
+            .at(m.solid, loading.displacement_t, &att)
+            .map_err(tank)
+    };
+    let mut l = loading.clone();
+    l.gravity = at(0.0)?.gravity;
+    for _ in 0..MAX_TRIM_PASSES {
+        let up = upright_equilibrium_in(hull, &l, water).map_err(GzError::Upright)?;
+        let s = at(up.position.trim_rad)?;
+        let moved = (s.gravity - l.gravity).norm();
+        if moved <= tol {
+            return Ok((up, s.gravity.z + s.fsm_tm / l.displacement_t));
+        }
+        l.gravity = s.gravity;
+    }
+    Err(GzError::Upright(EquilibriumError::NoConvergence {
+        heel_deg: 0.0,
+        iterations: MAX_TRIM_PASSES,
+        residual_volume_m3: 0.0,
+        residual_lever_m: tol,
+    }))
 }
 
 /// Refines the characteristic angles on the engine between the bracketing solved heels.

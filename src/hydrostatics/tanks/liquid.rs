@@ -10,6 +10,9 @@
 
 use super::error::TankError;
 use super::model::{Attitude, TankModel};
+use crate::hydrostatics::integrals::WettedIntegrals;
+use crate::hydrostatics::pose::Placement;
+use nalgebra::Point3;
 
 /// The liquid in one tank.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,6 +32,8 @@ pub struct Liquid {
     pub i_t_m4: f64,
     /// ρ·μ·i_t, t·m.
     pub fsm_tm: f64,
+    /// Centroid of the free surface, ship frame; `None` when there is none.
+    pub surface_centroid_m: Option<[f64; 3]>,
 }
 
 impl TankModel {
@@ -68,9 +73,21 @@ impl TankModel {
         level_m: f64,
         density_t_m3: f64,
     ) -> Liquid {
+        let (w, placement) = self.below(att, lowest, level_m);
+        self.liquid_of(&w, &placement, height_m, level_m, density_t_m3)
+    }
+
+    /// The liquid below the surface `level_m` whose clipped tank is `w`.
+    fn liquid_of(
+        &self,
+        w: &WettedIntegrals,
+        placement: &Placement,
+        height_m: f64,
+        level_m: f64,
+        density_t_m3: f64,
+    ) -> Liquid {
         let mu = self.permeability;
         let full = level_m >= height_m;
-        let (w, placement) = self.below(att, lowest, level_m);
         let volume_m3 = if full {
             self.volume_m3
         } else {
@@ -85,6 +102,11 @@ impl TankModel {
         } else {
             (w.waterplane_area_m2, w.transverse_inertia_m4())
         };
+        let surface_centroid_m = (area > 0.0).then(|| {
+            let [x, y] = w.flotation();
+            let c = placement.to_body(&Point3::new(x, y, 0.0));
+            [c.x, c.y, c.z]
+        });
         Liquid {
             sounding_m: level_m,
             ullage_m: height_m - level_m,
@@ -94,6 +116,7 @@ impl TankModel {
             free_surface_area_m2: area,
             i_t_m4: i_t,
             fsm_tm: density_t_m3 * mu * i_t,
+            surface_centroid_m,
         }
     }
 
@@ -106,6 +129,19 @@ impl TankModel {
         att: &Attitude,
         volume_m3: f64,
         density_t_m3: f64,
+    ) -> Result<Liquid, TankError> {
+        self.liquid_of_volume_near(att, volume_m3, density_t_m3, None)
+    }
+
+    /// As [`Self::liquid_of_volume`], the search starting from the horizontal plane through
+    /// `surface_point` (ship frame), e.g. the centroid of the free surface at a nearby
+    /// attitude: a wall-sided tank's free surface turns about it.
+    pub fn liquid_of_volume_near(
+        &self,
+        att: &Attitude,
+        volume_m3: f64,
+        density_t_m3: f64,
+        surface_point: Option<[f64; 3]>,
     ) -> Result<Liquid, TankError> {
         if !(volume_m3.is_finite() && volume_m3 >= 0.0) {
             return Err(TankError::BadAmount {
@@ -133,13 +169,26 @@ impl TankModel {
             return Ok(at(height));
         }
         let (mut lo, mut hi) = (0.0, height);
-        let mut h = height * target / self.volume_m3;
+        let hint = surface_point.map(|p| {
+            let r = crate::hydrostatics::pose::FloatingPosition {
+                heel_rad: att.heel_rad,
+                trim_rad: att.trim_rad,
+                depth_m: 0.0,
+            }
+            .rotation();
+            let v = Point3::from(p) - self.reference();
+            (r.row(2) * v)[0] - lo_z
+        });
+        let mut h = match hint {
+            Some(h) if h > 0.0 && h < height => h,
+            _ => height * target / self.volume_m3,
+        };
         const MAX_STEPS: usize = 100;
         for _ in 0..MAX_STEPS {
-            let (w, _) = self.below(att, lo_z, h);
+            let (w, placement) = self.below(att, lo_z, h);
             let f = w.volume_m3 - target;
             if f.abs() <= 1e-14 * self.volume_m3 {
-                return Ok(at(h));
+                return Ok(self.liquid_of(&w, &placement, height, h, density_t_m3));
             }
             if f < 0.0 {
                 lo = h;

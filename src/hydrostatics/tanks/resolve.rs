@@ -95,5 +95,5 @@ pub fn shift_for(ship: &Ship, name: &str) -> Result<Option<LiquidShift>, TankErr
     }
     let models = tank_models(ship);
     let t = parts_table(ship, &models, parts)?;
-    LiquidShift::new(&models, &t)
+    LiquidShift::new(&models, &t, ship.particulars.lpp_m)
 }

@@ -10,7 +10,7 @@
 //! (IS Code 2008 Part B 3.3).
 
 use super::error::TankError;
-use super::loading_table::LoadingTable;
+use super::loading_table::{LoadingTable, TankTrim};
 use super::model::{Attitude, TankModel};
 use nalgebra::{Point3, Vector3};
 
@@ -22,15 +22,33 @@ struct SlackTank {
     density_t_m3: f64,
     mass_t: f64,
     centroid_m: Point3<f64>,
+    /// Centroid of its free surface where the table put it: where the search for the
+    /// heeled surface starts.
+    surface_m: Option<[f64; 3]>,
 }
 
 /// The slack tanks of a condition, ready to be re-settled at any attitude.
 #[derive(Debug, Clone)]
 pub struct LiquidShift {
     tanks: Vec<SlackTank>,
-    displacement_t: f64,
-    /// ΣFSM of the table, t·m: its virtual rise ΣFSM/Δ is what the shift replaces.
+    /// ΣFSM of the table, t·m: the condition's virtual rise ΣFSM/Δ is what the shift
+    /// replaces.
     pub table_fsm_tm: f64,
+}
+
+/// Two shifts are equal when they move the same liquids from the same places.
+impl PartialEq for LiquidShift {
+    fn eq(&self, other: &Self) -> bool {
+        self.table_fsm_tm == other.table_fsm_tm
+            && self.tanks.len() == other.tanks.len()
+            && self.tanks.iter().zip(&other.tanks).all(|(a, b)| {
+                a.model.name == b.model.name
+                    && a.volume_m3 == b.volume_m3
+                    && a.density_t_m3 == b.density_t_m3
+                    && a.mass_t == b.mass_t
+                    && a.centroid_m == b.centroid_m
+            })
+    }
 }
 
 /// The centre of gravity at an attitude, and the slack tanks' free-surface moment there.
@@ -44,8 +62,12 @@ pub struct ShiftedGravity {
 
 impl LiquidShift {
     /// The slack tanks of `table` (those neither empty nor full), with `models` the tanks it
-    /// names. `None` when no tank is slack: nothing moves.
-    pub fn new(models: &[TankModel], table: &LoadingTable) -> Result<Option<Self>, TankError> {
+    /// names and `lpp_m` the length its trim is over. `None` when no tank is slack.
+    pub fn new(
+        models: &[TankModel],
+        table: &LoadingTable,
+        lpp_m: f64,
+    ) -> Result<Option<Self>, TankError> {
         let mut tanks = Vec::new();
         for r in &table.tanks {
             let model = models
@@ -58,7 +80,15 @@ impl LiquidShift {
             if r.volume_m3 <= 0.0 || r.volume_m3 >= model.capacity_m3() {
                 continue;
             }
+            let att = match table.tank_trim {
+                TankTrim::EvenKeel => Attitude::even_keel(),
+                TankTrim::ConditionTrim { trim_m } => Attitude::trimmed(trim_m, lpp_m),
+            };
+            let surface_m = model
+                .liquid_of_volume(&att, r.volume_m3, r.density_t_m3)?
+                .surface_centroid_m;
             tanks.push(SlackTank {
+                surface_m,
                 model: model.clone(),
                 volume_m3: r.volume_m3,
                 density_t_m3: r.density_t_m3,
@@ -68,7 +98,6 @@ impl LiquidShift {
         }
         Ok((!tanks.is_empty()).then(|| Self {
             tanks,
-            displacement_t: table.displacement_t,
             table_fsm_tm: table.fsm_tm,
         }))
     }
@@ -82,24 +111,26 @@ impl LiquidShift {
         self.tanks.is_empty()
     }
 
-    /// Virtual rise of G by the table's free-surface moment, ΣFSM/Δ, m.
-    pub fn table_rise_m(&self) -> f64 {
-        self.table_fsm_tm / self.displacement_t
-    }
-
-    /// `solid` (the centre of gravity with every liquid where the table put it) with each
-    /// slack tank's liquid re-settled at `att`.
-    pub fn at(&self, solid: Point3<f64>, att: &Attitude) -> Result<ShiftedGravity, TankError> {
+    /// `solid`, the centre of gravity of `displacement_t` with every liquid where the table
+    /// put it, with each slack tank's liquid re-settled at `att`.
+    pub fn at(
+        &self,
+        solid: Point3<f64>,
+        displacement_t: f64,
+        att: &Attitude,
+    ) -> Result<ShiftedGravity, TankError> {
         let mut moved = Vector3::zeros();
         let mut fsm_tm = 0.0;
         for t in &self.tanks {
-            let l = t.model.liquid_of_volume(att, t.volume_m3, t.density_t_m3)?;
+            let l = t
+                .model
+                .liquid_of_volume_near(att, t.volume_m3, t.density_t_m3, t.surface_m)?;
             let c = l.centroid_m.expect("a slack tank has liquid");
             moved += t.mass_t * (Point3::from(c) - t.centroid_m);
             fsm_tm += l.fsm_tm;
         }
         Ok(ShiftedGravity {
-            gravity: solid + moved / self.displacement_t,
+            gravity: solid + moved / displacement_t,
             fsm_tm,
         })
     }
