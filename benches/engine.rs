@@ -264,3 +264,84 @@ fn tanks_s175_30_shift_91_heels(bencher: divan::Bencher) {
         s
     });
 }
+
+/// The S175 loading sample's hull with the 30 tanks of [`s175_thirty_tanks`] as `[[tank]]`
+/// boxes, each half full, in one condition (`free_surface` as given): written to a temporary
+/// folder and loaded as any ship file.
+fn s175_thirty_tank_condition(free_surface: &str) -> intact::ship::Ship {
+    let root = std::env::current_dir().unwrap();
+    let text = std::fs::read_to_string("ships/s175/loading.toml").unwrap();
+    let head = &text[..text.find("[[tank]]").unwrap()];
+    let mut s = head.replace(
+        "offsets = \"offsets.csv\"",
+        &format!(
+            "offsets = {:?}",
+            root.join("ships/s175/offsets.csv").display().to_string()
+        ),
+    );
+    let mut fills = Vec::new();
+    for k in 0..5 {
+        let x = [30.0 + 20.0 * k as f64, 50.0 + 20.0 * k as f64];
+        for (j, (y, z)) in [
+            ([0.5, 14.0], [0.0, 1.6]),
+            ([-14.0, -0.5], [0.0, 1.6]),
+            ([10.5, 14.0], [1.6, 8.0]),
+            ([-14.0, -10.5], [1.6, 8.0]),
+            ([10.5, 14.0], [8.0, 15.4]),
+            ([-14.0, -10.5], [8.0, 15.4]),
+        ]
+        .iter()
+        .enumerate()
+        {
+            let name = format!("T{k}{j}");
+            s += &format!(
+                "[[tank]]\nname = \"{name}\"\nbox = {{ x = {x:?}, y = {y:?}, z = {z:?} }}\n\
+                 permeability = 0.98\ndensity = 1.025\n"
+            );
+            fills.push(format!("{{ name = \"{name}\", fill = 0.5 }}"));
+        }
+    }
+    s += &format!(
+        "[[condition]]\nname = \"thirty\"\nitems = [{{ name = \"cargo\", mass_t = 9000.0, lcg = \
+         85.0, vcg = 7.0 }}]\ntanks = [{}]\nfree_surface = \"{free_surface}\"\n",
+        fills.join(", ")
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("ship.toml");
+    std::fs::write(&p, s).unwrap();
+    intact::hydrostatics::tanks::load_ship(&p).unwrap()
+}
+
+/// The condition's GZ curve 0–90° in 1° steps, resolved once.
+fn condition_curve(ship: &intact::ship::Ship) -> impl Fn() -> f64 + '_ {
+    use intact::hydrostatics::condition::{condition_gz, hull_model, resolve};
+    let hull = hull_model(ship);
+    let cond = ship.condition("thirty").unwrap();
+    let rc = resolve(ship, &hull, cond).unwrap();
+    let slack = rc.liquids.as_ref().map_or(0, |l| l.len());
+    eprintln!("{slack} tanks move with the heel");
+    let heels: Vec<f64> = (0..=90).map(f64::from).collect();
+    move || {
+        condition_gz(&hull, cond, &rc, &heels, true)
+            .unwrap()
+            .0
+            .curve
+            .max_gz_m
+    }
+}
+
+/// The GZ curve 0–90° of the S175 with 30 half-full tanks, their free-surface moments in KG
+/// (`free_surface = "fsm"`): the curve without moving liquid.
+#[divan::bench(sample_count = 20)]
+fn gz_s175_30_tanks_fsm(bencher: divan::Bencher) {
+    let ship = s175_thirty_tank_condition("fsm");
+    bencher.bench(condition_curve(&ship));
+}
+
+/// The same curve with the liquid of the 30 tanks settled at every heel and trim
+/// (`free_surface = "shift"`).
+#[divan::bench(sample_count = 20)]
+fn gz_s175_30_tanks_shift(bencher: divan::Bencher) {
+    let ship = s175_thirty_tank_condition("shift");
+    bencher.bench(condition_curve(&ship));
+}

@@ -175,7 +175,8 @@ impl Solver<'_> {
                 // Solve with G at the trim last found, until G at the new trim is the G
                 // solved for (to the lever tolerance): the balance and G then agree.
                 let mut target = self.target;
-                target.gravity = m.gravity(self.displacement_t, heel_rad, guess.trim_rad)?;
+                let trim = self.mode_trim.unwrap_or(guess.trim_rad);
+                target.gravity = m.gravity(self.displacement_t, heel_rad, trim)?;
                 let mut e = solve(&target, guess)?;
                 let mut passes = 1;
                 loop {

@@ -20,6 +20,15 @@
 //!   `roll_damping_ratio`, `service_speed_kn`, `passenger_crowding_moment_tm`,
 //!   `deck_immersion_allowed` (false if absent: an upright balance with the waterline above
 //!   the top of the hull at a perpendicular is refused unless this says it is intended).
+//! * `[lightship]` — `mass_t`, `lcg`, `vcg`, `tcg` (0 if absent): needed by any condition built
+//!   from parts.
+//! * `[[tank]]` — `name`; `box = { x = [a, b], y = [a, b], z = [a, b] }` (cut by the hull) **or**
+//!   `mesh` with `units`; `permeability` (0 … 1], `density` (t/m³); optional `content`,
+//!   `consumable`. Tanks lie inside the hull and apart.
+//! * A `[[condition]]` built from parts instead of `displacement`/`draft`, `kg`, `lcg`:
+//!   `items = [{ name, mass_t, lcg, vcg, tcg }]`, `tanks = [{ name, fill | sounding_m |
+//!   mass_t, density? }]`, `free_surface = "fsm" | "shift"`; or `derive_from` another with
+//!   optional `consumables`; its other keys as for the direct form.
 //! * `[[opening]]` — `name`, `x`, `y`, `z`, `both_sides` (default true: the mirror point
 //!   (x, −y, z) is an opening too).
 //! * `[deck_edge] points = [[x, y, z], …]` — port deck-at-side line, x increasing, y ≥ 0;
