@@ -8,10 +8,10 @@
 //! refined on the engine itself, not read off the grid.
 //!
 //! With moving liquid ([`gz_curve_with`], `free_surface = "shift"`) the centre of gravity
-//! depends on the attitude: at each heel the trim is solved with G at the trim found, until
-//! the trim no longer moves (a contraction: the liquid's longitudinal shift is small beside
-//! the hull's trimming moment), and the upright G loses the virtual rise ΣFSM/Δ, which the
-//! shift replaces.
+//! depends on the attitude: at each heel the trim is solved again with G at the trim found,
+//! until G there is the G solved for to the lever tolerance (a contraction: the liquid's
+//! longitudinal shift is small beside the hull's trimming moment); the upright G loses the
+//! virtual rise ΣFSM/Δ, which the shift replaces.
 
 use super::curve::{GzCurve, ImmersionStatus};
 use super::equilibrium::{
