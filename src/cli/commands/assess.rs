@@ -9,8 +9,8 @@ use intact::assessment::dynamic::StageStatus;
 use intact::assessment::findings::summary_line;
 use intact::assessment::{assess_ship, Assessment};
 use intact::hydrostatics::curve::LollStatus;
+use intact::hydrostatics::tanks::load_ship;
 use intact::rules::Verdict;
-use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

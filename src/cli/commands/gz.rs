@@ -9,7 +9,7 @@ use intact::hydrostatics::curve::{
     GzCurve, ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus,
 };
 use intact::hydrostatics::gz::GzResult;
-use intact::ship::load_ship;
+use intact::hydrostatics::tanks::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

@@ -13,8 +13,8 @@ use intact::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, Vani
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::gz::GzOptions;
 use intact::hydrostatics::in_waves::{BalancedGm, HullInWaves};
+use intact::hydrostatics::tanks::load_ship;
 use intact::hydrostatics::water::{LongitudinalWave, Water};
-use intact::ship::load_ship;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

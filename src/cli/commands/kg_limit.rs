@@ -6,8 +6,8 @@ use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use intact::assessment::inputs::input_files;
 use intact::assessment::kg_limit::{kg_limits_observed, LimitStatus};
+use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
-use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -5,7 +5,7 @@ use crate::cli::Outcome;
 use intact::assessment::inputs::ship_input_files;
 use intact::hydrostatics::condition::hull_model;
 use intact::hydrostatics::table::kn_cross_curves;
-use intact::ship::load_ship;
+use intact::hydrostatics::tanks::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

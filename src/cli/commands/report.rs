@@ -9,10 +9,11 @@ use crate::cli::{Outcome, Status};
 use intact::assessment::inputs::shown_path;
 use intact::assessment::kg_limit::{kg_limits_observed, KgLimits};
 use intact::assessment::{assess_ship, Assessment};
+use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::report::{date::report_date, render, Extras};
 use intact::rules::RuleSet;
-use intact::ship::{load_ship, Ship};
+use intact::ship::Ship;
 use std::path::Path;
 use std::time::Instant;
 

@@ -11,8 +11,8 @@ use intact::dynamics::in_waves::direct::{
 use intact::dynamics::in_waves::onset::OnsetSettings;
 use intact::dynamics::waves::Heading;
 use intact::hydrostatics::froude_krylov::FkPressure;
+use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
-use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -12,9 +12,9 @@ use intact::assessment::dynamic::{GustSummary, RunEnd};
 use intact::assessment::findings::{summary_line, DynamicFinding};
 use intact::assessment::inputs::input_files;
 use intact::assessment::weather_sim::{weather_sim_observed, WeatherSimOptions, WeatherSimOutput};
+use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::rules::{PolicyUse, SimulatedRollBack, Verdict};
-use intact::ship::load_ship;
 use std::fmt::Write;
 use std::path::Path;
 
