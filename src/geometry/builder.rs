@@ -39,6 +39,11 @@ impl MeshBuilder {
         i
     }
 
+    /// Triangles added so far.
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
     pub fn point(&self, i: u32) -> Point3<f64> {
         self.vertices[i as usize]
     }

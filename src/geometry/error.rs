@@ -47,6 +47,18 @@ pub enum GeometryError {
     },
     #[error("{}: binary STL: {message}", path.display())]
     StlBinary { path: PathBuf, message: String },
+    #[error("{}:{line}: OBJ: {message}", path.display())]
+    ObjParse {
+        path: PathBuf,
+        line: usize,
+        message: String,
+    },
+    /// PLY header or data; `message` names the header line or the element and its number.
+    #[error("{}: PLY: {message}", path.display())]
+    Ply { path: PathBuf, message: String },
+    /// A file name whose extension names no mesh format the readers know.
+    #[error("{}: {message}", path.display())]
+    UnknownFormat { path: PathBuf, message: String },
     #[error("{}:{line}: offsets table: {message}", path.display())]
     OffsetsParse {
         path: PathBuf,

@@ -1,5 +1,5 @@
 //! Geometry: the closed triangle mesh every calculation stands on, its readers
-//! (STL, offsets tables) and its validation.
+//! (STL, OBJ, PLY, offsets tables) and its validation.
 
 pub mod box_clip;
 pub mod builder;
@@ -10,8 +10,12 @@ mod earcut;
 pub mod error;
 mod fasthash;
 pub mod mesh;
+pub mod mesh_file;
+pub mod obj;
 pub mod offsets;
 mod offsets_parse;
+pub mod ply;
+mod polygon;
 pub mod primitives;
 pub mod stl;
 pub mod validate;
@@ -20,8 +24,11 @@ pub use box_clip::{clip_to_box, AxisBox};
 pub use clip::{clip_half_space, ClipError, HalfSpace};
 pub use error::{GeometryError, MeshDefect, Xyz};
 pub use mesh::Mesh;
+pub use mesh_file::{decode_mesh, mesh_format, read_mesh, MeshFormat};
+pub use obj::{parse_obj_bytes, write_obj};
 pub use offsets::{
     hull_from_stations, parse_offsets_str, read_offsets, OffsetsHull, OffsetsOptions, Station,
 };
+pub use ply::{parse_ply_bytes, write_ply_ascii, write_ply_binary};
 pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
 pub use validate::{inspect, validate, MeshReport, ValidationHints};

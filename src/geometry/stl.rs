@@ -53,7 +53,7 @@ pub fn decode_stl(raw: &[u8], path_for_errors: &Path) -> Result<Mesh, GeometryEr
 }
 
 /// Decompresses gzip members, refusing output beyond `limit` bytes as soon as it is reached.
-fn gunzip_within(raw: &[u8], limit: u64, path: &Path) -> Result<Vec<u8>, GeometryError> {
+pub(super) fn gunzip_within(raw: &[u8], limit: u64, path: &Path) -> Result<Vec<u8>, GeometryError> {
     let mut bytes = Vec::with_capacity((raw.len().saturating_mul(6)).min(limit as usize));
     flate2::read::MultiGzDecoder::new(raw)
         .take(limit + 1)
@@ -66,8 +66,8 @@ fn gunzip_within(raw: &[u8], limit: u64, path: &Path) -> Result<Vec<u8>, Geometr
         return Err(GeometryError::TooLarge {
             path: path.to_path_buf(),
             message: format!(
-                "the {} compressed bytes decompress to more than the {} an STL may hold \
-                 (MAX_STL_BYTES)",
+                "the {} compressed bytes decompress to more than the {} a mesh file may \
+                 hold (MAX_STL_BYTES)",
                 raw.len(),
                 size_text(limit)
             ),

@@ -150,12 +150,13 @@ fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
     let units = match h.units.get_ref().as_str() {
         "m" => LengthUnit::Metre,
         "mm" => LengthUnit::Millimetre,
+        "ft" => LengthUnit::Foot,
         other => {
             return Err(cx.err(
                 "hull.units",
                 None,
                 Some(h.units.span()),
-                format!("unit \"{other}\" is not supported; use \"m\" or \"mm\""),
+                format!("unit \"{other}\" is not supported; use \"m\", \"mm\" or \"ft\""),
             ))
         }
     };
@@ -179,7 +180,7 @@ fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
                 "hull",
                 None,
                 Some(h.units.span()),
-                "give the hull as `mesh = \"….stl\"` or `offsets = \"….csv\"`",
+                "give the hull as `mesh = \"….stl\"` (or .obj, .ply) or `offsets = \"….csv\"`",
             ))
         }
     };

@@ -5,12 +5,12 @@ use super::condition::{Condition, Loading};
 use super::error::ShipError;
 use super::loading::ShipLoading;
 use super::opening::Opening;
-use super::parse::{parse_ship_str, HullSource, LengthUnit, ShipFile};
+use super::parse::{parse_ship_str, HullSource, ShipFile};
 use super::particulars::Particulars;
 use super::tank_geometry::{build_tanks, check_contents};
 use super::windage::{condition_windage, Windage};
+use crate::geometry::mesh_file::read_mesh;
 use crate::geometry::offsets::{read_offsets, OffsetsOptions};
-use crate::geometry::stl::read_stl;
 use crate::geometry::validate::{validate, MeshReport, ValidationHints};
 use crate::geometry::Mesh;
 use nalgebra::Point3;
@@ -137,12 +137,8 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
     let mut warnings = file.warnings.clone();
     let (mesh, reader_deck_edge) = match &source {
         HullSource::Stl { .. } => {
-            let mesh = read_stl(&hull_path).map_err(geometry_err)?;
-            let mesh = match file.hull.units {
-                LengthUnit::Metre => mesh,
-                LengthUnit::Millimetre => mesh.scaled(LengthUnit::Millimetre.to_metres()),
-            };
-            (mesh, Vec::new())
+            let mesh = read_mesh(&hull_path).map_err(geometry_err)?;
+            (file.hull.units.mesh_in_metres(mesh), Vec::new())
         }
         HullSource::Offsets { .. } => {
             let options = OffsetsOptions {

@@ -18,6 +18,9 @@ pub enum LengthUnit {
     Metre,
     #[serde(rename = "mm")]
     Millimetre,
+    /// The international foot, 0.3048 m exactly.
+    #[serde(rename = "ft")]
+    Foot,
 }
 
 impl LengthUnit {
@@ -26,6 +29,15 @@ impl LengthUnit {
         match self {
             LengthUnit::Metre => 1.0,
             LengthUnit::Millimetre => 0.001,
+            LengthUnit::Foot => 0.3048,
+        }
+    }
+
+    /// The mesh in metres: as read for metres (no rounding), scaled otherwise.
+    pub fn mesh_in_metres(self, mesh: crate::geometry::Mesh) -> crate::geometry::Mesh {
+        match self {
+            LengthUnit::Metre => mesh,
+            _ => mesh.scaled(self.to_metres()),
         }
     }
 }
@@ -35,7 +47,8 @@ impl LengthUnit {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum HullSource {
-    /// Closed triangle mesh, STL (ASCII or binary, optionally gzip-compressed).
+    /// Closed triangle mesh: STL (ASCII or binary), OBJ or PLY, by the file's extension,
+    /// optionally gzip-compressed.
     Stl { path: PathBuf },
     /// Sections table, one point per row: x, y (half-breadth), z.
     Offsets { path: PathBuf },

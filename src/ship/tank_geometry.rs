@@ -4,7 +4,6 @@
 
 use super::error::ShipError;
 use super::loading::LoadingSpec;
-use super::parse::LengthUnit;
 use super::parts_condition::TankAmount;
 use super::span::LineCol;
 use super::tank_spec::{TankShape, TankSpec};
@@ -140,10 +139,7 @@ fn build_tank(ship_path: &Path, spec: &TankSpec, hull: &Mesh) -> Result<Tank, Sh
                 )));
             }
             let m = read_stl(&p).map_err(|e| bad(e.to_string()))?;
-            let m = match units {
-                LengthUnit::Metre => m,
-                LengthUnit::Millimetre => m.scaled(LengthUnit::Millimetre.to_metres()),
-            };
+            let m = units.mesh_in_metres(m);
             validate(&m, &ValidationHints::default())
                 .map_err(|d| bad(format!("mesh {} is not valid: {d}", p.display())))?;
             if let Some(out) = leaves(&m, hull, TANK_TOLERANCE_M) {
