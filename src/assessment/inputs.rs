@@ -5,7 +5,7 @@
 
 use crate::rules::builtin;
 use crate::rules::RuleSet;
-use crate::ship::{HullSource, Ship};
+use crate::ship::Ship;
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 use std::path::{Component, Path, PathBuf};
@@ -91,14 +91,13 @@ pub fn input_files(ship: &Ship, rules: &RuleSet) -> Vec<InputFile> {
         path: shown_path(&ship.path),
         sha256: sha256_hex(&ship.path),
     }];
-    let hull = match &ship.hull.source {
-        HullSource::Stl { path } | HullSource::Offsets { path } => path.clone(),
-    };
-    v.push(InputFile {
-        role: "hull geometry",
-        path: relative_to_ship(&ship.path, &hull),
-        sha256: sha256_hex(&hull),
-    });
+    for hull in ship.hull.source.paths() {
+        v.push(InputFile {
+            role: "hull geometry",
+            path: relative_to_ship(&ship.path, hull),
+            sha256: sha256_hex(hull),
+        });
+    }
     for f in &rules.source_files {
         v.push(match builtin::of_path(f) {
             Some(b) => InputFile {

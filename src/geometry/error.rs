@@ -70,6 +70,18 @@ pub enum GeometryError {
     /// Sections given directly (not from a file) that cannot make a hull.
     #[error("hull sections: {message}")]
     Sections { message: String },
+    #[error(
+        "hull parts {} and {} overlap: the point {at} of one lies {depth_m:.3} m inside the \
+         other (parts may touch, not overlap: their volumes are added)",
+        a.display(),
+        b.display()
+    )]
+    PartsOverlap {
+        a: PathBuf,
+        b: PathBuf,
+        at: Xyz,
+        depth_m: f64,
+    },
     #[error("{}: {defect}", path.display())]
     MeshInFile {
         path: PathBuf,

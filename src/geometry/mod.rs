@@ -14,6 +14,7 @@ pub mod mesh_file;
 pub mod obj;
 pub mod offsets;
 mod offsets_parse;
+pub mod parts;
 pub mod ply;
 mod polygon;
 pub mod primitives;
@@ -29,6 +30,7 @@ pub use obj::{parse_obj_bytes, write_obj};
 pub use offsets::{
     hull_from_stations, parse_offsets_str, read_offsets, OffsetsHull, OffsetsOptions, Station,
 };
+pub use parts::{check_parts_apart, join_parts, Contact, HullPart, PART_TOLERANCE_M};
 pub use ply::{parse_ply_bytes, write_ply_ascii, write_ply_binary};
 pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
-pub use validate::{inspect, validate, MeshReport, ValidationHints};
+pub use validate::{inspect, validate, BelowBaseline, MeshReport, ValidationHints};

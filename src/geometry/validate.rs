@@ -94,6 +94,18 @@ pub struct MeshReport {
     pub sample_inconsistent_edge: Option<EdgeSample>,
     /// Euler characteristic V − E + F (2 for one closed shell of genus 0).
     pub euler_characteristic: i64,
+    /// The lowest point when the hull reaches below the baseline z = 0 (a sonar dome, a
+    /// bulb, a skeg): allowed, and said.
+    pub below_baseline: Option<BelowBaseline>,
+}
+
+/// How far a hull reaches below the baseline z = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BelowBaseline {
+    /// Depth of the lowest point under the baseline, m (positive).
+    pub depth_m: f64,
+    /// The lowest vertex (the first of the lowest, by index).
+    pub lowest_point: Xyz,
 }
 
 fn serialize_bounds<S: Serializer>(b: &Bounds, s: S) -> Result<S::Ok, S::Error> {
@@ -253,7 +265,23 @@ pub fn inspect(mesh: &Mesh, hints: &ValidationHints) -> MeshReport {
         sample_non_manifold_edge: s_nonman,
         sample_inconsistent_edge: s_incons,
         euler_characteristic: nv as i64 - edges.len() as i64 + mesh.triangles.len() as i64,
+        below_baseline: below_baseline(mesh),
     }
+}
+
+/// The lowest vertex if it lies below z = 0 (non-finite vertices are reported elsewhere).
+fn below_baseline(mesh: &Mesh) -> Option<BelowBaseline> {
+    let lowest = mesh.vertices.iter().filter(|p| p.z.is_finite()).fold(
+        None::<&nalgebra::Point3<f64>>,
+        |m, p| match m {
+            Some(q) if q.z <= p.z => Some(q),
+            _ => Some(p),
+        },
+    )?;
+    (lowest.z < 0.0).then(|| BelowBaseline {
+        depth_m: -lowest.z,
+        lowest_point: (*lowest).into(),
+    })
 }
 
 /// The unit-mistake check: a bounding box ≳50× the particulars (millimetres read as metres)
@@ -517,6 +545,13 @@ impl fmt::Display for MeshReport {
             "  enclosed volume {:.4} m³, surface area {:.4} m²",
             self.volume_m3, self.surface_area_m2
         )?;
+        if let Some(b) = &self.below_baseline {
+            writeln!(
+                f,
+                "  below the baseline: the hull reaches {:.3} m under z = 0 (lowest point {})",
+                b.depth_m, b.lowest_point
+            )?;
+        }
         let mut ok = true;
         let mut line = |f: &mut fmt::Formatter<'_>, text: String| {
             ok = false;

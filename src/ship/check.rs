@@ -14,7 +14,7 @@ use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
 use super::particulars::Particulars;
 use super::raw::{RawHull, RawParticulars, RawShip, S};
 use std::collections::HashSet;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, ShipError> {
     let cx = Ctx { path, text };
@@ -160,6 +160,32 @@ fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
             ))
         }
     };
+    if let Some(parts) = &h.part {
+        if h.mesh.is_some() || h.offsets.is_some() {
+            return Err(cx.err(
+                "hull.part",
+                None,
+                Some(h.units.span()),
+                "give the hull as `mesh`, `offsets` or `[[hull.part]]` tables, only one of them",
+            ));
+        }
+        if parts.is_empty() {
+            return Err(cx.err(
+                "hull.part",
+                None,
+                Some(h.units.span()),
+                "`[[hull.part]]` lists no part",
+            ));
+        }
+        let paths = parts
+            .iter()
+            .map(|p| non_empty_path(cx, "hull.part.mesh", &p.mesh).map(PathBuf::from))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(HullSpec {
+            source: HullSource::Parts { paths },
+            units,
+        });
+    }
     let source = match (&h.mesh, &h.offsets) {
         (Some(m), None) => HullSource::Stl {
             path: non_empty_path(cx, "hull.mesh", m)?.into(),

@@ -11,6 +11,7 @@ use super::tank_geometry::{build_tanks, check_contents};
 use super::windage::{condition_windage, Windage};
 use crate::geometry::mesh_file::read_mesh;
 use crate::geometry::offsets::{read_offsets, OffsetsOptions};
+use crate::geometry::parts::{check_parts_apart, join_parts, HullPart};
 use crate::geometry::validate::{validate, MeshReport, ValidationHints};
 use crate::geometry::Mesh;
 use nalgebra::Point3;
@@ -98,6 +99,8 @@ pub struct RawHull {
     /// Deck-at-side points the offsets reader produced (empty for an STL).
     pub reader_deck_edge: Vec<Point3<f64>>,
     pub warnings: Vec<String>,
+    /// The parts of a `[[hull.part]]` hull, each validated and apart (empty otherwise).
+    pub parts: Vec<HullPart>,
 }
 
 impl RawHull {
@@ -123,11 +126,13 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
     let file = parse_ship_str(&text, path)?;
     let source = file.hull.source.resolved(path);
     let hull_path = source.path().to_path_buf();
-    if !hull_path.is_file() {
-        return Err(ShipError::HullNotFound {
-            path: path.to_path_buf(),
-            hull_path,
-        });
+    for p in source.paths() {
+        if !p.is_file() {
+            return Err(ShipError::HullNotFound {
+                path: path.to_path_buf(),
+                hull_path: p.to_path_buf(),
+            });
+        }
     }
     let geometry_err = |source| ShipError::Geometry {
         path: path.to_path_buf(),
@@ -135,7 +140,41 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
         source: Box::new(source),
     };
     let mut warnings = file.warnings.clone();
+    let mut parts = Vec::new();
     let (mesh, reader_deck_edge) = match &source {
+        HullSource::Parts { paths } => {
+            for p in paths {
+                let part_err = |source| ShipError::Geometry {
+                    path: path.to_path_buf(),
+                    hull_path: p.clone(),
+                    source: Box::new(source),
+                };
+                let mesh = file
+                    .hull
+                    .units
+                    .mesh_in_metres(read_mesh(p).map_err(part_err)?);
+                validate(&mesh, &ValidationHints::default()).map_err(|d| ShipError::Mesh {
+                    path: path.to_path_buf(),
+                    hull_path: p.clone(),
+                    source: Box::new(d),
+                })?;
+                parts.push(HullPart {
+                    path: p.clone(),
+                    mesh,
+                });
+            }
+            for c in check_parts_apart(&parts).map_err(geometry_err)? {
+                let name = |k: usize| relative_name(path, &parts[k].path);
+                warnings.push(format!(
+                    "hull parts {} and {} touch (e.g. at {}): their volumes add, but the wetted \
+                     surface area counts the faces where they touch",
+                    name(c.parts[0]),
+                    name(c.parts[1]),
+                    c.at
+                ));
+            }
+            (join_parts(&parts), Vec::new())
+        }
         HullSource::Stl { .. } => {
             let mesh = read_mesh(&hull_path).map_err(geometry_err)?;
             (file.hull.units.mesh_in_metres(mesh), Vec::new())
@@ -156,7 +195,17 @@ pub fn read_hull(path: &Path) -> Result<RawHull, ShipError> {
         mesh,
         reader_deck_edge,
         warnings,
+        parts,
     })
+}
+
+/// `part` as written relative to the ship file's folder, for messages.
+fn relative_name(ship: &Path, part: &Path) -> String {
+    let base = ship.parent().unwrap_or_else(|| Path::new(""));
+    part.strip_prefix(base)
+        .unwrap_or(part)
+        .display()
+        .to_string()
 }
 
 /// Read, check and assemble the ship described by the TOML file at `path`. Its conditions
@@ -186,6 +235,7 @@ pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
         mesh,
         reader_deck_edge,
         mut warnings,
+        ..
     } = raw;
     let source = file.hull.source.resolved(path);
     let report = validate(&mesh, &hints).map_err(|source| ShipError::Mesh {

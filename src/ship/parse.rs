@@ -52,12 +52,21 @@ pub enum HullSource {
     Stl { path: PathBuf },
     /// Sections table, one point per row: x, y (half-breadth), z.
     Offsets { path: PathBuf },
+    /// Closed meshes (`[[hull.part]]`) that touch but do not overlap; their volumes add.
+    Parts { paths: Vec<PathBuf> },
 }
 
 impl HullSource {
+    /// The hull file (the first part's for a hull of parts).
     pub fn path(&self) -> &Path {
+        self.paths()[0]
+    }
+
+    /// Every file the hull is read from.
+    pub fn paths(&self) -> Vec<&Path> {
         match self {
-            HullSource::Stl { path } | HullSource::Offsets { path } => path,
+            HullSource::Stl { path } | HullSource::Offsets { path } => vec![path],
+            HullSource::Parts { paths } => paths.iter().map(PathBuf::as_path).collect(),
         }
     }
 
@@ -65,10 +74,16 @@ impl HullSource {
     /// (absolute paths are kept).
     pub fn resolved(&self, ship_path: &Path) -> HullSource {
         let base = ship_path.parent().unwrap_or_else(|| Path::new(""));
-        let p = base.join(self.path());
         match self {
-            HullSource::Stl { .. } => HullSource::Stl { path: p },
-            HullSource::Offsets { .. } => HullSource::Offsets { path: p },
+            HullSource::Stl { path } => HullSource::Stl {
+                path: base.join(path),
+            },
+            HullSource::Offsets { path } => HullSource::Offsets {
+                path: base.join(path),
+            },
+            HullSource::Parts { paths } => HullSource::Parts {
+                paths: paths.iter().map(|p| base.join(p)).collect(),
+            },
         }
     }
 }

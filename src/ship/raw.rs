@@ -30,7 +30,15 @@ pub(super) struct RawShip {
 pub(super) struct RawHull {
     pub mesh: Option<S<String>>,
     pub offsets: Option<S<String>>,
+    /// `[[hull.part]]`: closed meshes whose volumes add.
+    pub part: Option<Vec<RawHullPart>>,
     pub units: S<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawHullPart {
+    pub mesh: S<String>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -14,7 +14,15 @@ struct CheckJson<'a> {
     valid: bool,
     defect: Option<String>,
     report: &'a crate::geometry::validate::MeshReport,
+    /// Each part of a `[[hull.part]]` hull with its volume (empty otherwise).
+    parts: Vec<PartJson>,
     warnings: &'a [String],
+}
+
+#[derive(Serialize)]
+struct PartJson {
+    mesh: String,
+    volume_m3: f64,
 }
 
 pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
@@ -24,12 +32,21 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
     let defect = validate(&raw.mesh, &hints).err().map(|d| d.to_string());
     // named relative to the ship file, never by an absolute path
     let hull = relative_to_ship(ship_path, &raw.hull_path);
+    let parts: Vec<PartJson> = raw
+        .parts
+        .iter()
+        .map(|p| PartJson {
+            mesh: relative_to_ship(ship_path, &p.path),
+            volume_m3: p.mesh.signed_volume(),
+        })
+        .collect();
     let stdout = if json {
         serde_json::to_string_pretty(&CheckJson {
             hull,
             valid: defect.is_none(),
             defect: defect.clone(),
             report: &report,
+            parts,
             warnings: &raw.warnings,
         })? + "\n"
     } else {
@@ -37,7 +54,16 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
             None => "VALID: closed, manifold, consistently outward, plausible size, extents match the particulars".to_string(),
             Some(d) => format!("REFUSED: {d}"),
         };
-        format!("{hull}\n{report}{verdict}\n")
+        let listed: String = parts
+            .iter()
+            .map(|p| format!("  part {}: volume {:.4} m³\n", p.mesh, p.volume_m3))
+            .collect();
+        let hull = if parts.is_empty() {
+            hull
+        } else {
+            format!("hull of {} parts (volumes added)", parts.len())
+        };
+        format!("{hull}\n{report}{listed}{verdict}\n")
     };
     let status = if defect.is_some() {
         Status::BadInput
