@@ -47,6 +47,18 @@ pub enum GeometryError {
     },
     #[error("{}: binary STL: {message}", path.display())]
     StlBinary { path: PathBuf, message: String },
+    #[error("{}:{line}: OBJ: {message}", path.display())]
+    ObjParse {
+        path: PathBuf,
+        line: usize,
+        message: String,
+    },
+    /// PLY header or data; `message` names the header line or the element and its number.
+    #[error("{}: PLY: {message}", path.display())]
+    Ply { path: PathBuf, message: String },
+    /// A file name whose extension names no mesh format the readers know.
+    #[error("{}: {message}", path.display())]
+    UnknownFormat { path: PathBuf, message: String },
     #[error("{}:{line}: offsets table: {message}", path.display())]
     OffsetsParse {
         path: PathBuf,
@@ -58,6 +70,18 @@ pub enum GeometryError {
     /// Sections given directly (not from a file) that cannot make a hull.
     #[error("hull sections: {message}")]
     Sections { message: String },
+    #[error(
+        "hull parts {} and {} overlap: the point {at} of one lies {depth_m:.3} m inside the \
+         other (parts may touch, not overlap: their volumes are added)",
+        a.display(),
+        b.display()
+    )]
+    PartsOverlap {
+        a: PathBuf,
+        b: PathBuf,
+        at: Xyz,
+        depth_m: f64,
+    },
     #[error("{}: {defect}", path.display())]
     MeshInFile {
         path: PathBuf,

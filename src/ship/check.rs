@@ -14,7 +14,7 @@ use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
 use super::particulars::Particulars;
 use super::raw::{RawHull, RawParticulars, RawShip, S};
 use std::collections::HashSet;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, ShipError> {
     let cx = Ctx { path, text };
@@ -150,15 +150,42 @@ fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
     let units = match h.units.get_ref().as_str() {
         "m" => LengthUnit::Metre,
         "mm" => LengthUnit::Millimetre,
+        "ft" => LengthUnit::Foot,
         other => {
             return Err(cx.err(
                 "hull.units",
                 None,
                 Some(h.units.span()),
-                format!("unit \"{other}\" is not supported; use \"m\" or \"mm\""),
+                format!("unit \"{other}\" is not supported; use \"m\", \"mm\" or \"ft\""),
             ))
         }
     };
+    if let Some(parts) = &h.part {
+        if h.mesh.is_some() || h.offsets.is_some() {
+            return Err(cx.err(
+                "hull.part",
+                None,
+                Some(h.units.span()),
+                "give the hull as `mesh`, `offsets` or `[[hull.part]]` tables, only one of them",
+            ));
+        }
+        if parts.is_empty() {
+            return Err(cx.err(
+                "hull.part",
+                None,
+                Some(h.units.span()),
+                "`[[hull.part]]` lists no part",
+            ));
+        }
+        let paths = parts
+            .iter()
+            .map(|p| non_empty_path(cx, "hull.part.mesh", &p.mesh).map(PathBuf::from))
+            .collect::<Result<Vec<_>, _>>()?;
+        return Ok(HullSpec {
+            source: HullSource::Parts { paths },
+            units,
+        });
+    }
     let source = match (&h.mesh, &h.offsets) {
         (Some(m), None) => HullSource::Stl {
             path: non_empty_path(cx, "hull.mesh", m)?.into(),
@@ -179,7 +206,7 @@ fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
                 "hull",
                 None,
                 Some(h.units.span()),
-                "give the hull as `mesh = \"….stl\"` or `offsets = \"….csv\"`",
+                "give the hull as `mesh = \"….stl\"` (or .obj, .ply) or `offsets = \"….csv\"`",
             ))
         }
     };

@@ -18,6 +18,9 @@ pub enum LengthUnit {
     Metre,
     #[serde(rename = "mm")]
     Millimetre,
+    /// The international foot, 0.3048 m exactly.
+    #[serde(rename = "ft")]
+    Foot,
 }
 
 impl LengthUnit {
@@ -26,6 +29,15 @@ impl LengthUnit {
         match self {
             LengthUnit::Metre => 1.0,
             LengthUnit::Millimetre => 0.001,
+            LengthUnit::Foot => 0.3048,
+        }
+    }
+
+    /// The mesh in metres: as read for metres (no rounding), scaled otherwise.
+    pub fn mesh_in_metres(self, mesh: crate::geometry::Mesh) -> crate::geometry::Mesh {
+        match self {
+            LengthUnit::Metre => mesh,
+            _ => mesh.scaled(self.to_metres()),
         }
     }
 }
@@ -35,16 +47,26 @@ impl LengthUnit {
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum HullSource {
-    /// Closed triangle mesh, STL (ASCII or binary, optionally gzip-compressed).
+    /// Closed triangle mesh: STL (ASCII or binary), OBJ or PLY, by the file's extension,
+    /// optionally gzip-compressed.
     Stl { path: PathBuf },
     /// Sections table, one point per row: x, y (half-breadth), z.
     Offsets { path: PathBuf },
+    /// Closed meshes (`[[hull.part]]`) that touch but do not overlap; their volumes add.
+    Parts { paths: Vec<PathBuf> },
 }
 
 impl HullSource {
+    /// The hull file (the first part's for a hull of parts).
     pub fn path(&self) -> &Path {
+        self.paths()[0]
+    }
+
+    /// Every file the hull is read from.
+    pub fn paths(&self) -> Vec<&Path> {
         match self {
-            HullSource::Stl { path } | HullSource::Offsets { path } => path,
+            HullSource::Stl { path } | HullSource::Offsets { path } => vec![path],
+            HullSource::Parts { paths } => paths.iter().map(PathBuf::as_path).collect(),
         }
     }
 
@@ -52,10 +74,16 @@ impl HullSource {
     /// (absolute paths are kept).
     pub fn resolved(&self, ship_path: &Path) -> HullSource {
         let base = ship_path.parent().unwrap_or_else(|| Path::new(""));
-        let p = base.join(self.path());
         match self {
-            HullSource::Stl { .. } => HullSource::Stl { path: p },
-            HullSource::Offsets { .. } => HullSource::Offsets { path: p },
+            HullSource::Stl { path } => HullSource::Stl {
+                path: base.join(path),
+            },
+            HullSource::Offsets { path } => HullSource::Offsets {
+                path: base.join(path),
+            },
+            HullSource::Parts { paths } => HullSource::Parts {
+                paths: paths.iter().map(|p| base.join(p)).collect(),
+            },
         }
     }
 }

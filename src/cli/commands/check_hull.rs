@@ -15,7 +15,15 @@ struct CheckJson<'a> {
     valid: bool,
     defect: Option<String>,
     report: &'a intact::geometry::validate::MeshReport,
+    /// Each part of a `[[hull.part]]` hull with its volume (empty otherwise).
+    parts: Vec<PartJson>,
     warnings: &'a [String],
+}
+
+#[derive(Serialize)]
+struct PartJson {
+    mesh: String,
+    volume_m3: f64,
 }
 
 pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
@@ -25,15 +33,28 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
     let defect = validate(&raw.mesh, &hints).err().map(|d| d.to_string());
     // named relative to the ship file, never by an absolute path
     let hull = relative_to_ship(ship_path, &raw.hull_path);
+    let parts: Vec<PartJson> = raw
+        .parts
+        .iter()
+        .map(|p| PartJson {
+            mesh: relative_to_ship(ship_path, &p.path),
+            volume_m3: p.mesh.signed_volume(),
+        })
+        .collect();
     let stdout = if json {
-        let inputs = [
-            input_file("ship file", ship_path),
-            InputFile {
+        let mut inputs = vec![input_file("ship file", ship_path)];
+        let hull_files: Vec<&Path> = if raw.parts.is_empty() {
+            vec![raw.hull_path.as_path()]
+        } else {
+            raw.parts.iter().map(|p| p.path.as_path()).collect()
+        };
+        for f in hull_files {
+            inputs.push(InputFile {
                 role: "hull geometry",
-                path: hull.clone(),
-                sha256: sha256_hex(&raw.hull_path),
-            },
-        ];
+                path: relative_to_ship(ship_path, f),
+                sha256: sha256_hex(f),
+            });
+        }
         json_text(
             "check-hull",
             &inputs,
@@ -43,6 +64,7 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
                 valid: defect.is_none(),
                 defect: defect.clone(),
                 report: &report,
+                parts,
                 warnings: &raw.warnings,
             },
         )? + "\n"
@@ -51,7 +73,16 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
             None => "VALID: closed, manifold, consistently outward, plausible size, extents match the particulars".to_string(),
             Some(d) => format!("REFUSED: {d}"),
         };
-        format!("{hull}\n{report}{verdict}\n")
+        let listed: String = parts
+            .iter()
+            .map(|p| format!("  part {}: volume {:.4} m³\n", p.mesh, p.volume_m3))
+            .collect();
+        let hull = if parts.is_empty() {
+            hull
+        } else {
+            format!("hull of {} parts (volumes added)", parts.len())
+        };
+        format!("{hull}\n{report}{listed}{verdict}\n")
     };
     let status = if defect.is_some() {
         Status::BadInput
