@@ -143,9 +143,10 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
     }
     assert!(html.contains("demo: the classical criterion is more conservative"));
     assert!(
-        html.contains("delta_gm_over_gm") && html.contains("r_pr0"),
-        "Level 1 and 2 tables"
+        !html.contains("delta_gm_over_gm") && !html.contains("r_pr0"),
+        "no key–value dump of the stages' JSON"
     );
+    assert!(html.contains("id=\"parametric-roll-design-verdict\""));
     let warn = &html[html.find("id=\"warnings\"").unwrap()..];
     for w in &a.warnings {
         let esc = w

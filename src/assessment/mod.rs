@@ -62,6 +62,12 @@ pub struct ShipInfo {
     pub triangles: usize,
     pub bilge_keel_area_m2: f64,
     pub sharp_bilge: bool,
+    /// `[identity]` of the ship file (left out of the JSON when blank).
+    #[serde(skip_serializing_if = "crate::ship::identity::Identity::is_blank")]
+    pub identity: crate::ship::Identity,
+    /// Ship-file keys marked as assumed.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub assumed: Vec<String>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -171,6 +177,8 @@ pub fn assess_ship(
             triangles: ship.hull.mesh.triangle_count(),
             bilge_keel_area_m2: p.bilge_keel_area_m2,
             sharp_bilge: p.sharp_bilge,
+            identity: ship.identity.clone(),
+            assumed: ship.assumed.clone(),
         },
         rule_set: RuleSetInfo {
             name: rules.name.clone(),

@@ -134,6 +134,10 @@ pub enum CommandArgs {
         /// Leave the limiting-KG curve out.
         #[arg(long)]
         no_kg_limit: bool,
+        /// Also print the report to this PDF file (A4) with headless Chromium (Debian's
+        /// `chromium`); the HTML stays the primary output.
+        #[arg(long, value_name = "FILE")]
+        pdf: Option<PathBuf>,
         /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
         /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
         /// angle); overrides the rule file's `outside_range`.

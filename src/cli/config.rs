@@ -233,6 +233,8 @@ pub enum Command {
         out: Destination,
         kg_drafts: KgDrafts,
         outside_range: Option<OutsideRangePolicy>,
+        /// Also print the report to this PDF.
+        pdf: Option<PathBuf>,
     },
     Compare {
         old: PathBuf,
@@ -539,7 +541,9 @@ impl Command {
                 kg_drafts,
                 no_kg_limit,
                 outside_range,
+                pdf,
             } => Command::Report {
+                pdf,
                 outside_range: policy(outside_range)?,
                 ship,
                 rules: criteria_rules(rules)?,

@@ -5,6 +5,7 @@
 pub mod args;
 pub mod commands;
 pub mod config;
+pub mod pdf;
 pub mod text;
 pub mod write;
 

@@ -154,9 +154,37 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
             Level2Verdict::combine(check("C1", 0.071, 0.06), check("C2", 0.023, 0.025)),
             demo_damping(),
         ),
-        level1: json!({"pass": false, "delta_gm_over_gm": 0.62, "limit": 0.49}),
-        level2: json!({"c1": 0.071, "c2": 0.023, "r_pr0": 0.06, "pass": true}),
-        time_domain: json!({"max_roll_deg": 22.4, "duration_s": 600.0}),
+        level1: json!({
+            "method": "direct_wave",
+            "precondition": {"value": 0.9, "required": 1.0, "met": false},
+            "waterplane_inertia": null,
+            "waterplane_inertia_error": null,
+            "direct_wave": {
+                "method": "direct_wave", "delta_gm_m": 0.62 * gm_m, "gm_m": gm_m, "ratio": 0.62,
+                "r_pr": {"value": 0.49}, "vulnerable": true,
+                "d_h_m": null, "d_l_m": null,
+                "wave_length_m": lpp_m, "wave_height_m": 0.0167 * lpp_m,
+                "crest_gm": [{"gm_m": 0.69 * gm_m}, {"gm_m": 1.31 * gm_m}],
+            },
+        }),
+        level2: json!({
+            "r_pr": 0.49, "service_speed_kn": 12.0, "roll_period_s": 9.0,
+            "c1_cases": [{
+                "tz_s": 8.5, "weight": 0.25, "wave_length_m": lpp_m, "wave_height_m": 2.0,
+                "recalled_unverified": true, "gm_mean_m": gm_m, "ratio": 0.6, "v_pr_m_s": 3.0,
+                "small_variation": false, "resonance_out_of_reach": false, "c": 1.0,
+                "crest_gm": [{"gm_m": 0.7 * gm_m}, {"gm_m": 1.3 * gm_m}],
+            }],
+            "c2_cases": [{
+                "heading": "head", "speed_factor": 1.0, "speed_kn": 12.0,
+                "froude_number": 0.2, "c2": 0.023, "exceeding_sea_states": 3,
+            }],
+        }),
+        time_domain: json!({
+            "evaluated": true, "speed_kn": 6.0, "heading": "head", "wave_length_m": lpp_m,
+            "wave_height_m": 2.0, "roll_amplitude_deg": 22.4, "onset_periods": 12.0,
+            "roll_period_s": 9.0,
+        }),
         gm_vs_crest,
         ince_strutt: InceStruttSummary {
             zeta: 0.05,

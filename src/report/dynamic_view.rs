@@ -1,14 +1,11 @@
-//! View of the dynamic results (issue 4 weather simulation, issue 5 parametric roll): their
-//! charts and rounded tables. Level 1 and Level 2 are the stages' own JSON, shown flattened.
+//! View of the simulated weather criterion: its charts and rounded tables (the parametric-roll
+//! section is `sections::parametric_roll`).
 
-use super::charts::{paramroll as pr, weather_sim as ws};
+use super::charts::weather_sim as ws;
 use super::view::{anchor, f, kv, pass_word, ChartView, Kv};
 use crate::assessment::dynamic::{GustSummary, ResponseStatus, RunEnd, WeatherSimSummary};
 use crate::assessment::findings::{summary_line, worst, DynamicFinding, Severity};
-use crate::paramroll::summary::ParamRollSummary;
-use crate::paramroll::verdict::{CheckVerdict, ParamRollVerdict};
 use crate::rules::SimulatedRollBack;
-use serde_json::Value;
 
 pub struct SimView {
     pub comparison: String,
@@ -47,15 +44,6 @@ pub fn finding_rows(f: &[DynamicFinding]) -> Vec<FindingRow> {
             message: x.message.clone(),
         })
         .collect()
-}
-
-pub struct ParamView {
-    /// The typed verdict: Level 1, C1, C2, Level 2, the condition, the damping it rests on.
-    pub verdict: Vec<Kv>,
-    pub level1: Vec<Kv>,
-    pub level2: Vec<Kv>,
-    pub time_domain: Vec<Kv>,
-    pub charts: Vec<ChartView>,
 }
 
 fn gust_rows(rows: &mut Vec<Kv>, what: &str, g: &GustSummary) {
@@ -203,52 +191,6 @@ pub fn weather_sim_view(cond: &str, s: &WeatherSimSummary, phi2: Option<f64>) ->
     }
 }
 
-/// Flattens a JSON value into `path: value` rows, numbers to 4 significant digits.
-pub fn flatten(v: &Value) -> Vec<Kv> {
-    let mut out = vec![];
-    walk("", v, &mut out);
-    out
-}
-
-fn walk(path: &str, v: &Value, out: &mut Vec<Kv>) {
-    let join = |k: &str| {
-        if path.is_empty() {
-            k.to_string()
-        } else {
-            format!("{path}.{k}")
-        }
-    };
-    match v {
-        Value::Object(m) => m.iter().for_each(|(k, x)| walk(&join(k), x, out)),
-        Value::Array(a) if a.iter().all(|x| !x.is_object() && !x.is_array()) && a.len() <= 12 => {
-            out.push(kv(
-                path,
-                a.iter().map(scalar).collect::<Vec<_>>().join(", "),
-            ))
-        }
-        Value::Array(a) if a.len() > 40 => out.push(kv(path, format!("({} values)", a.len()))),
-        Value::Array(a) => a
-            .iter()
-            .enumerate()
-            .for_each(|(i, x)| walk(&join(&i.to_string()), x, out)),
-        Value::Null => {}
-        x => out.push(kv(path, scalar(x))),
-    }
-}
-
-fn scalar(v: &Value) -> String {
-    match v {
-        Value::Number(n) => match n.as_f64() {
-            Some(x) if n.is_f64() => sig4(x),
-            _ => n.to_string(),
-        },
-        Value::String(s) => s.clone(),
-        Value::Bool(b) => (if *b { "yes" } else { "no" }).into(),
-        Value::Null => "—".into(),
-        other => other.to_string(),
-    }
-}
-
 /// Four significant digits, no exponent for ordinary magnitudes; `0` for either zero, a dash
 /// for a value that is not a number.
 pub fn sig4(x: f64) -> String {
@@ -264,73 +206,6 @@ pub fn sig4(x: f64) -> String {
     }
     let digits = (3 - mag).max(0) as usize;
     format!("{x:.digits$}")
-}
-
-pub fn paramroll_view(cond: &str, p: &ParamRollSummary) -> ParamView {
-    let id = |k: &str| format!("{k}-{}", anchor(cond));
-    let mut charts: Vec<ChartView> = vec![];
-    if !p.gm_vs_crest.is_empty() {
-        charts.push(pr::gm_crest_chart(&id("gm-crest"), &p.gm_vs_crest).into());
-    }
-    if !p.ince_strutt.boundary.is_empty() || !p.ince_strutt.operating_points.is_empty() {
-        charts.push(pr::ince_strutt_chart(&id("ince-strutt"), &p.ince_strutt).into());
-    }
-    if !p.onset_map.is_empty() {
-        charts.push(pr::onset_chart(&id("onset"), &p.onset_map).into());
-    }
-    if !p.roll_history.time_s.is_empty() {
-        charts.push(
-            pr::roll_history_chart(
-                &id("param-roll"),
-                "Parametric roll time history",
-                &p.roll_history,
-            )
-            .into(),
-        );
-    }
-    ParamView {
-        verdict: verdict_rows(&p.verdict),
-        level1: flatten(&p.level1),
-        level2: flatten(&p.level2),
-        time_domain: flatten(&p.time_domain),
-        charts,
-    }
-}
-
-/// The typed parametric-roll verdict as rows.
-pub fn verdict_rows(v: &ParamRollVerdict) -> Vec<Kv> {
-    let check = |c: &CheckVerdict| {
-        let value = c.value.map_or("—".into(), sig4);
-        kv(
-            &format!("Level 2 {} (≤ {})", c.check, sig4(c.threshold)),
-            format!("{value} → {}", c.verdict.words()),
-        )
-    };
-    vec![
-        kv("Level 1", v.level1.words()),
-        check(&v.level2.c1),
-        check(&v.level2.c2),
-        kv("Level 2", v.level2.verdict.words()),
-        kv(
-            "parametric roll (condition)",
-            format!(
-                "{} (decided by {})",
-                v.overall.words(),
-                match v.decided_by {
-                    crate::paramroll::verdict::DecidedBy::Level1 => "Level 1",
-                    crate::paramroll::verdict::DecidedBy::Level2 => "Level 2",
-                }
-            ),
-        ),
-        kv(
-            if v.damping.assumed {
-                "roll damping (ASSUMED)"
-            } else {
-                "roll damping"
-            },
-            v.damping.text.clone(),
-        ),
-    ]
 }
 
 #[cfg(test)]
@@ -353,15 +228,5 @@ mod tests {
         assert_eq!(f(Some(-0.0), 1), "0.0");
         assert_eq!(f(Some(-0.0006), 3), "-0.001");
         assert_eq!(f(Some(f64::NAN), 3), "—");
-    }
-
-    #[test]
-    fn flattening_names_each_leaf() {
-        let v = serde_json::json!({"a": {"b": 1.23456, "c": [1, 2]}, "pass": true});
-        let rows = flatten(&v);
-        let keys: Vec<_> = rows.iter().map(|r| r.key.as_str()).collect();
-        assert_eq!(keys, ["a.b", "a.c", "pass"]);
-        assert_eq!(rows[0].value, "1.235");
-        assert_eq!(rows[1].value, "1, 2");
     }
 }

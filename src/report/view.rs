@@ -2,9 +2,7 @@
 //! the template only lays them out. The JSON keeps full precision.
 
 use super::charts::{gz, kg, weather};
-use super::dynamic_view::{
-    finding_rows, findings_class, paramroll_view, weather_sim_view, FindingRow, ParamView, SimView,
-};
+use super::dynamic_view::{finding_rows, findings_class, weather_sim_view, FindingRow, SimView};
 use super::Extras;
 use crate::assessment::dynamic::StageStatus;
 use crate::assessment::findings::{summary_line, DynamicFinding};
@@ -72,7 +70,7 @@ pub struct CondView {
     /// The simulated weather criterion's verdict line for the cover, e.g. "✗ 3 critical".
     pub sim_line: String,
     pub sim_class: &'static str,
-    pub paramroll: Option<ParamView>,
+    pub paramroll: Option<super::sections::parametric_roll::ParamRollSection>,
     /// The parametric-roll verdict for the cover, e.g. "✗ VULNERABLE".
     pub pr_line: String,
     pub pr_class: &'static str,
@@ -111,6 +109,16 @@ pub struct InputRow {
 
 pub struct ReportView {
     pub title: String,
+    /// Running head of every printed page (ship), as CSS string content.
+    pub running_head: String,
+    /// Document number and revision of every printed page, as CSS string content.
+    pub running_doc: String,
+    /// `[identity]` of the ship file; an absent value is an empty string (a line to fill in).
+    pub identity: Vec<Kv>,
+    /// prepared / checked / approved by, with their names or blank.
+    pub signatures: Vec<Kv>,
+    /// Ship-file keys marked as assumed.
+    pub assumed: Vec<String>,
     pub ship: Vec<Kv>,
     pub rule_name: String,
     pub instrument: String,
@@ -396,7 +404,10 @@ fn condition(c: &ConditionResult) -> CondView {
             (None, StageStatus::Failed { .. }) => "warn",
             (None, _) => "",
         },
-        paramroll: c.paramroll.as_ref().map(|p| paramroll_view(&c.name, p)),
+        paramroll: c
+            .paramroll
+            .as_ref()
+            .map(|p| super::sections::parametric_roll::build(&c.name, p)),
         pr_line: match (&c.paramroll, &c.paramroll_status) {
             (Some(p), _) => vulnerability_word(&p.verdict.overall).0.into(),
             (None, StageStatus::Failed { reason }) => format!("? not screened: {reason}"),
@@ -474,6 +485,31 @@ fn paramroll_cover(a: &Assessment) -> (Option<String>, &'static str) {
     }
     let (w, c) = vulnerability_word(&Vulnerability::NotVulnerable);
     (Some(format!("{w} in every condition")), c)
+}
+
+/// Text for a CSS string literal in `<style>` (shown with `|safe`): quotes, backslashes,
+/// line breaks and `<` escaped as CSS escapes.
+pub fn css_string(s: &str) -> String {
+    let mut out = String::new();
+    for c in s.chars() {
+        match c {
+            '"' | '\\' | '<' | '>' | '&' | '\n' | '\r' => {
+                out.push_str(&format!("\\{:x} ", c as u32))
+            }
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// "document D, revision R" of the running head, blank parts shown as a line to fill in.
+fn running_doc(id: &crate::ship::Identity) -> String {
+    let blank = "________";
+    format!(
+        "document {} · revision {}",
+        id.document_number.as_deref().unwrap_or(blank),
+        id.revision.as_deref().unwrap_or(blank)
+    )
 }
 
 /// A CSS-safe id.
@@ -562,6 +598,17 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
     let s = &a.ship;
     ReportView {
         title: format!("Intact stability — {}", s.name),
+        running_head: css_string(&format!("Intact stability — {}", s.name)),
+        running_doc: css_string(&running_doc(&s.identity)),
+        identity: s.identity.fields()[..7]
+            .iter()
+            .map(|(k, v)| kv(k, v.unwrap_or_default().to_string()))
+            .collect(),
+        signatures: s.identity.fields()[7..]
+            .iter()
+            .map(|(k, v)| kv(k, v.unwrap_or_default().to_string()))
+            .collect(),
+        assumed: s.assumed.clone(),
         ship: vec![
             kv("ship", s.name.clone()),
             kv("ship file", s.file.clone()),

@@ -24,6 +24,8 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         return Err(cx.err("name", None, Some(raw.name.span()), "must not be empty"));
     }
     let hull = check_hull(&cx, &raw.hull)?;
+    let (identity, assumed) =
+        super::identity::check_identity(&cx, raw.identity.as_ref(), &raw.assumed)?;
     let particulars = check_particulars(&cx, &raw.particulars, &mut warnings)?;
     if raw.condition.is_empty() {
         return Err(cx.err(
@@ -143,6 +145,8 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             tanks,
             conditions: parts,
         },
+        identity,
+        assumed,
     })
 }
 

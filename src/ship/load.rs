@@ -41,6 +41,9 @@ pub struct Ship {
     pub warnings: Vec<String>,
     /// `[lightship]`, the tanks with their geometry, and the conditions built from them.
     pub loading: ShipLoading,
+    /// `[identity]` (all blank when absent) and the keys marked `assumed`.
+    pub identity: super::identity::Identity,
+    pub assumed: Vec<String>,
 }
 
 impl Ship {
@@ -220,6 +223,8 @@ pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
         windage_profile: file.windage_profile,
         warnings,
         loading,
+        identity: file.identity,
+        assumed: file.assumed,
     })
 }
 

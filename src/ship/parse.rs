@@ -86,6 +86,10 @@ pub struct ShipFile {
     pub warnings: Vec<String>,
     /// `[lightship]`, `[[tank]]` and the conditions built from them.
     pub loading: super::loading::LoadingSpec,
+    /// `[identity]` (all blank when absent).
+    pub identity: super::identity::Identity,
+    /// The keys `assumed = [...]` marks as assumed.
+    pub assumed: Vec<String>,
 }
 
 /// Parse `text` as a ship file and check every value; `path_for_errors` names the file in

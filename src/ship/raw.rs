@@ -23,6 +23,10 @@ pub(super) struct RawShip {
     pub lightship: Option<S<RawLightship>>,
     #[serde(default)]
     pub tank: Vec<RawTank>,
+    pub identity: Option<S<super::identity::Identity>>,
+    /// Keys of this file marked as assumed, e.g. `["service_speed_kn"]`.
+    #[serde(default)]
+    pub assumed: Vec<S<String>>,
 }
 
 #[derive(Debug, Deserialize)]

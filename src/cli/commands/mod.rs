@@ -132,12 +132,14 @@ pub fn run(cmd: Command) -> anyhow::Result<Outcome> {
             out,
             kg_drafts,
             outside_range,
+            pdf,
         } => report::run(
             &ship,
             &RulesArg::new(&rules, outside_range),
             &conditions,
             &out,
             &kg_drafts,
+            pdf.as_deref(),
         ),
         Command::Compare {
             old,

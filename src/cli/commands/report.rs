@@ -47,6 +47,7 @@ fn write_report(
     a: &Assessment,
     kg: Option<KgLimits>,
     out: &Destination,
+    pdf: Option<&Path>,
 ) -> anyhow::Result<Written> {
     let x = Extras {
         kg_limits: kg,
@@ -55,12 +56,19 @@ fn write_report(
     let t = Instant::now();
     let html = render(a, &x)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
+    let pdf_note = match pdf {
+        Some(p) => {
+            crate::cli::pdf::print_pdf(&html, p)?;
+            format!("\nPDF: {}\n", shown_path(p))
+        }
+        None => String::new(),
+    };
     Ok(match out {
         Destination::Stdout => Written::Stdout(html),
         Destination::File(p) => {
             write_atomically(p, html.as_bytes(), "the report")?;
             Written::Note(format!(
-                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n",
+                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n{pdf_note}",
                 shown_path(p),
                 html.len() / 1024
             ))
@@ -90,8 +98,12 @@ pub fn run(
     names: &[String],
     out: &Destination,
     k: &KgDrafts,
+    pdf: Option<&Path>,
 ) -> anyhow::Result<Outcome> {
     out.check("the report")?;
+    if pdf.is_some() && crate::cli::pdf::find_chromium().is_none() {
+        return Err(crate::cli::pdf::PdfError::NoChromium.into());
+    }
     let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
     for n in names {
@@ -104,7 +116,7 @@ pub fn run(
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let stdout = match write_report(&a, kg, out)? {
+    let stdout = match write_report(&a, kg, out, pdf)? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
     };
@@ -131,7 +143,7 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let stdout = match write_report(&a, None, out)? {
+    let stdout = match write_report(&a, None, out, None)? {
         Written::Stdout(html) => html,
         Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
         Written::Note(note) => assess::text(&a) + &note,

@@ -2,7 +2,13 @@
 //! linear data-to-pixel mapping of plotters' SVG backend (`Axes::px`), so a test can compute
 //! where a data point must be drawn.
 
-/// SVG size, px.
+/// Text width of the printed A4 page (210 mm less 12 mm margins each side), mm: every chart
+/// is printed at this width.
+pub const PRINT_WIDTH_MM: f64 = 186.0;
+/// Millimetres of print per SVG px.
+pub const PRINT_MM_PER_PX: f64 = PRINT_WIDTH_MM / WIDTH as f64;
+
+/// SVG size, px (the plot; a legend strip is added below it).
 pub const WIDTH: u32 = 680;
 pub const HEIGHT: u32 = 340;
 /// Space around the plot rectangle: title above, tick labels and axis titles left and below.

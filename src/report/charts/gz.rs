@@ -51,7 +51,6 @@ pub fn gz_chart(c: &ConditionResult) -> Chart {
         "righting lever GZ [m]",
         axes,
     );
-    p.legend = plotters::chart::SeriesLabelPosition::LowerMiddle;
     let colors = [BLUE, GREEN, ORANGE];
     let mut k = 0;
     for cr in c.criteria.iter().filter(|cr| cr.kind == "area") {

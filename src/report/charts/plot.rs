@@ -56,8 +56,6 @@ pub struct Plot {
     pub lines: Vec<Line>,
     pub markers: Vec<Marker>,
     pub dots: Vec<Dots>,
-    /// Where the legend goes (chosen per chart to keep clear of the data).
-    pub legend: SeriesLabelPosition,
 }
 
 pub const INK: RGBColor = RGBColor(20, 20, 20);
@@ -74,6 +72,51 @@ pub struct Chart {
     pub title: String,
     pub svg: String,
     pub axes: Axes,
+    /// Top of the legend strip under the axes, px (the SVG height when there is no legend).
+    pub legend_top: i32,
+    /// The legend's labels, in order.
+    pub legend: Vec<String>,
+}
+
+/// Font sizes asked of plotters, px; its SVG backend writes them at 0.806 of this size
+/// (`font-size="10.48…"` for 13). At the print width, 1 px of the SVG is
+/// [`super::frame::PRINT_MM_PER_PX`] mm.
+pub const TICK_FONT: u32 = 14;
+pub const TEXT_FONT: u32 = 14;
+
+/// One legend entry's swatch.
+#[derive(Debug, Clone, Copy)]
+enum Swatch {
+    Area(RGBColor),
+    Line(RGBColor, Stroke),
+    Dot(RGBColor, bool),
+}
+
+/// Legend entries laid out in rows under the axes: ((x, y) of the swatch, swatch, label).
+type Laid = Vec<((i32, i32), Swatch, String)>;
+
+const LEGEND_ROW: i32 = 18;
+/// Legend text width per character, px (generous for 14 px sans-serif as printed).
+const LEGEND_CHAR_PX: f64 = 7.6;
+
+fn layout_legend(entries: Vec<(Swatch, String)>, top: i32) -> (Laid, i32) {
+    let (mut x, mut y) = (LABEL_LEFT, top + 4);
+    let mut out = vec![];
+    for (s, label) in entries {
+        let w = 26 + (LEGEND_CHAR_PX * label.chars().count() as f64).ceil() as i32 + 14;
+        if x > LABEL_LEFT && x + w > WIDTH as i32 - MARGIN_RIGHT {
+            x = LABEL_LEFT;
+            y += LEGEND_ROW;
+        }
+        out.push(((x, y), s, label));
+        x += w;
+    }
+    let height = if out.is_empty() {
+        0
+    } else {
+        y - top + LEGEND_ROW
+    };
+    (out, height)
 }
 
 impl Plot {
@@ -88,7 +131,6 @@ impl Plot {
             lines: vec![],
             markers: vec![],
             dots: vec![],
-            legend: SeriesLabelPosition::UpperRight,
         }
     }
 
@@ -123,9 +165,27 @@ impl Plot {
     /// Draws the chart; a plotters error (none expected for an in-memory SVG) is a bug.
     pub fn draw(&self) -> Chart {
         let mut buf = String::new();
+        let mut entries: Vec<(Swatch, String)> = vec![];
+        for s in &self.shades {
+            entries.push((Swatch::Area(s.color), s.label.clone()));
+        }
+        for l in self.lines.iter().filter(|l| !l.label.is_empty()) {
+            entries.push((Swatch::Line(l.color, l.stroke), l.label.clone()));
+        }
+        for d in &self.dots {
+            entries.push((Swatch::Dot(d.color, d.filled), d.label.clone()));
+        }
+        let legend: Vec<String> = entries.iter().map(|e| e.1.clone()).collect();
+        let (laid, legend_h) = layout_legend(entries, HEIGHT as i32);
         {
-            let root = SVGBackend::with_string(&mut buf, (WIDTH, HEIGHT)).into_drawing_area();
-            let r = draw_into(self, &root).and_then(|_| Ok(root.present()?));
+            let root = SVGBackend::with_string(&mut buf, (WIDTH, HEIGHT + legend_h as u32))
+                .into_drawing_area();
+            let r = root
+                .fill(&WHITE)
+                .map_err(Into::into)
+                .and_then(|_| draw_into(self, &root.split_vertically(HEIGHT).0))
+                .and_then(|_| draw_legend(&root, &laid))
+                .and_then(|_| Ok(root.present()?));
             debug_assert!(r.is_ok(), "chart {}: {r:?}", self.id);
         }
         let title = format!("<title>{}</title>", xml_escape(&self.title));
@@ -143,12 +203,57 @@ impl Plot {
             title: self.title.clone(),
             svg,
             axes: self.axes,
+            legend_top: HEIGHT as i32,
+            legend,
         }
     }
 }
 
 type Area<'a> = DrawingArea<SVGBackend<'a>, plotters::coord::Shift>;
 type DrawResult = Result<(), Box<dyn std::error::Error + 'static>>;
+
+/// The legend in its strip under the axes, clear of the data.
+fn draw_legend(root: &Area<'_>, laid: &Laid) -> DrawResult {
+    for ((x, y), s, label) in laid {
+        let (x, y) = (*x, *y + LEGEND_ROW / 2);
+        match *s {
+            Swatch::Area(c) => {
+                root.draw(&Rectangle::new(
+                    [(x, y - 5), (x + 20, y + 5)],
+                    c.mix(0.25).filled(),
+                ))?;
+            }
+            Swatch::Line(c, stroke) => {
+                let w = if stroke == Stroke::Solid { 2 } else { 1 };
+                let segs: Vec<(i32, i32)> = match stroke {
+                    Stroke::Solid => vec![(0, 20)],
+                    Stroke::Dashed => vec![(0, 8), (12, 20)],
+                    Stroke::Dotted => vec![(0, 2), (6, 8), (12, 14), (18, 20)],
+                };
+                for (a, b) in segs {
+                    root.draw(&PathElement::new(
+                        vec![(x + a, y), (x + b, y)],
+                        c.stroke_width(w),
+                    ))?;
+                }
+            }
+            Swatch::Dot(c, filled) => {
+                let style = if filled {
+                    c.filled()
+                } else {
+                    c.stroke_width(1)
+                };
+                root.draw(&Circle::new((x + 10, y), 4, style))?;
+            }
+        }
+        root.draw(&Text::new(
+            label.clone(),
+            (x + 26, y - 7),
+            ("sans-serif", TEXT_FONT).into_font(),
+        ))?;
+    }
+    Ok(())
+}
 
 fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
     root.fill(&WHITE)?;
@@ -171,8 +276,8 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
         .y_label_formatter(&fy)
         .x_desc(p.x_title.as_str())
         .y_desc(p.y_title.as_str())
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
+        .label_style(("sans-serif", TICK_FONT))
+        .axis_desc_style(("sans-serif", TEXT_FONT))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(205, 205, 205))
         .x_labels(10)
@@ -244,21 +349,12 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
             style,
         ))?;
         let (px, _) = a.px(m.x, a.y[1]);
-        let y = a.top + 4 + 14 * (i as i32 % 3);
+        let y = a.top + 4 + 15 * (i as i32 % 3);
         root.draw(&Text::new(
             m.label.clone(),
             (px + 3, y),
-            ("sans-serif", 12).into_font().color(&m.color),
+            ("sans-serif", TEXT_FONT).into_font().color(&m.color),
         ))?;
-    }
-    if p.lines.iter().any(|l| !l.label.is_empty()) || !p.shades.is_empty() || !p.dots.is_empty() {
-        chart
-            .configure_series_labels()
-            .position(p.legend.clone())
-            .background_style(WHITE.mix(0.85))
-            .border_style(GREY)
-            .label_font(("sans-serif", 12))
-            .draw()?;
     }
     Ok(())
 }

@@ -41,7 +41,6 @@ pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
         "lever [m]",
         axes,
     );
-    p.legend = plotters::chart::SeriesLabelPosition::LowerRight;
     if let Some(x) = cross {
         let mut a = vec![(back, lw2), (x, lw2)];
         a.extend(samples_between(gz, back, x).into_iter().rev());

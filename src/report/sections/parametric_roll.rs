@@ -1,0 +1,530 @@
+//! The parametric-roll section (MSC.1/Circ.1627 Level 1 and 2, sgisc.md §1–2) as designed
+//! tables: the verdict first, then Level 1 per method, C1 per wave case, C2 per speed case
+//! with the weighted totals, the time-domain check, the charts. Never a key–value dump: the
+//! full data stays in the JSON.
+//!
+//! The stages' results arrive as serialised JSON in [`ParamRollSummary`]; [`Level1Json`] and
+//! [`Level2Json`] read back the fields this section shows (a stage that was not evaluated
+//! reads as `None`, with the reason the stage gave).
+
+use crate::paramroll::summary::ParamRollSummary;
+use crate::paramroll::verdict::{CheckVerdict, DecidedBy, Vulnerability};
+use crate::report::charts::paramroll as pr;
+use crate::report::dynamic_view::sig4;
+use crate::report::view::{anchor, f, vulnerability_word, ChartView};
+use serde::Deserialize;
+use serde_json::Value;
+
+/// A GM at one crest position.
+#[derive(Debug, Clone, Deserialize)]
+pub struct CrestGmJson {
+    pub gm_m: f64,
+}
+
+/// One Level 1 method's result (`level1::Level1Result`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct MethodJson {
+    pub method: String,
+    pub delta_gm_m: f64,
+    pub gm_m: f64,
+    pub ratio: f64,
+    pub r_pr: RprJson,
+    pub vulnerable: bool,
+    pub d_h_m: Option<f64>,
+    pub d_l_m: Option<f64>,
+    pub wave_length_m: Option<f64>,
+    pub wave_height_m: Option<f64>,
+    #[serde(default)]
+    pub crest_gm: Vec<CrestGmJson>,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct RprJson {
+    pub value: f64,
+}
+
+#[derive(Debug, Clone, Deserialize)]
+pub struct PreconditionJson {
+    pub value: f64,
+    pub required: f64,
+    pub met: bool,
+}
+
+/// The `level1` JSON of the screening.
+#[derive(Debug, Clone, Deserialize)]
+pub struct Level1Json {
+    pub method: String,
+    pub precondition: PreconditionJson,
+    pub waterplane_inertia: Option<MethodJson>,
+    pub waterplane_inertia_error: Option<String>,
+    pub direct_wave: MethodJson,
+}
+
+/// One C1 wave case (`level2::C1Case`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct C1CaseJson {
+    pub tz_s: f64,
+    pub weight: f64,
+    pub wave_length_m: f64,
+    pub wave_height_m: f64,
+    pub recalled_unverified: bool,
+    pub gm_mean_m: f64,
+    pub ratio: Option<f64>,
+    pub v_pr_m_s: Option<f64>,
+    pub small_variation: bool,
+    pub resonance_out_of_reach: bool,
+    pub c: f64,
+    #[serde(default)]
+    pub crest_gm: Vec<CrestGmJson>,
+}
+
+/// One C2 speed/heading case.
+#[derive(Debug, Clone, Deserialize)]
+pub struct C2CaseJson {
+    pub heading: String,
+    pub speed_factor: f64,
+    pub speed_kn: f64,
+    pub froude_number: f64,
+    pub c2: f64,
+    pub exceeding_sea_states: usize,
+}
+
+/// The `level2` JSON of the screening.
+#[derive(Debug, Clone, Deserialize)]
+pub struct Level2Json {
+    pub r_pr: f64,
+    pub service_speed_kn: f64,
+    pub roll_period_s: f64,
+    #[serde(default)]
+    pub c1_cases: Vec<C1CaseJson>,
+    #[serde(default)]
+    pub c2_cases: Vec<C2CaseJson>,
+    pub c2_reason: Option<String>,
+}
+
+/// A table: header cells (with units) and rows of rounded cells.
+#[derive(Debug, Clone, Default)]
+pub struct Table {
+    pub id: String,
+    pub caption: String,
+    pub head: Vec<String>,
+    pub rows: Vec<Row>,
+    /// Totals line under the rows, e.g. "C1 = Σ Wᵢ·Cᵢ = 0.0000".
+    pub total: String,
+}
+
+#[derive(Debug, Clone, Default)]
+pub struct Row {
+    pub cells: Vec<String>,
+    /// CSS class of the last (verdict) cell.
+    pub class: &'static str,
+}
+
+/// One line of the verdict table.
+pub struct VerdictLine {
+    pub what: String,
+    pub value: String,
+    pub required: String,
+    pub result: String,
+    pub class: &'static str,
+}
+
+/// The whole section.
+pub struct ParamRollSection {
+    pub id: String,
+    pub verdict: String,
+    pub verdict_class: &'static str,
+    pub decided_by: String,
+    pub lines: Vec<VerdictLine>,
+    pub damping: String,
+    pub damping_assumed: bool,
+    pub level1: Table,
+    pub level1_note: String,
+    pub c1: Option<Table>,
+    pub c2: Option<Table>,
+    pub level2_note: String,
+    pub time_domain: Option<Table>,
+    pub charts: Vec<ChartView>,
+    pub unconfirmed: Vec<String>,
+}
+
+fn word(v: &Vulnerability) -> (String, &'static str) {
+    let (w, c) = vulnerability_word(v);
+    let w = match v {
+        Vulnerability::NotAssessed { reason } => format!("{w} ({reason})"),
+        _ => w.to_string(),
+    };
+    (w, c)
+}
+
+fn gm_range(c: &[CrestGmJson]) -> (Option<f64>, Option<f64>) {
+    let min = c.iter().map(|x| x.gm_m).reduce(f64::min);
+    let max = c.iter().map(|x| x.gm_m).reduce(f64::max);
+    (min, max)
+}
+
+fn check_line(c: &CheckVerdict) -> VerdictLine {
+    let (result, class) = word(&c.verdict);
+    VerdictLine {
+        what: format!("Level 2, check {}", c.check),
+        value: c.value.map_or("—".into(), sig4),
+        required: format!("≤ {} ({})", f(Some(c.threshold), 4), c.threshold_name),
+        result,
+        class,
+    }
+}
+
+fn method_name(m: &str) -> &'static str {
+    match m {
+        "waterplane_inertia" => "(a) waterplane inertia",
+        "direct_wave" => "(b) direct wave",
+        _ => "method",
+    }
+}
+
+fn method_row(m: &MethodJson, governing: bool) -> Row {
+    let (lo, hi) = gm_range(&m.crest_gm);
+    let (lambda, height) = match (m.wave_length_m, m.wave_height_m, m.d_h_m, m.d_l_m) {
+        (Some(l), Some(h), _, _) => (f(Some(l), 1), f(Some(h), 3)),
+        (_, _, Some(dh), Some(dl)) => ("L".into(), f(Some(dh - dl), 3)),
+        _ => ("—".into(), "—".into()),
+    };
+    let (w, class) = word(&Vulnerability::from_vulnerable(m.vulnerable));
+    Row {
+        cells: vec![
+            format!(
+                "{}{}",
+                method_name(&m.method),
+                if governing { " — governs" } else { "" }
+            ),
+            lambda,
+            height,
+            f(lo, 3),
+            f(hi, 3),
+            f(Some(m.delta_gm_m), 3),
+            f(Some(m.gm_m), 3),
+            format!(
+                "{} {} {}",
+                f(Some(m.ratio), 3),
+                if m.vulnerable { "≥" } else { "<" },
+                f(Some(m.r_pr.value), 3)
+            ),
+            w,
+        ],
+        class,
+    }
+}
+
+fn level1_table(id: &str, l1: Option<&Level1Json>, raw: &Value) -> (Table, String) {
+    let mut t = Table {
+        id: format!("{id}-level1"),
+        caption: "Level 1 (sgisc.md §1): ΔGM/GM against R_PR in the Level 1 wave (λ = L)".into(),
+        head: [
+            "method",
+            "λ [m]",
+            "H [m]",
+            "GM_min [m]",
+            "GM_max [m]",
+            "ΔGM [m]",
+            "GM [m]",
+            "ΔGM/GM vs R_PR",
+            "verdict",
+        ]
+        .map(String::from)
+        .to_vec(),
+        ..Default::default()
+    };
+    let Some(l1) = l1 else {
+        let why = raw
+            .get("reason")
+            .and_then(Value::as_str)
+            .unwrap_or("its result could not be read");
+        return (t, format!("Level 1 not shown: {why}."));
+    };
+    let a_governs = l1.method == "waterplane_inertia";
+    if let Some(a) = &l1.waterplane_inertia {
+        t.rows.push(method_row(a, a_governs));
+    }
+    t.rows.push(method_row(&l1.direct_wave, !a_governs));
+    let mut note = format!(
+        "Method (a) precondition (V_D − V)/(A_W (D − d)) = {} (required ≥ {}): {}. For method (a) H is d_H − d_L and GM_min/GM_max are not computed (ΔGM from the waterplane inertias); for (b) they are the extremes over the crest positions.",
+        f(Some(l1.precondition.value), 3),
+        f(Some(l1.precondition.required), 3),
+        if l1.precondition.met { "met" } else { "not met, method (b) governs" }
+    );
+    if let Some(e) = &l1.waterplane_inertia_error {
+        note.push_str(&format!(" Method (a) could not be evaluated: {e}."));
+    }
+    (t, note)
+}
+
+fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
+    if l2.c1_cases.is_empty() {
+        return None;
+    }
+    let rows = l2
+        .c1_cases
+        .iter()
+        .map(|c| {
+            let (lo, hi) = gm_range(&c.crest_gm);
+            let why = match (c.small_variation, c.resonance_out_of_reach) {
+                (true, true) => " (a, b)",
+                (true, false) => " (a)",
+                (false, true) => " (b)",
+                (false, false) => "",
+            };
+            Row {
+                cells: vec![
+                    f(Some(c.tz_s), 1),
+                    sig4(c.weight),
+                    format!(
+                        "{}{}",
+                        f(Some(c.wave_length_m), 1),
+                        if c.recalled_unverified { " *" } else { "" }
+                    ),
+                    f(Some(c.wave_height_m), 2),
+                    f(lo, 3),
+                    f(hi, 3),
+                    f(Some(c.gm_mean_m), 3),
+                    match c.ratio {
+                        Some(r) => f(Some(r), 3),
+                        None => "GM_mean ≤ 0".into(),
+                    },
+                    f(
+                        c.v_pr_m_s.map(|v| v / crate::paramroll::screen::KNOT_M_S),
+                        1,
+                    ),
+                    format!("{}{why}", c.c),
+                ],
+                class: if c.c > 0.0 { "fail" } else { "pass" },
+            }
+        })
+        .collect();
+    let total: f64 = l2.c1_cases.iter().map(|c| c.weight * c.c).sum();
+    let n_fail = l2.c1_cases.iter().filter(|c| c.c > 0.0).count();
+    Some(Table {
+        id: format!("{id}-c1"),
+        caption: format!(
+            "Level 2 check C1 per wave case (sgisc.md §2.2): Cᵢ = 0 when (a) ΔGM/GM_mean < R_PR = {} or (b) V_PR > Vs = {} kn",
+            f(Some(l2.r_pr), 3),
+            f(Some(l2.service_speed_kn), 1)
+        ),
+        head: [
+            "Tz [s]",
+            "weight Wᵢ",
+            "λ [m]",
+            "H [m]",
+            "GM_min [m]",
+            "GM_max [m]",
+            "GM_mean [m]",
+            "ΔGM/GM_mean",
+            "V_PR [kn]",
+            "Cᵢ",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+        total: format!(
+            "C1 = Σ Wᵢ·Cᵢ = {} ({n_fail} of {} cases with Cᵢ = 1)",
+            sig4(total),
+            l2.c1_cases.len()
+        ),
+    })
+}
+
+fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
+    if l2.c2_cases.is_empty() {
+        return None;
+    }
+    let rows = l2
+        .c2_cases
+        .iter()
+        .map(|c| Row {
+            cells: vec![
+                c.heading.replace('_', " "),
+                f(Some(c.speed_factor), 3),
+                f(Some(c.speed_kn), 1),
+                f(Some(c.froude_number), 3),
+                c.exceeding_sea_states.to_string(),
+                sig4(c.c2),
+            ],
+            class: "",
+        })
+        .collect();
+    let mean = l2.c2_cases.iter().map(|c| c.c2).sum::<f64>() / l2.c2_cases.len() as f64;
+    Some(Table {
+        id: format!("{id}-c2"),
+        caption: "Level 2 check C2 per speed and heading case (sgisc.md §2.4): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; sea-state detail in the JSON".into(),
+        head: [
+            "heading",
+            "speed factor",
+            "speed [kn]",
+            "Fn",
+            "sea states exceeding",
+            "C2ᵢ",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+        total: format!(
+            "C2 = mean of the {} cases = {}",
+            l2.c2_cases.len(),
+            sig4(mean)
+        ),
+    })
+}
+
+fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
+    let n = |k: &str| td.get(k).and_then(Value::as_f64);
+    if td.get("evaluated").and_then(Value::as_bool) != Some(true) {
+        let why = td
+            .get("reason")
+            .and_then(Value::as_str)
+            .unwrap_or("not run");
+        return (None, format!("Time-domain check not evaluated: {why}."));
+    }
+    let heading = td
+        .get("heading")
+        .and_then(Value::as_str)
+        .unwrap_or("—")
+        .to_string();
+    let onset = match n("onset_periods") {
+        Some(p) => f(Some(p), 1),
+        None => "no onset".into(),
+    };
+    let t = Table {
+        id: format!("{id}-time-domain"),
+        caption: "Time-domain check: the run with the largest roll of the onset map".into(),
+        head: [
+            "heading",
+            "speed [kn]",
+            "λ [m]",
+            "H [m]",
+            "roll amplitude [deg]",
+            "onset after [encounter periods]",
+            "T_φ [s]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: vec![Row {
+            cells: vec![
+                heading,
+                f(n("speed_kn"), 1),
+                f(n("wave_length_m"), 1),
+                f(n("wave_height_m"), 2),
+                f(n("roll_amplitude_deg"), 1),
+                onset,
+                f(n("roll_period_s"), 2),
+            ],
+            class: "",
+        }],
+        total: String::new(),
+    };
+    (Some(t), String::new())
+}
+
+/// The section of condition `cond`.
+pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
+    let id = format!("parametric-roll-{}", anchor(cond));
+    let v = &p.verdict;
+    let (verdict, verdict_class) = word(&v.overall);
+    let (l1w, l1c) = word(&v.level1);
+    let (l2w, l2c) = word(&v.level2.verdict);
+    let l1: Option<Level1Json> = serde_json::from_value(p.level1.clone()).ok();
+    let l2: Option<Level2Json> = serde_json::from_value(p.level2.clone()).ok();
+    let (level1, level1_note) = level1_table(&id, l1.as_ref(), &p.level1);
+    let l1_value = l1.as_ref().map(|l| {
+        let g = match (&l.waterplane_inertia, l.method.as_str()) {
+            (Some(a), "waterplane_inertia") => a,
+            _ => &l.direct_wave,
+        };
+        (g.ratio, g.r_pr.value)
+    });
+    let lines = vec![
+        VerdictLine {
+            what: "Level 1, ΔGM/GM".into(),
+            value: f(l1_value.map(|x| x.0), 3),
+            required: match l1_value {
+                Some((_, r)) => format!("< {} (R_PR)", f(Some(r), 3)),
+                None => "—".into(),
+            },
+            result: l1w,
+            class: l1c,
+        },
+        check_line(&v.level2.c1),
+        check_line(&v.level2.c2),
+        VerdictLine {
+            what: "Level 2 (C1 or C2 not vulnerable)".into(),
+            value: String::new(),
+            required: String::new(),
+            result: l2w,
+            class: l2c,
+        },
+    ];
+    let level2_note = match &l2 {
+        None => format!(
+            "Level 2 not shown: {}.",
+            p.level2
+                .get("reason")
+                .and_then(Value::as_str)
+                .unwrap_or("its result could not be read")
+        ),
+        Some(l) => {
+            let mut s = format!(
+                "Service speed Vs = {} kn, roll period T_φ = {} s. Cases marked * carry recalled, unverified λ/H values.",
+                f(Some(l.service_speed_kn), 1),
+                f(Some(l.roll_period_s), 2)
+            );
+            if let Some(r) = &l.c2_reason {
+                s.push_str(&format!(" C2 not computed: {r}."));
+            }
+            s
+        }
+    };
+    let (time_domain, td_note) = time_domain_table(&id, &p.time_domain);
+    let chart_id = |k: &str| format!("{k}-{}", anchor(cond));
+    let mut charts: Vec<ChartView> = vec![];
+    if !p.gm_vs_crest.is_empty() {
+        charts.push(pr::gm_crest_chart(&chart_id("gm-crest"), &p.gm_vs_crest).into());
+    }
+    if !p.ince_strutt.boundary.is_empty() || !p.ince_strutt.operating_points.is_empty() {
+        charts.push(pr::ince_strutt_chart(&chart_id("ince-strutt"), &p.ince_strutt).into());
+    }
+    if !p.onset_map.is_empty() {
+        charts.push(pr::onset_chart(&chart_id("onset"), &p.onset_map).into());
+    }
+    if !p.roll_history.time_s.is_empty() {
+        charts.push(
+            pr::roll_history_chart(
+                &chart_id("param-roll"),
+                "Parametric roll time history",
+                &p.roll_history,
+            )
+            .into(),
+        );
+    }
+    ParamRollSection {
+        verdict,
+        verdict_class,
+        decided_by: match v.decided_by {
+            DecidedBy::Level1 => "decided by Level 1".into(),
+            DecidedBy::Level2 => "decided by Level 2".into(),
+        },
+        lines,
+        damping: v.damping.text.clone(),
+        damping_assumed: v.damping.assumed,
+        level1,
+        level1_note,
+        c1: l2.as_ref().and_then(|l| c1_table(&id, l)),
+        c2: l2.as_ref().and_then(|l| c2_table(&id, l)),
+        id,
+        level2_note: if td_note.is_empty() {
+            level2_note
+        } else {
+            format!("{level2_note} {td_note}")
+        },
+        time_domain,
+        charts,
+        unconfirmed: p.unconfirmed.clone(),
+    }
+}
