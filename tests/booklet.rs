@@ -121,6 +121,7 @@ fn s175_booklet_prints_as_a_booklet() {
     }
     for heading in [
         "Identity",
+        "Assumptions",
         "Parametric roll",
         "Level 1",
         "C1 = Σ",
