@@ -204,13 +204,19 @@ fn crit_row(c: &CriterionResult) -> CritRow {
         | Verdict::NotEvaluable { reason: r } => r.clone(),
         _ => String::new(),
     };
+    // Rounded as a booklet: levers to the millimetre, angles to 0.1°, areas to 0.0001 m·rad.
+    let d = match c.unit {
+        "m" => 3,
+        "deg" => 1,
+        _ => 4,
+    };
     CritRow {
         id: c.id.clone(),
         title: c.title.clone(),
         reference: c.reference.clone(),
-        value: f(c.value, 4),
-        required: f(c.required, 4),
-        margin: f(c.margin, 4),
+        value: f(c.value, d),
+        required: f(c.required, d),
+        margin: f(c.margin, d),
         unit: c.unit.into(),
         result,
         class,
