@@ -6,6 +6,7 @@ pub mod args;
 pub mod commands;
 pub mod config;
 pub mod json;
+pub mod pdf;
 pub mod progress;
 pub mod text;
 pub mod write;

@@ -134,6 +134,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             out,
             kg_drafts,
             outside_range,
+            pdf,
         } => report::run(
             &ship,
             &RulesArg::new(&rules, outside_range),
@@ -141,6 +142,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             &out,
             &kg_drafts,
             progress,
+            pdf.as_deref(),
         ),
         Command::Compare {
             old,
