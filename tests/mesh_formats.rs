@@ -50,7 +50,10 @@ fn results(ship: &Path, condition: &str) -> (Value, Value) {
     let run = |args: &[&str]| {
         let o = intact(args);
         assert!(o.status.success(), "{args:?}: {}", stderr(&o));
-        json(&o)
+        // the files read (names and hashes) differ by format; the results must not
+        let mut v = json(&o);
+        v.as_object_mut().unwrap().remove("inputs");
+        v
     };
     (
         run(&["hydrostatics", ship, "--condition", condition, "--json"]),

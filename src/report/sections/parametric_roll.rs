@@ -1,4 +1,4 @@
-//! The parametric-roll section (MSC.1/Circ.1627 Level 1 and 2, sgisc.md §1–2) as designed
+//! The parametric-roll section (MSC.1/Circ.1627, parametric rolling Level 1 and 2) as designed
 //! tables: the verdict first, then Level 1 per method, C1 per wave case, C2 per speed case
 //! with the weighted totals, the time-domain check, the charts. Never a key–value dump: the
 //! full data stays in the JSON.
@@ -218,7 +218,8 @@ fn method_row(m: &MethodJson, governing: bool) -> Row {
 fn level1_table(id: &str, l1: Option<&Level1Json>, raw: &Value) -> (Table, String) {
     let mut t = Table {
         id: format!("{id}-level1"),
-        caption: "Level 1 (sgisc.md §1): ΔGM/GM against R_PR in the Level 1 wave (λ = L)".into(),
+        caption: "Level 1 (MSC.1/Circ.1627): ΔGM/GM against R_PR in the Level 1 wave (λ = L)"
+            .into(),
         head: [
             "method",
             "λ [m]",
@@ -305,7 +306,7 @@ fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
     Some(Table {
         id: format!("{id}-c1"),
         caption: format!(
-            "Level 2 check C1 per wave case (sgisc.md §2.2): Cᵢ = 0 when (a) ΔGM/GM_mean < R_PR = {} or (b) V_PR > Vs = {} kn",
+            "Level 2 check C1 per wave case (MSC.1/Circ.1627 Level 2): Cᵢ = 0 when (a) ΔGM/GM_mean < R_PR = {} or (b) V_PR > Vs = {} kn",
             f(Some(l2.r_pr), 3),
             f(Some(l2.service_speed_kn), 1)
         ),
@@ -354,7 +355,7 @@ fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
     let mean = l2.c2_cases.iter().map(|c| c.c2).sum::<f64>() / l2.c2_cases.len() as f64;
     Some(Table {
         id: format!("{id}-c2"),
-        caption: "Level 2 check C2 per speed and heading case (sgisc.md §2.4): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; sea-state detail in the JSON".into(),
+        caption: "Level 2 check C2 per speed and heading case (MSC.1/Circ.1627 Level 2): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; sea-state detail in the JSON".into(),
         head: [
             "heading",
             "speed factor",
