@@ -115,8 +115,10 @@ fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
     let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
     let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
     let drafts: Vec<f64> = (0..13).map(|i| 7.0 + 0.25 * i as f64).collect();
+    let model = intact::assessment::ShipModel::new(&ship);
+    let base = model.case(&ship.conditions[0]).unwrap();
     bencher.bench(|| {
-        kg_limits(&ship, &rules, &drafts, 0.0, &ship.conditions[0])
+        kg_limits(&model, &rules, &drafts, 0.0, &base)
             .unwrap()
             .limits
             .len()

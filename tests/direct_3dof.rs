@@ -3,6 +3,8 @@
 mod common;
 
 use common::{intact, num, roll3dof_json, ship};
+use intact::assessment::stages::direct_input;
+use intact::assessment::ShipModel;
 use intact::dynamics::waves::Heading;
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::wave::LongitudinalWave;
@@ -47,7 +49,8 @@ fn low_frequency_gm(pressure: FkPressure) {
         onset: OnsetSettings::default(),
         strips: 40,
     };
-    let su = DirectSetup::new(&ship, "design", &case).unwrap();
+    let resolved = ShipModel::new(&ship).case_named("design").unwrap();
+    let su = DirectSetup::new(&direct_input(&resolved), &case).unwrap();
     assert!((su.omega_e_rad_s - 2.0 * PI / te).abs() < 1e-9);
     let model = su.model();
     let hw = su.in_waves().unwrap();

@@ -9,6 +9,7 @@ mod common;
 use common::{dtmb_ship_with, root, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED};
 use intact::assessment::evaluate::evaluate_condition;
 use intact::assessment::kg_limit::{kg_limits, KgLimitRow, LimitStatus};
+use intact::assessment::{Case, ShipModel};
 use intact::hydrostatics::condition::hull_model;
 use intact::rules::{load_rule_set, OutsideRangePolicy, PolicySource, RuleSet};
 use intact::ship::{load_ship, Loading, Ship};
@@ -30,8 +31,9 @@ fn assess_passes(ship: &Ship, rules: &RuleSet, row: &KgLimitRow, kg: f64) -> boo
     c.lcg_m = row.lcg_m;
     c.roll_period_s = None;
     c.kg_m = kg - c.free_surface_moment_tm / row.displacement_t;
-    let e = evaluate_condition(ship, &hull, rules, &c).unwrap();
-    assert!((e.resolved.kg_fluid_m - kg).abs() < 1e-9);
+    let case = Case::resolve(ship, &std::sync::Arc::new(hull), &c).unwrap();
+    let e = evaluate_condition(rules, &case);
+    assert!((case.resolved.kg_fluid_m - kg).abs() < 1e-9);
     e.assessment.pass
 }
 
@@ -40,7 +42,9 @@ fn assess_passes(ship: &Ship, rules: &RuleSet, row: &KgLimitRow, kg: f64) -> boo
 fn check(ship_file: &str, drafts: &[f64], policy: OutsideRangePolicy) -> Vec<KgLimitRow> {
     let ship = load_ship(&root().join(ship_file)).unwrap();
     let rules = rules(policy);
-    let k = kg_limits(&ship, &rules, drafts, 0.0, &ship.conditions[0]).unwrap();
+    let model = ShipModel::new(&ship);
+    let base = model.case(&ship.conditions[0]).unwrap();
+    let k = kg_limits(&model, &rules, drafts, 0.0, &base).unwrap();
     assert_eq!(k.outside_range.unwrap().policy, policy);
     for row in &k.limits {
         let tag = format!("{ship_file} T {} {policy:?}", row.draft_m);

@@ -301,17 +301,18 @@ fn cli(args: &[&str]) -> Value {
 /// What the report renders: every condition assessed with the dynamic stages, and the
 /// limiting-KG curve over the report's default drafts.
 fn report_value(ship_path: &Path) -> Value {
-    use intact::assessment::{add_dynamics, assess_ship, kg_limit::kg_limits};
+    use intact::assessment::{add_dynamics, assess_cases, kg_limit::kg_limits, ShipModel};
     let ship = intact::ship::load_ship(ship_path).unwrap();
     let rules = intact::rules::builtin::default_rule_set().unwrap();
-    let mut a = assess_ship(&ship, &rules, &[]).unwrap();
-    add_dynamics(&ship, &rules, &mut a);
+    let model = ShipModel::new(&ship);
+    let cases = model.cases(&[]).unwrap();
+    let mut a = assess_cases(&model, &rules, &cases);
+    add_dynamics(&model, &rules, &cases, &mut a);
     let first = &a.conditions[0];
     let (d, depth) = (first.hydrostatics.draft_m, ship.particulars.depth_m);
     let (lo, hi) = (0.6 * d, (1.1 * d).min(depth - 0.5));
     let drafts: Vec<f64> = (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect();
-    let base = ship.condition(&first.name).unwrap();
-    let kg = kg_limits(&ship, &rules, &drafts, 0.0, base).unwrap();
+    let kg = kg_limits(&model, &rules, &drafts, 0.0, &cases[0]).unwrap();
     serde_json::json!({"assessment": a, "kg_limits": kg})
 }
 

@@ -3,6 +3,7 @@
 //! section drawn when present, and the `assess` text output pinned by a snapshot.
 
 use intact::assessment::kg_limit::kg_limits;
+use intact::assessment::ShipModel;
 use intact::assessment::{assess_ship, Assessment};
 use intact::report::charts::gz::gz_axes;
 use intact::report::{demo, render, Extras};
@@ -236,7 +237,9 @@ fn limiting_kg_curve_is_drawn_with_its_governing_criteria() {
     let ship = load_ship(&root().join("ships/box-barge/ship.toml")).unwrap();
     let rules = load_rule_set(&root().join("rules/is2008-general.toml")).unwrap();
     let a = assess_ship(&ship, &rules, &[]).unwrap();
-    let k = kg_limits(&ship, &rules, &[3.0, 5.0, 7.0], 0.0, &ship.conditions[0]).unwrap();
+    let model = ShipModel::new(&ship);
+    let base = model.case(&ship.conditions[0]).unwrap();
+    let k = kg_limits(&model, &rules, &[3.0, 5.0, 7.0], 0.0, &base).unwrap();
     let html = render(
         &a,
         &Extras {

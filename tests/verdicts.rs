@@ -9,8 +9,8 @@ use common::{
     dtmb_ship_with, intact, json, non_finite_word, root, ship, stderr, stdout, temp_dir,
     DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED,
 };
-use intact::assessment::assess_ship;
 use intact::assessment::weather_sim::{weather_sim, WeatherSimOptions};
+use intact::assessment::{assess_ship, ShipModel};
 use intact::rules::{load_rule_set, OutsideRangePolicy, SimulatedRollBack, Verdict};
 use intact::ship::load_ship;
 use serde_json::Value;
@@ -49,7 +49,12 @@ fn the_simulated_policy_takes_the_roll_back_angle_weather_sim_reports() {
         duration_s: 300.0,
         seed: 1,
     };
-    let o = weather_sim(&s175, &rules, "design", &opt).unwrap();
+    let o = weather_sim(
+        &ShipModel::new(&s175).case_named("design").unwrap(),
+        &rules,
+        &opt,
+    )
+    .unwrap();
     let b = o.summary.beam_sea.as_ref().unwrap();
     // One computation: the number the rule used is the one weather-sim shows.
     assert_eq!(b.rollback_deg, Some(phi1));

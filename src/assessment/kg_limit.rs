@@ -11,13 +11,13 @@
 //! the highest passing interval are then narrowed by the Illinois variant of regula falsi on
 //! the smallest relative margin (bisection where a margin does not decide) to 1 mm.
 
+use super::case::{Case, ShipModel};
 use super::evaluate::evaluate_condition;
-use crate::hydrostatics::condition::{hull_model, ConditionError};
-use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::condition::ConditionError;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::hydrostatics_at;
 use crate::rules::{ConditionAssessment, CriterionResult, OutsideRange, PolicyUse, RuleSet};
-use crate::ship::{Condition, Loading, Ship};
+use crate::ship::{Condition, Loading};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -128,8 +128,7 @@ fn weather_use(a: &ConditionAssessment) -> Option<PolicyUse> {
 }
 
 struct Trial<'a> {
-    ship: &'a Ship,
-    hull: &'a HullModel,
+    model: &'a ShipModel<'a>,
     rules: &'a RuleSet,
     base: Condition,
     displacement_t: f64,
@@ -147,7 +146,7 @@ impl Trial<'_> {
         let mut c = self.base.clone();
         // The rule's KG is the fluid KG: take the solid KG so that KG + FSM/Δ = kg_fluid.
         c.kg_m = kg_fluid - c.free_surface_moment_tm / self.displacement_t;
-        let a = evaluate_condition(self.ship, self.hull, self.rules, &c)?.assessment;
+        let a = evaluate_condition(self.rules, &self.model.case(&c)?).assessment;
         Ok(Point {
             kg: kg_fluid,
             score: score(&a),
@@ -199,15 +198,17 @@ impl Trial<'_> {
 }
 
 /// The limiting KG at each draft (at Lpp/2) with trim `trim_m`, other inputs (density,
-/// free-surface moment, TCG, windage without a profile, speed) from `base`.
+/// free-surface moment, TCG, windage without a profile, speed) from the condition of `base`;
+/// each trial KG is a case of `model`'s hull.
 pub fn kg_limits(
-    ship: &Ship,
+    model: &ShipModel,
     rules: &RuleSet,
     drafts_m: &[f64],
     trim_m: f64,
-    base: &Condition,
+    base: &Case,
 ) -> Result<KgLimits, ConditionError> {
-    let hull = hull_model(ship);
+    let ship = model.ship;
+    let base = &base.condition;
     let mut warnings = Vec::new();
     if base.roll_period_s.is_some() {
         warnings.push(format!(
@@ -223,7 +224,7 @@ pub fn kg_limits(
     }
     let rows = drafts_m
         .par_iter()
-        .map(|&d| limit_at(ship, &hull, rules, base, d, trim_m))
+        .map(|&d| limit_at(model, rules, base, d, trim_m))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(KgLimits {
         rule_set: rules.name.clone(),
@@ -236,13 +237,13 @@ pub fn kg_limits(
 }
 
 fn limit_at(
-    ship: &Ship,
-    hull: &HullModel,
+    model: &ShipModel,
     rules: &RuleSet,
     base: &Condition,
     draft_m: f64,
     trim_m: f64,
 ) -> Result<KgLimitRow, ConditionError> {
+    let hull = &model.hull;
     let pos = FloatingPosition::from_draft(draft_m, trim_m, hull.lpp_m);
     let ints = hull.prepared.integrate(&pos);
     let h = hydrostatics_at(hull, &pos, &ints, base.water_density_t_m3, None);
@@ -253,8 +254,7 @@ fn limit_at(
     c.lcg_m = h.lcb_m;
     c.roll_period_s = None;
     let trial = Trial {
-        ship,
-        hull,
+        model,
         rules,
         base: c,
         displacement_t: h.displacement_t,

@@ -2,33 +2,29 @@
 //! HTML report and `compare` all read it (architecture.md). Nothing here computes physics;
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
+pub mod case;
 pub mod dynamic;
 pub mod evaluate;
 pub mod findings;
 pub mod inputs;
 pub mod kg_limit;
 pub mod rollback;
+pub mod stages;
 pub mod weather_sim;
 
-use crate::hydrostatics::condition::{hull_model, ConditionError};
+use crate::hydrostatics::condition::ConditionError;
 use crate::hydrostatics::gz::SolvedHeel;
-use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::GzCurve;
-use crate::rules::windage::{LeverReference, WindageInput};
-use crate::rules::{AssessmentInput, CriterionResult, OutsideRange, RuleSet, SimulatedRollBack};
-use crate::ship::{Condition, Ship};
+use crate::rules::windage::WindageInput;
+use crate::rules::{CriterionResult, OutsideRange, RuleSet, SimulatedRollBack};
+use crate::ship::Ship;
+pub use case::{assessment_heels_deg, Case, CaseError, ShipModel};
 pub use inputs::InputFile;
 use serde::Serialize;
 
 /// Version of the JSON layout; raised whenever a key changes meaning or disappears.
 pub const SCHEMA_VERSION: u32 = 1;
-
-/// Heels of the curve every assessment uses: both sides, so the weather criterion's
-/// roll-back angle lies on the computed curve (not on a mirrored one).
-pub fn assessment_heels_deg() -> Vec<f64> {
-    (-60..=90).map(f64::from).collect()
-}
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Assessment {
@@ -125,25 +121,35 @@ impl SolverRecord {
     }
 }
 
+impl ShipModel<'_> {
+    /// The named conditions resolved into cases (all when `names` is empty), in the ship
+    /// file's order.
+    pub fn cases(&self, names: &[String]) -> Result<Vec<Case>, ConditionError> {
+        self.ship
+            .conditions
+            .iter()
+            .filter(|c| names.is_empty() || names.contains(&c.name))
+            .map(|c| self.case(c))
+            .collect()
+    }
+}
+
 /// Assesses the named conditions (all when `names` is empty).
 pub fn assess_ship(
     ship: &Ship,
     rules: &RuleSet,
     names: &[String],
 ) -> Result<Assessment, ConditionError> {
-    let hull = hull_model(ship);
-    let conds: Vec<&Condition> = if names.is_empty() {
-        ship.conditions.iter().collect()
-    } else {
-        ship.conditions
-            .iter()
-            .filter(|c| names.contains(&c.name))
-            .collect()
-    };
-    let conditions = conds
-        .iter()
-        .map(|c| assess_condition(ship, &hull, rules, c))
-        .collect::<Result<Vec<_>, _>>()?;
+    let model = ShipModel::new(ship);
+    let cases = model.cases(names)?;
+    Ok(assess_cases(&model, rules, &cases))
+}
+
+/// Assesses resolved cases of `model`'s ship against `rules`.
+pub fn assess_cases(model: &ShipModel, rules: &RuleSet, cases: &[Case]) -> Assessment {
+    let ship = model.ship;
+    let conditions: Vec<ConditionResult> =
+        cases.iter().map(|c| assess_condition(rules, c)).collect();
     let mut warnings = ship.warnings.clone();
     for c in &conditions {
         warnings.extend(c.warnings.iter().cloned());
@@ -156,7 +162,7 @@ pub fn assess_ship(
         }
     }
     let p = &ship.particulars;
-    Ok(Assessment {
+    Assessment {
         schema_version: SCHEMA_VERSION,
         tool: ToolInfo {
             name: "intact",
@@ -182,65 +188,16 @@ pub fn assess_ship(
         pass: !conditions.is_empty() && conditions.iter().all(|c| c.pass),
         conditions,
         warnings,
-    })
-}
-
-/// The rule engine's view of a condition whose curve and hydrostatics are known.
-pub fn rule_input<'a>(
-    ship: &Ship,
-    cond: &'a Condition,
-    curve: &'a GzCurve,
-    up: &Hydrostatics,
-    kg_fluid_m: f64,
-    windage: Option<WindageInput>,
-) -> AssessmentInput<'a> {
-    let p = &ship.particulars;
-    AssessmentInput {
-        name: &cond.name,
-        curve,
-        displacement_t: up.displacement_t,
-        draft_m: 0.5 * (up.draft_aft_m + up.draft_fwd_m),
-        kg_fluid_m,
-        kg_solid_m: Some(cond.kg_m),
-        gm0_m: up.gmt_m.unwrap_or(f64::NAN),
-        breadth_m: p.breadth_m,
-        lwl_m: up.lwl_m,
-        cb: up.cb,
-        bilge_keel_area_m2: p.bilge_keel_area_m2,
-        bar_keel_area_m2: p.bar_keel_area_m2,
-        sharp_bilge: p.sharp_bilge,
-        windage,
-        roll_period_s: cond.roll_period_s,
-        deck_edge_immersion_deg: curve.deck_edge_immersion_deg,
-        downflooding_deg: curve.downflooding_deg,
-        service_speed_kn: cond.service_speed_or(p.service_speed_kn),
-        passenger_crowding_moment_tm: cond.passenger_crowding_moment_tm,
-        simulated_rollback: None,
     }
 }
 
-/// Windage of a condition at its own waterline; the lever Z is taken to half the mean draft
-/// (IS Code 2.3.2 allows this approximation).
-pub fn condition_windage(ship: &Ship, cond: &Condition, up: &Hydrostatics) -> Option<WindageInput> {
-    ship.windage_at(cond, up.draft_aft_m, up.draft_fwd_m)
-        .map(|w| WindageInput {
-            area_m2: w.area_m2,
-            centroid_above_wl_m: w.centroid_above_wl_m,
-            lever_reference: LeverReference::HalfDraft,
-        })
-}
-
-fn assess_condition(
-    ship: &Ship,
-    hull: &HullModel,
-    rules: &RuleSet,
-    cond: &Condition,
-) -> Result<ConditionResult, ConditionError> {
-    let e = evaluate::evaluate_condition(ship, hull, rules, cond)?;
-    let (rc, r, a, windage, warnings) = (e.resolved, e.gz, e.assessment, e.windage, e.warnings);
-    let limit =
-        crate::hydrostatics::equilibrium::SolverSettings::for_length(hull.lpp_m).max_iterations;
-    Ok(ConditionResult {
+fn assess_condition(rules: &RuleSet, case: &Case) -> ConditionResult {
+    let e = evaluate::evaluate_condition(rules, case);
+    let a = e.assessment;
+    let (rc, r, cond) = (&case.resolved, &case.gz, &case.condition);
+    let limit = crate::hydrostatics::equilibrium::SolverSettings::for_length(case.hull.lpp_m)
+        .max_iterations;
+    ConditionResult {
         name: cond.name.clone(),
         pass: a.pass,
         displacement_t: rc.loading.displacement_t,
@@ -250,27 +207,30 @@ fn assess_condition(
         tcg_m: cond.tcg_m,
         hydrostatics: r.upright.clone(),
         solver: SolverRecord::from_points(&r.points, limit),
-        gz: r.curve,
-        windage,
+        gz: r.curve.clone(),
+        windage: case.windage,
         criteria: a.criteria,
         simulated_rollback: e.simulated_rollback,
         weather_sim: None,
         weather_sim_status: dynamic::StageStatus::NotRequested,
         paramroll: None,
         paramroll_status: dynamic::StageStatus::NotRequested,
-        warnings,
-    })
+        warnings: case.warnings.clone(),
+    }
 }
 
 /// Adds the simulated weather criterion and the parametric-roll screening to every condition
 /// of `a` (the report shows them beside the classical results). A stage that cannot run for
-/// a condition leaves its field empty and says why in the condition's warnings.
-pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
+/// a condition leaves its field empty and says why in the condition's warnings. `cases` are
+/// the cases `a` was assessed on, in its order.
+pub fn add_dynamics(model: &ShipModel, rules: &RuleSet, cases: &[Case], a: &mut Assessment) {
+    let ship = model.ship;
     let pr_rules = crate::paramroll::rules::ParamRollRules::builtin();
     let opts = weather_sim::WeatherSimOptions::default();
     let td = crate::paramroll::screen::TimeDomainSettings::default();
-    for c in &mut a.conditions {
-        match weather_sim::weather_sim(ship, rules, &c.name, &opts) {
+    for (c, case) in a.conditions.iter_mut().zip(cases) {
+        debug_assert_eq!(c.name, case.name());
+        match weather_sim::weather_sim(case, rules, &opts) {
             Ok(o) => {
                 c.weather_sim = Some(o.summary);
                 c.weather_sim_status = dynamic::StageStatus::Run;
@@ -284,9 +244,7 @@ pub fn add_dynamics(ship: &Ship, rules: &RuleSet, a: &mut Assessment) {
             }
         }
         let screened = match &pr_rules {
-            Ok(r) => {
-                crate::paramroll::screen::screen(ship, &c.name, r, &td).map_err(|e| e.to_string())
-            }
+            Ok(r) => stages::screen_case(model, case, r, &td).map_err(|e| e.to_string()),
             Err(e) => Err(format!("the rule data did not load: {e}")),
         };
         match screened {

@@ -6,17 +6,15 @@
 //! The roll model: inertia from the natural period the rule uses (I + a44 = Δ g GM (T/2π)²),
 //! restoring from the engine's GZ curve, damping by the one policy of `dynamics::damping_policy`.
 
+use super::case::Case;
 use super::weather_sim::OMEGA_RATIOS;
 use crate::dynamics::restoring::{Restoring, RestoringError};
 use crate::dynamics::roll::{RollError, RollModel};
-use crate::dynamics::roll_setup::{PeriodSource, RollPeriod, RollSetup, RollSetupInputs};
+use crate::dynamics::roll_setup::{PeriodSource, RollPeriod, RollSetup};
 use crate::dynamics::scenarios::{
     beam_sea_response, circ1200_steepness, BeamSeaResult, ScenarioError,
 };
-use crate::hydrostatics::upright::Hydrostatics;
-use crate::hydrostatics::GzCurve;
 use crate::rules::{AssessmentInput, CriterionKind, RuleSet, SimulatedRollBack, WeatherDetails};
-use crate::ship::{Condition, Ship};
 use thiserror::Error;
 
 #[derive(Debug, Error)]
@@ -33,26 +31,14 @@ pub(crate) struct ConditionRollModel {
     pub setup: RollSetup,
 }
 
+/// The 1-DOF roll model of `case` on its GZ curve at natural period `period`: inertia on the
+/// displacement and GM of the upright equilibrium the curve starts from.
 pub(crate) fn condition_roll_model(
-    ship: &Ship,
-    cond: &Condition,
-    upright: &Hydrostatics,
-    curve: &GzCurve,
-    kg_solid_m: f64,
+    case: &Case,
     period: RollPeriod,
 ) -> Result<ConditionRollModel, RollModelError> {
-    let restoring = Restoring::from_curve(curve)?;
-    let setup = RollSetup::resolve(&RollSetupInputs {
-        particulars: &ship.particulars,
-        condition: cond,
-        displacement_t: upright.displacement_t,
-        draft_m: upright.draft_m,
-        cb: upright.cb,
-        cm: upright.cm,
-        kg_solid_m,
-        gm_m: restoring.gm_m,
-        period,
-    });
+    let restoring = Restoring::from_curve(case.curve())?;
+    let setup = case.roll_setup(case.upright().displacement_t, restoring.gm_m, period);
     let model = setup.roll_model(restoring)?;
     Ok(ConditionRollModel { model, setup })
 }
@@ -167,11 +153,9 @@ pub(crate) fn rule_period(d: &WeatherDetails, period_s: f64) -> RollPeriod {
 /// (policy `simulated`, ship outside the tables), from that rule's natural period and r.
 /// Whatever stops the simulation comes back as [`SimulatedRollBack::Unavailable`].
 pub fn simulated_rollback_for(
-    ship: &Ship,
-    cond: &Condition,
+    case: &Case,
     rules: &RuleSet,
     input: &AssessmentInput,
-    upright: &Hydrostatics,
 ) -> SimulatedRollBack {
     let unavailable = |reason: String| SimulatedRollBack::Unavailable { reason };
     let Some(rule) = rules.criteria.iter().find_map(|c| match &c.kind {
@@ -188,14 +172,7 @@ pub fn simulated_rollback_for(
     let Some(r) = d.r else {
         return unavailable("the rule gives no effective wave slope coefficient r".into());
     };
-    let m = match condition_roll_model(
-        ship,
-        cond,
-        upright,
-        input.curve,
-        input.kg_fluid_m,
-        rule_period(&d, roll.roll_period_s),
-    ) {
+    let m = match condition_roll_model(case, rule_period(&d, roll.roll_period_s)) {
         Ok(m) => m,
         Err(e) => return unavailable(e.to_string()),
     };

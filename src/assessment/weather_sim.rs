@@ -22,8 +22,8 @@
 //!   roll frequency (T1 = 5.242/ω0), the rule's r; Davenport gusts about 26 m/s scaling the
 //!   steady-wind moment Δ g lw1 with (U(t)/U)².
 
+use super::case::Case;
 use super::rollback::{beam_sea_rollback, condition_roll_model, rule_period, RollModelError};
-use super::{assessment_heels_deg, condition_windage, rule_input};
 use crate::assessment::dynamic::{
     BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, ResponseStatus, RunEnd,
     ValueStatus, WeatherSimSummary,
@@ -38,10 +38,8 @@ use crate::dynamics::scenarios::{
 };
 use crate::dynamics::sway_roll::{SwayRollError, SwayRollModel};
 use crate::dynamics::waves::spectrum::WaveSpectrum;
-use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
-use crate::hydrostatics::upright::Hydrostatics;
+use crate::hydrostatics::condition::ConditionError;
 use crate::rules::{OutsideRangePolicy, PolicyUse, RuleSet, Verdict, WeatherDetails, WeatherRule};
-use crate::ship::{Condition, Ship};
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -185,26 +183,16 @@ pub struct WeatherSimOutput {
     pub details: ScenarioDetails,
 }
 
-/// The classical evaluation (the Code's tables) and what the roll model is built from.
+/// The classical evaluation (the Code's tables).
 struct Classical {
     rule: WeatherRule,
     details: WeatherDetails,
     verdict: Verdict,
-    upright: Hydrostatics,
-    curve: crate::hydrostatics::GzCurve,
-    windage: Option<crate::rules::WindageInput>,
-    kg_fluid_m: f64,
-    kg_solid_m: f64,
-    warnings: Vec<String>,
 }
 
-fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical, WeatherSimError> {
+fn classical(case: &Case, rules: &RuleSet) -> Result<Classical, WeatherSimError> {
     let rule = rules.weather_rule().ok_or(WeatherSimError::NoWeatherRule)?;
-    let hull = hull_model(ship);
-    let rc = resolve(ship, &hull, cond)?;
-    let (r, warnings) = condition_gz(&hull, cond, &rc, &assessment_heels_deg(), true)?;
-    let windage = condition_windage(ship, cond, &r.upright);
-    let input = rule_input(ship, cond, &r.curve, &r.upright, rc.kg_fluid_m, windage);
+    let input = case.rule_input();
     // The scenarios start from the Code's own numbers (φ1 of the tables), whatever the policy.
     let mut tables = rule.clone();
     tables.outside_range.policy = OutsideRangePolicy::Tables;
@@ -213,12 +201,6 @@ fn classical(ship: &Ship, rules: &RuleSet, cond: &Condition) -> Result<Classical
         rule: rule.clone(),
         details: e.details,
         verdict: e.pass,
-        upright: r.upright,
-        curve: r.curve,
-        windage,
-        kg_fluid_m: rc.kg_fluid_m,
-        kg_solid_m: rc.kg_solid_m,
-        warnings,
     })
 }
 
@@ -292,15 +274,14 @@ fn stop_warning(name: &str, g: &GustResult) -> Option<String> {
     }
 }
 
-/// Runs the classical criterion and the four scenarios for the condition named `condition`.
+/// Runs the classical criterion and the four scenarios on `case`.
 pub fn weather_sim(
-    ship: &Ship,
+    case: &Case,
     rules: &RuleSet,
-    condition: &str,
     opt: &WeatherSimOptions,
 ) -> Result<WeatherSimOutput, WeatherSimError> {
-    let cond = ship.condition(condition)?;
-    let c = classical(ship, rules, cond)?;
+    let cond = &case.condition;
+    let c = classical(case, rules)?;
     let name = cond.name.as_str();
     let d = &c.details;
     let lw1 = need(d.lw1_m, name, "steady wind lever lw1", &c.verdict)?;
@@ -330,19 +311,13 @@ pub fn weather_sim(
             min_s: min_s.ceil(),
         });
     }
-    let mut warnings = c.warnings.clone();
+    let mut warnings = case.warnings.clone();
 
-    let crm = condition_roll_model(
-        ship,
-        cond,
-        &c.upright,
-        &c.curve,
-        c.kg_solid_m,
-        rule_period(d, period),
-    )
-    .map_err(|source| WeatherSimError::RollModel {
-        condition: name.into(),
-        source,
+    let crm = condition_roll_model(case, rule_period(d, period)).map_err(|source| {
+        WeatherSimError::RollModel {
+            condition: name.into(),
+            source,
+        }
     })?;
     let model = &crm.model;
     let damping = &crm.setup.damping;
@@ -386,9 +361,9 @@ pub fn weather_sim(
     let force = model.weight_n() * lw2 / (z_w - z_r);
     let sway = SwayRollModel::new(
         model.clone(),
-        c.kg_fluid_m,
+        case.resolved.kg_fluid_m,
         draft,
-        ship.particulars.lpp_m,
+        case.particulars.lpp_m,
         cond.water_density_t_m3 * 1000.0,
         SWAY_DRAG_COEFFICIENT,
     )
@@ -556,7 +531,7 @@ pub fn weather_sim(
     }
 
     // The rule's verdict under its outside-range policy, with the simulated φ1 just computed.
-    let mut rule_in = rule_input(ship, cond, &c.curve, &c.upright, c.kg_fluid_m, c.windage);
+    let mut rule_in = case.rule_input();
     if c.rule.needs_simulated_rollback(&rule_in) {
         rule_in.simulated_rollback = Some(run.rollback.clone());
     }
@@ -565,7 +540,7 @@ pub fn weather_sim(
     let model_info = RollModelInfo {
         displacement_t: model.displacement_t,
         gm_m: gm,
-        kg_fluid_m: c.kg_fluid_m,
+        kg_fluid_m: case.resolved.kg_fluid_m,
         draft_m: draft,
         natural_period_s: period,
         period_source: d.roll_period_source.unwrap_or("formula").to_string(),
@@ -576,8 +551,8 @@ pub fn weather_sim(
         b2_nms2: lq.b2,
         zeta_at_10_deg: lq.b1 / (2.0 * model.inertia_kgm2 * model.omega0())
             + 4.0 / (3.0 * PI) * lq.b2 / model.inertia_kgm2 * 10f64.to_radians(),
-        heel_deg: c.curve.heel_deg.clone(),
-        gz_m: c.curve.gz_m.clone(),
+        heel_deg: case.curve().heel_deg.clone(),
+        gz_m: case.curve().gz_m.clone(),
     };
     let mut summary = WeatherSimSummary {
         gust: Some(gust),
@@ -592,7 +567,7 @@ pub fn weather_sim(
     };
     summary.findings = super::findings::findings(&summary);
     Ok(WeatherSimOutput {
-        ship: ship.name.clone(),
+        ship: case.ship_name.clone(),
         condition: name.to_string(),
         classical: c.details.clone(),
         classical_verdict: verdict.pass,
@@ -690,7 +665,7 @@ fn comparison(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ship::load_ship;
+    use crate::ship::{load_ship, Ship};
 
     fn ship(sample: &str) -> Ship {
         let p = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -698,6 +673,13 @@ mod tests {
             .join(sample)
             .join("ship.toml");
         load_ship(&p).unwrap()
+    }
+
+    fn sim(s: &Ship, rules: &RuleSet, opt: &WeatherSimOptions) -> WeatherSimOutput {
+        let case = crate::assessment::ShipModel::new(s)
+            .case_named("design")
+            .unwrap();
+        weather_sim(&case, rules, opt).unwrap()
     }
 
     fn gust(max: f64, classical: Option<f64>, capsize: Option<f64>) -> GustSummary {
@@ -767,13 +749,13 @@ mod tests {
             duration_s: 300.0,
             seed: 1,
         };
-        let o = weather_sim(&ship("s175"), &rules, "design", &opt).unwrap();
+        let o = sim(&ship("s175"), &rules, &opt);
         let DampingSource::SimplifiedIkeda { fit, .. } = &o.model.damping.source else {
             panic!("{:?}", o.model.damping)
         };
         assert_eq!((fit.b1, fit.b2), (o.model.b1_nms, o.model.b2_nms2));
         assert!(!o.model.damping.assumed && o.summary.damping == o.model.damping);
-        let o = weather_sim(&ship("box-barge"), &rules, "design", &opt).unwrap();
+        let o = sim(&ship("box-barge"), &rules, &opt);
         let d = &o.model.damping;
         assert!(
             d.assumed && d.text.contains("Cb = 1.000 outside"),
@@ -807,7 +789,7 @@ mod tests {
             duration_s: 300.0,
             seed: 1,
         };
-        let o = weather_sim(&s, &rules, "design", &opt).unwrap();
+        let o = sim(&s, &rules, &opt);
         let curve = crate::hydrostatics::GzCurve::from_samples(
             o.model.heel_deg.clone(),
             o.model.gz_m.clone(),

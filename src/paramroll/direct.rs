@@ -25,14 +25,15 @@ use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
 use crate::dynamics::roll_setup::{RollDamping, RollPeriod, RollSetup, RollSetupInputs};
 use crate::dynamics::waves::{crest_velocity, Heading};
-use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
+use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
+use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::rules::RollPeriodFormula;
-use crate::ship::{Ship, ShipError};
+use crate::ship::{Condition, Particulars, ShipError};
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -217,14 +218,28 @@ pub struct DirectSetup {
     pub warnings: Vec<String>,
 }
 
+/// What a direct run reads of a loading condition resolved for the engine.
+#[derive(Debug, Clone, Copy)]
+pub struct DirectInput<'a> {
+    pub hull: &'a HullModel,
+    pub particulars: &'a Particulars,
+    pub condition: &'a Condition,
+    pub resolved: &'a ResolvedCondition,
+    /// The upright free-trim equilibrium.
+    pub upright: &'a Hydrostatics,
+    /// The resolution's warnings.
+    pub warnings: &'a [String],
+}
+
 impl DirectSetup {
-    /// Resolves `case` on condition `condition` of `ship`.
-    pub fn new(ship: &Ship, condition: &str, case: &DirectCase) -> Result<Self, DirectError> {
+    /// Sets up `case` on a resolved condition.
+    pub fn new(input: &DirectInput, case: &DirectCase) -> Result<Self, DirectError> {
         check_case(case)?;
-        let hull = hull_model(ship);
-        let cond = ship.condition(condition)?;
-        let rc = resolve(ship, &hull, cond)?;
-        let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
+        let hull = input.hull.clone();
+        let cond = input.condition;
+        let rc = input.resolved;
+        let hydro = input.upright;
+        let mut warnings = input.warnings.to_vec();
         let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
         hw.pressure = case.pressure;
         let gm = hw.calm_gm().gm_m;
@@ -237,7 +252,7 @@ impl DirectSetup {
                 "upright GM {gm:.4} m is not positive"
             )));
         }
-        let p = &ship.particulars;
+        let p = input.particulars;
         let period = RollPeriod::resolve(
             cond.roll_period_s,
             &RollPeriodFormula::IS_CODE_2008,
@@ -353,19 +368,18 @@ impl DirectSetup {
     }
 }
 
-/// Runs `case` on condition `condition` of `ship` with both models.
+/// Runs `case` on a resolved condition with both models.
 pub fn direct_comparison(
-    ship: &Ship,
-    condition: &str,
+    input: &DirectInput,
     case: &DirectCase,
 ) -> Result<DirectComparison, DirectError> {
-    let su = DirectSetup::new(ship, condition, case)?;
+    let su = DirectSetup::new(input, case)?;
     let model = su.model();
     let hw = su.in_waves()?;
     let omega_e = su.omega_e_rad_s;
     let roll_period_s = su.roll_period_s;
     let speed_m_s = case.speed_kn * KNOT_M_S;
-    let lpp_m = ship.particulars.lpp_m;
+    let lpp_m = input.particulars.lpp_m;
     let s = &case.onset;
     let te = 2.0 * PI / omega_e;
     let dt = te.min(roll_period_s) / s.steps_per_period as f64;
@@ -519,13 +533,12 @@ pub fn direct_comparison(
 
 /// [`direct_comparison`] for each of `cases`, in parallel, results in the order of `cases`.
 pub fn direct_sweep(
-    ship: &Ship,
-    condition: &str,
+    input: &DirectInput,
     cases: &[DirectCase],
 ) -> Result<Vec<DirectComparison>, DirectError> {
     use rayon::prelude::*;
     cases
         .par_iter()
-        .map(|c| direct_comparison(ship, condition, c))
+        .map(|c| direct_comparison(input, c))
         .collect()
 }

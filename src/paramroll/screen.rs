@@ -39,12 +39,12 @@ use crate::dynamics::roll_setup::{
     RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
 };
 use crate::dynamics::waves::{encounter_frequency, Heading};
-use crate::hydrostatics::condition::{
-    condition_gz, condition_upright, hull_model, resolve, ConditionError,
-};
-use crate::hydrostatics::gz::upright_equilibrium;
+use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
+use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::upright::Hydrostatics;
+use crate::hydrostatics::GzCurve;
 use crate::rules::RollPeriodFormula;
-use crate::ship::{Ship, ShipError};
+use crate::ship::{Condition, Particulars, ShipError};
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::f64::consts::PI;
@@ -115,18 +115,36 @@ struct Level1Json<'a> {
     direct_wave: &'a Level1Result,
 }
 
-/// Screens condition `condition` of `ship`.
+/// What the screening reads of a loading condition resolved for the engine.
+#[derive(Debug, Clone, Copy)]
+pub struct ScreenInput<'a> {
+    pub hull: &'a HullModel,
+    pub particulars: &'a Particulars,
+    pub condition: &'a Condition,
+    pub resolved: &'a ResolvedCondition,
+    /// The upright free-trim equilibrium.
+    pub upright: &'a Hydrostatics,
+    /// The calm-water free-trim GZ curve (its heels ≥ 0 are fitted for Level 2).
+    pub calm_gz: &'a GzCurve,
+    /// The Level 1 full-load draft d_full at Lpp/2, and the condition it comes from.
+    pub full_load_draft_m: f64,
+    pub full_load_condition: &'a str,
+    /// The resolution's warnings.
+    pub warnings: &'a [String],
+}
+
+/// Screens one resolved condition.
 pub fn screen(
-    ship: &Ship,
-    condition: &str,
+    input: &ScreenInput,
     rules: &ParamRollRules,
     td: &TimeDomainSettings,
 ) -> Result<ParamRollSummary, ScreenError> {
-    let hull = hull_model(ship);
-    let cond = ship.condition(condition)?;
-    let rc = resolve(ship, &hull, cond)?;
-    let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
-    let hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    let hull = input.hull;
+    let cond = input.condition;
+    let rc = input.resolved;
+    let hydro = input.upright;
+    let mut warnings = input.warnings.to_vec();
+    let hw = HullInWaves::new(hull, rc.loading.clone())?;
     let calm = hw.calm_gm();
     let gm = calm.gm_m;
     if gm.is_nan() || gm <= 0.0 {
@@ -135,7 +153,7 @@ pub fn screen(
             gm_m: gm,
         });
     }
-    let p = &ship.particulars;
+    let p = input.particulars;
     let l = p.lpp_m;
     // The wave cut interpolates h = Z − ζ linearly along edges: long edges misplace it.
     let span = hull
@@ -150,20 +168,7 @@ pub fn screen(
             l / 25.0
         ));
     }
-
-    // d_full: deepest upright draft over the conditions.
-    let mut full = (hydro.draft_m, rc.name.clone());
-    for c in &ship.conditions {
-        if c.name == rc.name {
-            continue;
-        }
-        if let Ok(Ok(e)) = resolve(ship, &hull, c).map(|r| upright_equilibrium(&hull, &r.loading)) {
-            let d = e.position.placement(hull.reference()).draft_at(0.5 * l);
-            if d > full.0 {
-                full = (d, c.name.clone());
-            }
-        }
-    }
+    let full = (input.full_load_draft_m, input.full_load_condition);
     warnings.push(format!(
         "full-load draft d_full (Level 1 d_L floor) taken as the deepest condition draft, {:.3} m ({:?}): the ship file has no full-load draft key",
         full.0, full.1
@@ -242,10 +247,7 @@ pub fn screen(
     }
 
     // Level 2.
-    let calm_gz = {
-        let heels: Vec<f64> = (0..=90).map(f64::from).collect();
-        condition_gz(&hull, cond, &rc, &heels, true)?.0.curve
-    };
+    let calm_gz = input.calm_gz;
     let (level2, level2_verdict) = match speed_kn {
         None => {
             warnings.push("no service_speed_kn in the condition or [particulars]: Level 2 and the time domain are not assessed".into());
@@ -256,7 +258,7 @@ pub fn screen(
                 v,
             )
         }
-        Some(vs_kn) => level2_json(&hw, &form, gm, &roll, vs_kn * KNOT_M_S, &calm_gz, rules)?,
+        Some(vs_kn) => level2_json(&hw, &form, gm, &roll, vs_kn * KNOT_M_S, calm_gz, rules)?,
     };
     let level1_verdict = Vulnerability::from_vulnerable(gov.vulnerable);
     let verdict = ParamRollVerdict::new(level1_verdict, level2_verdict, roll.damping.clone());
@@ -643,6 +645,7 @@ fn roll_history(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::hydrostatics::condition::{condition_gz, condition_upright, hull_model, resolve};
     use crate::ship::load_ship;
     use std::path::Path;
 

@@ -3,6 +3,7 @@
 use super::opt;
 use super::RulesArg;
 use crate::assessment::kg_limit::{kg_limits, LimitStatus};
+use crate::assessment::ShipModel;
 use crate::cli::Outcome;
 use crate::ship::load_ship;
 use std::fmt::Write;
@@ -22,7 +23,8 @@ pub fn run(
         Some(n) => ship.condition(n)?,
         None => &ship.conditions[0],
     };
-    let k = kg_limits(&ship, &rules, drafts_m, trim_m, base)?;
+    let model = ShipModel::new(&ship);
+    let k = kg_limits(&model, &rules, drafts_m, trim_m, &model.case(base)?)?;
     let stdout = if json {
         serde_json::to_string_pretty(&k)? + "\n"
     } else {

@@ -3,10 +3,12 @@
 //! chart with the operating points. The exit code comes from the typed verdict
 //! ([`crate::paramroll::verdict`]): 0 not vulnerable, 1 vulnerable or not assessed.
 
+use crate::assessment::stages::screen_case;
+use crate::assessment::ShipModel;
 use crate::cli::config::RuleSource;
 use crate::cli::{Outcome, Status};
 use crate::paramroll::rules::ParamRollRules;
-use crate::paramroll::screen::{screen, TimeDomainSettings};
+use crate::paramroll::screen::TimeDomainSettings;
 use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
 use crate::ship::load_ship;
 use serde_json::Value;
@@ -24,7 +26,9 @@ pub fn run(
         RuleSource::Builtin(_) => ParamRollRules::builtin()?,
     };
     let ship = load_ship(ship_path)?;
-    let s = screen(&ship, condition, &rules, &TimeDomainSettings::default())?;
+    let model = ShipModel::new(&ship);
+    let case = model.case_named(condition)?;
+    let s = screen_case(&model, &case, &rules, &TimeDomainSettings::default())?;
     let mut warnings = ship.warnings.clone();
     warnings.extend(s.warnings.iter().cloned());
     let stdout = if json {

@@ -5,13 +5,13 @@ use super::assess;
 use super::RulesArg;
 use crate::assessment::inputs::shown_path;
 use crate::assessment::kg_limit::{kg_limits, KgLimits};
-use crate::assessment::{assess_ship, Assessment};
+use crate::assessment::{assess_cases, assess_ship, Assessment, Case, ShipModel};
 use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
 use crate::report::{date::report_date, render, Extras};
 use crate::rules::RuleSet;
-use crate::ship::{load_ship, Ship};
+use crate::ship::load_ship;
 use std::path::Path;
 use std::time::Instant;
 
@@ -22,7 +22,8 @@ pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
 }
 
 fn kg_curve(
-    ship: &Ship,
+    model: &ShipModel,
+    cases: &[Case],
     rules: &RuleSet,
     a: &Assessment,
     k: &KgDrafts,
@@ -33,13 +34,13 @@ fn kg_curve(
     let drafts = match k {
         KgDrafts::Off => return Ok((None, vec![])),
         KgDrafts::Given(d) => d.clone(),
-        KgDrafts::Auto => match auto_kg_drafts(first.hydrostatics.draft_m, ship.particulars.depth_m) {
+        KgDrafts::Auto => match auto_kg_drafts(first.hydrostatics.draft_m, model.ship.particulars.depth_m) {
             Some(d) => d,
             None => return Ok((None, vec![format!("no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}", first.name)])),
         },
     };
-    let base = ship.condition(&first.name)?;
-    Ok((Some(kg_limits(ship, rules, &drafts, 0.0, base)?), vec![]))
+    let base = cases.first().expect("a case per condition");
+    Ok((Some(kg_limits(model, rules, &drafts, 0.0, base)?), vec![]))
 }
 
 /// Writes the report; the note for the table, or the report itself for standard output.
@@ -97,9 +98,11 @@ pub fn run(
     for n in names {
         ship.condition(n)?;
     }
-    let mut a = assess_ship(&ship, &rules, names)?;
-    crate::assessment::add_dynamics(&ship, &rules, &mut a);
-    let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k)?;
+    let model = ShipModel::new(&ship);
+    let cases = model.cases(names)?;
+    let mut a = assess_cases(&model, &rules, &cases);
+    crate::assessment::add_dynamics(&model, &rules, &cases, &mut a);
+    let (kg, kg_warnings) = kg_curve(&model, &cases, &rules, &a, k)?;
     let mut warnings = rule_warnings;
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());

@@ -2,10 +2,12 @@
 //! wave beside the 1-DOF roll model (issue 5, [`crate::paramroll::direct`]), at one speed or
 //! over a sweep of speeds. Informative: exit 0 unless the input is bad.
 
+use crate::assessment::stages::direct_runs;
+use crate::assessment::ShipModel;
 use crate::cli::Outcome;
 use crate::dynamics::waves::Heading;
 use crate::hydrostatics::froude_krylov::FkPressure;
-use crate::paramroll::direct::{direct_sweep, DirectCase, DirectComparison, RunSummary};
+use crate::paramroll::direct::{DirectCase, DirectComparison, RunSummary};
 use crate::paramroll::onset::OnsetSettings;
 use crate::ship::load_ship;
 use std::fmt::Write;
@@ -161,7 +163,8 @@ pub fn run(ship_path: &Path, condition: &str, r: Request, json: bool) -> anyhow:
             strips: STRIPS,
         })
         .collect();
-    let runs = direct_sweep(&ship, condition, &cases)?;
+    let case = ShipModel::new(&ship).case_named(condition)?;
+    let runs = direct_runs(&case, &cases)?;
     let mut warnings = ship.warnings.clone();
     for d in &runs {
         for w in &d.warnings {

@@ -8,6 +8,7 @@ use super::RulesArg;
 use crate::assessment::dynamic::{GustSummary, RunEnd};
 use crate::assessment::findings::{summary_line, DynamicFinding};
 use crate::assessment::weather_sim::{weather_sim, WeatherSimOptions, WeatherSimOutput};
+use crate::assessment::ShipModel;
 use crate::cli::write::Destination;
 use crate::cli::Outcome;
 use crate::rules::{PolicyUse, SimulatedRollBack, Verdict};
@@ -28,7 +29,8 @@ pub fn run(
     }
     let ship = load_ship(ship_path)?;
     let (rules, mut warnings) = rules_arg.load()?;
-    let out = weather_sim(&ship, &rules, condition, options)?;
+    let case = ShipModel::new(&ship).case_named(condition)?;
+    let out = weather_sim(&case, &rules, options)?;
     let csv = match timeseries {
         Some(d) => d.write(timeseries_csv(&out), "the time series")?,
         None => None,

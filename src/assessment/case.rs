@@ -1,0 +1,206 @@
+//! A loading condition resolved once into the case every stage reads — the rules, the
+//! limiting KG, the simulated weather criterion, the parametric-roll screening, the direct
+//! 3-DOF model and the report: the hull model, the resolved loading, the free-trim GZ curve on
+//! both sides with its upright equilibrium, the windage at the case's own waterline, and the
+//! roll setup (period, inertia, damping) built from them. No stage after the resolution goes
+//! back to the ship file.
+
+use crate::dynamics::roll_setup::{RollPeriod, RollSetup, RollSetupInputs};
+use crate::hydrostatics::condition::ResolvedCondition;
+use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
+use crate::hydrostatics::gz::{upright_equilibrium, GzResult};
+use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::upright::Hydrostatics;
+use crate::hydrostatics::GzCurve;
+use crate::rules::windage::{LeverReference, WindageInput};
+use crate::rules::AssessmentInput;
+use crate::ship::{Condition, Particulars, Ship, ShipError};
+use std::sync::Arc;
+use thiserror::Error;
+
+/// Heels of the curve every case carries: both sides, so the weather criterion's roll-back
+/// angle lies on the computed curve (not on a mirrored one).
+pub fn assessment_heels_deg() -> Vec<f64> {
+    (-60..=90).map(f64::from).collect()
+}
+
+#[derive(Debug, Error)]
+pub enum CaseError {
+    #[error(transparent)]
+    Ship(#[from] ShipError),
+    #[error(transparent)]
+    Condition(#[from] ConditionError),
+}
+
+/// A ship prepared once for the engine: the hull model every case shares and the ship-level
+/// data the stages read (particulars, the deepest upright draft of its conditions).
+#[derive(Debug, Clone)]
+pub struct ShipModel<'s> {
+    pub ship: &'s Ship,
+    pub hull: Arc<HullModel>,
+}
+
+impl<'s> ShipModel<'s> {
+    pub fn new(ship: &'s Ship) -> Self {
+        Self {
+            ship,
+            hull: Arc::new(hull_model(ship)),
+        }
+    }
+
+    /// Resolves `cond` (a condition of the ship, or one derived from it such as a trial KG).
+    pub fn case(&self, cond: &Condition) -> Result<Case, ConditionError> {
+        Case::resolve(self.ship, &self.hull, cond)
+    }
+
+    /// Resolves the condition named `name`.
+    pub fn case_named(&self, name: &str) -> Result<Case, CaseError> {
+        Ok(self.case(self.ship.condition(name)?)?)
+    }
+
+    /// The full-load draft d_full of the parametric-roll Level 1 (the ship file has no key for
+    /// it): the deepest upright draft at Lpp/2 over `case` and the ship's other conditions
+    /// that resolve.
+    pub fn full_load_draft(&self, case: &Case) -> FullLoadDraft {
+        let hull = &self.hull;
+        let mut full = FullLoadDraft {
+            draft_m: case.upright().draft_m,
+            condition: case.name().to_string(),
+        };
+        for c in self
+            .ship
+            .conditions
+            .iter()
+            .filter(|c| c.name != case.name())
+        {
+            let upright =
+                resolve(self.ship, hull, c).map(|r| upright_equilibrium(hull, &r.loading));
+            if let Ok(Ok(e)) = upright {
+                let d = e
+                    .position
+                    .placement(hull.reference())
+                    .draft_at(0.5 * hull.lpp_m);
+                if d > full.draft_m {
+                    full = FullLoadDraft {
+                        draft_m: d,
+                        condition: c.name.clone(),
+                    };
+                }
+            }
+        }
+        full
+    }
+}
+
+/// The deepest upright draft over the ship's conditions, and whose it is.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FullLoadDraft {
+    pub draft_m: f64,
+    pub condition: String,
+}
+
+/// One loading condition resolved for every stage.
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub ship_name: String,
+    pub particulars: Particulars,
+    pub hull: Arc<HullModel>,
+    /// The condition as given (the ship file's, or one derived from it).
+    pub condition: Condition,
+    pub resolved: ResolvedCondition,
+    /// The free-trim GZ curve on [`assessment_heels_deg`] and its upright equilibrium.
+    pub gz: GzResult,
+    /// Windage at the case's own waterline (`None`: none given, the weather criterion is not
+    /// evaluable).
+    pub windage: Option<WindageInput>,
+    /// The resolution's warnings (deck edge, draft-given trim).
+    pub warnings: Vec<String>,
+}
+
+impl Case {
+    /// Resolves `cond` on `hull`: loading, GZ curve on both sides, windage.
+    pub fn resolve(
+        ship: &Ship,
+        hull: &Arc<HullModel>,
+        cond: &Condition,
+    ) -> Result<Self, ConditionError> {
+        let resolved = resolve(ship, hull, cond)?;
+        let (gz, warnings) = condition_gz(hull, cond, &resolved, &assessment_heels_deg(), true)?;
+        let windage = ship
+            .windage_at(cond, gz.upright.draft_aft_m, gz.upright.draft_fwd_m)
+            .map(|w| WindageInput {
+                area_m2: w.area_m2,
+                centroid_above_wl_m: w.centroid_above_wl_m,
+                lever_reference: LeverReference::HalfDraft,
+            });
+        Ok(Self {
+            ship_name: ship.name.clone(),
+            particulars: ship.particulars.clone(),
+            hull: Arc::clone(hull),
+            condition: cond.clone(),
+            resolved,
+            gz,
+            windage,
+            warnings,
+        })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.condition.name
+    }
+
+    pub fn upright(&self) -> &Hydrostatics {
+        &self.gz.upright
+    }
+
+    pub fn curve(&self) -> &GzCurve {
+        &self.gz.curve
+    }
+
+    /// The rule engine's view of the case (no simulated roll-back angle yet).
+    pub fn rule_input(&self) -> AssessmentInput<'_> {
+        let p = &self.particulars;
+        let up = self.upright();
+        let cond = &self.condition;
+        AssessmentInput {
+            name: &cond.name,
+            curve: &self.gz.curve,
+            displacement_t: up.displacement_t,
+            draft_m: 0.5 * (up.draft_aft_m + up.draft_fwd_m),
+            kg_fluid_m: self.resolved.kg_fluid_m,
+            kg_solid_m: Some(cond.kg_m),
+            gm0_m: up.gmt_m.unwrap_or(f64::NAN),
+            breadth_m: p.breadth_m,
+            lwl_m: up.lwl_m,
+            cb: up.cb,
+            bilge_keel_area_m2: p.bilge_keel_area_m2,
+            bar_keel_area_m2: p.bar_keel_area_m2,
+            sharp_bilge: p.sharp_bilge,
+            windage: self.windage,
+            roll_period_s: cond.roll_period_s,
+            deck_edge_immersion_deg: self.gz.curve.deck_edge_immersion_deg,
+            downflooding_deg: self.gz.curve.downflooding_deg,
+            service_speed_kn: cond.service_speed_or(p.service_speed_kn),
+            passenger_crowding_moment_tm: cond.passenger_crowding_moment_tm,
+            simulated_rollback: None,
+        }
+    }
+
+    /// The roll setup of the case at natural period `period`, its inertia scaled on
+    /// `displacement_t` and `gm_m` (those of the restoring the model uses): the damping by the
+    /// one policy at ω0 = 2π/T, with Ikeda's roll axis at the solid KG.
+    pub fn roll_setup(&self, displacement_t: f64, gm_m: f64, period: RollPeriod) -> RollSetup {
+        let up = self.upright();
+        RollSetup::resolve(&RollSetupInputs {
+            particulars: &self.particulars,
+            condition: &self.condition,
+            displacement_t,
+            draft_m: up.draft_m,
+            cb: up.cb,
+            cm: up.cm,
+            kg_solid_m: self.resolved.kg_solid_m,
+            gm_m,
+            period,
+        })
+    }
+}
