@@ -71,7 +71,6 @@ fn chromium_renders_the_report() {
     let html = render(
         &a,
         &Extras {
-            kg_limits: None,
             date: "test".into(),
         },
     )

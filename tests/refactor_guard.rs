@@ -43,6 +43,9 @@ struct Mapping {
     renamed: &'static [(&'static str, &'static str)],
     /// Keys the refactor added: JSON pointers (with `*`) removed from the new output.
     added: &'static [&'static str],
+    /// Layout versions the refactor raised: (JSON pointer, baseline value, new value); the
+    /// baseline's value is checked and replaced by the new one before comparing.
+    versioned: &'static [(&'static str, u64, u64)],
     /// Texts reworded without changing what they say: (old, new) substring replacements
     /// applied to every text leaf of the baseline.
     reworded: &'static [(&'static str, &'static str)],
@@ -58,7 +61,13 @@ const LEFT_CURVE_HEEL: &str = "beam-sea runs that left the GZ curve reported the
 
 const MAPPING: Mapping = Mapping {
     renamed: &[],
-    added: &[],
+    // The assessment carries the limiting-KG curve (compared beside it, as the baseline has it).
+    added: &["/assessment/kg_limits"],
+    // The assessment's layout version, raised for `kg_limits`.
+    versioned: &[
+        ("/schema_version", 1, 2),
+        ("/assessment/schema_version", 1, 2),
+    ],
     // The built-in rule sets are named by their built-in name, not a file name.
     reworded: &[
         ("default.toml", "default"),
@@ -282,6 +291,12 @@ fn check(sample: &Sample, what: &str, new: Value, failures: &mut Vec<String>) {
     let file = format!("{}.{what}.json", sample.name);
     let mut old = baseline(&file);
     reword(&mut old, &MAPPING);
+    for (ptr, was, now) in MAPPING.versioned {
+        if let Some(v) = old.pointer_mut(ptr) {
+            assert_eq!(v.as_u64(), Some(*was), "{file}{ptr}");
+            *v = Value::from(*now);
+        }
+    }
     let mut new = map_new(new, &MAPPING);
     normalise(&mut old, sample.in_project);
     normalise(&mut new, sample.in_project);
@@ -301,7 +316,7 @@ fn cli(args: &[&str]) -> Value {
 /// What the report renders: every condition assessed with the dynamic stages, and the
 /// limiting-KG curve over the report's default drafts.
 fn report_value(ship_path: &Path) -> Value {
-    use intact::assessment::{add_dynamics, assess_cases, kg_limit::kg_limits, ShipModel};
+    use intact::assessment::{add_dynamics, add_kg_limits, assess_cases, ShipModel};
     let ship = intact::ship::load_ship(ship_path).unwrap();
     let rules = intact::rules::builtin::default_rule_set().unwrap();
     let model = ShipModel::new(&ship);
@@ -312,7 +327,9 @@ fn report_value(ship_path: &Path) -> Value {
     let (d, depth) = (first.hydrostatics.draft_m, ship.particulars.depth_m);
     let (lo, hi) = (0.6 * d, (1.1 * d).min(depth - 0.5));
     let drafts: Vec<f64> = (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect();
-    let kg = kg_limits(&model, &rules, &drafts, 0.0, &cases[0]).unwrap();
+    add_kg_limits(&model, &rules, &cases, &drafts, &mut a).unwrap();
+    // The baseline holds the curve beside the assessment (before the assessment carried it).
+    let kg = a.kg_limits.clone();
     serde_json::json!({"assessment": a, "kg_limits": kg})
 }
 
@@ -469,6 +486,7 @@ fn the_comparison_can_fail() {
     let m = Mapping {
         renamed: &[("/a/*/new", "/a/*/old")],
         added: &["/extra"],
+        versioned: &[],
         reworded: &[],
         fixed: &[],
     };

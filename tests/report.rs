@@ -2,9 +2,7 @@
 //! units, the GZ curve drawn where the axis mapping puts the JSON's numbers, every dynamic
 //! section drawn when present, and the `assess` text output pinned by a snapshot.
 
-use intact::assessment::kg_limit::kg_limits;
-use intact::assessment::ShipModel;
-use intact::assessment::{assess_ship, Assessment};
+use intact::assessment::{add_kg_limits, assess_cases, assess_ship, Assessment, ShipModel};
 use intact::report::charts::gz::gz_axes;
 use intact::report::{demo, render, Extras};
 use intact::rules::load_rule_set;
@@ -42,14 +40,7 @@ fn with_dynamic(mut a: Assessment) -> Assessment {
 
 #[test]
 fn every_svg_parses_and_has_a_title_and_axis_titles_with_units() {
-    let html = render(
-        &with_dynamic(barge()),
-        &Extras {
-            kg_limits: None,
-            date: "d".into(),
-        },
-    )
-    .unwrap();
+    let html = render(&with_dynamic(barge()), &Extras { date: "d".into() }).unwrap();
     let all = svgs(&html);
     // 2 conditions × (GZ + weather) + gust, beam sea, sway–roll, irregular + 4 parametric.
     assert_eq!(all.len(), 12, "charts in the report");
@@ -105,7 +96,6 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
     let html = render(
         &a,
         &Extras {
-            kg_limits: None,
             date: "2023-11-14 22:13 UTC".into(),
         },
     )
@@ -236,18 +226,12 @@ fn gz_curve_is_drawn_at_the_json_numbers() {
 fn limiting_kg_curve_is_drawn_with_its_governing_criteria() {
     let ship = load_ship(&root().join("ships/box-barge/ship.toml")).unwrap();
     let rules = load_rule_set(&root().join("rules/is2008-general.toml")).unwrap();
-    let a = assess_ship(&ship, &rules, &[]).unwrap();
     let model = ShipModel::new(&ship);
-    let base = model.case(&ship.conditions[0]).unwrap();
-    let k = kg_limits(&model, &rules, &[3.0, 5.0, 7.0], 0.0, &base).unwrap();
-    let html = render(
-        &a,
-        &Extras {
-            kg_limits: Some(k.clone()),
-            date: String::new(),
-        },
-    )
-    .unwrap();
+    let cases = model.cases(&[]).unwrap();
+    let mut a = assess_cases(&model, &rules, &cases);
+    add_kg_limits(&model, &rules, &cases, &[3.0, 5.0, 7.0], &mut a).unwrap();
+    let k = a.kg_limits.clone().unwrap();
+    let html = render(&a, &Extras::default()).unwrap();
     assert!(html.contains("id=\"kg-limit\""));
     for r in &k.limits {
         assert!(html.contains(&format!("{:.3}", r.kg_max_m.unwrap())));

@@ -23,8 +23,9 @@ pub use case::{assessment_heels_deg, Case, CaseError, ShipModel};
 pub use inputs::InputFile;
 use serde::Serialize;
 
-/// Version of the JSON layout; raised whenever a key changes meaning or disappears.
-pub const SCHEMA_VERSION: u32 = 1;
+/// Version of the JSON layout; raised whenever a key appears, changes meaning or disappears
+/// (2: the limiting-KG curve `kg_limits`).
+pub const SCHEMA_VERSION: u32 = 2;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Assessment {
@@ -39,6 +40,10 @@ pub struct Assessment {
     /// True only when every criterion of every assessed condition passed.
     pub pass: bool,
     pub conditions: Vec<ConditionResult>,
+    /// The limiting-KG curve on the first condition's case, when computed ([`add_kg_limits`]);
+    /// absent from the JSON otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kg_limits: Option<kg_limit::KgLimits>,
     pub warnings: Vec<String>,
 }
 
@@ -187,8 +192,25 @@ pub fn assess_cases(model: &ShipModel, rules: &RuleSet, cases: &[Case]) -> Asses
         inputs: inputs::input_files(ship, rules),
         pass: !conditions.is_empty() && conditions.iter().all(|c| c.pass),
         conditions,
+        kg_limits: None,
         warnings,
     }
+}
+
+/// Adds the limiting-KG curve at `drafts_m` (even keel) on the first of `cases`, the cases `a`
+/// was assessed on; no curve without a case. Its warnings stay in `kg_limits`.
+pub fn add_kg_limits(
+    model: &ShipModel,
+    rules: &RuleSet,
+    cases: &[Case],
+    drafts_m: &[f64],
+    a: &mut Assessment,
+) -> Result<(), ConditionError> {
+    a.kg_limits = match cases.first() {
+        Some(base) => Some(kg_limit::kg_limits(model, rules, drafts_m, 0.0, base)?),
+        None => None,
+    };
+    Ok(())
 }
 
 fn assess_condition(rules: &RuleSet, case: &Case) -> ConditionResult {

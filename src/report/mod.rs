@@ -10,15 +10,12 @@ mod dynamic_view;
 pub mod view;
 mod warnings;
 
-use crate::assessment::kg_limit::KgLimits;
 use crate::assessment::Assessment;
 use askama::Template;
 
 /// What the report shows beyond the assessment itself.
 #[derive(Debug, Clone, Default)]
 pub struct Extras {
-    /// The limiting-KG curve, when computed.
-    pub kg_limits: Option<KgLimits>,
     /// Date line of the cover, e.g. from [`date::report_date`].
     pub date: String,
 }

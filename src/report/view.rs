@@ -489,8 +489,8 @@ pub fn anchor(s: &str) -> String {
         .collect()
 }
 
-fn kg_view(a: &Assessment, x: &Extras) -> Option<KgView> {
-    let k = x.kg_limits.as_ref()?;
+fn kg_view(a: &Assessment) -> Option<KgView> {
+    let k = a.kg_limits.as_ref()?;
     let current: Vec<(String, f64, f64)> = a
         .conditions
         .iter()
@@ -612,7 +612,7 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
             })
             .collect(),
         conditions: a.conditions.iter().map(condition).collect(),
-        kg: kg_view(a, x),
+        kg: kg_view(a),
         warnings: super::warnings::collect(a, x),
     }
 }

@@ -9,7 +9,7 @@ use crate::assessment::Assessment;
 /// Share of the iteration limit above which a condition's solver use is reported.
 pub const ITERATIONS_NEAR_LIMIT: f64 = 0.8;
 
-pub fn collect(a: &Assessment, x: &Extras) -> Vec<String> {
+pub fn collect(a: &Assessment, _x: &Extras) -> Vec<String> {
     let mut w: Vec<String> = a.warnings.clone();
     for c in &a.conditions {
         for cr in c.criteria.iter().filter(|cr| cr.kind == "weather") {
@@ -55,7 +55,7 @@ pub fn collect(a: &Assessment, x: &Extras) -> Vec<String> {
             ));
         }
     }
-    if let Some(k) = &x.kg_limits {
+    if let Some(k) = &a.kg_limits {
         w.extend(k.warnings.iter().map(|m| format!("limiting KG: {m}")));
     }
     let mut seen = std::collections::HashSet::new();

@@ -4,8 +4,7 @@
 use super::assess;
 use super::RulesArg;
 use crate::assessment::inputs::shown_path;
-use crate::assessment::kg_limit::{kg_limits, KgLimits};
-use crate::assessment::{assess_cases, assess_ship, Assessment, Case, ShipModel};
+use crate::assessment::{add_kg_limits, assess_cases, assess_ship, Assessment, Case, ShipModel};
 use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
@@ -21,36 +20,39 @@ pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
     (hi > lo && lo > 0.0).then(|| (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect())
 }
 
+/// Adds the limiting-KG curve `k` asks for to `a`; a warning when the default drafts have no
+/// range.
 fn kg_curve(
     model: &ShipModel,
     cases: &[Case],
     rules: &RuleSet,
-    a: &Assessment,
+    a: &mut Assessment,
     k: &KgDrafts,
-) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
+) -> anyhow::Result<Vec<String>> {
     let Some(first) = a.conditions.first() else {
-        return Ok((None, vec![]));
+        return Ok(vec![]);
     };
     let drafts = match k {
-        KgDrafts::Off => return Ok((None, vec![])),
+        KgDrafts::Off => return Ok(vec![]),
         KgDrafts::Given(d) => d.clone(),
-        KgDrafts::Auto => match auto_kg_drafts(first.hydrostatics.draft_m, model.ship.particulars.depth_m) {
+        KgDrafts::Auto => match auto_kg_drafts(
+            first.hydrostatics.draft_m,
+            model.ship.particulars.depth_m,
+        ) {
             Some(d) => d,
-            None => return Ok((None, vec![format!("no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}", first.name)])),
+            None => return Ok(vec![format!(
+                "no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}",
+                first.name
+            )]),
         },
     };
-    let base = cases.first().expect("a case per condition");
-    Ok((Some(kg_limits(model, rules, &drafts, 0.0, base)?), vec![]))
+    add_kg_limits(model, rules, cases, &drafts, a)?;
+    Ok(vec![])
 }
 
 /// Writes the report; the note for the table, or the report itself for standard output.
-fn write_report(
-    a: &Assessment,
-    kg: Option<KgLimits>,
-    out: &Destination,
-) -> anyhow::Result<Written> {
+fn write_report(a: &Assessment, out: &Destination) -> anyhow::Result<Written> {
     let x = Extras {
-        kg_limits: kg,
         date: report_date().map_err(anyhow::Error::msg)?,
     };
     let t = Instant::now();
@@ -102,12 +104,12 @@ pub fn run(
     let cases = model.cases(names)?;
     let mut a = assess_cases(&model, &rules, &cases);
     crate::assessment::add_dynamics(&model, &rules, &cases, &mut a);
-    let (kg, kg_warnings) = kg_curve(&model, &cases, &rules, &a, k)?;
+    let kg_warnings = kg_curve(&model, &cases, &rules, &mut a, k)?;
     let mut warnings = rule_warnings;
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
-    warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let stdout = match write_report(&a, kg, out)? {
+    warnings.extend(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()));
+    let stdout = match write_report(&a, out)? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
     };
@@ -134,7 +136,7 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let stdout = match write_report(&a, None, out)? {
+    let stdout = match write_report(&a, out)? {
         Written::Stdout(html) => html,
         Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
         Written::Note(note) => assess::text(&a) + &note,
