@@ -134,7 +134,7 @@ fn cover_criteria_dynamic_sections_and_warnings_are_present() {
     }
     assert!(html.contains("demo: the classical criterion is more conservative"));
     assert!(
-        html.contains("delta_gm_over_gm") && html.contains("r_pr0"),
+        html.contains("delta_gm_m") && html.contains("r_pr0"),
         "Level 1 and 2 tables"
     );
     let warn = &html[html.find("id=\"warnings\"").unwrap()..];

@@ -20,7 +20,7 @@
 use super::hull::{HullInWaves, HullWaveError};
 use super::level1::{
     level1_direct_wave, level1_waterplane, waterplane_precondition, HullForm, Level1Condition,
-    Level1Error, Level1Result,
+    Level1Error,
 };
 use super::level2::{
     assess_level2, c1_cases, DampingQuery, Level2Error, Level2Input, Level2Result, RollDampingInput,
@@ -31,7 +31,11 @@ use super::onset::{
     RollParameters,
 };
 use super::rules::ParamRollRules;
-use super::summary::{CrestPoint, InceStruttSummary, OnsetPoint, OperatingPoint, ParamRollSummary};
+use super::summary::{
+    C2CaseSummary, CrestPoint, InceStruttSummary, Level1Summary, Level2Checks, Level2Summary,
+    Level2Threshold, OnsetPoint, OnsetRunSettings, OperatingPoint, ParamRollSummary,
+    TimeDomainSummary, WorstOnsetRun,
+};
 use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use crate::dynamics::damping_policy::ASSUMED_ZETA;
 use crate::dynamics::history::TimeHistory;
@@ -45,8 +49,6 @@ use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::GzCurve;
 use crate::rules::RollPeriodFormula;
 use crate::ship::{Condition, Particulars, ShipError};
-use serde::Serialize;
-use serde_json::{json, Value};
 use std::f64::consts::PI;
 use thiserror::Error;
 
@@ -97,22 +99,6 @@ impl Default for TimeDomainSettings {
             onset: OnsetSettings::default(),
         }
     }
-}
-
-/// The JSON contract of `level1`.
-#[derive(Debug, Clone, Serialize)]
-struct Level1Json<'a> {
-    method: super::level1::Level1Method,
-    delta_gm_m: f64,
-    gm_m: f64,
-    ratio: f64,
-    r_pr: f64,
-    vulnerable: bool,
-    precondition: super::level1::WaterplanePrecondition,
-    /// Method (a): `null` with the reason when it cannot be evaluated.
-    waterplane_inertia: Option<&'a Level1Result>,
-    waterplane_inertia_error: Option<String>,
-    direct_wave: &'a Level1Result,
 }
 
 /// What the screening reads of a loading condition resolved for the engine.
@@ -196,7 +182,7 @@ pub fn screen(
         (Ok(a), true) => a,
         _ => &l1b,
     };
-    let level1 = serde_json::to_value(Level1Json {
+    let level1 = Level1Summary {
         method: gov.method,
         delta_gm_m: gov.delta_gm_m,
         gm_m: gov.gm_m,
@@ -204,11 +190,10 @@ pub fn screen(
         r_pr: gov.r_pr.value,
         vulnerable: gov.vulnerable,
         precondition: pre,
-        waterplane_inertia: l1a.as_ref().ok(),
+        waterplane_inertia: l1a.as_ref().ok().cloned(),
         waterplane_inertia_error: l1a.as_ref().err().map(|e| e.to_string()),
-        direct_wave: &l1b,
-    })
-    .unwrap_or(Value::Null);
+        direct_wave: l1b.clone(),
+    };
     let gm_vs_crest = l1b
         .crest_gm
         .iter()
@@ -254,7 +239,12 @@ pub fn screen(
             let reason = "no service speed (service_speed_kn in the condition or [particulars])";
             let v = not_assessed_level2(rules, reason);
             (
-                json!({"evaluated": false, "reason": reason, "verdict": v.verdict}),
+                Level2Summary {
+                    evaluated: false,
+                    reason: Some(reason.into()),
+                    verdict: v.verdict.clone(),
+                    checks: None,
+                },
                 v,
             )
         }
@@ -266,7 +256,11 @@ pub fn screen(
     // Time domain, Mathieu chart and history.
     let omega_phi = 2.0 * PI / period_s;
     let mut onset_points = Vec::new();
-    let mut time_domain = json!({"evaluated": false});
+    let mut time_domain = TimeDomainSummary {
+        evaluated: false,
+        reason: None,
+        worst: None,
+    };
     let mut history = TimeHistory::default();
     let mut operating_points = Vec::new();
     let h_l1 = rules.level1.wave_steepness * l;
@@ -356,30 +350,37 @@ pub fn screen(
                 };
                 history = roll_history(t, &ship_roll, w, &td.onset)?;
                 let runs: Vec<&OnsetRun> = runs.iter().map(|r| &r.0).collect();
-                time_domain = json!({
-                    "evaluated": true,
-                    "speed_kn": w.speed_m_s / KNOT_M_S,
-                    "heading": w.heading.name(),
-                    "wave_height_m": w.wave_height_m,
-                    "wave_length_m": l,
-                    "roll_amplitude_deg": run_amplitude(w),
-                    "left_gz_table": w.left_table_at_s.is_some(),
-                    "onset_periods": w.onset_encounter_periods,
-                    "roll_period_s": period_s,
-                    "damping": roll.damping.text,
-                    "damping_assumed": roll.damping.assumed,
-                    "settings": {
-                        "initial_roll_deg": td.onset.initial_roll_deg,
-                        "onset_threshold_deg": td.onset.onset_threshold_deg,
-                        "encounter_periods": td.onset.encounter_periods,
-                        "gz_table_max_heel_deg": t.max_heel_deg(),
-                    },
-                    "runs": runs,
-                });
+                time_domain = TimeDomainSummary {
+                    evaluated: true,
+                    reason: None,
+                    worst: Some(WorstOnsetRun {
+                        speed_kn: w.speed_m_s / KNOT_M_S,
+                        heading: w.heading.name().into(),
+                        wave_height_m: w.wave_height_m,
+                        wave_length_m: l,
+                        roll_amplitude_deg: run_amplitude(w),
+                        left_gz_table: w.left_table_at_s.is_some(),
+                        onset_periods: w.onset_encounter_periods,
+                        roll_period_s: period_s,
+                        damping: roll.damping.text.clone(),
+                        damping_assumed: roll.damping.assumed,
+                        settings: OnsetRunSettings {
+                            initial_roll_deg: td.onset.initial_roll_deg,
+                            onset_threshold_deg: td.onset.onset_threshold_deg,
+                            encounter_periods: td.onset.encounter_periods,
+                            gz_table_max_heel_deg: t.max_heel_deg(),
+                        },
+                        runs: runs.into_iter().cloned().collect(),
+                    }),
+                };
             }
         }
         (_, Err(reason)) => {
-            time_domain = json!({"evaluated": false, "reason": reason});
+            time_domain = TimeDomainSummary {
+                evaluated: false,
+                reason: Some(reason.clone()),
+                worst: None,
+            };
         }
         (None, Ok(_)) => unreachable!("no speed gives Err above"),
     }
@@ -451,20 +452,6 @@ fn c2_speed_cases(rules: &ParamRollRules) -> Vec<(Heading, f64)> {
     v
 }
 
-#[derive(Serialize)]
-struct C2CaseJson {
-    heading: Heading,
-    speed_factor: f64,
-    speed_kn: f64,
-    froude_number: f64,
-    omega_e: f64,
-    alpha_per_s: f64,
-    gamma_s: f64,
-    c2: f64,
-    /// Sea states whose maximum roll exceeds the limit (or is unbounded).
-    exceeding_sea_states: usize,
-}
-
 fn check_verdict(
     t: &super::rules::NamedThreshold,
     check: &str,
@@ -503,12 +490,20 @@ fn level2_json(
     vs: f64,
     calm_gz: &crate::hydrostatics::GzCurve,
     rules: &ParamRollRules,
-) -> Result<(Value, Level2Verdict), ScreenError> {
+) -> Result<(Level2Summary, Level2Verdict), ScreenError> {
     let l2 = &rules.level2;
-    let thresholds = json!([
-        {"check": "C1", "name": l2.c1_threshold.name, "value": l2.c1_threshold.value},
-        {"check": "C2", "name": l2.c2_threshold.name, "value": l2.c2_threshold.value},
-    ]);
+    let thresholds = vec![
+        Level2Threshold {
+            check: "C1".into(),
+            name: l2.c1_threshold.name.clone(),
+            value: l2.c1_threshold.value,
+        },
+        Level2Threshold {
+            check: "C2".into(),
+            name: l2.c2_threshold.name.clone(),
+            value: l2.c2_threshold.value,
+        },
+    ];
     let closure =
         |q: &DampingQuery| -> Result<RollDamping, String> { roll.alpha_gamma(q.speed_m_s) };
     let damping_error = c2_speed_cases(rules)
@@ -547,22 +542,30 @@ fn level2_json(
                 },
             ),
         );
-        let json = json!({
-            "c1": c1,
-            "c2": null,
-            "c2_reason": reason,
-            "r_pr0": l2.c1_threshold.value,
-            "r_pr1": l2.c2_threshold.value,
-            "thresholds": thresholds,
-            "verdict": verdict.verdict,
-            "r_pr": rpr.value,
-            "service_speed_kn": vs / KNOT_M_S,
-            "roll_period_s": roll.period_s(),
-            "damping": roll.damping.text,
-            "c1_cases": cases,
-            "c2_cases": [],
-        });
-        return Ok((json, verdict));
+        let summary = Level2Summary {
+            evaluated: true,
+            reason: None,
+            verdict: verdict.verdict.clone(),
+            checks: Some(Level2Checks {
+                c1,
+                c2: None,
+                c2_reason: Some(reason),
+                r_pr0: l2.c1_threshold.value,
+                r_pr1: l2.c2_threshold.value,
+                thresholds,
+                r_pr: rpr.value,
+                service_speed_kn: vs / KNOT_M_S,
+                roll_period_s: roll.period_s(),
+                damping: roll.damping.text.clone(),
+                gz_fit: None,
+                c2_wave_length_m: None,
+                c2_gm_table: None,
+                c2_height_clamped_count: None,
+                c1_cases: cases,
+                c2_cases: vec![],
+            }),
+        };
+        return Ok((summary, verdict));
     }
     let r: Level2Result = assess_level2(&input, rules, hw)?;
     let c2_status = if roll.damping.assumed {
@@ -579,10 +582,10 @@ fn level2_json(
         c1_verdict(r.c1),
         check_verdict(&r.c2_threshold, "C2", Some(r.c2), c2_status),
     );
-    let cases: Vec<C2CaseJson> = r
+    let cases: Vec<C2CaseSummary> = r
         .c2_cases
         .iter()
-        .map(|c| C2CaseJson {
+        .map(|c| C2CaseSummary {
             heading: c.heading,
             speed_factor: c.speed_factor,
             speed_kn: c.speed_m_s / KNOT_M_S,
@@ -597,25 +600,30 @@ fn level2_json(
             exceeding_sea_states: c.outcomes.iter().filter(|o| o.c > 0.0).count(),
         })
         .collect();
-    let json = json!({
-        "c1": r.c1,
-        "c2": r.c2,
-        "r_pr0": r.c1_threshold.value,
-        "r_pr1": r.c2_threshold.value,
-        "thresholds": thresholds,
-        "verdict": verdict.verdict,
-        "r_pr": r.r_pr.value,
-        "service_speed_kn": vs / KNOT_M_S,
-        "roll_period_s": roll.period_s(),
-        "damping": roll.damping.text,
-        "gz_fit": r.gz_fit,
-        "c2_wave_length_m": r.c2_wave_length_m,
-        "c2_gm_table": r.c2_gm_table,
-        "c2_height_clamped_count": r.c2_height_clamped_count,
-        "c1_cases": r.c1_cases,
-        "c2_cases": cases,
-    });
-    Ok((json, verdict))
+    let summary = Level2Summary {
+        evaluated: true,
+        reason: None,
+        verdict: verdict.verdict.clone(),
+        checks: Some(Level2Checks {
+            c1: r.c1,
+            c2: Some(r.c2),
+            c2_reason: None,
+            r_pr0: r.c1_threshold.value,
+            r_pr1: r.c2_threshold.value,
+            thresholds,
+            r_pr: r.r_pr.value,
+            service_speed_kn: vs / KNOT_M_S,
+            roll_period_s: roll.period_s(),
+            damping: roll.damping.text.clone(),
+            gz_fit: Some(r.gz_fit),
+            c2_wave_length_m: Some(r.c2_wave_length_m),
+            c2_gm_table: Some(r.c2_gm_table),
+            c2_height_clamped_count: Some(r.c2_height_clamped_count),
+            c1_cases: r.c1_cases,
+            c2_cases: cases,
+        }),
+    };
+    Ok((summary, verdict))
 }
 
 /// The roll history of one run (same equation and table as [`simulate_onset`]), sampled

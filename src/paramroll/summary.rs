@@ -2,7 +2,13 @@
 //! stages' results and what the report draws (GM over crest positions, the Ince–Strutt chart
 //! with the operating points, the onset map, one roll history).
 
+use super::gzfit::OddPolynomialFit;
+use super::level1::{Level1Method, Level1Result, WaterplanePrecondition};
+use super::level2::{C1Case, WaveGmRow};
+use super::onset::OnsetRun;
+use super::verdict::Vulnerability;
 use crate::dynamics::history::TimeHistory;
+use crate::dynamics::waves::Heading;
 use serde::Serialize;
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -41,15 +47,15 @@ pub struct InceStruttSummary {
     pub operating_points: Vec<OperatingPoint>,
 }
 
-/// Parametric-roll screening (issue 5). `verdict` is the typed outcome (Level 1, Level 2 with
-/// C1 and C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain`
-/// hold the stages' own serialised results.
+/// Parametric-roll screening. `verdict` is the typed outcome (Level 1, Level 2 with C1 and
+/// C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain` the
+/// stages' numbers.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ParamRollSummary {
     pub verdict: super::verdict::ParamRollVerdict,
-    pub level1: serde_json::Value,
-    pub level2: serde_json::Value,
-    pub time_domain: serde_json::Value,
+    pub level1: Level1Summary,
+    pub level2: Level2Summary,
+    pub time_domain: TimeDomainSummary,
     pub gm_vs_crest: Vec<CrestPoint>,
     pub ince_strutt: InceStruttSummary,
     pub onset_map: Vec<OnsetPoint>,
@@ -57,4 +63,129 @@ pub struct ParamRollSummary {
     /// Items of the rule data that are this implementation's reading of MSC.1/Circ.1627.
     pub unconfirmed: Vec<String>,
     pub warnings: Vec<String>,
+}
+
+/// Level 1 as screened: the governing method's numbers (method (a) when its precondition is
+/// met and it could be evaluated, else method (b)) and both methods' results.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Level1Summary {
+    pub method: Level1Method,
+    pub delta_gm_m: f64,
+    pub gm_m: f64,
+    pub ratio: f64,
+    pub r_pr: f64,
+    pub vulnerable: bool,
+    pub precondition: WaterplanePrecondition,
+    /// Method (a): `None` with the reason in `waterplane_inertia_error` when it cannot be
+    /// evaluated.
+    pub waterplane_inertia: Option<Level1Result>,
+    pub waterplane_inertia_error: Option<String>,
+    pub direct_wave: Level1Result,
+}
+
+/// A Level 2 criterion threshold (R_PR0 for C1, R_PR1 for C2).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Level2Threshold {
+    pub check: String,
+    pub name: String,
+    pub value: f64,
+}
+
+/// One C2 speed case as screened.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct C2CaseSummary {
+    pub heading: Heading,
+    pub speed_factor: f64,
+    pub speed_kn: f64,
+    pub froude_number: f64,
+    pub omega_e: f64,
+    /// Damping (α, γ) of the case's first sea state (NaN when it has none).
+    pub alpha_per_s: f64,
+    pub gamma_s: f64,
+    pub c2: f64,
+    /// Sea states whose maximum roll exceeds the limit (or is unbounded).
+    pub exceeding_sea_states: usize,
+}
+
+fn is_true(b: &bool) -> bool {
+    *b
+}
+
+/// Level 2 (C1, C2) as screened. Without a service speed it is not evaluated (`evaluated`
+/// false, `reason`, `verdict` only); when the damping gives no (α, γ), C1 alone (`c2` null,
+/// `c2_reason`).
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Level2Summary {
+    /// Written only when false.
+    #[serde(skip_serializing_if = "is_true")]
+    pub evaluated: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    pub verdict: Vulnerability,
+    #[serde(flatten)]
+    pub checks: Option<Level2Checks>,
+}
+
+/// The numbers of an evaluated Level 2.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct Level2Checks {
+    pub c1: f64,
+    pub c2: Option<f64>,
+    /// Why C2 was not computed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub c2_reason: Option<String>,
+    pub r_pr0: f64,
+    pub r_pr1: f64,
+    pub thresholds: Vec<Level2Threshold>,
+    pub r_pr: f64,
+    pub service_speed_kn: f64,
+    pub roll_period_s: f64,
+    pub damping: String,
+    /// The rest is present when C2 was computed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gz_fit: Option<OddPolynomialFit>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub c2_wave_length_m: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub c2_gm_table: Option<Vec<WaveGmRow>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub c2_height_clamped_count: Option<usize>,
+    pub c1_cases: Vec<C1Case>,
+    pub c2_cases: Vec<C2CaseSummary>,
+}
+
+/// The time-domain onset map: whether it ran, why not, and its worst run.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct TimeDomainSummary {
+    pub evaluated: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
+    #[serde(flatten)]
+    pub worst: Option<WorstOnsetRun>,
+}
+
+/// The run of the onset map with the largest roll, and every run.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct WorstOnsetRun {
+    pub speed_kn: f64,
+    pub heading: String,
+    pub wave_height_m: f64,
+    pub wave_length_m: f64,
+    pub roll_amplitude_deg: f64,
+    pub left_gz_table: bool,
+    pub onset_periods: Option<f64>,
+    pub roll_period_s: f64,
+    pub damping: String,
+    pub damping_assumed: bool,
+    pub settings: OnsetRunSettings,
+    pub runs: Vec<OnsetRun>,
+}
+
+/// Settings of the onset runs.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct OnsetRunSettings {
+    pub initial_roll_deg: f64,
+    pub onset_threshold_deg: f64,
+    pub encounter_periods: usize,
+    pub gz_table_max_heel_deg: f64,
 }

@@ -5,9 +5,9 @@
 use crate::assessment::dynamic::*;
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
 use crate::dynamics::history::TimeHistory;
+use crate::paramroll::level1::{Level1Method, Level1Result, Rpr, WaterplanePrecondition};
 use crate::paramroll::summary::*;
 use crate::paramroll::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
-use serde_json::json;
 
 /// Demo damping: a given linear ζ = 0.05.
 fn demo_damping() -> ResolvedDamping {
@@ -154,9 +154,35 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
             Level2Verdict::combine(check("C1", 0.071, 0.06), check("C2", 0.023, 0.025)),
             demo_damping(),
         ),
-        level1: json!({"pass": false, "delta_gm_over_gm": 0.62, "limit": 0.49}),
-        level2: json!({"c1": 0.071, "c2": 0.023, "r_pr0": 0.06, "pass": true}),
-        time_domain: json!({"max_roll_deg": 22.4, "duration_s": 600.0}),
+        level1: demo_level1(),
+        level2: Level2Summary {
+            evaluated: true,
+            reason: None,
+            verdict: Vulnerability::Vulnerable,
+            checks: Some(Level2Checks {
+                c1: 0.071,
+                c2: Some(0.023),
+                c2_reason: None,
+                r_pr0: 0.06,
+                r_pr1: 0.025,
+                thresholds: vec![],
+                r_pr: 0.49,
+                service_speed_kn: 22.5,
+                roll_period_s: 18.0,
+                damping: "demo".into(),
+                gz_fit: None,
+                c2_wave_length_m: None,
+                c2_gm_table: None,
+                c2_height_clamped_count: None,
+                c1_cases: vec![],
+                c2_cases: vec![],
+            }),
+        },
+        time_domain: TimeDomainSummary {
+            evaluated: false,
+            reason: Some("demo".into()),
+            worst: None,
+        },
         gm_vs_crest,
         ince_strutt: InceStruttSummary {
             zeta: 0.05,
@@ -176,5 +202,47 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
         },
         unconfirmed: vec!["demo: R_PR constant".into()],
         warnings: vec![],
+    }
+}
+
+/// Level 1 of the demo: method (b), ΔGM1/GM = 0.62 against R_PR = 0.49.
+fn demo_level1() -> Level1Summary {
+    let direct_wave = Level1Result {
+        method: Level1Method::DirectWave,
+        delta_gm_m: 0.62,
+        gm_m: 1.0,
+        ratio: 0.62,
+        r_pr: Rpr {
+            value: 0.49,
+            bilge_keel_ratio: 0.0,
+            bilge_keel_ratio_capped: false,
+        },
+        vulnerable: true,
+        d_h_m: None,
+        d_l_m: None,
+        inertia_h_m4: None,
+        inertia_l_m4: None,
+        volume_m3: None,
+        precondition: None,
+        wave_length_m: Some(175.0),
+        wave_height_m: Some(5.9),
+        crest_gm: vec![],
+    };
+    Level1Summary {
+        method: Level1Method::DirectWave,
+        delta_gm_m: 0.62,
+        gm_m: 1.0,
+        ratio: 0.62,
+        r_pr: 0.49,
+        vulnerable: true,
+        precondition: WaterplanePrecondition {
+            value: 0.8,
+            required: 1.0,
+            met: false,
+            volume_at_depth_m3: 0.0,
+        },
+        waterplane_inertia: None,
+        waterplane_inertia_error: Some("demo".into()),
+        direct_wave,
     }
 }

@@ -290,9 +290,9 @@ pub fn paramroll_view(cond: &str, p: &ParamRollSummary) -> ParamView {
     }
     ParamView {
         verdict: verdict_rows(&p.verdict),
-        level1: flatten(&p.level1),
-        level2: flatten(&p.level2),
-        time_domain: flatten(&p.time_domain),
+        level1: flatten(&json_of(&p.level1)),
+        level2: flatten(&json_of(&p.level2)),
+        time_domain: flatten(&json_of(&p.time_domain)),
         charts,
     }
 }
@@ -331,6 +331,11 @@ pub fn verdict_rows(v: &ParamRollVerdict) -> Vec<Kv> {
             v.damping.text.clone(),
         ),
     ]
+}
+
+/// A typed stage result as the generic key–value table shows it.
+fn json_of<T: serde::Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
 }
 
 #[cfg(test)]

@@ -7,11 +7,11 @@ use crate::assessment::stages::screen_case;
 use crate::assessment::ShipModel;
 use crate::cli::config::RuleSource;
 use crate::cli::{Outcome, Status};
+use crate::paramroll::level1::Level1Method;
 use crate::paramroll::rules::ParamRollRules;
 use crate::paramroll::screen::TimeDomainSettings;
 use crate::paramroll::verdict::{CheckVerdict, Vulnerability};
 use crate::ship::load_ship;
-use serde_json::Value;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -34,15 +34,13 @@ pub fn run(
     let stdout = if json {
         serde_json::to_string_pretty(&s)?
     } else {
-        let num = |v: &Value, k: &str| {
-            v.get(k)
-                .and_then(Value::as_f64)
+        let num = |x: Option<f64>| {
+            x.filter(|x| x.is_finite())
                 .map_or("—".to_string(), |x| format!("{x:.4}"))
         };
-        let flag = |v: &Value, k: &str| match v.get(k) {
-            Some(Value::Bool(true)) => "VULNERABLE",
-            Some(Value::Bool(false)) => "not vulnerable",
-            _ => "not determined",
+        let flag = |vulnerable: bool| match vulnerable {
+            true => "VULNERABLE",
+            false => "not vulnerable",
         };
         let mut t = String::new();
         let _ = writeln!(
@@ -51,39 +49,44 @@ pub fn run(
             ship.name
         );
         let l1 = &s.level1;
+        let method = |m: Level1Method| match m {
+            Level1Method::WaterplaneInertia => "waterplane_inertia",
+            Level1Method::DirectWave => "direct_wave",
+        };
         let _ = writeln!(
             t,
             "Level 1 ({}): ΔGM1 {} m, GM {} m, ΔGM1/GM {} vs R_PR {} → {}",
-            l1.get("method").and_then(Value::as_str).unwrap_or("?"),
-            num(l1, "delta_gm_m"),
-            num(l1, "gm_m"),
-            num(l1, "ratio"),
-            num(l1, "r_pr"),
-            flag(l1, "vulnerable")
+            method(l1.method),
+            num(Some(l1.delta_gm_m)),
+            num(Some(l1.gm_m)),
+            num(Some(l1.ratio)),
+            num(Some(l1.r_pr)),
+            flag(l1.vulnerable)
         );
-        for (k, name) in [
-            ("waterplane_inertia", "method (a) waterplane inertias"),
-            ("direct_wave", "method (b) wave λ = L"),
+        for (m, name) in [
+            (
+                l1.waterplane_inertia.as_ref(),
+                "method (a) waterplane inertias",
+            ),
+            (Some(&l1.direct_wave), "method (b) wave λ = L"),
         ] {
-            if let Some(m) = l1.get(k).filter(|m| !m.is_null()) {
+            if let Some(m) = m {
                 let _ = writeln!(
                     t,
                     "  {name}: ΔGM1 {} m, ratio {} → {}",
-                    num(m, "delta_gm_m"),
-                    num(m, "ratio"),
-                    flag(m, "vulnerable")
+                    num(Some(m.delta_gm_m)),
+                    num(Some(m.ratio)),
+                    flag(m.vulnerable)
                 );
             }
         }
-        if let Some(p) = l1.get("precondition") {
-            let _ = writeln!(
-                t,
-                "  method (a) precondition (V_D − V)/(A_W (D − d)) = {} (needs ≥ {})",
-                num(p, "value"),
-                num(p, "required")
-            );
-        }
-        let l2 = &s.level2;
+        let p = &l1.precondition;
+        let _ = writeln!(
+            t,
+            "  method (a) precondition (V_D − V)/(A_W (D − d)) = {} (needs ≥ {})",
+            num(Some(p.value)),
+            num(Some(p.required))
+        );
         let v = &s.verdict;
         let check = |c: &CheckVerdict| {
             let value = c.value.map_or("—".to_string(), |x| format!("{x:.4}"));
@@ -101,38 +104,39 @@ pub fn run(
         let _ = writeln!(t, "Level 2: {}", check(&v.level2.c1));
         let _ = writeln!(t, "         {}", check(&v.level2.c2));
         let _ = writeln!(t, "  → Level 2 {}", v.level2.verdict.words());
-        if let Some(Value::Array(cases)) = l2.get("c2_cases") {
-            for c in cases {
-                let _ = writeln!(
-                    t,
-                    "  C2 {:<10} K = {:<5} {:>6} kn  C2 = {}",
-                    c.get("heading").and_then(Value::as_str).unwrap_or(""),
-                    num(c, "speed_factor"),
-                    num(c, "speed_kn"),
-                    num(c, "c2")
-                );
-            }
+        for c in s.level2.checks.iter().flat_map(|l2| &l2.c2_cases) {
+            let _ = writeln!(
+                t,
+                "  C2 {:<10} K = {:<5} {:>6} kn  C2 = {}",
+                c.heading.name(),
+                num(Some(c.speed_factor)),
+                num(Some(c.speed_kn)),
+                num(Some(c.c2))
+            );
         }
         let td = &s.time_domain;
-        if td.get("evaluated") == Some(&Value::Bool(true)) {
-            let _ = writeln!(
-                t,
-                "Time domain (1-DOF, GZ in waves λ = L): worst {} seas at {} kn, H {} m: roll {}°, {}",
-                td.get("heading").and_then(Value::as_str).unwrap_or("?"),
-                num(td, "speed_kn"),
-                num(td, "wave_height_m"),
-                num(td, "roll_amplitude_deg"),
-                match td.get("onset_periods").and_then(Value::as_f64) {
-                    Some(n) => format!("onset after {n:.0} encounter periods"),
-                    None => "no onset of parametric roll in the simulated time".to_string(),
-                }
-            );
-        } else {
-            let _ = writeln!(
-                t,
-                "Time domain: not evaluated ({})",
-                td.get("reason").and_then(Value::as_str).unwrap_or("")
-            );
+        match &td.worst {
+            Some(w) => {
+                let _ = writeln!(
+                    t,
+                    "Time domain (1-DOF, GZ in waves λ = L): worst {} seas at {} kn, H {} m: roll {}°, {}",
+                    w.heading,
+                    num(Some(w.speed_kn)),
+                    num(Some(w.wave_height_m)),
+                    num(Some(w.roll_amplitude_deg)),
+                    match w.onset_periods {
+                        Some(n) => format!("onset after {n:.0} encounter periods"),
+                        None => "no onset of parametric roll in the simulated time".to_string(),
+                    }
+                );
+            }
+            None => {
+                let _ = writeln!(
+                    t,
+                    "Time domain: not evaluated ({})",
+                    td.reason.as_deref().unwrap_or("")
+                );
+            }
         }
         let _ = writeln!(
             t,

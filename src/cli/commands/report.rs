@@ -35,16 +35,17 @@ fn kg_curve(
     let drafts = match k {
         KgDrafts::Off => return Ok(vec![]),
         KgDrafts::Given(d) => d.clone(),
-        KgDrafts::Auto => match auto_kg_drafts(
-            first.hydrostatics.draft_m,
-            model.ship.particulars.depth_m,
-        ) {
-            Some(d) => d,
-            None => return Ok(vec![format!(
+        KgDrafts::Auto => {
+            match auto_kg_drafts(first.hydrostatics.draft_m, model.ship.particulars.depth_m) {
+                Some(d) => d,
+                None => {
+                    return Ok(vec![format!(
                 "no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}",
                 first.name
-            )]),
-        },
+            )])
+                }
+            }
+        }
     };
     add_kg_limits(model, rules, cases, &drafts, a)?;
     Ok(vec![])
