@@ -330,7 +330,7 @@ fn assess_exit_codes_gate_ci() {
     let o = intact(&["assess", "ships/s175/ship.toml", "--json"]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
     let v = json(&o);
-    assert_eq!(v["schema_version"], 1);
+    assert_eq!(v["schema_version"], 2);
     let c = &v["conditions"][0];
     for key in ["name", "pass", "criteria"] {
         assert!(c.get(key).is_some(), "{key}");
