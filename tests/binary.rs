@@ -664,7 +664,15 @@ fn every_command_prints_json_under_the_same_leading_keys() {
         );
         let v = json(&o);
         assert_eq!(v["command"], command, "{args:?}");
-        assert_eq!(v["schema_version"].as_u64(), Some(1), "{args:?}");
+        let version = match command {
+            "compare" => intact::report::compare::COMPARISON_SCHEMA_VERSION,
+            _ => intact::assessment::SCHEMA_VERSION,
+        };
+        assert_eq!(
+            v["schema_version"].as_u64(),
+            Some(u64::from(version)),
+            "{args:?}"
+        );
         assert_eq!(v["tool"]["name"], "intact", "{args:?}");
         assert_eq!(v["tool"]["version"], env!("CARGO_PKG_VERSION"), "{args:?}");
         let inputs = v["inputs"]

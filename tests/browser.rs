@@ -74,7 +74,6 @@ fn chromium_renders_the_report() {
     let html = render(
         &a,
         &Extras {
-            kg_limits: None,
             date: "test".into(),
         },
     )

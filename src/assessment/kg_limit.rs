@@ -11,14 +11,14 @@
 //! the highest passing interval are then narrowed by the Illinois variant of regula falsi on
 //! the smallest relative margin (bisection where a margin does not decide) to 1 mm.
 
+use super::case::{Case, ShipModel};
 use super::evaluate::evaluate_condition;
-use crate::hydrostatics::condition::{hull_model, ConditionError};
-use crate::hydrostatics::model::HullModel;
+use crate::hydrostatics::condition::ConditionError;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::hydrostatics_at;
 use crate::progress::{Progress, Silent};
 use crate::rules::{ConditionAssessment, CriterionResult, OutsideRange, PolicyUse, RuleSet};
-use crate::ship::{Condition, Loading, Ship};
+use crate::ship::{Condition, Loading};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -129,8 +129,7 @@ fn weather_use(a: &ConditionAssessment) -> Option<PolicyUse> {
 }
 
 struct Trial<'a> {
-    ship: &'a Ship,
-    hull: &'a HullModel,
+    model: &'a ShipModel<'a>,
     rules: &'a RuleSet,
     base: Condition,
     displacement_t: f64,
@@ -148,7 +147,7 @@ impl Trial<'_> {
         let mut c = self.base.clone();
         // The rule's KG is the fluid KG: take the solid KG so that KG + FSM/Δ = kg_fluid.
         c.kg_m = kg_fluid - c.free_surface_moment_tm / self.displacement_t;
-        let a = evaluate_condition(self.ship, self.hull, self.rules, &c)?.assessment;
+        let a = evaluate_condition(self.rules, &self.model.case(&c)?).assessment;
         Ok(Point {
             kg: kg_fluid,
             score: score(&a),
@@ -200,27 +199,29 @@ impl Trial<'_> {
 }
 
 /// The limiting KG at each draft (at Lpp/2) with trim `trim_m`, other inputs (density,
-/// free-surface moment, TCG, windage without a profile, speed) from `base`.
+/// free-surface moment, TCG, windage without a profile, speed) from the condition of `base`;
+/// each trial KG is a case of `model`'s hull.
 pub fn kg_limits(
-    ship: &Ship,
+    model: &ShipModel,
     rules: &RuleSet,
     drafts_m: &[f64],
     trim_m: f64,
-    base: &Condition,
+    base: &Case,
 ) -> Result<KgLimits, ConditionError> {
-    kg_limits_observed(ship, rules, drafts_m, trim_m, base, &Silent)
+    kg_limits_observed(model, rules, drafts_m, trim_m, base, &Silent)
 }
 
 /// [`kg_limits`], telling `progress` of each draft done (one stage, a step per draft).
 pub fn kg_limits_observed(
-    ship: &Ship,
+    model: &ShipModel,
     rules: &RuleSet,
     drafts_m: &[f64],
     trim_m: f64,
-    base: &Condition,
+    base: &Case,
     progress: &dyn Progress,
 ) -> Result<KgLimits, ConditionError> {
-    let hull = hull_model(ship);
+    let ship = model.ship;
+    let base = &base.condition;
     let mut warnings = Vec::new();
     if base.roll_period_s.is_some() {
         warnings.push(format!(
@@ -238,7 +239,7 @@ pub fn kg_limits_observed(
     let rows = drafts_m
         .par_iter()
         .map(|&d| {
-            let row = limit_at(ship, &hull, rules, base, d, trim_m);
+            let row = limit_at(model, rules, base, d, trim_m);
             progress.step();
             row
         })
@@ -254,13 +255,13 @@ pub fn kg_limits_observed(
 }
 
 fn limit_at(
-    ship: &Ship,
-    hull: &HullModel,
+    model: &ShipModel,
     rules: &RuleSet,
     base: &Condition,
     draft_m: f64,
     trim_m: f64,
 ) -> Result<KgLimitRow, ConditionError> {
+    let hull = &model.hull;
     let pos = FloatingPosition::from_draft(draft_m, trim_m, hull.lpp_m);
     let ints = hull.prepared.integrate(&pos);
     let h = hydrostatics_at(hull, &pos, &ints, base.water_density_t_m3, None);
@@ -271,8 +272,7 @@ fn limit_at(
     c.lcg_m = h.lcb_m;
     c.roll_period_s = None;
     let trial = Trial {
-        ship,
-        hull,
+        model,
         rules,
         base: c,
         displacement_t: h.displacement_t,
@@ -417,10 +417,11 @@ mod tests {
         let ship = crate::ship::load_ship(&path).unwrap();
         let rules = crate::rules::builtin::default_rule_set().unwrap();
         let drafts = [1.5, 2.5, 3.5];
-        let base = &ship.conditions[0];
-        let plain = kg_limits(&ship, &rules, &drafts, 0.0, base).unwrap();
+        let model = crate::assessment::ShipModel::new(&ship);
+        let base = model.case(&ship.conditions[0]).unwrap();
+        let plain = kg_limits(&model, &rules, &drafts, 0.0, &base).unwrap();
         let seen = crate::progress::counting::Counting::default();
-        let observed = kg_limits_observed(&ship, &rules, &drafts, 0.0, base, &seen).unwrap();
+        let observed = kg_limits_observed(&model, &rules, &drafts, 0.0, &base, &seen).unwrap();
         assert_eq!(
             serde_json::to_string(&plain).unwrap(),
             serde_json::to_string(&observed).unwrap()

@@ -6,6 +6,7 @@ use crate::cli::json::json_text;
 use crate::cli::Outcome;
 use intact::assessment::inputs::input_files;
 use intact::assessment::kg_limit::{kg_limits_observed, LimitStatus};
+use intact::assessment::ShipModel;
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use std::fmt::Write;
@@ -26,7 +27,15 @@ pub fn run(
         Some(n) => ship.condition(n)?,
         None => &ship.conditions[0],
     };
-    let k = kg_limits_observed(&ship, &rules, drafts_m, trim_m, base, progress)?;
+    let model = ShipModel::new(&ship);
+    let k = kg_limits_observed(
+        &model,
+        &rules,
+        drafts_m,
+        trim_m,
+        &model.case(base)?,
+        progress,
+    )?;
     let mut warnings = rule_warnings;
     warnings.extend(ship.warnings.iter().cloned());
     warnings.extend(k.warnings.iter().cloned());

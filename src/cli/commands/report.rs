@@ -7,13 +7,13 @@ use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
 use intact::assessment::inputs::shown_path;
-use intact::assessment::kg_limit::{kg_limits_observed, KgLimits};
-use intact::assessment::{assess_ship, Assessment};
+use intact::assessment::{
+    add_kg_limits_observed, assess_cases, assess_ship, Assessment, Case, ShipModel,
+};
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::report::{date::report_date, render, Extras};
 use intact::rules::RuleSet;
-use intact::ship::Ship;
 use std::path::Path;
 use std::time::Instant;
 
@@ -23,42 +23,41 @@ pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
     (hi > lo && lo > 0.0).then(|| (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect())
 }
 
+/// Adds the limiting-KG curve `k` asks for to `a`; a warning when the default drafts have no
+/// range.
 fn kg_curve(
-    ship: &Ship,
+    model: &ShipModel,
+    cases: &[Case],
     rules: &RuleSet,
-    a: &Assessment,
+    a: &mut Assessment,
     k: &KgDrafts,
     progress: &dyn Progress,
-) -> anyhow::Result<(Option<KgLimits>, Vec<String>)> {
+) -> anyhow::Result<Vec<String>> {
     let Some(first) = a.conditions.first() else {
-        return Ok((None, vec![]));
+        return Ok(vec![]);
     };
     let drafts = match k {
-        KgDrafts::Off => return Ok((None, vec![])),
+        KgDrafts::Off => return Ok(vec![]),
         KgDrafts::Given(d) => d.clone(),
-        KgDrafts::Auto => match auto_kg_drafts(first.hydrostatics.draft_m, ship.particulars.depth_m) {
-            Some(d) => d,
-            None => return Ok((None, vec![format!("no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}", first.name)])),
-        },
+        KgDrafts::Auto => {
+            match auto_kg_drafts(first.hydrostatics.draft_m, model.ship.particulars.depth_m) {
+                Some(d) => d,
+                None => {
+                    return Ok(vec![format!(
+                "no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}",
+                first.name
+            )])
+                }
+            }
+        }
     };
-    let base = ship.condition(&first.name)?;
-    Ok((
-        Some(kg_limits_observed(
-            ship, rules, &drafts, 0.0, base, progress,
-        )?),
-        vec![],
-    ))
+    add_kg_limits_observed(model, rules, cases, &drafts, a, progress)?;
+    Ok(vec![])
 }
 
 /// Writes the report; the note for the table, or the report itself for standard output.
-fn write_report(
-    a: &Assessment,
-    kg: Option<KgLimits>,
-    out: &Destination,
-    pdf: Option<&Path>,
-) -> anyhow::Result<Written> {
+fn write_report(a: &Assessment, out: &Destination, pdf: Option<&Path>) -> anyhow::Result<Written> {
     let x = Extras {
-        kg_limits: kg,
         date: report_date().map_err(anyhow::Error::msg)?,
     };
     let t = Instant::now();
@@ -118,14 +117,16 @@ pub fn run(
     for n in names {
         ship.condition(n)?;
     }
-    let mut a = assess_ship(&ship, &rules, names)?;
-    intact::assessment::add_dynamics_observed(&ship, &rules, &mut a, progress);
-    let (kg, kg_warnings) = kg_curve(&ship, &rules, &a, k, progress)?;
+    let model = ShipModel::new(&ship);
+    let cases = model.cases(names)?;
+    let mut a = assess_cases(&model, &rules, &cases);
+    intact::assessment::add_dynamics_observed(&model, &rules, &cases, &mut a, progress);
+    let kg_warnings = kg_curve(&model, &cases, &rules, &mut a, k, progress)?;
     let mut warnings = rule_warnings;
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
-    warnings.extend(kg.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let stdout = match write_report(&a, kg, out, pdf)? {
+    warnings.extend(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()));
+    let stdout = match write_report(&a, out, pdf)? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
     };
@@ -152,7 +153,7 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let stdout = match write_report(&a, None, out, None)? {
+    let stdout = match write_report(&a, out, None)? {
         Written::Stdout(html) => html,
         Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
         Written::Note(note) => assess::text(&a) + &note,

@@ -5,9 +5,9 @@
 use crate::cli::json::{json_text, listed};
 use crate::cli::Outcome;
 use intact::assessment::inputs::ship_input_files;
-use intact::dynamics::in_waves::direct::{
-    direct_sweep_observed, DirectCase, DirectComparison, RunSummary,
-};
+use intact::assessment::stages::direct_runs_observed;
+use intact::assessment::ShipModel;
+use intact::dynamics::in_waves::direct::{DirectCase, DirectComparison, RunSummary};
 use intact::dynamics::in_waves::onset::OnsetSettings;
 use intact::dynamics::waves::Heading;
 use intact::hydrostatics::froude_krylov::FkPressure;
@@ -172,7 +172,8 @@ pub fn run(
             strips: STRIPS,
         })
         .collect();
-    let runs = direct_sweep_observed(&ship, condition, &cases, progress)?;
+    let case = ShipModel::new(&ship).case_named(condition)?;
+    let runs = direct_runs_observed(&case, &cases, progress)?;
     let mut warnings = ship.warnings.clone();
     for d in &runs {
         for w in &d.warnings {

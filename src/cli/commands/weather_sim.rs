@@ -12,6 +12,7 @@ use intact::assessment::dynamic::{GustSummary, RunEnd};
 use intact::assessment::findings::{summary_line, DynamicFinding};
 use intact::assessment::inputs::input_files;
 use intact::assessment::weather_sim::{weather_sim_observed, WeatherSimOptions, WeatherSimOutput};
+use intact::assessment::ShipModel;
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::rules::{PolicyUse, SimulatedRollBack, Verdict};
@@ -32,7 +33,8 @@ pub fn run(
     }
     let ship = load_ship(ship_path)?;
     let (rules, mut warnings) = rules_arg.load()?;
-    let out = weather_sim_observed(&ship, &rules, condition, options, progress)?;
+    let case = ShipModel::new(&ship).case_named(condition)?;
+    let out = weather_sim_observed(&case, &rules, options, progress)?;
     let csv = match timeseries {
         Some(d) => d.write(timeseries_csv(&out), "the time series")?,
         None => None,

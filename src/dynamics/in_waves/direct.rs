@@ -26,16 +26,17 @@ use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
 use crate::dynamics::roll_setup::{RollDamping, RollPeriod, RollSetup, RollSetupInputs};
 use crate::dynamics::waves::{crest_velocity, Heading};
-use crate::hydrostatics::condition::{condition_upright, hull_model, resolve, ConditionError};
+use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
+use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::progress::{Progress, Silent};
 use crate::rules::RollPeriodFormula;
-use crate::ship::{Ship, ShipError};
+use crate::ship::{Condition, Particulars, ShipError};
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -220,14 +221,28 @@ pub struct DirectSetup {
     pub warnings: Vec<String>,
 }
 
+/// What a direct run reads of a loading condition resolved for the engine.
+#[derive(Debug, Clone, Copy)]
+pub struct DirectInput<'a> {
+    pub hull: &'a HullModel,
+    pub particulars: &'a Particulars,
+    pub condition: &'a Condition,
+    pub resolved: &'a ResolvedCondition,
+    /// The upright free-trim equilibrium.
+    pub upright: &'a Hydrostatics,
+    /// The resolution's warnings.
+    pub warnings: &'a [String],
+}
+
 impl DirectSetup {
-    /// Resolves `case` on condition `condition` of `ship`.
-    pub fn new(ship: &Ship, condition: &str, case: &DirectCase) -> Result<Self, DirectError> {
+    /// Sets up `case` on a resolved condition.
+    pub fn new(input: &DirectInput, case: &DirectCase) -> Result<Self, DirectError> {
         check_case(case)?;
-        let hull = hull_model(ship);
-        let cond = ship.condition(condition)?;
-        let rc = resolve(ship, &hull, cond)?;
-        let (hydro, mut warnings) = condition_upright(&hull, cond, &rc)?;
+        let hull = input.hull.clone();
+        let cond = input.condition;
+        let rc = input.resolved;
+        let hydro = input.upright;
+        let mut warnings = input.warnings.to_vec();
         let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
         hw.pressure = case.pressure;
         let gm = hw.calm_gm().gm_m;
@@ -240,7 +255,7 @@ impl DirectSetup {
                 "upright GM {gm:.4} m is not positive"
             )));
         }
-        let p = &ship.particulars;
+        let p = input.particulars;
         let period = RollPeriod::resolve(
             cond.roll_period_s,
             &RollPeriodFormula::IS_CODE_2008,
@@ -356,19 +371,18 @@ impl DirectSetup {
     }
 }
 
-/// Runs `case` on condition `condition` of `ship` with both models.
+/// Runs `case` on a resolved condition with both models.
 pub fn direct_comparison(
-    ship: &Ship,
-    condition: &str,
+    input: &DirectInput,
     case: &DirectCase,
 ) -> Result<DirectComparison, DirectError> {
-    let su = DirectSetup::new(ship, condition, case)?;
+    let su = DirectSetup::new(input, case)?;
     let model = su.model();
     let hw = su.in_waves()?;
     let omega_e = su.omega_e_rad_s;
     let roll_period_s = su.roll_period_s;
     let speed_m_s = case.speed_kn * KNOT_M_S;
-    let lpp_m = ship.particulars.lpp_m;
+    let lpp_m = input.particulars.lpp_m;
     let s = &case.onset;
     let te = 2.0 * PI / omega_e;
     let dt = te.min(roll_period_s) / s.steps_per_period as f64;
@@ -522,29 +536,27 @@ pub fn direct_comparison(
 
 /// [`direct_comparison`] for each of `cases`, in parallel, results in the order of `cases`.
 pub fn direct_sweep(
-    ship: &Ship,
-    condition: &str,
+    input: &DirectInput,
     cases: &[DirectCase],
 ) -> Result<Vec<DirectComparison>, DirectError> {
-    direct_sweep_observed(ship, condition, cases, &Silent)
+    direct_sweep_observed(input, cases, &Silent)
 }
 
 /// [`direct_sweep`], telling `progress` of each case done (one stage, a step per case).
 pub fn direct_sweep_observed(
-    ship: &Ship,
-    condition: &str,
+    input: &DirectInput,
     cases: &[DirectCase],
     progress: &dyn Progress,
 ) -> Result<Vec<DirectComparison>, DirectError> {
     use rayon::prelude::*;
     progress.begin(
-        &format!("direct 3-DOF runs, condition {condition:?}"),
+        &format!("direct 3-DOF runs, condition {:?}", input.condition.name),
         cases.len() as u64,
     );
     cases
         .par_iter()
         .map(|c| {
-            let run = direct_comparison(ship, condition, c);
+            let run = direct_comparison(input, c);
             progress.step();
             run
         })

@@ -426,14 +426,19 @@ fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
 
 /// The section of condition `cond`.
 pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
+    // the tables read the stages' JSON shape (the same keys as `--json`)
+    let json_of = |v: Result<Value, serde_json::Error>| v.unwrap_or(Value::Null);
+    let level1_json = json_of(serde_json::to_value(&p.level1));
+    let level2_json = json_of(serde_json::to_value(&p.level2));
+    let time_domain_json = json_of(serde_json::to_value(&p.time_domain));
     let id = format!("parametric-roll-{}", anchor(cond));
     let v = &p.verdict;
     let (verdict, verdict_class) = word(&v.overall);
     let (l1w, l1c) = word(&v.level1);
     let (l2w, l2c) = word(&v.level2.verdict);
-    let l1: Option<Level1Json> = serde_json::from_value(p.level1.clone()).ok();
-    let l2: Option<Level2Json> = serde_json::from_value(p.level2.clone()).ok();
-    let (level1, level1_note) = level1_table(&id, l1.as_ref(), &p.level1);
+    let l1: Option<Level1Json> = serde_json::from_value(level1_json.clone()).ok();
+    let l2: Option<Level2Json> = serde_json::from_value(level2_json.clone()).ok();
+    let (level1, level1_note) = level1_table(&id, l1.as_ref(), &level1_json);
     let l1_value = l1.as_ref().map(|l| {
         let g = match (&l.waterplane_inertia, l.method.as_str()) {
             (Some(a), "waterplane_inertia") => a,
@@ -465,7 +470,7 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
     let level2_note = match &l2 {
         None => format!(
             "Level 2 not shown: {}.",
-            p.level2
+            level2_json
                 .get("reason")
                 .and_then(Value::as_str)
                 .unwrap_or("its result could not be read")
@@ -482,7 +487,7 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
             s
         }
     };
-    let (time_domain, td_note) = time_domain_table(&id, &p.time_domain);
+    let (time_domain, td_note) = time_domain_table(&id, &time_domain_json);
     let chart_id = |k: &str| format!("{k}-{}", anchor(cond));
     let mut charts: Vec<ChartView> = vec![];
     if !p.gm_vs_crest.is_empty() {
