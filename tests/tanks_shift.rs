@@ -70,51 +70,6 @@ fn curve(ship: &Path, heels: &[f64]) -> GzResult {
     condition_gz(&hull, cond, &rc, heels, true).unwrap().0
 }
 
-/// A polygon (y, z) heeled by φ (starboard down for φ > 0) into earth axes, cut at the
-/// horizontal level that keeps `area_m2` below it: the centroid (y, z) of what is below.
-fn clipped_centroid(poly: &[(f64, f64)], phi: f64, area_m2: f64) -> (f64, f64) {
-    let (s, c) = phi.sin_cos();
-    let rot: Vec<(f64, f64)> = poly
-        .iter()
-        .map(|&(y, z)| (c * y - s * z, s * y + c * z))
-        .collect();
-    let below = |level: f64| -> (f64, f64, f64) {
-        let mut out = Vec::new();
-        for k in 0..rot.len() {
-            let (p, q) = (rot[k], rot[(k + 1) % rot.len()]);
-            if p.1 < level {
-                out.push(p);
-            }
-            if (p.1 < level) != (q.1 < level) {
-                let t = (level - p.1) / (q.1 - p.1);
-                out.push((p.0 + t * (q.0 - p.0), level));
-            }
-        }
-        let (mut a, mut my, mut mz) = (0.0, 0.0, 0.0);
-        for k in 0..out.len() {
-            let (p, q) = (out[k], out[(k + 1) % out.len()]);
-            let cr = p.0 * q.1 - q.0 * p.1;
-            a += 0.5 * cr;
-            my += cr * (p.0 + q.0) / 6.0;
-            mz += cr * (p.1 + q.1) / 6.0;
-        }
-        (a, my / a, mz / a)
-    };
-    let lo0 = rot.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
-    let hi0 = rot.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-    let (mut lo, mut hi) = (lo0, hi0);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if below(mid).0 < area_m2 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let (_, y, z) = below(0.5 * (lo + hi));
-    (y, z)
-}
-
 /// GZ of the barge with its liquid moving, in 2-D: G of the lightship turned with the
 /// section, the liquid at the centroid of the heeled tank section cut to hold its area, B at
 /// the centroid of the heeled hull section cut to the displaced area.
@@ -123,8 +78,8 @@ fn gz_2d(phi: f64) -> f64 {
     let (s, c) = phi.sin_cos();
     let hull = [(-0.5 * B, 0.0), (0.5 * B, 0.0), (0.5 * B, D), (-0.5 * B, D)];
     let tank = [(TY.0, TZ.0), (TY.1, TZ.0), (TY.1, TZ.1), (TY.0, TZ.1)];
-    let (yb, _) = clipped_centroid(&hull, phi, DISPLACEMENT_T / RHO_SEA / L);
-    let (yl, _) = clipped_centroid(&tank, phi, TB * SOUNDING);
+    let (yb, _) = common::clipped_centroid(&hull, phi, DISPLACEMENT_T / RHO_SEA / L);
+    let (yl, _) = common::clipped_centroid(&tank, phi, TB * SOUNDING);
     let y_light = c * tcg - s * KG_LIGHT;
     let yg = (m_light * y_light + liquid_t() * yl) / DISPLACEMENT_T;
     yg - yb

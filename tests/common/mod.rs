@@ -249,13 +249,18 @@ lcg = 70.28
 /// independent 2-D reference for box GZ and KN at any heel.
 pub fn box_section_centroid(b: f64, d: f64, area_m2: f64, phi_rad: f64) -> (f64, f64) {
     let h = 0.5 * b;
-    let rect = [(-h, 0.0), (h, 0.0), (h, d), (-h, d)];
-    let (s, c) = phi_rad.sin_cos();
-    let rot: Vec<(f64, f64)> = rect
+    clipped_centroid(&[(-h, 0.0), (h, 0.0), (h, d), (-h, d)], phi_rad, area_m2)
+}
+
+/// A polygon (y, z) heeled by φ (starboard down for φ > 0) into earth axes, cut at the
+/// horizontal level that keeps `area_m2` below it: the centroid (y, z) of what is below.
+pub fn clipped_centroid(poly: &[(f64, f64)], phi: f64, area_m2: f64) -> (f64, f64) {
+    let (s, c) = phi.sin_cos();
+    let rot: Vec<(f64, f64)> = poly
         .iter()
         .map(|&(y, z)| (c * y - s * z, s * y + c * z))
         .collect();
-    let clip = |level: f64| -> (f64, f64, f64) {
+    let below = |level: f64| -> (f64, f64, f64) {
         let mut out = Vec::new();
         for k in 0..rot.len() {
             let (p, q) = (rot[k], rot[(k + 1) % rot.len()]);
@@ -277,16 +282,18 @@ pub fn box_section_centroid(b: f64, d: f64, area_m2: f64, phi_rad: f64) -> (f64,
         }
         (a, my / a, mz / a)
     };
-    let (mut lo, mut hi) = (-2.0 * (b + d), 2.0 * (b + d));
+    let lo0 = rot.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let hi0 = rot.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+    let (mut lo, mut hi) = (lo0, hi0);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);
-        if clip(mid).0 < area_m2 {
+        if below(mid).0 < area_m2 {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    let (_, y, z) = clip(0.5 * (lo + hi));
+    let (_, y, z) = below(0.5 * (lo + hi));
     (y, z)
 }
 
