@@ -284,15 +284,10 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
         .y_labels(8)
         .draw()?;
     for s in &p.shades {
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                s.polygon.clone(),
-                s.color.mix(0.25).filled(),
-            )))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| {
-                Rectangle::new([(x, y - 5), (x + 18, y + 5)], s.color.mix(0.25).filled())
-            });
+        chart.draw_series(std::iter::once(Polygon::new(
+            s.polygon.clone(),
+            s.color.mix(0.25).filled(),
+        )))?;
     }
     if a.y[0] < 0.0 && a.y[1] > 0.0 {
         chart.draw_series(LineSeries::new([(a.x[0], 0.0), (a.x[1], 0.0)], GREY))?;
@@ -304,41 +299,19 @@ fn draw_into(p: &Plot, root: &Area<'_>) -> DrawResult {
             .iter()
             .copied()
             .filter(|(x, y)| x.is_finite() && y.is_finite());
-        let c = l.color;
-        let drawn = match l.stroke {
+        match l.stroke {
             Stroke::Solid => chart.draw_series(LineSeries::new(pts, style))?,
             Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, style))?,
             Stroke::Dotted => chart.draw_series(DashedLineSeries::new(pts, 2, 4, style))?,
         };
-        if !l.label.is_empty() {
-            let dash = l.stroke;
-            drawn.label(l.label.clone()).legend(move |(x, y)| {
-                let w = if dash == Stroke::Solid { 2 } else { 1 };
-                PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(w))
-            });
-        }
     }
     for d in &p.dots {
-        let (c, filled) = (d.color, d.filled);
-        let style = if filled {
-            c.filled()
+        let style = if d.filled {
+            d.color.filled()
         } else {
-            c.stroke_width(1)
+            d.color.stroke_width(1)
         };
-        chart
-            .draw_series(d.points.iter().map(|&pt| Circle::new(pt, 4, style)))?
-            .label(d.label.clone())
-            .legend(move |(x, y)| {
-                Circle::new(
-                    (x + 9, y),
-                    4,
-                    if filled {
-                        c.filled()
-                    } else {
-                        c.stroke_width(1)
-                    },
-                )
-            });
+        chart.draw_series(d.points.iter().map(|&pt| Circle::new(pt, 4, style)))?;
     }
     for (i, m) in p.markers.iter().enumerate() {
         let style = m.color.stroke_width(1);
