@@ -22,7 +22,7 @@ use super::equilibrium::{
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::pose_check::check_floating;
-use super::tanks::{Attitude, LiquidShift};
+use super::tanks::{Attitude, LiquidShift, MovingGravity};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use super::water::Water;
 use crate::numeric::brent;
@@ -102,11 +102,14 @@ struct Moving<'a> {
     solid: Point3<f64>,
     /// Centres of gravity at the attitudes last solved (heel, trim), newest last: the heel
     /// chains and the refinements ask again for the G of a solution they were given.
-    recent: std::sync::Mutex<Vec<([u64; 2], Point3<f64>)>>,
+    recent: std::sync::Mutex<Vec<([u64; 2], MovingGravity)>>,
 }
 
 /// Most solutions of one heel while the liquid settles with the trim.
 const MAX_TRIM_PASSES: usize = 50;
+
+/// Most balances of one heel on the liquid's linear model in trim between two settlings.
+const MAX_MODEL_SOLVES: usize = 20;
 
 impl Moving<'_> {
     fn gravity(
@@ -114,7 +117,7 @@ impl Moving<'_> {
         displacement_t: f64,
         heel_rad: f64,
         trim_rad: f64,
-    ) -> Result<Point3<f64>, EquilibriumError> {
+    ) -> Result<MovingGravity, EquilibriumError> {
         let key = [heel_rad.to_bits(), trim_rad.to_bits()];
         if let Some(g) = self.recent.lock().unwrap().iter().find(|r| r.0 == key) {
             return Ok(g.1);
@@ -122,14 +125,13 @@ impl Moving<'_> {
         let att = Attitude { heel_rad, trim_rad };
         let g = self
             .liquids
-            .at(self.solid, displacement_t, &att)
-            .map_err(|e| EquilibriumError::Tank(Box::new(e)))?
-            .gravity;
+            .gravity_at(self.solid, displacement_t, &att)
+            .map_err(|e| EquilibriumError::Tank(Box::new(e)))?;
         self.remember(heel_rad, trim_rad, g);
         Ok(g)
     }
 
-    fn remember(&self, heel_rad: f64, trim_rad: f64, g: Point3<f64>) {
+    fn remember(&self, heel_rad: f64, trim_rad: f64, g: MovingGravity) {
         let mut recent = self.recent.lock().unwrap();
         if recent.len() >= 8 {
             recent.remove(0);
@@ -173,18 +175,34 @@ impl Solver<'_> {
         let e = match &self.moving {
             None => solve(&self.target, guess)?,
             Some(m) => {
-                // Solve with G at the trim last found, until G at the new trim is the G
-                // solved for (to the lever tolerance): the balance and G then agree.
+                // Settle the liquid at the trim expected, balance the hull on G's linear
+                // model in trim about it (dG/dθ from the free surfaces' inertia), and settle
+                // the liquid again at the trim found, until G there is the G balanced on (to
+                // the lever tolerance): the balance and G then agree.
+                let tol = self.settings.lever_tol_m;
                 let mut target = self.target;
-                let trim = self.mode_trim.unwrap_or(guess.trim_rad);
-                target.gravity = m.gravity(self.displacement_t, heel_rad, trim)?;
+                let mut trim = self.mode_trim.unwrap_or(guess.trim_rad);
+                let mut settled = m.gravity(self.displacement_t, heel_rad, trim)?;
+                target.gravity = settled.gravity;
                 let mut e = solve(&target, guess)?;
                 let mut passes = 1;
                 loop {
+                    if self.mode_trim.is_some() {
+                        break e;
+                    }
+                    for _ in 0..MAX_MODEL_SOLVES {
+                        let model =
+                            settled.gravity + settled.per_trim_m * (e.position.trim_rad - trim);
+                        if (model - target.gravity).norm() <= 0.25 * tol {
+                            break;
+                        }
+                        target.gravity = model;
+                        e = solve(&target, e.position)?;
+                    }
                     let pos = e.position;
                     let g = m.gravity(self.displacement_t, heel_rad, pos.trim_rad)?;
-                    let moved = (g - target.gravity).norm();
-                    if self.mode_trim.is_some() || moved <= self.settings.lever_tol_m {
+                    let moved = (g.gravity - target.gravity).norm();
+                    if moved <= tol {
                         m.remember(pos.heel_rad, pos.trim_rad, g);
                         break e;
                     }
@@ -196,7 +214,8 @@ impl Solver<'_> {
                             residual_lever_m: moved,
                         });
                     }
-                    target.gravity = g;
+                    (trim, settled) = (pos.trim_rad, g);
+                    target.gravity = g.gravity;
                     e = solve(&target, pos)?;
                     passes += 1;
                 }
@@ -217,7 +236,7 @@ impl Solver<'_> {
                     e.position.heel_rad,
                     e.position.trim_rad,
                 )
-                .unwrap_or(Point3::new(f64::NAN, f64::NAN, f64::NAN)),
+                .map_or(Point3::new(f64::NAN, f64::NAN, f64::NAN), |g| g.gravity),
         }
     }
 

@@ -12,7 +12,7 @@ use super::error::TankError;
 use super::model::{Attitude, TankModel};
 use crate::hydrostatics::integrals::WettedIntegrals;
 use crate::hydrostatics::pose::Placement;
-use nalgebra::Point3;
+use nalgebra::{Point3, Vector3};
 
 /// The liquid in one tank.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -168,6 +168,53 @@ impl TankModel {
         if target >= self.volume_m3 {
             return Ok(at(height));
         }
+        let l = self.level_for(att, lo_z, height, target, surface_point, 0.0, volume_m3)?;
+        Ok(self.liquid_of(&l.w, &l.placement, height, l.level_m, density_t_m3))
+    }
+}
+
+/// Where a level search ends: the tank clipped at `level_m`, and the Newton step that
+/// remains from there to the level holding the volume (0 when the clip holds it).
+struct Level {
+    w: WettedIntegrals,
+    placement: Placement,
+    level_m: f64,
+    step_m: f64,
+}
+
+/// A slack tank's liquid settled at an attitude, as the moving liquid needs it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SettledCentroid {
+    /// Centroid of the liquid, ship frame, m.
+    pub centroid_m: Point3<f64>,
+    /// Its rate of change with the trim at the same heel, ship frame, m/rad.
+    pub per_trim_m: Vector3<f64>,
+}
+
+/// The largest remaining Newton step, as a fraction of the tank's height, that
+/// [`TankModel::settled_centroid_near`] closes by the slab of the free surface instead of
+/// another clip: the slab's volume and moment are exact to O(step²), ≤ 1e-14 of the
+/// tank's.
+const SLAB_STEP: f64 = 1e-7;
+
+impl TankModel {
+    /// The level between the tank's lowest point `lo_z` and its top `height` holding the
+    /// geometric volume `target` at `att`, by Newton steps on the level (the volume's
+    /// derivative is the free surface's area) kept inside a bracket that bisection shrinks
+    /// when a step would leave it. The search starts from the horizontal plane through
+    /// `surface_point` (ship frame) when given. It stops early when the next Newton step is
+    /// at most `accept_step_m`, returning that step.
+    #[allow(clippy::too_many_arguments)]
+    fn level_for(
+        &self,
+        att: &Attitude,
+        lo_z: f64,
+        height: f64,
+        target: f64,
+        surface_point: Option<[f64; 3]>,
+        accept_step_m: f64,
+        volume_m3: f64,
+    ) -> Result<Level, TankError> {
         let (mut lo, mut hi) = (0.0, height);
         let hint = surface_point.map(|p| {
             let r = crate::hydrostatics::pose::FloatingPosition {
@@ -188,7 +235,12 @@ impl TankModel {
             let (w, placement) = self.below(att, lo_z, h);
             let f = w.volume_m3 - target;
             if f.abs() <= 1e-14 * self.volume_m3 {
-                return Ok(self.liquid_of(&w, &placement, height, h, density_t_m3));
+                return Ok(Level {
+                    w,
+                    placement,
+                    level_m: h,
+                    step_m: 0.0,
+                });
             }
             if f < 0.0 {
                 lo = h;
@@ -196,13 +248,24 @@ impl TankModel {
                 hi = h;
             }
             let newton = h - f / w.waterplane_area_m2;
-            let next = if newton > lo && newton < hi {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
+            let inside = newton > lo && newton < hi;
+            if inside && (newton - h).abs() <= accept_step_m {
+                return Ok(Level {
+                    w,
+                    placement,
+                    level_m: h,
+                    step_m: newton - h,
+                });
+            }
+            let next = if inside { newton } else { 0.5 * (lo + hi) };
             if (next - h).abs() <= 1e-13 * height || hi - lo <= 1e-13 * height {
-                return Ok(at(next));
+                let (w, placement) = self.below(att, lo_z, next);
+                return Ok(Level {
+                    w,
+                    placement,
+                    level_m: next,
+                    step_m: 0.0,
+                });
             }
             h = next;
         }
@@ -212,6 +275,63 @@ impl TankModel {
             heel_deg: att.heel_rad.to_degrees(),
             trim_deg: att.trim_rad.to_degrees(),
             iterations: MAX_STEPS,
+        })
+    }
+
+    /// The centroid of a slack tank's liquid of volume `volume_m3` (strictly between empty
+    /// and full) settled at `att`, the search starting from the horizontal plane through
+    /// `surface_point` as [`Self::liquid_of_volume_near`]; and its rate of change with the
+    /// trim. A last Newton step of at most [`SLAB_STEP`] of the height is closed by the slab
+    /// of the free surface it adds (area × step at the surface's centroid) rather than by
+    /// another clip.
+    ///
+    /// The rate: trimming by δθ turns the free surface, relative to the tank, about the
+    /// earth-transverse axis through its centroid; the wedges it moves shift the centroid by
+    /// (I_XX, I_XY)·δθ / V along the earth X, Y axes (I about the surface's centroid).
+    pub fn settled_centroid_near(
+        &self,
+        att: &Attitude,
+        volume_m3: f64,
+        surface_point: Option<[f64; 3]>,
+    ) -> Result<SettledCentroid, TankError> {
+        let target = volume_m3 / self.permeability;
+        if !(target > 0.0 && target < self.volume_m3) {
+            return Err(TankError::BadAmount {
+                tank: self.name.clone(),
+                what: "slack volume",
+                value: volume_m3,
+            });
+        }
+        let (lo_z, hi_z) = self.extent(att);
+        let height = hi_z - lo_z;
+        let l = self.level_for(
+            att,
+            lo_z,
+            height,
+            target,
+            surface_point,
+            SLAB_STEP * height,
+            volume_m3,
+        )?;
+        let w = &l.w;
+        let a = w.waterplane_area_m2;
+        let [fx, fy] = if a > 0.0 { w.flotation() } else { [0.0, 0.0] };
+        let slab = a * l.step_m;
+        let v = w.volume_m3 + slab;
+        let m = Vector3::from(w.volume_moment) + slab * Vector3::new(fx, fy, 0.5 * l.step_m);
+        let centroid_m = l.placement.to_body(&Point3::from(m / v));
+        let (ixx, ixy) = if a > 0.0 {
+            (
+                w.waterplane_second[0] - a * fx * fx,
+                w.waterplane_second[2] - a * fx * fy,
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let per_trim_m = l.placement.rotation.transpose() * Vector3::new(ixx / v, ixy / v, 0.0);
+        Ok(SettledCentroid {
+            centroid_m,
+            per_trim_m,
         })
     }
 }

@@ -20,11 +20,11 @@ pub mod shift;
 pub mod sounding_table;
 
 pub use error::TankError;
-pub use liquid::Liquid;
+pub use liquid::{Liquid, SettledCentroid};
 pub use loading_table::{loading_table, LoadingTable, LoadingTotals, TankTrim};
 pub use model::{Attitude, TankModel};
 pub use resolve::{load_ship, parts_table, shift_for, tank_models, LoadError};
-pub use shift::{LiquidShift, ShiftedGravity};
+pub use shift::{LiquidShift, MovingGravity, ShiftedGravity};
 pub use sounding_table::{default_soundings, sounding_table, SoundingRow, SoundingTable};
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ use super::error::TankError;
 use super::loading_table::{LoadingTable, TankTrim};
 use super::model::{Attitude, TankModel};
 use nalgebra::{Point3, Vector3};
+use rayon::prelude::*;
 
 /// One slack tank: its liquid and where the loading table put it.
 #[derive(Debug, Clone)]
@@ -49,6 +50,15 @@ impl PartialEq for LiquidShift {
                     && a.centroid_m == b.centroid_m
             })
     }
+}
+
+/// The centre of gravity at an attitude and its rate of change with the trim.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MovingGravity {
+    /// Ship frame, solid (the liquid at its settled centroid), m.
+    pub gravity: Point3<f64>,
+    /// dG/dθ at the same heel, ship frame, m/rad.
+    pub per_trim_m: Vector3<f64>,
 }
 
 /// The centre of gravity at an attitude, and the slack tanks' free-surface moment there.
@@ -112,26 +122,69 @@ impl LiquidShift {
     }
 
     /// `solid`, the centre of gravity of `displacement_t` with every liquid where the table
-    /// put it, with each slack tank's liquid re-settled at `att`.
+    /// put it, with each slack tank's liquid re-settled at `att`, and the slack tanks'
+    /// free-surface moment there.
     pub fn at(
         &self,
         solid: Point3<f64>,
         displacement_t: f64,
         att: &Attitude,
     ) -> Result<ShiftedGravity, TankError> {
-        let mut moved = Vector3::zeros();
-        let mut fsm_tm = 0.0;
-        for t in &self.tanks {
+        let each = self.each(|t| {
             let l = t
                 .model
                 .liquid_of_volume_near(att, t.volume_m3, t.density_t_m3, t.surface_m)?;
             let c = l.centroid_m.expect("a slack tank has liquid");
-            moved += t.mass_t * (Point3::from(c) - t.centroid_m);
-            fsm_tm += l.fsm_tm;
+            Ok((t.mass_t * (Point3::from(c) - t.centroid_m), l.fsm_tm))
+        })?;
+        let (mut moved, mut fsm_tm) = (Vector3::zeros(), 0.0);
+        for (m, f) in each {
+            moved += m;
+            fsm_tm += f;
         }
         Ok(ShiftedGravity {
             gravity: solid + moved / displacement_t,
             fsm_tm,
         })
+    }
+
+    /// As [`Self::at`] without the free-surface moments, and with the rate at which G moves
+    /// with the trim at that heel ([`TankModel::settled_centroid_near`]): what the GZ curve
+    /// needs at every attitude it tries.
+    pub fn gravity_at(
+        &self,
+        solid: Point3<f64>,
+        displacement_t: f64,
+        att: &Attitude,
+    ) -> Result<MovingGravity, TankError> {
+        let each = self.each(|t| {
+            let s = t
+                .model
+                .settled_centroid_near(att, t.volume_m3, t.surface_m)?;
+            Ok((
+                t.mass_t * (s.centroid_m - t.centroid_m),
+                t.mass_t * s.per_trim_m,
+            ))
+        })?;
+        let (mut moved, mut per_trim) = (Vector3::zeros(), Vector3::zeros());
+        for (m, p) in each {
+            moved += m;
+            per_trim += p;
+        }
+        Ok(MovingGravity {
+            gravity: solid + moved / displacement_t,
+            per_trim_m: per_trim / displacement_t,
+        })
+    }
+
+    /// `f` of every slack tank, in the tanks' order (the first error in that order); the
+    /// tanks are settled in parallel, each independently, so nothing depends on the threads.
+    fn each<T: Send>(
+        &self,
+        f: impl Fn(&SlackTank) -> Result<T, TankError> + Sync + Send,
+    ) -> Result<Vec<T>, TankError> {
+        let each: Vec<Result<T, TankError>> =
+            self.tanks.par_iter().with_min_len(4).map(f).collect();
+        each.into_iter().collect()
     }
 }

@@ -412,3 +412,63 @@ fn the_free_surface_moment_is_the_small_heel_limit_of_the_shift() {
         assert!((moment / first_order - 1.0).abs() < phi * phi);
     }
 }
+
+/// The moving liquid's centroid (its last Newton step closed by the free surface's slab)
+/// equals the fully clipped liquid's, and its rate with the trim equals a central difference
+/// of clipped centroids, for a tank cut by the Wigley hull (no wall-sided shortcut) heeled
+/// 0–60° and trimmed.
+#[test]
+fn the_settled_centroid_and_its_trim_rate_match_the_clipped_liquid() {
+    let hull = wigley(100.0, 10.0, 6.25, 10.0, 40, 16);
+    let bx = AxisBox {
+        min: [17.3, 0.0, 0.0],
+        max: [41.9, 8.0, 4.4],
+    };
+    let t = TankModel::new("W", &clip_to_box(&hull, &bx).unwrap(), 0.97, 1.0);
+    let v = 0.43 * t.capacity_m3();
+    let up = t
+        .liquid_of_volume(&Attitude::even_keel(), v, 1.0)
+        .unwrap()
+        .surface_centroid_m;
+    for heel_deg in [0.0, 7.0, 25.0, 60.0] {
+        for trim_rad in [0.0, 0.01] {
+            let att = Attitude {
+                heel_rad: f64::to_radians(heel_deg),
+                trim_rad,
+            };
+            let s = t.settled_centroid_near(&att, v, up).unwrap();
+            let exact = t
+                .liquid_of_volume(&att, v, 1.0)
+                .unwrap()
+                .centroid_m
+                .unwrap();
+            for k in 0..3 {
+                assert!(
+                    (s.centroid_m[k] - exact[k]).abs() < 1e-10,
+                    "heel {heel_deg}, trim {trim_rad}, axis {k}: {} vs {}",
+                    s.centroid_m[k],
+                    exact[k]
+                );
+            }
+            let eps = 1e-5;
+            let at = |d: f64| {
+                let a = Attitude {
+                    trim_rad: trim_rad + d,
+                    ..att
+                };
+                t.liquid_of_volume(&a, v, 1.0).unwrap().centroid_m.unwrap()
+            };
+            let (p, m) = (at(eps), at(-eps));
+            let scale = s.per_trim_m.norm();
+            assert!(scale > 1.0, "the liquid moves with the trim");
+            for k in 0..3 {
+                let fd = (p[k] - m[k]) / (2.0 * eps);
+                assert!(
+                    (s.per_trim_m[k] - fd).abs() < 1e-5 * scale,
+                    "heel {heel_deg}, trim {trim_rad}, axis {k}: {} vs {fd}",
+                    s.per_trim_m[k]
+                );
+            }
+        }
+    }
+}
