@@ -9,10 +9,12 @@
 //! refined on the engine itself, not read off the grid.
 //!
 //! With moving liquid ([`gz_curve_with`], `free_surface = "shift"`) the centre of gravity
-//! depends on the attitude: at each heel the trim is solved again with G at the trim found,
-//! until G there is the G solved for to the lever tolerance (a contraction: the liquid's
-//! longitudinal shift is small beside the hull's trimming moment); the upright G loses the
-//! virtual rise ΣFSM/Δ, which the shift replaces.
+//! depends on the attitude: at each heel the liquid is settled at the trim expected, the hull
+//! balanced on G's linear model in trim about it (dG/dθ from the free surfaces' inertia), and
+//! the liquid settled again at the trim found, until G there is the G balanced on to the
+//! lever tolerance. Each tank's search starts from its free surface at the previous
+//! attitude of the same chain, so the results stay bit-identical from run to run. The upright
+//! G loses the virtual rise ΣFSM/Δ, which the shift replaces.
 
 use super::curve::{GzCurve, ImmersionStatus};
 use super::equilibrium::{
@@ -100,9 +102,6 @@ struct Moving<'a> {
     liquids: &'a LiquidShift,
     /// G with every liquid where the loading table put it, without the virtual rise.
     solid: Point3<f64>,
-    /// Centres of gravity at the attitudes last solved (heel, trim), newest last: the heel
-    /// chains and the refinements ask again for the G of a solution they were given.
-    recent: std::sync::Mutex<Vec<([u64; 2], MovingGravity)>>,
 }
 
 /// Most solutions of one heel while the liquid settles with the trim.
@@ -112,32 +111,29 @@ const MAX_TRIM_PASSES: usize = 50;
 const MAX_MODEL_SOLVES: usize = 20;
 
 impl Moving<'_> {
+    /// G with the liquid settled at (heel, trim), each tank's search starting from its free
+    /// surface in `near` (a nearby attitude's) when given.
     fn gravity(
         &self,
         displacement_t: f64,
         heel_rad: f64,
         trim_rad: f64,
+        near: Option<&MovingGravity>,
     ) -> Result<MovingGravity, EquilibriumError> {
-        let key = [heel_rad.to_bits(), trim_rad.to_bits()];
-        if let Some(g) = self.recent.lock().unwrap().iter().find(|r| r.0 == key) {
-            return Ok(g.1);
-        }
         let att = Attitude { heel_rad, trim_rad };
-        let g = self
-            .liquids
-            .gravity_at(self.solid, displacement_t, &att)
-            .map_err(|e| EquilibriumError::Tank(Box::new(e)))?;
-        self.remember(heel_rad, trim_rad, g);
-        Ok(g)
+        self.liquids
+            .gravity_at(self.solid, displacement_t, &att, near)
+            .map_err(|e| EquilibriumError::Tank(Box::new(e)))
     }
+}
 
-    fn remember(&self, heel_rad: f64, trim_rad: f64, g: MovingGravity) {
-        let mut recent = self.recent.lock().unwrap();
-        if recent.len() >= 8 {
-            recent.remove(0);
-        }
-        recent.push(([heel_rad.to_bits(), trim_rad.to_bits()], g));
-    }
+/// A solved heel and the centre of gravity it balances (with the liquid settled there).
+#[derive(Debug, Clone)]
+struct Solved {
+    e: Equilibrium,
+    gravity: Point3<f64>,
+    /// The moving liquid at the solution, where the next heel's searches start.
+    liquid: Option<MovingGravity>,
 }
 
 /// Everything needed to re-solve a heel near a known solution.
@@ -156,7 +152,8 @@ impl Solver<'_> {
         &self,
         heel_deg: f64,
         guess: FloatingPosition,
-    ) -> Result<Equilibrium, EquilibriumError> {
+        near: Option<&MovingGravity>,
+    ) -> Result<Solved, EquilibriumError> {
         let mode = match self.mode_trim {
             Some(trim_rad) => TrimMode::Fixed { trim_rad },
             None => TrimMode::Free,
@@ -172,8 +169,8 @@ impl Solver<'_> {
             };
             solve_at_heel(&p, heel_rad, mode, guess)
         };
-        let e = match &self.moving {
-            None => solve(&self.target, guess)?,
+        let (e, gravity, liquid) = match &self.moving {
+            None => (solve(&self.target, guess)?, self.target.gravity, None),
             Some(m) => {
                 // Settle the liquid at the trim expected, balance the hull on G's linear
                 // model in trim about it (dG/dθ from the free surfaces' inertia), and settle
@@ -182,13 +179,13 @@ impl Solver<'_> {
                 let tol = self.settings.lever_tol_m;
                 let mut target = self.target;
                 let mut trim = self.mode_trim.unwrap_or(guess.trim_rad);
-                let mut settled = m.gravity(self.displacement_t, heel_rad, trim)?;
+                let mut settled = m.gravity(self.displacement_t, heel_rad, trim, near)?;
                 target.gravity = settled.gravity;
                 let mut e = solve(&target, guess)?;
                 let mut passes = 1;
                 loop {
                     if self.mode_trim.is_some() {
-                        break e;
+                        break (e, settled.gravity, Some(settled));
                     }
                     for _ in 0..MAX_MODEL_SOLVES {
                         let model =
@@ -200,11 +197,11 @@ impl Solver<'_> {
                         e = solve(&target, e.position)?;
                     }
                     let pos = e.position;
-                    let g = m.gravity(self.displacement_t, heel_rad, pos.trim_rad)?;
+                    let g =
+                        m.gravity(self.displacement_t, heel_rad, pos.trim_rad, Some(&settled))?;
                     let moved = (g.gravity - target.gravity).norm();
                     if moved <= tol {
-                        m.remember(pos.heel_rad, pos.trim_rad, g);
-                        break e;
+                        break (e, g.gravity, Some(g));
                     }
                     if passes >= MAX_TRIM_PASSES {
                         return Err(EquilibriumError::NoConvergence {
@@ -214,8 +211,8 @@ impl Solver<'_> {
                             residual_lever_m: moved,
                         });
                     }
-                    (trim, settled) = (pos.trim_rad, g);
                     target.gravity = g.gravity;
+                    (trim, settled) = (pos.trim_rad, g);
                     e = solve(&target, pos)?;
                     passes += 1;
                 }
@@ -223,32 +220,18 @@ impl Solver<'_> {
         };
         check_floating(self.hull, &e.position, &e.integrals)
             .map_err(|defect| EquilibriumError::OutsideHull { heel_deg, defect })?;
-        Ok(e)
+        Ok(Solved { e, gravity, liquid })
     }
 
-    /// G of a solution, ship frame: fixed, or with the liquid settled at its attitude.
-    fn gravity(&self, e: &Equilibrium) -> Point3<f64> {
-        match &self.moving {
-            None => self.target.gravity,
-            Some(m) => m
-                .gravity(
-                    self.displacement_t,
-                    e.position.heel_rad,
-                    e.position.trim_rad,
-                )
-                .map_or(Point3::new(f64::NAN, f64::NAN, f64::NAN), |g| g.gravity),
-        }
-    }
-
-    fn gz(&self, e: &Equilibrium) -> f64 {
-        let pl = e.position.placement(self.hull.reference());
-        let g = pl.to_earth(&self.gravity(e));
-        g.y - e.integrals.centroid().y
+    fn gz(&self, s: &Solved) -> f64 {
+        let pl = s.e.position.placement(self.hull.reference());
+        let g = pl.to_earth(&s.gravity);
+        g.y - s.e.integrals.centroid().y
     }
 
     /// Lowest earth height of the given body points.
-    fn lowest(&self, e: &Equilibrium, pts: impl Iterator<Item = Point3<f64>>) -> f64 {
-        let pl = e.position.placement(self.hull.reference());
+    fn lowest(&self, s: &Solved, pts: impl Iterator<Item = Point3<f64>>) -> f64 {
+        let pl = s.e.position.placement(self.hull.reference());
         pts.map(|p| pl.to_earth(&p).z).fold(f64::INFINITY, f64::min)
     }
 
@@ -256,14 +239,14 @@ impl Solver<'_> {
     fn chain(
         &self,
         heels: &[f64],
-        start: &Equilibrium,
+        start: &Solved,
         max_step: f64,
-    ) -> Result<Vec<Equilibrium>, EquilibriumError> {
+    ) -> Result<Vec<Solved>, EquilibriumError> {
         let mut out = Vec::with_capacity(heels.len());
-        let mut prev = *start;
+        let mut prev = start.clone();
         // The last solved positions, newest first, for the predictor.
-        let mut history: Vec<FloatingPosition> = vec![start.position];
-        let mut h_prev = start.position.heel_rad.to_degrees();
+        let mut history: Vec<FloatingPosition> = vec![start.e.position];
+        let mut h_prev = start.e.position.heel_rad.to_degrees();
         for &h in heels {
             let n = ((h - h_prev).abs() / max_step).ceil().max(1.0) as usize;
             for k in 1..=n {
@@ -273,13 +256,13 @@ impl Solver<'_> {
                     h_prev + (h - h_prev) * k as f64 / n as f64
                 };
                 let guess = predict(&history, hk);
-                let e = self.solve(hk, guess)?;
-                history.insert(0, e.position);
+                let s = self.solve(hk, guess, prev.liquid.as_ref())?;
+                history.insert(0, s.e.position);
                 history.truncate(3);
-                prev = e;
+                prev = s;
             }
             h_prev = h;
-            out.push(prev);
+            out.push(prev.clone());
         }
         Ok(out)
     }
@@ -408,7 +391,6 @@ pub fn gz_curve_with(
     let moving = liquids.map(|l| Moving {
         liquids: l,
         solid: loading.gravity - nalgebra::Vector3::z() * (l.table_fsm_tm / loading.displacement_t),
-        recent: Default::default(),
     });
     let (up, kg) = match &moving {
         None => (
@@ -434,15 +416,20 @@ pub fn gz_curve_with(
         moving,
         displacement_t: loading.displacement_t,
     };
+    let start = Solved {
+        e: up,
+        gravity: solver.target.gravity,
+        liquid: None,
+    };
     let pos: Vec<f64> = heels.iter().copied().filter(|h| *h >= 0.0).collect();
     let neg: Vec<f64> = heels.iter().rev().copied().filter(|h| *h < 0.0).collect();
     let step = opts.max_step_deg.max(0.1);
     let (rp, rn) = rayon::join(
-        || solver.chain(&pos, &up, step),
-        || solver.chain(&neg, &up, step),
+        || solver.chain(&pos, &start, step),
+        || solver.chain(&neg, &start, step),
     );
     let (sp, sn) = (rp.map_err(GzError::Heel)?, rn.map_err(GzError::Heel)?);
-    let solved: Vec<Equilibrium> = sn.into_iter().rev().chain(sp).collect();
+    let solved: Vec<Solved> = sn.into_iter().rev().chain(sp).collect();
 
     let upright = hydrostatics_at(
         hull,
@@ -460,11 +447,12 @@ pub fn gz_curve_with(
     };
     let points: Vec<SolvedHeel> = solved
         .iter()
-        .map(|e| {
+        .map(|s| {
+            let e = &s.e;
             let (draft, trim) = pl_draft(e);
             SolvedHeel {
                 heel_deg: e.position.heel_rad.to_degrees(),
-                gz_m: solver.gz(e),
+                gz_m: solver.gz(s),
                 draft_m: draft,
                 trim_m: trim,
                 iterations: e.iterations,
@@ -536,12 +524,12 @@ fn upright_moving(
 }
 
 /// Refines the characteristic angles on the engine between the bracketing solved heels.
-fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, opts: &GzOptions) {
+fn refine_angles(solver: &Solver, solved: &[Solved], curve: &mut GzCurve, opts: &GzOptions) {
     let heels: Vec<f64> = solved
         .iter()
-        .map(|e| e.position.heel_rad.to_degrees())
+        .map(|s| s.e.position.heel_rad.to_degrees())
         .collect();
-    let nearest = |h: f64| -> &Equilibrium {
+    let nearest = |h: f64| -> &Solved {
         let i = heels
             .iter()
             .enumerate()
@@ -551,12 +539,14 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
         &solved[i]
     };
     let at = |h: f64| {
+        let n = nearest(h);
         solver.solve(
             h,
             FloatingPosition {
                 heel_rad: h.to_radians(),
-                ..nearest(h).position
+                ..n.e.position
             },
+            n.liquid.as_ref(),
         )
     };
     let first_pos = heels.iter().position(|h| *h >= 0.0);
@@ -618,7 +608,7 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
     }
 
     // First sign change of `f` at heels ≥ `from`, refined by Brent's method on the engine.
-    let refine_root = |from: f64, values: &[f64], f: &dyn Fn(&Equilibrium) -> f64| -> Option<f64> {
+    let refine_root = |from: f64, values: &[f64], f: &dyn Fn(&Solved) -> f64| -> Option<f64> {
         let start = heels.iter().position(|h| *h >= from)?;
         for i in start + 1..heels.len() {
             if values[i - 1] < 0.0 && values[i] >= 0.0 || values[i - 1] > 0.0 && values[i] <= 0.0 {
@@ -633,7 +623,7 @@ fn refine_angles(solver: &Solver, solved: &[Equilibrium], curve: &mut GzCurve, o
     };
     // Heel at which points first reach the water (0 when already immersed upright).
     let immersion = |pts: &[Point3<f64>]| -> Option<f64> {
-        let f = |e: &Equilibrium| -solver.lowest(e, pts.iter().copied());
+        let f = |s: &Solved| -solver.lowest(s, pts.iter().copied());
         let values: Vec<f64> = solved.iter().map(f).collect();
         let i0 = heels.iter().position(|h| *h >= 0.0)?;
         if heels[i0] == 0.0 && values[i0] >= 0.0 {

@@ -189,6 +189,9 @@ pub struct SettledCentroid {
     pub centroid_m: Point3<f64>,
     /// Its rate of change with the trim at the same heel, ship frame, m/rad.
     pub per_trim_m: Vector3<f64>,
+    /// Centroid of the free surface, ship frame, m: where the search at a nearby attitude
+    /// starts.
+    pub surface_m: [f64; 3],
 }
 
 /// The largest remaining Newton step, as a fraction of the tank's height, that
@@ -329,9 +332,11 @@ impl TankModel {
             (0.0, 0.0)
         };
         let per_trim_m = l.placement.rotation.transpose() * Vector3::new(ixx / v, ixy / v, 0.0);
+        let s = l.placement.to_body(&Point3::new(fx, fy, l.step_m));
         Ok(SettledCentroid {
             centroid_m,
             per_trim_m,
+            surface_m: [s.x, s.y, s.z],
         })
     }
 }

@@ -13,7 +13,6 @@ use super::error::TankError;
 use super::loading_table::{LoadingTable, TankTrim};
 use super::model::{Attitude, TankModel};
 use nalgebra::{Point3, Vector3};
-use rayon::prelude::*;
 
 /// One slack tank: its liquid and where the loading table put it.
 #[derive(Debug, Clone)]
@@ -53,12 +52,14 @@ impl PartialEq for LiquidShift {
 }
 
 /// The centre of gravity at an attitude and its rate of change with the trim.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct MovingGravity {
     /// Ship frame, solid (the liquid at its settled centroid), m.
     pub gravity: Point3<f64>,
     /// dG/dθ at the same heel, ship frame, m/rad.
     pub per_trim_m: Vector3<f64>,
+    /// Centroid of each slack tank's free surface, ship frame, in the tanks' order.
+    pub surfaces_m: Vec<[f64; 3]>,
 }
 
 /// The centre of gravity at an attitude, and the slack tanks' free-surface moment there.
@@ -130,7 +131,7 @@ impl LiquidShift {
         displacement_t: f64,
         att: &Attitude,
     ) -> Result<ShiftedGravity, TankError> {
-        let each = self.each(|t| {
+        let each = self.each(|(_, t)| {
             let l = t
                 .model
                 .liquid_of_volume_near(att, t.volume_m3, t.density_t_m3, t.surface_m)?;
@@ -150,41 +151,41 @@ impl LiquidShift {
 
     /// As [`Self::at`] without the free-surface moments, and with the rate at which G moves
     /// with the trim at that heel ([`TankModel::settled_centroid_near`]): what the GZ curve
-    /// needs at every attitude it tries.
+    /// needs at every attitude it tries. Each tank's search starts from its free surface in
+    /// `near` (found at a nearby attitude) when given, else from the table's.
     pub fn gravity_at(
         &self,
         solid: Point3<f64>,
         displacement_t: f64,
         att: &Attitude,
+        near: Option<&MovingGravity>,
     ) -> Result<MovingGravity, TankError> {
-        let each = self.each(|t| {
-            let s = t
-                .model
-                .settled_centroid_near(att, t.volume_m3, t.surface_m)?;
-            Ok((
-                t.mass_t * (s.centroid_m - t.centroid_m),
-                t.mass_t * s.per_trim_m,
-            ))
+        let near = near
+            .map(|n| &n.surfaces_m)
+            .filter(|s| s.len() == self.tanks.len());
+        let each = self.each(|(i, t)| {
+            let from = near.map_or(t.surface_m, |s| Some(s[i]));
+            t.model.settled_centroid_near(att, t.volume_m3, from)
         })?;
         let (mut moved, mut per_trim) = (Vector3::zeros(), Vector3::zeros());
-        for (m, p) in each {
-            moved += m;
-            per_trim += p;
+        for (s, t) in each.iter().zip(&self.tanks) {
+            moved += t.mass_t * (s.centroid_m - t.centroid_m);
+            per_trim += t.mass_t * s.per_trim_m;
         }
         Ok(MovingGravity {
             gravity: solid + moved / displacement_t,
             per_trim_m: per_trim / displacement_t,
+            surfaces_m: each.iter().map(|s| s.surface_m).collect(),
         })
     }
 
-    /// `f` of every slack tank, in the tanks' order (the first error in that order); the
-    /// tanks are settled in parallel, each independently, so nothing depends on the threads.
-    fn each<T: Send>(
+    /// `f` of every slack tank with its index, in the tanks' order (the first error in that
+    /// order). Sequential: settling 30 tanks in parallel was slower on the shared 2-core
+    /// machine (62 ms against 44 ms for the S175 curve), each tank's work being a few µs.
+    fn each<T>(
         &self,
-        f: impl Fn(&SlackTank) -> Result<T, TankError> + Sync + Send,
+        f: impl Fn((usize, &SlackTank)) -> Result<T, TankError>,
     ) -> Result<Vec<T>, TankError> {
-        let each: Vec<Result<T, TankError>> =
-            self.tanks.par_iter().with_min_len(4).map(f).collect();
-        each.into_iter().collect()
+        self.tanks.iter().enumerate().map(f).collect()
     }
 }
