@@ -251,6 +251,34 @@ fn a_tank_given_as_a_mesh_and_the_same_tank_as_a_box_give_the_same_table() {
 }
 
 #[test]
+fn a_tank_given_as_an_obj_in_feet_and_the_same_tank_as_a_box_give_the_same_table() {
+    // The tanks' meshes go through the hull's reader: OBJ (and PLY) by the extension, with
+    // `units`. The box of the test above, written by hand as OBJ in international feet.
+    let dir = temp_dir("tank-obj-feet");
+    let mesh = box_mesh(15.0, 7.5, 3.5, 3, 2, 2).translated(Vector3::new(40.0, 4.25, 0.0));
+    let mut obj = String::from("# a box tank in feet\n");
+    for v in &mesh.vertices {
+        let ft = v / 0.3048;
+        obj += &format!("v {:?} {:?} {:?}\n", ft.x, ft.y, ft.z);
+    }
+    for t in &mesh.triangles {
+        obj += &format!("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    }
+    write_whole(&dir.join("t.obj"), &obj);
+    let box_dir = dir.join("box");
+    std::fs::create_dir_all(&box_dir).unwrap();
+    let as_box = barge_with_tank(
+        &box_dir,
+        "box = { x = [40.0, 55.0], y = [0.5, 8.0], z = [0.0, 3.5] }",
+    );
+    let as_obj = barge_with_tank(&dir, "mesh = \"t.obj\"\nunits = \"ft\"");
+    for extra in [&[][..], &["--trim", "0.8"], &["--soundings", "0:3.5:0.25"]] {
+        let (a, b) = (tanks_json(&as_obj, extra), tanks_json(&as_box, extra));
+        same_rows(&a, &b, 1e-9);
+    }
+}
+
+#[test]
 fn a_curved_tank_exported_as_a_mesh_reads_back_to_the_same_table() {
     // The S175's FO 1P (a box cut by the hull's curved bilge), written to STL and read back
     // as a mesh tank: the inside-the-hull check accepts a tank on the shell.
@@ -446,4 +474,26 @@ fn every_command_reads_the_conditions_built_from_parts() {
     let o = intact(&["report", s, "--out", out.to_str().unwrap(), "--no-kg-limit"]);
     assert!(matches!(o.status.code(), Some(0 | 1)), "{}", stderr(&o));
     assert!(std::fs::read_to_string(&out).unwrap().contains("arrival"));
+}
+
+#[test]
+fn conditions_built_from_parts_keep_their_place_in_the_file() {
+    let hull = root().join("ships/box-barge/box.stl");
+    let text = format!(
+        "name = \"barge\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 100.0\n\
+         breadth = 20.0\ndepth = 10.0\nbilge_keel_area_m2 = 0.0\nsharp_bilge = true\n\
+         [lightship]\nmass_t = 3000.0\nlcg = 50.0\nvcg = 6.0\n\
+         [[tank]]\nname = \"T\"\nbox = {{ x = [40.0, 55.0], y = [0.5, 8.0], z = [0.0, 3.5] }}\n\
+         permeability = 0.97\ndensity = 1.025\n\
+         [[condition]]\nname = \"loaded\"\ntanks = [{{ name = \"T\", fill = 0.5 }}]\n\
+         [[condition]]\nname = \"direct\"\ndisplacement = 10250.0\nkg = 6.0\nlcg = 50.0\n\
+         [[condition]]\nname = \"empty\"\ntanks = [{{ name = \"T\", fill = 0.0 }}]\n",
+        hull.display().to_string()
+    );
+    let dir = temp_dir("tank-condition-order");
+    let p = dir.join("ship.toml");
+    write_whole(&p, &text);
+    let ship = intact::hydrostatics::tanks::load_ship(&p).unwrap();
+    let names: Vec<&str> = ship.conditions.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["loaded", "direct", "empty"]);
 }

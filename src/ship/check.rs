@@ -42,6 +42,7 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         .transpose()?;
     let tanks = check_tanks(&cx, &raw.tank)?;
     let mut seen = HashSet::new();
+    let mut condition_order = Vec::with_capacity(raw.condition.len());
     let mut conditions = Vec::with_capacity(raw.condition.len());
     let mut pending = Vec::new();
     for rc in &raw.condition {
@@ -69,6 +70,7 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
                 "the same condition name is used twice",
             ));
         }
+        condition_order.push(name);
     }
     let direct_names = conditions.iter().map(|c| c.name.clone()).collect();
     let mut parts = expand_derived(&cx, pending, &direct_names, &tanks, &mut warnings)?;
@@ -144,6 +146,7 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             lightship,
             tanks,
             conditions: parts,
+            condition_order,
         },
         identity,
         assumed,

@@ -86,12 +86,13 @@ pub(super) fn check_tanks(cx: &Ctx, raw: &[RawTank]) -> Result<Vec<TankSpec>, Sh
                 let units = match r.units.as_ref().map(|u| (u.get_ref().as_str(), u)) {
                     Some(("m", _)) => LengthUnit::Metre,
                     Some(("mm", _)) => LengthUnit::Millimetre,
+                    Some(("ft", _)) => LengthUnit::Foot,
                     Some((other, u)) => {
                         return Err(cx.err(
                             "tank.units",
                             None,
                             Some(u.span()),
-                            format!("tank '{name}': unit \"{other}\" is not supported; use \"m\" or \"mm\""),
+                            format!("tank '{name}': unit \"{other}\" is not supported; use \"m\", \"mm\" or \"ft\""),
                         ))
                     }
                     None => {
@@ -99,7 +100,7 @@ pub(super) fn check_tanks(cx: &Ctx, raw: &[RawTank]) -> Result<Vec<TankSpec>, Sh
                             "tank.units",
                             None,
                             Some(m.span()),
-                            tank("a mesh needs `units = \"m\"` or `\"mm\"`, as the hull does"),
+                            tank("a mesh needs `units = \"m\"`, `\"mm\"` or `\"ft\"`, as the hull does"),
                         ))
                     }
                 };
@@ -124,7 +125,7 @@ pub(super) fn check_tanks(cx: &Ctx, raw: &[RawTank]) -> Result<Vec<TankSpec>, Sh
                     "tank",
                     None,
                     Some(r.name.span()),
-                    tank("give its shape: `box = { x = [..], y = [..], z = [..] }` or `mesh = \"….stl\"`"),
+                    tank("give its shape: `box = { x = [..], y = [..], z = [..] }` or `mesh = \"….stl\"` (or .obj, .ply)"),
                 ))
             }
         };

@@ -253,6 +253,7 @@ pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
         lightship: file.loading.lightship,
         tanks,
         conditions: file.loading.conditions,
+        condition_order: file.loading.condition_order,
     };
     Ok(Ship {
         deck_edge: file.deck_edge.unwrap_or(reader_deck_edge),

@@ -14,6 +14,9 @@ pub struct LoadingSpec {
     pub tanks: Vec<TankSpec>,
     /// The conditions given as lightship + items + tanks, derived ones expanded.
     pub conditions: Vec<PartsCondition>,
+    /// The names of all the file's conditions (direct and from parts) in its order.
+    #[serde(skip)]
+    pub condition_order: Vec<String>,
 }
 
 /// As loaded: every tank a closed mesh inside the hull, tanks apart, contents within them.
@@ -22,6 +25,8 @@ pub struct ShipLoading {
     pub lightship: Option<Lightship>,
     pub tanks: Vec<Tank>,
     pub conditions: Vec<PartsCondition>,
+    /// The names of all the file's conditions (direct and from parts) in its order.
+    pub condition_order: Vec<String>,
 }
 
 impl ShipLoading {

@@ -23,7 +23,7 @@
 //! * `[lightship]` — `mass_t`, `lcg`, `vcg`, `tcg` (0 if absent): needed by any condition built
 //!   from parts.
 //! * `[[tank]]` — `name`; `box = { x = [a, b], y = [a, b], z = [a, b] }` (cut by the hull) **or**
-//!   `mesh` with `units`; `permeability` (0 … 1], `density` (t/m³); optional `content`,
+//!   `mesh` (STL, OBJ or PLY, read as the hull's) with `units`; `permeability` (0 … 1], `density` (t/m³); optional `content`,
 //!   `consumable`. Tanks lie inside the hull and apart.
 //! * A `[[condition]]` built from parts instead of `displacement`/`draft`, `kg`, `lcg`:
 //!   `items = [{ name, mass_t, lcg, vcg, tcg }]`, `tanks = [{ name, fill | sounding_m |

@@ -9,7 +9,7 @@ use super::span::LineCol;
 use super::tank_spec::{TankShape, TankSpec};
 use crate::geometry::containment::{leaves, overlap_point};
 use crate::geometry::mesh::Bounds;
-use crate::geometry::stl::read_stl;
+use crate::geometry::mesh_file::read_mesh;
 use crate::geometry::validate::{validate, ValidationHints};
 use crate::geometry::{clip_to_box, AxisBox, Mesh};
 use std::path::{Path, PathBuf};
@@ -138,7 +138,7 @@ fn build_tank(ship_path: &Path, spec: &TankSpec, hull: &Mesh) -> Result<Tank, Sh
                     p.display()
                 )));
             }
-            let m = read_stl(&p).map_err(|e| bad(e.to_string()))?;
+            let m = read_mesh(&p).map_err(|e| bad(e.to_string()))?;
             let m = units.mesh_in_metres(m);
             validate(&m, &ValidationHints::default())
                 .map_err(|d| bad(format!("mesh {} is not valid: {d}", p.display())))?;

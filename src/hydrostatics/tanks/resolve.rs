@@ -64,8 +64,8 @@ pub fn parts_table(
     )
 }
 
-/// Reads the ship file at `path` as [`load_ship_with_tanks`] does, and appends every
-/// condition built from parts to [`Ship::conditions`] in the direct form.
+/// Reads the ship file at `path` as [`load_ship_with_tanks`] does, and adds every condition
+/// built from parts to [`Ship::conditions`] in the direct form, all in the file's order.
 pub fn load_ship(path: &Path) -> Result<Ship, LoadError> {
     let mut ship = load_ship_with_tanks(path)?;
     let models = tank_models(&ship);
@@ -81,6 +81,9 @@ pub fn load_ship(path: &Path) -> Result<Ship, LoadError> {
         resolved.push(t.totals().condition(parts));
     }
     ship.conditions.extend(resolved);
+    let order = &ship.loading.condition_order;
+    let place = |name: &str| order.iter().position(|n| n == name).unwrap_or(order.len());
+    ship.conditions.sort_by_key(|c| place(&c.name));
     Ok(ship)
 }
 
