@@ -497,3 +497,86 @@ fn conditions_built_from_parts_keep_their_place_in_the_file() {
     let names: Vec<&str> = ship.conditions.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(names, ["loaded", "direct", "empty"]);
 }
+
+#[test]
+fn the_loading_table_is_taken_at_the_conditions_equilibrium_trim() {
+    use intact::hydrostatics::condition::{condition_gz, hull_model, resolve};
+    use intact::hydrostatics::tanks::{load_ship, parts_table, tank_models};
+    // The S175 departure floats trimmed: its table is taken at that trim, and floating the
+    // table gives the trim back (within the 1e-9·Lpp the iteration stops at).
+    let ship = load_ship(&root().join("ships/s175/loading.toml")).unwrap();
+    let models = tank_models(&ship);
+    let parts = ship.loading.condition("departure").unwrap();
+    let t = parts_table(&ship, &models, parts).unwrap();
+    let TankTrim::ConditionTrim { trim_m } = t.tank_trim else {
+        panic!("departure floats trimmed: {:?}", t.tank_trim)
+    };
+    let hull = hull_model(&ship);
+    let cond = ship.condition("departure").unwrap();
+    let rc = resolve(&ship, &hull, cond).unwrap();
+    let (h, _) = condition_upright(&hull, cond, &rc).unwrap();
+    assert!(trim_m.abs() > 0.1, "{trim_m}");
+    assert!((h.trim_m - trim_m).abs() < 2e-7, "{} vs {trim_m}", h.trim_m);
+    // The table at that trim differs from the even-keel one.
+    let even = table(&ship, "departure", TankTrim::EvenKeel);
+    assert!((even.fsm_tm - t.fsm_tm).abs() > 1e-3 * t.fsm_tm);
+    // And the shift's upright GM (ΣFSM of the liquid settled at its solved trim) comes close
+    // to the fsm GM of the table taken at the fsm trim: at even keel they were 3.9e-4 m
+    // apart. What is left comes from the trims, 3.4e-4 m apart: the fsm balance trims with
+    // the virtual rise ΣFSM/Δ in G, the shift with the solid G and the liquid moved.
+    let text = std::fs::read_to_string(root().join("ships/s175/loading.toml"))
+        .unwrap()
+        .replace(
+            "offsets = \"offsets.csv\"",
+            &format!(
+                "offsets = {:?}",
+                root().join("ships/s175/offsets.csv").display().to_string()
+            ),
+        )
+        .replacen("free_surface = \"fsm\"", "free_surface = \"shift\"", 1);
+    let dir = temp_dir("tank-equilibrium-trim");
+    let p = dir.join("ship.toml");
+    write_whole(&p, &text);
+    let shifted = load_ship(&p).unwrap();
+    let hs = hull_model(&shifted);
+    let cs = shifted.condition("departure").unwrap();
+    let rs = resolve(&shifted, &hs, cs).unwrap();
+    let g = condition_gz(&hs, cs, &rs, &[0.0, 5.0, 10.0], true)
+        .unwrap()
+        .0;
+    let gm_fsm = h.gmt_m.unwrap();
+    assert!((g.points[0].trim_m - h.trim_m).abs() < 1e-3);
+    assert!(
+        (g.curve.gm_m - gm_fsm).abs() < 3e-5,
+        "{} vs {gm_fsm}",
+        g.curve.gm_m
+    );
+}
+
+#[test]
+fn a_ship_floating_at_even_keel_keeps_its_even_keel_table() {
+    use intact::hydrostatics::tanks::{load_ship, parts_table, tank_models};
+    // The box barge with a tank about midship and every weight at mid-length floats level.
+    let hull = root().join("ships/box-barge/box.stl");
+    let text = format!(
+        "name = \"barge\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 100.0\n\
+         breadth = 20.0\ndepth = 10.0\nbilge_keel_area_m2 = 0.0\nsharp_bilge = true\n\
+         [lightship]\nmass_t = 3000.0\nlcg = 50.0\nvcg = 6.0\n\
+         [[tank]]\nname = \"T\"\nbox = {{ x = [40.0, 60.0], y = [0.5, 8.0], z = [0.0, 3.5] }}\n\
+         permeability = 0.97\ndensity = 1.025\n\
+         [[condition]]\nname = \"slack\"\ntanks = [{{ name = \"T\", fill = 0.4 }}]\n",
+        hull.display().to_string()
+    );
+    let dir = temp_dir("tank-even-keel-table");
+    let p = dir.join("ship.toml");
+    write_whole(&p, &text);
+    let ship = load_ship(&p).unwrap();
+    let t = parts_table(
+        &ship,
+        &tank_models(&ship),
+        ship.loading.condition("slack").unwrap(),
+    )
+    .unwrap();
+    assert_eq!(t.tank_trim, TankTrim::EvenKeel);
+    assert_eq!(t, table(&ship, "slack", TankTrim::EvenKeel));
+}

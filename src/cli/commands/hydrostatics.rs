@@ -212,9 +212,15 @@ fn loading_text(t: &LoadingTable) -> String {
             "shift (the GZ curve moves the liquid; ΣFSM/Δ is its small-angle limit)"
         }
     };
+    let at = match t.tank_trim {
+        intact::hydrostatics::tanks::TankTrim::EvenKeel => "at even keel".to_string(),
+        intact::hydrostatics::tanks::TankTrim::ConditionTrim { trim_m } => {
+            format!("at the condition's trim, {trim_m:.3} m")
+        }
+    };
     let _ = writeln!(
         s,
-        "\n  loading table (tank contents at even keel), free surface: {mode}"
+        "\n  loading table (tank contents {at}), free surface: {mode}"
     );
     let _ = writeln!(
         s,

@@ -41,6 +41,15 @@ pub enum TankError {
         trim_deg: f64,
         iterations: usize,
     },
+    #[error(
+        "condition '{condition}': no equilibrium trim for its tanks (last trim {trim_m:.6} m): \
+         {reason}"
+    )]
+    NoTrim {
+        condition: String,
+        trim_m: f64,
+        reason: String,
+    },
     #[error("condition '{condition}' is built from parts but the ship file has no [lightship]")]
     NoLightship { condition: String },
 }

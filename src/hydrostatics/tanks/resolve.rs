@@ -1,5 +1,5 @@
 //! A ship whose conditions are built from parts, resolved for the engine: each condition's
-//! loading table is summed (tank contents at even keel, [`TankTrim::EvenKeel`]) and the
+//! loading table is summed (tank contents at the condition's equilibrium trim) and the
 //! condition handed on in the direct form — displacement, LCG, TCG, KG solid and ΣFSM — so
 //! every stage downstream reads it as any other condition. With `free_surface = "shift"` the
 //! GZ curve also moves the liquid ([`super::shift`]; [`shift_for`]).
@@ -8,8 +8,11 @@ use super::error::TankError;
 use super::loading_table::{loading_table, LoadingTable, TankTrim};
 use super::model::TankModel;
 use super::shift::LiquidShift;
+use crate::hydrostatics::condition::hull_model;
+use crate::hydrostatics::gz::{upright_equilibrium, Loading};
 use crate::ship::span::LineCol;
 use crate::ship::{load_ship_with_tanks, FreeSurfaceMode, PartsCondition, Ship, ShipError};
+use nalgebra::Point3;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -42,7 +45,16 @@ pub fn tank_models(ship: &Ship) -> Vec<TankModel> {
         .collect()
 }
 
-/// The loading table of `parts` on `ship` (tank contents at even keel).
+/// Most tables of one condition while its trim settles ([`parts_table`]).
+const MAX_TRIM_TABLES: usize = 30;
+
+/// The loading table of `parts` on `ship`, its tank contents at the condition's own upright
+/// equilibrium trim (the booklet's convention): the table at even keel floats at a trim, the
+/// tanks are computed again there, and so on until the trim stays within 1e-9·Lpp (the
+/// liquid's longitudinal shift is small beside the hull's trimming moment). A ship that
+/// floats at even keel within that keeps the even-keel table. When even the even-keel table
+/// cannot float upright, that table is returned and every command reports the balance's
+/// error as for any condition.
 pub fn parts_table(
     ship: &Ship,
     models: &[TankModel],
@@ -55,13 +67,43 @@ pub fn parts_table(
         .ok_or_else(|| TankError::NoLightship {
             condition: parts.name.clone(),
         })?;
-    loading_table(
-        light,
-        models,
-        parts,
-        TankTrim::EvenKeel,
-        ship.particulars.lpp_m,
-    )
+    let lpp = ship.particulars.lpp_m;
+    let table = |trim| loading_table(light, models, parts, trim, lpp);
+    let hull = hull_model(ship);
+    let tol_m = 1e-9 * lpp.max(1.0);
+    let mut t = table(TankTrim::EvenKeel)?;
+    let mut trim_m = 0.0;
+    for pass in 0..MAX_TRIM_TABLES {
+        let c = t.totals().condition(parts);
+        let loading = Loading {
+            displacement_t: t.displacement_t,
+            water_density_t_m3: c.water_density_t_m3,
+            gravity: Point3::new(t.lcg_m, t.tcg_m, t.kg_fluid_m),
+            deck_immersion_allowed: c.deck_immersion_allowed,
+        };
+        let up = match upright_equilibrium(&hull, &loading) {
+            Ok(up) => up,
+            Err(_) if pass == 0 => return Ok(t),
+            Err(e) => {
+                return Err(TankError::NoTrim {
+                    condition: parts.name.clone(),
+                    trim_m,
+                    reason: e.to_string(),
+                })
+            }
+        };
+        let floats_m = lpp * up.position.trim_rad.tan();
+        if (floats_m - trim_m).abs() <= tol_m {
+            return Ok(t);
+        }
+        trim_m = floats_m;
+        t = table(TankTrim::ConditionTrim { trim_m })?;
+    }
+    Err(TankError::NoTrim {
+        condition: parts.name.clone(),
+        trim_m,
+        reason: format!("the trim still moved after {MAX_TRIM_TABLES} tables"),
+    })
 }
 
 /// Reads the ship file at `path` as [`load_ship_with_tanks`] does, and adds every condition
