@@ -173,3 +173,70 @@ fn a_mesh_tank_and_the_same_box_tank_give_one_shift_curve() {
     }
     assert!((a.curve.gm_m - b.curve.gm_m).abs() < 1e-12);
 }
+
+#[test]
+fn in_a_wave_of_zero_height_the_shift_gz_is_the_calm_shift_gz() {
+    use intact::hydrostatics::gz::GzOptions;
+    use intact::hydrostatics::in_waves::HullInWaves;
+    use intact::hydrostatics::wave::LongitudinalWave;
+    let dir = temp_dir("shift-wave");
+    let p = barge(&dir, BOX, "shift");
+    let calm = curve(&p, &heels());
+    let ship = load_ship(&p).unwrap();
+    let hull = hull_model(&ship);
+    let cond = ship.condition("slack").unwrap();
+    let rc = resolve(&ship, &hull, cond).unwrap();
+    assert!(rc.liquids.is_some());
+    let mut hw = HullInWaves::new(&hull, rc.loading.clone()).unwrap();
+    hw.liquids = rc.liquids.clone();
+    let base = GzOptions {
+        heels_deg: heels(),
+        free_trim: true,
+        max_step_deg: 2.0,
+        deck_points: rc.deck_points.clone(),
+        openings: rc.openings.clone(),
+        water: Default::default(),
+    };
+    let flat = LongitudinalWave::new(100.0, 0.0, 50.0).unwrap();
+    let w = hw.gz_curve(&flat, &base).unwrap();
+    assert_eq!(w.curve.heel_deg, calm.curve.heel_deg);
+    for ((h, a), b) in calm
+        .curve
+        .heel_deg
+        .iter()
+        .zip(&w.curve.gz_m)
+        .zip(&calm.curve.gz_m)
+    {
+        assert!(
+            (a - b).abs() < 1e-9,
+            "heel {h}: {a} in the wave vs {b} calm"
+        );
+    }
+    // Without the moving liquid the wave curve is the fsm one: the shift is what moved it.
+    hw.liquids = None;
+    let fixed = hw.gz_curve(&flat, &base).unwrap();
+    let at_40 = calm.curve.heel_deg.iter().position(|h| *h == 40.0).unwrap();
+    assert!(
+        (fixed.curve.gz_m[at_40] - calm.curve.gz_m[at_40]).abs() > 1e-4,
+        "{} {}",
+        fixed.curve.gz_m[at_40],
+        calm.curve.gz_m[at_40]
+    );
+    // The command says which free-surface model its curve and its GM use.
+    let text = stdout(&exited(
+        intact(&[
+            "gz-wave",
+            p.to_str().unwrap(),
+            "--condition",
+            "slack",
+            "--wave-length",
+            "100",
+            "--wave-height",
+            "0",
+            "--crest",
+            "50",
+        ]),
+        0,
+    ));
+    assert!(text.contains("free surface: shift"), "{text}");
+}

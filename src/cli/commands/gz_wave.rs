@@ -76,6 +76,7 @@ pub fn run(
     let cond = ship.condition(condition)?;
     let rc = resolve(&ship, &hull, cond)?;
     let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
+    hw.liquids = rc.liquids.clone();
     if wave.smith {
         hw.pressure = FkPressure::Linear;
     }
@@ -96,6 +97,11 @@ pub fn run(
         calm.draft_m,
         calm.trim_m
     );
+    let head = if rc.liquids.is_some() {
+        head + "  free surface: shift (the GZ curve settles each slack tank's liquid at every heel and trim; every GM uses KG + ΣFSM/Δ, IS Code 2008 Part B 3.3)\n"
+    } else {
+        head
+    };
     let stdout = match *crest {
         CrestChoice::At(x) => {
             let w = LongitudinalWave::new(wave_length_m, wave_height_m, x)?;

@@ -27,15 +27,17 @@ use crate::hydrostatics::equilibrium::{
 };
 use crate::hydrostatics::froude_krylov::FkPressure;
 use crate::hydrostatics::gz::{
-    gz_curve, upright_equilibrium, GzError, GzOptions, GzResult, Loading,
+    gz_curve_with, upright_equilibrium, GzError, GzOptions, GzResult, Loading,
 };
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::pose_check::check_floating;
+use crate::hydrostatics::tanks::LiquidShift;
 use crate::hydrostatics::water::{LongitudinalWave, Water};
 use crate::hydrostatics::wave::WaveError;
 use rayon::prelude::*;
 use serde::Serialize;
+use std::sync::Arc;
 use thiserror::Error;
 
 #[derive(Debug, Error)]
@@ -92,6 +94,11 @@ pub struct HullInWaves<'a> {
     /// Pressure below the wave: hydrostatic below the profile (default) or with the Smith
     /// effect; with the latter GM is the slope of GZ (±[`SMITH_GM_HEEL_RAD`]), KB and BM NaN.
     pub pressure: FkPressure,
+    /// Slack tanks whose liquid [`Self::gz_curve`] settles at every heel and trim
+    /// (`free_surface = "shift"`; the liquid's surface stays level, as in calm water). Every
+    /// GM here, and [`WaveStability::gz_in_wave`], keep `loading.gravity`, the
+    /// free-surface-corrected G of IS Code 2008 Part B 3.3.
+    pub liquids: Option<Arc<LiquidShift>>,
 }
 
 /// Heel of the central difference that gives GM with the Smith effect, rad.
@@ -107,6 +114,7 @@ impl<'a> HullInWaves<'a> {
             settings: SolverSettings::for_length(hull.lpp_m),
             max_heel_step_deg: 2.5,
             pressure: FkPressure::Hydrostatic,
+            liquids: None,
         })
     }
 
@@ -267,7 +275,8 @@ impl<'a> HullInWaves<'a> {
         self.gm_of(&e, Some(wave))
     }
 
-    /// The engine's whole free-trim GZ curve in `wave` (characteristic angles refined).
+    /// The engine's whole free-trim GZ curve in `wave` (characteristic angles refined), the
+    /// liquid of [`Self::liquids`] settled at every heel and trim.
     pub fn gz_curve(
         &self,
         wave: &LongitudinalWave,
@@ -277,7 +286,12 @@ impl<'a> HullInWaves<'a> {
             water: self.water(wave),
             ..base.clone()
         };
-        Ok(gz_curve(self.hull, &self.loading, &opts)?)
+        Ok(gz_curve_with(
+            self.hull,
+            &self.loading,
+            &opts,
+            self.liquids.as_deref(),
+        )?)
     }
 
     /// GZ at increasing heels ≥ 0 by continuation from the balanced upright position (sub-steps
