@@ -442,12 +442,11 @@ fn the_settled_centroid_and_its_trim_rate_match_the_clipped_liquid() {
                 .unwrap()
                 .centroid_m
                 .unwrap();
-            for k in 0..3 {
+            for (k, e) in exact.iter().enumerate() {
                 assert!(
-                    (s.centroid_m[k] - exact[k]).abs() < 1e-10,
-                    "heel {heel_deg}, trim {trim_rad}, axis {k}: {} vs {}",
-                    s.centroid_m[k],
-                    exact[k]
+                    (s.centroid_m[k] - e).abs() < 1e-10,
+                    "heel {heel_deg}, trim {trim_rad}, axis {k}: {} vs {e}",
+                    s.centroid_m[k]
                 );
             }
             let eps = 1e-5;
