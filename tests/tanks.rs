@@ -478,21 +478,13 @@ fn every_command_reads_the_conditions_built_from_parts() {
 
 #[test]
 fn conditions_built_from_parts_keep_their_place_in_the_file() {
-    let hull = root().join("ships/box-barge/box.stl");
-    let text = format!(
-        "name = \"barge\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 100.0\n\
-         breadth = 20.0\ndepth = 10.0\nbilge_keel_area_m2 = 0.0\nsharp_bilge = true\n\
-         [lightship]\nmass_t = 3000.0\nlcg = 50.0\nvcg = 6.0\n\
-         [[tank]]\nname = \"T\"\nbox = {{ x = [40.0, 55.0], y = [0.5, 8.0], z = [0.0, 3.5] }}\n\
-         permeability = 0.97\ndensity = 1.025\n\
-         [[condition]]\nname = \"loaded\"\ntanks = [{{ name = \"T\", fill = 0.5 }}]\n\
+    let p = barge_from_parts(
+        "tank-condition-order",
+        [40.0, 55.0],
+        "[[condition]]\nname = \"loaded\"\ntanks = [{ name = \"T\", fill = 0.5 }]\n\
          [[condition]]\nname = \"direct\"\ndisplacement = 10250.0\nkg = 6.0\nlcg = 50.0\n\
-         [[condition]]\nname = \"empty\"\ntanks = [{{ name = \"T\", fill = 0.0 }}]\n",
-        hull.display().to_string()
+         [[condition]]\nname = \"empty\"\ntanks = [{ name = \"T\", fill = 0.0 }]\n",
     );
-    let dir = temp_dir("tank-condition-order");
-    let p = dir.join("ship.toml");
-    write_whole(&p, &text);
     let ship = intact::hydrostatics::tanks::load_ship(&p).unwrap();
     let names: Vec<&str> = ship.conditions.iter().map(|c| c.name.as_str()).collect();
     assert_eq!(names, ["loaded", "direct", "empty"]);
@@ -557,19 +549,11 @@ fn the_loading_table_is_taken_at_the_conditions_equilibrium_trim() {
 fn a_ship_floating_at_even_keel_keeps_its_even_keel_table() {
     use intact::hydrostatics::tanks::{load_ship, parts_table, tank_models};
     // The box barge with a tank about midship and every weight at mid-length floats level.
-    let hull = root().join("ships/box-barge/box.stl");
-    let text = format!(
-        "name = \"barge\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 100.0\n\
-         breadth = 20.0\ndepth = 10.0\nbilge_keel_area_m2 = 0.0\nsharp_bilge = true\n\
-         [lightship]\nmass_t = 3000.0\nlcg = 50.0\nvcg = 6.0\n\
-         [[tank]]\nname = \"T\"\nbox = {{ x = [40.0, 60.0], y = [0.5, 8.0], z = [0.0, 3.5] }}\n\
-         permeability = 0.97\ndensity = 1.025\n\
-         [[condition]]\nname = \"slack\"\ntanks = [{{ name = \"T\", fill = 0.4 }}]\n",
-        hull.display().to_string()
+    let p = barge_from_parts(
+        "tank-even-keel-table",
+        [40.0, 60.0],
+        "[[condition]]\nname = \"slack\"\ntanks = [{ name = \"T\", fill = 0.4 }]\n",
     );
-    let dir = temp_dir("tank-even-keel-table");
-    let p = dir.join("ship.toml");
-    write_whole(&p, &text);
     let ship = load_ship(&p).unwrap();
     let t = parts_table(
         &ship,
@@ -579,4 +563,21 @@ fn a_ship_floating_at_even_keel_keeps_its_even_keel_table() {
     .unwrap();
     assert_eq!(t.tank_trim, TankTrim::EvenKeel);
     assert_eq!(t, table(&ship, "slack", TankTrim::EvenKeel));
+}
+
+/// A box-barge ship file with a 3 000 t lightship at mid-length and one tank `T` (x as given,
+/// y 0.5 … 8, z 0 … 3.5), followed by `conditions`, written to a fresh folder `name`.
+fn barge_from_parts(name: &str, tank_x: [f64; 2], conditions: &str) -> PathBuf {
+    let hull = root().join("ships/box-barge/box.stl");
+    let text = format!(
+        "name = \"barge\"\n[hull]\nmesh = {:?}\nunits = \"m\"\n[particulars]\nlpp = 100.0\n\
+         breadth = 20.0\ndepth = 10.0\nbilge_keel_area_m2 = 0.0\nsharp_bilge = true\n\
+         [lightship]\nmass_t = 3000.0\nlcg = 50.0\nvcg = 6.0\n\
+         [[tank]]\nname = \"T\"\nbox = {{ x = {tank_x:?}, y = [0.5, 8.0], z = [0.0, 3.5] }}\n\
+         permeability = 0.97\ndensity = 1.025\n{conditions}",
+        hull.display().to_string()
+    );
+    let p = temp_dir(name).join("ship.toml");
+    write_whole(&p, &text);
+    p
 }
