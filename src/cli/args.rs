@@ -277,12 +277,30 @@ pub enum CommandArgs {
         json: bool,
     },
     /// Check the hull mesh: closed, manifold, oriented, sized; report its defects.
-    #[command(after_help = "Example:\n  intact check-hull ships/wigley/ship.toml")]
+    #[command(
+        after_help = "Examples:\n  intact check-hull ships/wigley/ship.toml\n  intact check-hull ship.toml --repair --out fixed.stl"
+    )]
     CheckHull {
         #[arg(help = SHIP_HELP)]
         ship: PathBuf,
         #[arg(long, help = JSON_HELP)]
         json: bool,
+        /// Repair the mesh: weld near vertices, remove degenerate and duplicate triangles,
+        /// fill small holes, split pinched vertices, re-orient; every change is listed.
+        #[arg(long)]
+        repair: bool,
+        /// Write the repaired mesh to this STL file, in metres (ASCII unless --binary).
+        #[arg(long, requires = "repair", value_name = "FILE")]
+        out: Option<PathBuf>,
+        /// Write binary STL (coordinates rounded to f32) instead of ASCII (exact).
+        #[arg(long, requires = "out")]
+        binary: bool,
+        /// Weld vertices at most this far apart, m (default: 1e-6 × the bounding-box diagonal).
+        #[arg(long, requires = "repair", value_name = "M")]
+        weld_tolerance: Option<f64>,
+        /// Fill holes of at most this many boundary edges; refuse larger ones.
+        #[arg(long, requires = "repair", value_name = "N", default_value_t = intact::geometry::repair::DEFAULT_MAX_HOLE_EDGES)]
+        max_hole_edges: usize,
     },
     /// The weather criterion simulated in the time domain beside the classical one
     /// (informative: exit 0 unless the input is bad).

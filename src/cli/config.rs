@@ -76,6 +76,10 @@ pub enum ConfigError {
     BadBuiltin { value: String, message: String },
     #[error("{0}")]
     NoSuchBuiltin(String),
+    #[error("--out {0}: the repaired mesh is written as STL: give a file name ending in .stl")]
+    RepairOutNotStl(String),
+    #[error("--max-hole-edges {0}: a hole has at least 3 edges")]
+    BadHoleEdges(usize),
     #[error("--{flag} - and --json would both write to standard output: give --{flag} a file, or leave out --json")]
     TwoOnStdout { flag: &'static str },
 }
@@ -187,6 +191,7 @@ pub enum Command {
     CheckHull {
         ship: PathBuf,
         json: bool,
+        repair: Option<RepairRequest>,
     },
     GzWave {
         ship: PathBuf,
@@ -337,6 +342,52 @@ fn destination(flag: &'static str, path: PathBuf, json: bool) -> Result<Destinat
     Ok(d)
 }
 
+/// `check-hull --repair`: what the repair may do and where the repaired mesh goes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RepairRequest {
+    pub options: intact::geometry::repair::RepairOptions,
+    /// An STL file (not standard output), written only if the repair succeeds.
+    pub out: Option<PathBuf>,
+    pub binary: bool,
+}
+
+fn repair_request(
+    out: Option<PathBuf>,
+    binary: bool,
+    weld_tolerance: Option<f64>,
+    max_hole_edges: usize,
+) -> Result<RepairRequest, ConfigError> {
+    if let Some(t) = weld_tolerance {
+        if !t.is_finite() || t < 0.0 {
+            return Err(ConfigError::BadNumber {
+                flag: "weld-tolerance",
+                value: t,
+                extra: " of zero or above",
+            });
+        }
+    }
+    if max_hole_edges < 3 {
+        return Err(ConfigError::BadHoleEdges(max_hole_edges));
+    }
+    if let Some(p) = &out {
+        let stl = p
+            .extension()
+            .and_then(|e| e.to_str())
+            .is_some_and(|e| e.eq_ignore_ascii_case("stl"));
+        if !stl {
+            return Err(ConfigError::RepairOutNotStl(p.display().to_string()));
+        }
+    }
+    Ok(RepairRequest {
+        options: intact::geometry::repair::RepairOptions {
+            weld_tolerance_m: weld_tolerance,
+            max_hole_edges,
+        },
+        out,
+        binary,
+    })
+}
+
 const DEFAULT_DENSITY: f64 = 1.025;
 
 impl Command {
@@ -400,7 +451,21 @@ impl Command {
                 density_t_m3: density_or_default(density)?,
                 json,
             },
-            CommandArgs::CheckHull { ship, json } => Command::CheckHull { ship, json },
+            CommandArgs::CheckHull {
+                ship,
+                json,
+                repair,
+                out,
+                binary,
+                weld_tolerance,
+                max_hole_edges,
+            } => Command::CheckHull {
+                ship,
+                json,
+                repair: repair
+                    .then(|| repair_request(out, binary, weld_tolerance, max_hole_edges))
+                    .transpose()?,
+            },
             CommandArgs::GzWave {
                 ship,
                 condition,

@@ -76,20 +76,7 @@ impl MeshBuilder {
 
     /// The mesh, with vertices no triangle uses removed (mirroring can orphan some).
     pub fn finish(self) -> Mesh {
-        let mut new_index = vec![u32::MAX; self.vertices.len()];
-        let mut vertices = Vec::with_capacity(self.vertices.len());
-        let mut triangles = self.triangles;
-        for t in &mut triangles {
-            for i in t.iter_mut() {
-                let slot = &mut new_index[*i as usize];
-                if *slot == u32::MAX {
-                    *slot = vertices.len() as u32;
-                    vertices.push(self.vertices[*i as usize]);
-                }
-                *i = *slot;
-            }
-        }
-        Mesh::new(vertices, triangles)
+        Mesh::new(self.vertices, self.triangles).without_unused_vertices()
     }
 
     /// Treats the triangles built so far as the port half (y ≥ 0) of a symmetric hull and adds

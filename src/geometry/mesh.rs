@@ -103,6 +103,25 @@ impl Mesh {
         }
     }
 
+    /// The same triangles with the vertices none of them uses removed; the others keep
+    /// the order of their first use.
+    pub fn without_unused_vertices(self) -> Self {
+        let mut new_index = vec![u32::MAX; self.vertices.len()];
+        let mut vertices = Vec::with_capacity(self.vertices.len());
+        let mut triangles = self.triangles;
+        for t in &mut triangles {
+            for i in t.iter_mut() {
+                let slot = &mut new_index[*i as usize];
+                if *slot == u32::MAX {
+                    *slot = vertices.len() as u32;
+                    vertices.push(self.vertices[*i as usize]);
+                }
+                *i = *slot;
+            }
+        }
+        Self::new(vertices, triangles)
+    }
+
     /// Mirror image in the centreplane (y → −y), orientation kept outward.
     pub fn mirrored_y(&self) -> Self {
         Self {

@@ -18,6 +18,7 @@ pub mod parts;
 pub mod ply;
 mod polygon;
 pub mod primitives;
+pub mod repair;
 pub mod stl;
 pub mod validate;
 

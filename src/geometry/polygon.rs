@@ -35,7 +35,7 @@ pub fn push_face(b: &mut MeshBuilder, corners: &[u32]) -> Result<(), String> {
 }
 
 /// Newell's normal of a polygon (twice its vector area).
-fn newell_normal(pts: &[Point3<f64>]) -> Vector3<f64> {
+pub(crate) fn newell_normal(pts: &[Point3<f64>]) -> Vector3<f64> {
     let mut n = Vector3::zeros();
     for (k, p) in pts.iter().enumerate() {
         let q = pts[(k + 1) % pts.len()];

@@ -12,7 +12,7 @@ use super::fasthash::{fast_map, FastMap};
 use super::mesh::{Bounds, Mesh};
 
 /// Relative area below which a triangle counts as degenerate: area < 1e-12·(bbox diagonal)².
-const DEGENERATE_REL_AREA: f64 = 1e-12;
+pub(crate) const DEGENERATE_REL_AREA: f64 = 1e-12;
 /// A bounding box larger than this factor times the expected particular (or smaller than
 /// its inverse) is taken as a unit mistake (mm ↔ m is a factor 1000).
 const SCALE_FACTOR_LIMIT: f64 = 50.0;

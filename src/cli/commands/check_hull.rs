@@ -1,11 +1,13 @@
 //! `intact check-hull`: the mesh report (closed, manifold, oriented, sized). Exit code 2 when
-//! the mesh has a defect that the engine would refuse.
+//! the mesh has a defect that the engine would refuse. With `--repair`, the repair's list of
+//! changes and the repaired mesh's report ([`repair`](super::check_hull_repair)).
 
+use crate::cli::config::RepairRequest;
 use crate::cli::json::{input_file, json_text};
 use crate::cli::{Outcome, Status};
 use intact::assessment::inputs::{relative_to_ship, sha256_hex, InputFile};
 use intact::geometry::validate::{inspect, validate};
-use intact::ship::read_hull;
+use intact::ship::{read_hull, RawHull};
 use serde::Serialize;
 use std::path::Path;
 
@@ -26,8 +28,33 @@ struct PartJson {
     volume_m3: f64,
 }
 
-pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
+/// The ship file and the hull's files, named relative to the ship file.
+pub(super) fn hull_inputs(ship_path: &Path, raw: &RawHull) -> Vec<InputFile> {
+    let mut inputs = vec![input_file("ship file", ship_path)];
+    let hull_files: Vec<&Path> = if raw.parts.is_empty() {
+        vec![raw.hull_path.as_path()]
+    } else {
+        raw.parts.iter().map(|p| p.path.as_path()).collect()
+    };
+    for f in hull_files {
+        inputs.push(InputFile {
+            role: "hull geometry",
+            path: relative_to_ship(ship_path, f),
+            sha256: sha256_hex(f),
+        });
+    }
+    inputs
+}
+
+pub fn run(
+    ship_path: &Path,
+    json: bool,
+    repair: Option<&RepairRequest>,
+) -> anyhow::Result<Outcome> {
     let raw = read_hull(ship_path)?;
+    if let Some(request) = repair {
+        return super::check_hull_repair::run(ship_path, raw, request, json);
+    }
     let hints = raw.hints();
     let report = inspect(&raw.mesh, &hints);
     let defect = validate(&raw.mesh, &hints).err().map(|d| d.to_string());
@@ -42,22 +69,9 @@ pub fn run(ship_path: &Path, json: bool) -> anyhow::Result<Outcome> {
         })
         .collect();
     let stdout = if json {
-        let mut inputs = vec![input_file("ship file", ship_path)];
-        let hull_files: Vec<&Path> = if raw.parts.is_empty() {
-            vec![raw.hull_path.as_path()]
-        } else {
-            raw.parts.iter().map(|p| p.path.as_path()).collect()
-        };
-        for f in hull_files {
-            inputs.push(InputFile {
-                role: "hull geometry",
-                path: relative_to_ship(ship_path, f),
-                sha256: sha256_hex(f),
-            });
-        }
         json_text(
             "check-hull",
-            &inputs,
+            &hull_inputs(ship_path, &raw),
             &raw.warnings,
             &CheckJson {
                 hull,

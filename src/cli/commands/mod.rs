@@ -2,6 +2,7 @@
 
 mod assess;
 mod check_hull;
+mod check_hull_repair;
 mod compare;
 mod completions;
 mod damping;
@@ -48,7 +49,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             density_t_m3,
             json,
         ),
-        Command::CheckHull { ship, json } => check_hull::run(&ship, json),
+        Command::CheckHull { ship, json, repair } => check_hull::run(&ship, json, repair.as_ref()),
         Command::GzWave {
             ship,
             condition,
