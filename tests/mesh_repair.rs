@@ -154,7 +154,10 @@ fn every_defect_is_repaired_to_the_exact_volume_and_listed() {
     let pinch = &arr(rep, "pinches")[0];
     assert_eq!(pinch["at"], serde_json::json!([25.0, 0.0, 10.0]));
     let hole = &arr(rep, "holes")[0];
-    assert_eq!((hole["edges"].as_u64(), hole["triangles_added"].as_u64()), (Some(3), Some(1)));
+    assert_eq!(
+        (hole["edges"].as_u64(), hole["triangles_added"].as_u64()),
+        (Some(3), Some(1))
+    );
     assert_eq!(arr(hole, "boundary").len(), 3);
     let flipped = &arr(rep, "flips")[0];
     assert_eq!(arr(flipped, "triangles"), &vec![Value::from(11)]);
@@ -179,7 +182,13 @@ fn every_defect_is_repaired_to_the_exact_volume_and_listed() {
     let v = json(&o)["report"]["volume_m3"].as_f64().unwrap();
     assert!(((v - exact) / exact).abs() < 1e-9, "{v}");
     // and floats at 5 m like the box it is: L·B·T (the pyramid is above the water)
-    let o = intact(&["hydrostatics", back.to_str().unwrap(), "--draft", "5", "--json"]);
+    let o = intact(&[
+        "hydrostatics",
+        back.to_str().unwrap(),
+        "--draft",
+        "5",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v = json(&o)["volume_m3"].as_f64().unwrap();
     assert!((v / (L * B * 5.0) - 1.0).abs() < 1e-9, "{v}");
@@ -292,7 +301,10 @@ fn a_sound_hull_needs_no_change_and_a_weld_is_reported_with_its_tolerance() {
     let o = intact(&["check-hull", s, "--repair", "--weld-tolerance", "1e-7"]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("hole of 4 edges") && e.contains("cannot be filled flat"), "{e}");
+    assert!(
+        e.contains("hole of 4 edges") && e.contains("cannot be filled flat"),
+        "{e}"
+    );
     // a sound hull: nothing to change
     let ship = ship_with("sound", &boxm());
     let o = intact(&["check-hull", ship.to_str().unwrap(), "--repair"]);

@@ -67,7 +67,11 @@ pub fn run(
                 bail!(
                     "{}: the repaired mesh as {} STL would be defective, nothing written: {d}",
                     out.display(),
-                    if request.binary { "binary (f32)" } else { "ASCII" }
+                    if request.binary {
+                        "binary (f32)"
+                    } else {
+                        "ASCII"
+                    }
                 );
             }
             write_atomically(out, &bytes, "the repaired mesh")?;
@@ -76,7 +80,9 @@ pub fn run(
                     "{} is in metres, the hull file in {}: a ship file reading it needs \
                      units = \"m\"",
                     out.display(),
-                    serde_json::to_value(units)?.as_str().unwrap_or("other units")
+                    serde_json::to_value(units)?
+                        .as_str()
+                        .unwrap_or("other units")
                 ));
             }
             Some(relative_to_ship(ship_path, out))
@@ -113,7 +119,10 @@ pub fn run(
             "{hull}\n{input}\n{}Repaired mesh\n{}REPAIRED: closed, manifold, consistently \
              outward, plausible size; {out}\n",
             repaired.report,
-            repaired.check.to_string().replacen("Hull mesh check\n", "", 1)
+            repaired
+                .check
+                .to_string()
+                .replacen("Hull mesh check\n", "", 1)
         )
     };
     Ok(Outcome::success(

@@ -33,7 +33,7 @@ pub(super) fn remove_degenerate(w: &mut Work) -> Vec<DegenerateFix> {
         }
         keep[k] = false;
         edges.remove(k, &t);
-        let mut volume_change_m3 = -w.cone(&t);
+        let mut volume_change_m3 = -w.cone(&t) + 0.0; // never a negative zero
         let (mut neighbour_split, mut split_neighbour) = (false, None);
         if !repeated {
             // the long edge p → q of the sliver and its middle corner m

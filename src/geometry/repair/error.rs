@@ -11,8 +11,8 @@ pub enum RepairError {
     Unrepairable(MeshDefect),
     #[error(
         "a hole of {edges} edges (perimeter {perimeter_m:.4} m, from {at}) is larger than the \
-         {limit} edges a repair may fill (--max-hole-edges): not repaired — an open surface or \
-         a missing part of the hull must be closed in the modeller"
+         {limit} edges a repair may fill (--max-hole-edges); an open surface or a missing part \
+         of the hull must be closed in the modeller"
     )]
     HoleTooLarge {
         edges: usize,
@@ -51,7 +51,7 @@ pub enum RepairError {
          boundary crosses itself or encloses no area"
     )]
     HoleNotSimple { edges: usize, at: Xyz },
-    #[error("after {changes} change(s) the mesh is still defective, so it is not repaired: {defect}")]
+    #[error("after {changes} change(s) the mesh is still defective: {defect}")]
     StillDefective {
         defect: Box<MeshDefect>,
         changes: usize,

@@ -99,7 +99,7 @@ pub(super) fn fill_holes(w: &mut Work, max_edges: usize) -> Result<Vec<HoleFix>,
             at: w.xyz(ring[0]),
         };
         let n = newell_normal(&pts);
-        if !(n.norm() > 0.0) {
+        if n.norm().is_nan() || n.norm() == 0.0 {
             return Err(not_simple());
         }
         let n = n.normalize();

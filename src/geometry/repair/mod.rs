@@ -21,9 +21,7 @@ mod weld;
 use nalgebra::Point3;
 
 pub use error::RepairError;
-pub use report::{
-    DegenerateFix, DuplicateFix, FlipFix, HoleFix, PinchFix, RepairReport, WeldFix,
-};
+pub use report::{DegenerateFix, DuplicateFix, FlipFix, HoleFix, PinchFix, RepairReport, WeldFix};
 
 use super::error::Xyz;
 use super::mesh::Mesh;

@@ -167,6 +167,11 @@ impl fmt::Display for RepairReport {
             self.volume_after_m3,
             self.volume_after_m3 - self.volume_before_m3
         )?;
+        writeln!(
+            f,
+            "  triangles are numbered from 0 in the input's order, \"(new)\" if the repair made \
+             them; vertices likewise"
+        )?;
         if self.change_count() == 0 {
             return writeln!(f, "  no change needed");
         }
@@ -204,9 +209,9 @@ impl fmt::Display for RepairReport {
         })?;
         list(f, "duplicate triangles removed", &self.duplicates, |d| {
             let removed: Vec<String> = d.removed.iter().map(|&i| index(i)).collect();
-            let kept = d
-                .kept
-                .map_or("none kept (opposite copies)".into(), |k| format!("kept {k}"));
+            let kept = d.kept.map_or("none kept (opposite copies)".into(), |k| {
+                format!("kept {k}")
+            });
             format!(
                 "triangle(s) {} at {} – {} – {}, {kept}; volume {:+.3e} m³",
                 removed.join(", "),

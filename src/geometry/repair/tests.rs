@@ -25,7 +25,10 @@ fn fix(m: &Mesh) -> Repaired {
 
 fn assert_volume(r: &Repaired, want: f64) {
     let got = r.mesh.signed_volume();
-    assert!(((got - want) / want).abs() < 1e-9, "volume {got}, want {want}");
+    assert!(
+        ((got - want) / want).abs() < 1e-9,
+        "volume {got}, want {want}"
+    );
     assert!((r.report.volume_after_m3 - got).abs() < 1e-9 * want);
 }
 
@@ -37,7 +40,10 @@ fn assert_changes_add_up(r: &RepairReport) {
         + r.holes.iter().map(|h| h.volume_change_m3).sum::<f64>()
         + r.flips.iter().map(|f| f.volume_change_m3).sum::<f64>();
     let diff = r.volume_after_m3 - r.volume_before_m3;
-    assert!((sum - diff).abs() < 1e-9 * V, "changes {sum}, difference {diff}");
+    assert!(
+        (sum - diff).abs() < 1e-9 * V,
+        "changes {sum}, difference {diff}"
+    );
 }
 
 /// Meshes joined, bitwise-equal vertices shared.
@@ -151,8 +157,12 @@ fn duplicated_faces_are_removed() {
     let n = boxm().triangles.len();
     let r = fix(&m);
     assert_eq!(r.report.duplicates.len(), 3, "{}", r.report);
-    let removed: Vec<Vec<Option<usize>>> =
-        r.report.duplicates.iter().map(|d| d.removed.clone()).collect();
+    let removed: Vec<Vec<Option<usize>>> = r
+        .report
+        .duplicates
+        .iter()
+        .map(|d| d.removed.clone())
+        .collect();
     assert_eq!(
         removed,
         [vec![Some(n)], vec![Some(n + 1)], vec![Some(n + 2)]]
@@ -191,7 +201,8 @@ fn near_vertices_are_welded_within_the_stated_tolerance() {
     // triangle 0's first corner given again, 1e-9 m away
     let v = m.triangles[0][0];
     let k = m.vertices.len() as u32;
-    m.vertices.push(m.vertices[v as usize] + Vector3::new(1e-9, 0.0, 0.0));
+    m.vertices
+        .push(m.vertices[v as usize] + Vector3::new(1e-9, 0.0, 0.0));
     m.triangles[0][0] = k;
     assert!(validate(&m, &none()).is_err());
     let r = fix(&m);
@@ -234,9 +245,18 @@ fn a_large_hole_and_an_open_surface_are_refused() {
         !deck.contains(&(k - 1))
     });
     match repair(&m, &RepairOptions::default(), &none()) {
-        Err(e @ RepairError::HoleTooLarge { edges: 12, limit: 8, .. }) => {
+        Err(
+            e @ RepairError::HoleTooLarge {
+                edges: 12,
+                limit: 8,
+                ..
+            },
+        ) => {
             let s = e.to_string();
-            assert!(s.contains("12 edges") && s.contains("perimeter 28.0000 m"), "{s}");
+            assert!(
+                s.contains("12 edges") && s.contains("perimeter 28.0000 m"),
+                "{s}"
+            );
         }
         other => panic!("{other:?}"),
     }
@@ -277,7 +297,11 @@ fn holes_meeting_at_a_vertex_are_refused() {
     holed.triangles.remove(t0.1);
     holed.triangles.remove(t0.0);
     match repair(&holed, &RepairOptions::default(), &none()) {
-        Err(RepairError::BoundariesMeet { vertex, outgoing: 2, .. }) => assert_eq!(vertex, shared),
+        Err(RepairError::BoundariesMeet {
+            vertex,
+            outgoing: 2,
+            ..
+        }) => assert_eq!(vertex, shared),
         other => panic!("{other:?}"),
     }
 }
@@ -307,7 +331,40 @@ fn every_defect_at_once_is_listed_and_repaired() {
     assert_volume(&r, V + 2.0);
     assert_changes_add_up(rep);
     let json = serde_json::to_value(rep).unwrap();
-    for key in ["welds", "degenerate", "duplicates", "holes", "pinches", "flips"] {
+    for key in [
+        "welds",
+        "degenerate",
+        "duplicates",
+        "holes",
+        "pinches",
+        "flips",
+    ] {
         assert!(json[key].is_array(), "{key}");
     }
+}
+
+#[test]
+fn a_zero_or_tiny_tolerance_welds_only_identical_positions() {
+    let mut m = boxm();
+    // corner of triangle 0 given again at the same position, and another 1e-12 m away
+    let v = m.triangles[0][0];
+    let k = m.vertices.len() as u32;
+    m.vertices.push(m.vertices[v as usize]);
+    m.triangles[0][0] = k;
+    for tol in [0.0, 1e-300] {
+        let opts = RepairOptions {
+            weld_tolerance_m: Some(tol),
+            ..Default::default()
+        };
+        let r = repair(&m, &opts, &none()).unwrap();
+        assert_eq!(r.report.welds.len(), 1, "{tol}");
+        assert_eq!(r.report.welds[0].distance_m, 0.0);
+        assert_volume(&r, V);
+    }
+    m.vertices[k as usize].x += 1e-12;
+    let opts = RepairOptions {
+        weld_tolerance_m: Some(0.0),
+        ..Default::default()
+    };
+    assert!(repair(&m, &opts, &none()).is_err());
 }
