@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{intact, json, stderr, stdout, temp_dir};
+use common::{dtmb_ship, intact, json, stderr, stdout, temp_dir};
 use intact::geometry::builder::MeshBuilder;
 use intact::geometry::primitives::box_mesh;
 use intact::geometry::{write_stl_ascii, Mesh};
@@ -311,4 +311,81 @@ fn a_sound_hull_needs_no_change_and_a_weld_is_reported_with_its_tolerance() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("no change needed"), "{}", stdout(&o));
     assert!(stdout(&o).contains("input: VALID"), "{}", stdout(&o));
+}
+
+#[test]
+fn the_dtmb_5415_with_holes_duplicates_and_a_flip_is_repaired_to_its_own_volume() {
+    let Some(ship) = dtmb_ship("repair-source") else {
+        return;
+    };
+    let text = std::fs::read_to_string(&ship).unwrap();
+    let stl = common::shared_data_dir().join("dtmb5415/dtmb5415.stl");
+    let m = intact::geometry::read_mesh(&stl).unwrap();
+    let exact = m.signed_volume();
+    // five triangles far apart removed (no two share a corner: five holes of 3 edges), one
+    // face given twice the same way and one turned over, one face flipped
+    let gone = [100, 900, 1700, 2500, 3300];
+    for (i, &a) in gone.iter().enumerate() {
+        for &b in &gone[i + 1..] {
+            assert!(m.triangles[a].iter().all(|v| !m.triangles[b].contains(v)));
+        }
+    }
+    let mut d = m.clone();
+    let (t1, t2) = (d.triangles[50], d.triangles[2000]);
+    d.triangles.push(t1);
+    d.triangles.push([t2[0], t2[2], t2[1]]);
+    d.triangles[1234].swap(1, 2);
+    for &t in gone.iter().rev() {
+        d.triangles.remove(t);
+    }
+    let dir = ship.parent().unwrap();
+    let mut bytes = Vec::new();
+    write_stl_ascii(&d, "dtmb-defective", &mut bytes).unwrap();
+    std::fs::write(dir.join("hull.stl"), bytes).unwrap();
+    let text = text.replacen(
+        &format!("{:?}", stl.display().to_string()),
+        "\"hull.stl\"",
+        1,
+    );
+    assert!(text.contains("mesh = \"hull.stl\""), "{text}");
+    std::fs::write(&ship, text).unwrap();
+    let out = dir.join("fixed.stl");
+    let s = ship.to_str().unwrap();
+    let o = intact(&[
+        "check-hull",
+        s,
+        "--repair",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j = json(&o);
+    let rep = &j["repair"];
+    let holes = arr(rep, "holes");
+    assert_eq!(holes.len(), 5);
+    assert!(holes
+        .iter()
+        .all(|h| h["edges"] == 3 && h["triangles_added"] == 1));
+    assert_eq!(arr(rep, "duplicates").len(), 2);
+    assert_eq!(arr(rep, "flips").len(), 1);
+    assert_eq!(arr(&arr(rep, "flips")[0], "triangles").len(), 1);
+    assert_eq!(arr(rep, "welds").len() + arr(rep, "pinches").len(), 0);
+    let after = rep["volume_after_m3"].as_f64().unwrap();
+    assert!(((after - exact) / exact).abs() < 1e-9, "{after} vs {exact}");
+    // the repaired file reads back valid, with the original mesh's volume
+    let back = ship.with_file_name("back.toml");
+    std::fs::write(
+        &back,
+        std::fs::read_to_string(&ship).unwrap().replacen(
+            "mesh = \"hull.stl\"",
+            "mesh = \"fixed.stl\"",
+            1,
+        ),
+    )
+    .unwrap();
+    let o = intact(&["check-hull", back.to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", stdout(&o));
+    let v = json(&o)["report"]["volume_m3"].as_f64().unwrap();
+    assert!(((v - exact) / exact).abs() < 1e-9, "{v} vs {exact}");
 }
