@@ -46,6 +46,11 @@ pub struct Station {
     pub x_m: f64,
     /// (half-breadth y ≥ 0, height z above baseline), metres, from keel to deck.
     pub points: Vec<(f64, f64)>,
+    /// Height of the deck at the centreline, m, when the station gives its own deck: its last
+    /// point is then the deck at side (sheer) and the deck runs straight from there to this
+    /// height on the centreline (camber; equal to the last point's z for a flat deck). `None`:
+    /// the side is carried vertically to the moulded depth and the deck is flat there.
+    pub deck_centre_z_m: Option<f64>,
 }
 
 /// A closed hull built from stations.
@@ -127,12 +132,14 @@ struct Completed {
     pts: Vec<(f64, f64)>,
     zero_width: bool,
     deck_y: f64,
+    /// Height of the deck at side, m.
+    deck_z: f64,
 }
 
 impl Completed {
     /// Index of the deck-at-side point: the last point, or the one before the deck centre.
     fn deck_edge_index(&self) -> usize {
-        if self.deck_y > 0.0 {
+        if self.deck_y > 0.0 || self.pts.last().is_some_and(|p| p.1 > self.deck_z) {
             self.pts.len() - 2
         } else {
             self.pts.len() - 1
@@ -201,7 +208,7 @@ fn complete(
                 "{name}, point {k}: (y, z) = ({y}, {z}) must be finite with y ≥ 0"
             ));
         }
-        if z > depth + tol {
+        if st.deck_centre_z_m.is_none() && z > depth + tol {
             return Err(format!(
                 "{name}, point {k}: z = {z:.3} m is above the deck (depth {depth:.3} m); the depth \
                  must be at least the highest offset"
@@ -245,21 +252,37 @@ fn complete(
         }
     }
     let (yt, zt) = *pts.last().expect("at least one point");
-    if zt < depth - tol {
-        warnings.push(format!(
-            "{name}: sides carried vertically from z = {zt:.3} to the deck at {depth:.3} m \
-             (half-breadth held at {yt:.3} m)"
-        ));
-        pts.push((yt, depth));
-    }
-    if yt > 0.0 {
-        pts.push((0.0, depth));
+    let (deck_z, centre_z) = match st.deck_centre_z_m {
+        // the station's own deck: its last point is the deck at side
+        Some(zc) => {
+            if !zc.is_finite() || zc < zt - tol {
+                return Err(format!(
+                    "{name}: the deck at the centreline, z = {zc:.3} m, is below the deck at \
+                     side, the last point's z = {zt:.3} m (camber runs up to the centreline)"
+                ));
+            }
+            (zt, zc.max(zt))
+        }
+        None => {
+            if zt < depth - tol {
+                warnings.push(format!(
+                    "{name}: sides carried vertically from z = {zt:.3} to the deck at {depth:.3} m \
+                     (half-breadth held at {yt:.3} m)"
+                ));
+                pts.push((yt, depth));
+            }
+            (depth, depth)
+        }
+    };
+    if yt > 0.0 || centre_z > deck_z {
+        pts.push((0.0, centre_z));
     }
     Ok(Completed {
         x,
         pts,
         zero_width,
         deck_y: yt,
+        deck_z,
     })
 }
 
@@ -399,7 +422,7 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
     validate(&mesh, &ValidationHints::default()).map_err(BuildError::Mesh)?;
     let deck_edge = completed
         .iter()
-        .map(|c| Point3::new(c.x, c.deck_y, depth))
+        .map(|c| Point3::new(c.x, c.deck_y, c.deck_z))
         .collect();
     Ok(OffsetsHull {
         mesh,
@@ -437,6 +460,7 @@ mod tests {
         Station {
             x_m: x,
             points: vec![(half_b, 0.0), (half_b, top * 0.5), (half_b, top)],
+            deck_centre_z_m: None,
         }
     }
 
@@ -474,14 +498,17 @@ mod tests {
             Station {
                 x_m: 0.0,
                 points: vec![(0.0, 0.0), (0.0, 2.0)],
+                deck_centre_z_m: None,
             },
             Station {
                 x_m: 10.0,
                 points: vec![(2.0, 0.0), (2.0, 2.0)],
+                deck_centre_z_m: None,
             },
             Station {
                 x_m: 20.0,
                 points: vec![(0.0, 0.0), (0.0, 1.0)],
+                deck_centre_z_m: None,
             },
         ];
         let hull = hull_from_stations(stations, &opts(2.0)).unwrap();
@@ -513,10 +540,12 @@ mod tests {
             Station {
                 x_m: 0.0,
                 points: vec![(0.0, 2.0)],
+                deck_centre_z_m: None,
             },
             Station {
                 x_m: 10.0,
                 points: vec![(2.0, 0.0), (2.0, 2.0)],
+                deck_centre_z_m: None,
             },
         ];
         let hull = hull_from_stations(stations, &opts(2.0)).unwrap();
@@ -532,6 +561,7 @@ mod tests {
         let st = |x: f64| Station {
             x_m: x,
             points: vec![(0.0, 0.0), (1.5, 1.5), (b / 2.0, d)],
+            deck_centre_z_m: None,
         };
         let hull = hull_from_stations(vec![st(0.0), st(10.0), st(l)], &opts(d)).unwrap();
         assert!(hull.warnings.is_empty(), "{:?}", hull.warnings);
@@ -564,6 +594,7 @@ mod tests {
             Station {
                 x_m: 2.0,
                 points: vec![(0.0, 0.0), (0.0, 2.0)],
+                deck_centre_z_m: None,
             },
         );
         assert!(hull_from_stations(s, &opts(2.0))
