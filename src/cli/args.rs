@@ -302,6 +302,26 @@ pub enum CommandArgs {
         #[arg(long, requires = "repair", value_name = "N", default_value_t = intact::geometry::repair::DEFAULT_MAX_HOLE_EDGES)]
         max_hole_edges: usize,
     },
+    /// Refine the hull mesh: split every edge longer than --max-edge (the surface and the
+    /// volume are kept), and write it as STL.
+    #[command(
+        after_help = "Example:\n  intact refine ships/wigley/ship.toml --max-edge 2 --out fine.stl"
+    )]
+    Refine {
+        #[arg(help = SHIP_HELP)]
+        ship: PathBuf,
+        /// Longest edge of the refined mesh, m.
+        #[arg(long, value_name = "M")]
+        max_edge: f64,
+        /// The STL file to write, in metres (ASCII unless --binary).
+        #[arg(long, value_name = "FILE")]
+        out: PathBuf,
+        /// Write binary STL (coordinates rounded to f32) instead of ASCII (exact).
+        #[arg(long)]
+        binary: bool,
+        #[arg(long, help = JSON_HELP)]
+        json: bool,
+    },
     /// The weather criterion simulated in the time domain beside the classical one
     /// (informative: exit 0 unless the input is bad).
     #[command(

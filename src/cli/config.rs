@@ -76,7 +76,7 @@ pub enum ConfigError {
     BadBuiltin { value: String, message: String },
     #[error("{0}")]
     NoSuchBuiltin(String),
-    #[error("--out {0}: the repaired mesh is written as STL: give a file name ending in .stl")]
+    #[error("--out {0}: the mesh is written as STL: give a file name ending in .stl")]
     RepairOutNotStl(String),
     #[error("--max-hole-edges {0}: a hole has at least 3 edges")]
     BadHoleEdges(usize),
@@ -192,6 +192,13 @@ pub enum Command {
         ship: PathBuf,
         json: bool,
         repair: Option<RepairRequest>,
+    },
+    Refine {
+        ship: PathBuf,
+        max_edge_m: f64,
+        out: PathBuf,
+        binary: bool,
+        json: bool,
     },
     GzWave {
         ship: PathBuf,
@@ -351,6 +358,18 @@ pub struct RepairRequest {
     pub binary: bool,
 }
 
+/// An `--out` file that must be an STL (not standard output).
+fn stl_out(p: PathBuf) -> Result<PathBuf, ConfigError> {
+    let stl = p
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("stl"));
+    if !stl {
+        return Err(ConfigError::RepairOutNotStl(p.display().to_string()));
+    }
+    Ok(p)
+}
+
 fn repair_request(
     out: Option<PathBuf>,
     binary: bool,
@@ -369,15 +388,7 @@ fn repair_request(
     if max_hole_edges < 3 {
         return Err(ConfigError::BadHoleEdges(max_hole_edges));
     }
-    if let Some(p) = &out {
-        let stl = p
-            .extension()
-            .and_then(|e| e.to_str())
-            .is_some_and(|e| e.eq_ignore_ascii_case("stl"));
-        if !stl {
-            return Err(ConfigError::RepairOutNotStl(p.display().to_string()));
-        }
-    }
+    let out = out.map(stl_out).transpose()?;
     Ok(RepairRequest {
         options: intact::geometry::repair::RepairOptions {
             weld_tolerance_m: weld_tolerance,
@@ -449,6 +460,19 @@ impl Command {
                 heels_deg: heel_range(&heels)?,
                 lcg_m: lcg.map(|v| finite("lcg", v, false)).transpose()?,
                 density_t_m3: density_or_default(density)?,
+                json,
+            },
+            CommandArgs::Refine {
+                ship,
+                max_edge,
+                out,
+                binary,
+                json,
+            } => Command::Refine {
+                ship,
+                max_edge_m: finite("max-edge", max_edge, true)?,
+                out: stl_out(out)?,
+                binary,
                 json,
             },
             CommandArgs::CheckHull {

@@ -55,26 +55,13 @@ pub fn run(
     let written = match &request.out {
         None => None,
         Some(out) => {
-            let mut bytes = Vec::new();
-            if request.binary {
-                write_stl_binary(&repaired.mesh, "intact check-hull --repair", &mut bytes)?;
-            } else {
-                write_stl_ascii(&repaired.mesh, "repaired", &mut bytes)?;
-            }
-            // what is written must pass the check read back (binary rounds to f32)
-            let back = parse_stl_bytes(&bytes, out)?;
-            if let Err(d) = validate(&back, &hints) {
-                bail!(
-                    "{}: the repaired mesh as {} STL would be defective, nothing written: {d}",
-                    out.display(),
-                    if request.binary {
-                        "binary (f32)"
-                    } else {
-                        "ASCII"
-                    }
-                );
-            }
-            write_atomically(out, &bytes, "the repaired mesh")?;
+            write_checked_stl(
+                &repaired.mesh,
+                out,
+                request.binary,
+                &hints,
+                "the repaired mesh",
+            )?;
             if units.to_metres() != 1.0 {
                 warnings.push(format!(
                     "{} is in metres, the hull file in {}: a ship file reading it needs \
@@ -129,4 +116,32 @@ pub fn run(
         stdout,
         if json { vec![] } else { warnings },
     ))
+}
+
+/// Writes `mesh` to `out` as STL (ASCII, exact, or binary, f32) through a temporary file and
+/// a rename, after reading the bytes back and checking them against `hints`: nothing is
+/// written if the file would be defective (f32 rounding can merge close vertices).
+pub(super) fn write_checked_stl(
+    mesh: &intact::geometry::Mesh,
+    out: &Path,
+    binary: bool,
+    hints: &intact::geometry::ValidationHints,
+    what: &'static str,
+) -> anyhow::Result<()> {
+    let mut bytes = Vec::new();
+    if binary {
+        write_stl_binary(mesh, "intact", &mut bytes)?;
+    } else {
+        write_stl_ascii(mesh, "intact", &mut bytes)?;
+    }
+    let back = parse_stl_bytes(&bytes, out)?;
+    if let Err(d) = validate(&back, hints) {
+        bail!(
+            "{}: {what} as {} STL would be defective, nothing written: {d}",
+            out.display(),
+            if binary { "binary (f32)" } else { "ASCII" }
+        );
+    }
+    write_atomically(out, &bytes, what)?;
+    Ok(())
 }

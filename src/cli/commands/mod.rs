@@ -13,6 +13,7 @@ mod kg_limit;
 mod kn;
 mod man;
 mod paramroll;
+mod refine;
 mod report;
 mod roll3dof;
 mod rules;
@@ -50,6 +51,13 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             json,
         ),
         Command::CheckHull { ship, json, repair } => check_hull::run(&ship, json, repair.as_ref()),
+        Command::Refine {
+            ship,
+            max_edge_m,
+            out,
+            binary,
+            json,
+        } => refine::run(&ship, max_edge_m, &out, binary, json),
         Command::GzWave {
             ship,
             condition,

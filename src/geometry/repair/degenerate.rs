@@ -5,9 +5,9 @@
 
 use crate::geometry::validate::DEGENERATE_REL_AREA;
 
-use super::edges::DirectedEdges;
 use super::report::DegenerateFix;
 use super::Work;
+use crate::geometry::edges::DirectedEdges;
 
 fn area(w: &Work, t: &[u32; 3]) -> f64 {
     let [a, b, c] = w.corners(t);

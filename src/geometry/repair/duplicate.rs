@@ -8,9 +8,9 @@
 
 use crate::geometry::fasthash::{fast_map, FastMap};
 
-use super::edges::{edges_of, DirectedEdges};
 use super::report::DuplicateFix;
 use super::Work;
+use crate::geometry::edges::{edges_of, DirectedEdges};
 
 /// Whether `t` runs the same way round as `first` (both have the same three vertices).
 fn same_way(first: &[u32; 3], t: &[u32; 3]) -> bool {

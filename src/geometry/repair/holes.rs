@@ -10,10 +10,10 @@ use crate::geometry::earcut::triangulate;
 use crate::geometry::fasthash::{fast_map, FastMap};
 use crate::geometry::polygon::newell_normal;
 
-use super::edges::DirectedEdges;
 use super::error::RepairError;
 use super::report::HoleFix;
 use super::Work;
+use crate::geometry::edges::DirectedEdges;
 
 /// Largest distance of a boundary corner from the hole's mean plane, as a fraction of the
 /// hole's size (its bounding-box diagonal), that is filled flat.

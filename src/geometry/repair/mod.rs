@@ -10,7 +10,6 @@
 
 mod degenerate;
 mod duplicate;
-mod edges;
 mod error;
 mod holes;
 mod orient;

@@ -9,9 +9,9 @@
 
 use std::collections::VecDeque;
 
-use super::edges::{edges_of, DirectedEdges};
 use super::report::FlipFix;
 use super::Work;
+use crate::geometry::edges::{edges_of, DirectedEdges};
 
 /// Turns over the triangles of `w` that run against their surface, and with `outward` (the
 /// surface closed) also every surface that points inward.

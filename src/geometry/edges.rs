@@ -3,10 +3,10 @@
 use crate::geometry::fasthash::{fast_map, FastMap};
 
 /// Directed edge (from, to) → the triangles (positions) traversing it in that direction.
-pub(super) struct DirectedEdges(FastMap<(u32, u32), Vec<usize>>);
+pub(crate) struct DirectedEdges(FastMap<(u32, u32), Vec<usize>>);
 
 /// The three directed edges of a triangle, in its order.
-pub(super) fn edges_of(t: &[u32; 3]) -> [(u32, u32); 3] {
+pub(crate) fn edges_of(t: &[u32; 3]) -> [(u32, u32); 3] {
     [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])]
 }
 
