@@ -109,6 +109,20 @@ fn defective() -> Mesh {
     m
 }
 
+/// `check-hull SHIP --repair --out OUT --json`, which must succeed.
+fn repaired_json(ship: &Path, out: &Path) -> Value {
+    let o = intact(&[
+        "check-hull",
+        ship.to_str().unwrap(),
+        "--repair",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    json(&o)
+}
+
 fn arr<'a>(v: &'a Value, k: &str) -> &'a Vec<Value> {
     v[k].as_array()
         .unwrap_or_else(|| panic!("{k} is not a list: {v}"))
@@ -125,16 +139,7 @@ fn every_defect_is_repaired_to_the_exact_volume_and_listed() {
     assert!(stdout(&o).contains("REFUSED"));
 
     let out = ship.with_file_name("fixed.stl");
-    let o = intact(&[
-        "check-hull",
-        s,
-        "--repair",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let j = json(&o);
+    let j = repaired_json(&ship, &out);
     let rep = &j["repair"];
     assert!(j["input_defect"].as_str().unwrap().contains("degenerate"));
     let count = |k: &str| arr(rep, k).len();
@@ -350,17 +355,7 @@ fn the_dtmb_5415_with_holes_duplicates_and_a_flip_is_repaired_to_its_own_volume(
     assert!(text.contains("mesh = \"hull.stl\""), "{text}");
     std::fs::write(&ship, text).unwrap();
     let out = dir.join("fixed.stl");
-    let s = ship.to_str().unwrap();
-    let o = intact(&[
-        "check-hull",
-        s,
-        "--repair",
-        "--out",
-        out.to_str().unwrap(),
-        "--json",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let j = json(&o);
+    let j = repaired_json(&ship, &out);
     let rep = &j["repair"];
     let holes = arr(rep, "holes");
     assert_eq!(holes.len(), 5);

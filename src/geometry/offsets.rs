@@ -12,6 +12,10 @@
 //!    the point (y_last, depth) is added, with a warning naming the station;
 //! 4. the section is closed across the deck to the centreline point (0, depth).
 //!
+//! A station that gives its own deck (the `deck` column, [`Station::deck_centre_z_m`]) skips
+//! rule 3: its last point is the deck at side (sheer, which may rise above the depth), and
+//! rule 4 closes it straight to the centreline at its deck height (camber).
+//!
 //! Between consecutive stations the port side is triangulated by a "zipper" on normalised arc
 //! length, using only the station points (the mesh passes exactly through every polyline); the
 //! side (keel → deck edge) and the deck (deck edge → centreline) are zipped separately, so the
