@@ -7,6 +7,7 @@ mod cap;
 pub mod clip;
 pub mod containment;
 mod earcut;
+mod edges;
 pub mod error;
 mod fasthash;
 pub mod mesh;
@@ -18,6 +19,8 @@ pub mod parts;
 pub mod ply;
 mod polygon;
 pub mod primitives;
+pub mod refine;
+pub mod repair;
 pub mod stl;
 pub mod validate;
 

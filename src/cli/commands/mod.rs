@@ -2,6 +2,7 @@
 
 mod assess;
 mod check_hull;
+mod check_hull_repair;
 mod compare;
 mod completions;
 mod damping;
@@ -12,6 +13,7 @@ mod kg_limit;
 mod kn;
 mod man;
 mod paramroll;
+mod refine;
 mod report;
 mod roll3dof;
 mod rules;
@@ -48,7 +50,14 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             density_t_m3,
             json,
         ),
-        Command::CheckHull { ship, json } => check_hull::run(&ship, json),
+        Command::CheckHull { ship, json, repair } => check_hull::run(&ship, json, repair.as_ref()),
+        Command::Refine {
+            ship,
+            max_edge_m,
+            out,
+            binary,
+            json,
+        } => refine::run(&ship, max_edge_m, &out, binary, json),
         Command::GzWave {
             ship,
             condition,
