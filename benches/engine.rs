@@ -2,8 +2,8 @@
 //!
 //! `cargo bench --bench engine`. One free-trim GZ curve 0–90° in 1° steps on: Wigley hulls of
 //! growing resolution (linear scaling), the S175 sample, and the DTMB 5415 and DTC meshes,
-//! which are read from `../shared/data/` (checking data, not part of the project) and skipped
-//! when absent. Also `assess` (default IS Code set) and `kg-limit` (13 drafts) on the S175.
+//! which are read from the shared data folder (`INTACT_SHARED_DATA`, else `../shared/data`;
+//! checking data, not part of the project) and skipped when absent. Also `assess` (default IS Code set) and `kg-limit` (13 drafts) on the S175.
 
 use intact::assessment::assess_ship;
 use intact::assessment::kg_limit::kg_limits;
@@ -20,6 +20,14 @@ use std::path::Path;
 
 fn main() {
     divan::main();
+}
+
+/// A file of the shared reference data: `INTACT_SHARED_DATA`, else `../shared/data`.
+fn shared(rel: &str) -> std::path::PathBuf {
+    std::env::var_os("INTACT_SHARED_DATA")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| "../shared/data".into())
+        .join(rel)
 }
 
 fn curve(hull: &HullModel, loading: &Loading) -> f64 {
@@ -76,12 +84,12 @@ fn gz_s175(bencher: divan::Bencher) {
 
 #[divan::bench]
 fn gz_dtmb5415(bencher: divan::Bencher) {
-    let p = Path::new("../shared/data/dtmb5415/dtmb5415.stl");
+    let p = shared("dtmb5415/dtmb5415.stl");
     if !p.exists() {
         eprintln!("skipped: {} not found", p.display());
         return;
     }
-    let mesh = read_stl(p).unwrap();
+    let mesh = read_stl(&p).unwrap();
     eprintln!("dtmb5415: {} triangles", mesh.triangle_count());
     // Full scale: Lpp 142 m, B 19.06 m, design draft 6.15 m; KG assumed 7.5 m.
     let (hull, loading) = case(&mesh, 142.0, 19.06, 12.47, 6.15, 7.5, 1.025);
@@ -90,12 +98,12 @@ fn gz_dtmb5415(bencher: divan::Bencher) {
 
 #[divan::bench]
 fn gz_dtc(bencher: divan::Bencher) {
-    let p = Path::new("../shared/data/dtc/DTC-scaled.stl.gz");
+    let p = shared("dtc/DTC-scaled.stl.gz");
     if !p.exists() {
         eprintln!("skipped: {} not found", p.display());
         return;
     }
-    let mesh = read_stl(p).unwrap();
+    let mesh = read_stl(&p).unwrap();
     eprintln!("dtc: {} triangles", mesh.triangle_count());
     // Model scale 1:59.407: Lpp 355/59.407 m, B 51/59.407 m, draft 14.5/59.407 m, fresh water.
     let s = 59.407;

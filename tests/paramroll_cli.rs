@@ -279,7 +279,10 @@ fn gz_wave_curve_and_sweep() {
         "--json",
     ]);
     let v = json(&o);
-    assert_eq!(num(&v["in_wave"], "gm_m"), num(&v["calm"], "gm_m"));
+    // The wave cut clips every triangle, the calm integrals sum over a hierarchy: equal to
+    // round-off.
+    let (wave, calm) = (num(&v["in_wave"], "gm_m"), num(&v["calm"], "gm_m"));
+    assert!((wave - calm).abs() <= 1e-12 * calm.abs(), "{wave} {calm}");
 }
 
 #[test]

@@ -2,7 +2,9 @@
 //! Ship, eqs. (7.17)–(7.27), integrated exactly).
 //!
 //! Each triangle is moved to the earth frame and clipped exactly at Z = 0 (vertices on the
-//! plane, fully wet and fully dry triangles included). The submerged volume and its moments,
+//! plane, fully wet and fully dry triangles included); [`PreparedHull::integrate`] does this
+//! only where the plane may cut, and adds wholly wet parts of the hull from sums stored in a
+//! bounding-volume hierarchy (`bvh`). The submerged volume and its moments,
 //! and the waterplane's area and moments, all follow from surface integrals over the wetted
 //! triangles alone, by the divergence theorem with fields that vanish on (or are divergence
 //! free across) the plane Z = 0:
@@ -17,7 +19,7 @@
 
 use super::pose::FloatingPosition;
 use crate::geometry::Mesh;
-use nalgebra::{Point3, Vector3};
+use nalgebra::{Matrix3, Point3, Vector3};
 
 /// A mesh prepared for repeated clipping: a flat triangle soup, relative to a reference point.
 #[derive(Debug, Clone)]
@@ -28,6 +30,8 @@ pub struct PreparedHull {
     vertices: Vec<[f64; 3]>,
     triangles: Vec<[u32; 3]>,
     pub reference: Point3<f64>,
+    /// The hierarchy over the triangles for [`Self::integrate`].
+    bvh: super::bvh::Bvh,
     /// Fixed chunks of triangles with their own vertex lists, for the parallel wave cut.
     chunks: std::sync::OnceLock<Vec<super::wave_cut::TriangleChunk>>,
 }
@@ -90,13 +94,14 @@ thread_local! {
 
 impl PreparedHull {
     pub fn new(mesh: &Mesh, reference: Point3<f64>) -> Self {
-        let corners = (0..mesh.triangles.len())
+        let corners: Vec<[f64; 9]> = (0..mesh.triangles.len())
             .map(|i| {
                 let [a, b, c] = mesh.corners(i);
                 let (a, b, c) = (a - reference, b - reference, c - reference);
                 [a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z]
             })
             .collect();
+        let bvh = super::bvh::Bvh::new(&corners);
         let vertices = mesh
             .vertices
             .iter()
@@ -104,6 +109,7 @@ impl PreparedHull {
             .collect();
         Self {
             corners,
+            bvh,
             vertices,
             triangles: mesh.triangles.clone(),
             reference,
@@ -136,19 +142,21 @@ impl PreparedHull {
         self.triangles.len()
     }
 
-    /// Exact integrals of the part of the hull below the still-water plane.
+    /// Exact integrals of the part of the hull below the still-water plane, over the
+    /// bounding-volume hierarchy (wholly wet nodes in O(1), only the cut leaves clipped):
+    /// equal to [`Self::integrate_exhaustive`] up to round-off.
     pub fn integrate(&self, pos: &FloatingPosition) -> WettedIntegrals {
+        self.bvh.accumulate(pos).finish()
+    }
+
+    /// The same integrals with every triangle moved to the earth frame and clipped: the
+    /// reference the hierarchy is checked against.
+    pub fn integrate_exhaustive(&self, pos: &FloatingPosition) -> WettedIntegrals {
         let r = pos.rotation();
         let d = pos.depth_m;
         let transform = |out: &mut Vec<[f64; 3]>| {
             out.clear();
-            out.extend(self.vertices.iter().map(|v| {
-                [
-                    r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2],
-                    r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2],
-                    r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d,
-                ]
-            }));
+            out.extend(self.vertices.iter().map(|v| earth_of(&r, d, v)));
         };
         if self.triangles.len() > 2 * PARALLEL_CHUNK {
             use rayon::prelude::*;
@@ -173,6 +181,18 @@ impl PreparedHull {
     }
 }
 
+/// Earth coordinates E = R·v − d·Ẑ of the body point `v` (relative to the reference point).
+/// One expression for the exhaustive pass and the hierarchy's cut leaves, so both clip the
+/// same numbers.
+#[inline]
+pub(super) fn earth_of(r: &Matrix3<f64>, d: f64, v: &[f64; 3]) -> [f64; 3] {
+    [
+        r[(0, 0)] * v[0] + r[(0, 1)] * v[1] + r[(0, 2)] * v[2],
+        r[(1, 0)] * v[0] + r[(1, 1)] * v[1] + r[(1, 2)] * v[2],
+        r[(2, 0)] * v[0] + r[(2, 1)] * v[1] + r[(2, 2)] * v[2] - d,
+    ]
+}
+
 /// Clips and integrates the triangles `tris` whose vertices have earth coordinates `earth`.
 fn accumulate(tris: &[[u32; 3]], earth: &[[f64; 3]]) -> Accumulator {
     let mut acc = Accumulator::default();
@@ -182,43 +202,51 @@ fn accumulate(tris: &[[u32; 3]], earth: &[[f64; 3]]) -> Accumulator {
             earth[t[1] as usize],
             earth[t[2] as usize],
         ];
-        let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
-        match wet.iter().filter(|w| **w).count() {
-            0 => {
-                for q in &p {
-                    if q[2] == 0.0 {
-                        acc.waterline_point(q);
-                    }
-                }
-            }
-            3 => acc.add(&p[0], &p[1], &p[2]),
-            _ => {
-                let mut poly = [[0.0f64; 3]; 4];
-                let mut n = 0;
-                for k in 0..3 {
-                    let a = &p[k];
-                    let b = &p[(k + 1) % 3];
-                    let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
-                    if wa {
-                        poly[n] = *a;
-                        n += 1;
-                    }
-                    if wa != wb {
-                        let t = a[2] / (a[2] - b[2]);
-                        let q = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.0];
-                        acc.waterline_point(&q);
-                        poly[n] = q;
-                        n += 1;
-                    }
-                }
-                acc.add(&poly[0], &poly[1], &poly[2]);
-                if n == 4 {
-                    acc.add(&poly[0], &poly[2], &poly[3]);
+        clip_triangle(&mut acc, &p);
+    }
+    acc
+}
+
+/// Clips the triangle with earth corners `p` at Z = 0 and adds its wet part to `acc`
+/// (a corner counts as wet when Z < 0; a dry triangle adds its corners lying on the plane to
+/// the waterline).
+#[inline]
+pub(super) fn clip_triangle(acc: &mut Accumulator, p: &[[f64; 3]; 3]) {
+    let wet = [p[0][2] < 0.0, p[1][2] < 0.0, p[2][2] < 0.0];
+    match wet.iter().filter(|w| **w).count() {
+        0 => {
+            for q in p {
+                if q[2] == 0.0 {
+                    acc.waterline_point(q);
                 }
             }
         }
+        3 => acc.add(&p[0], &p[1], &p[2]),
+        _ => {
+            let mut poly = [[0.0f64; 3]; 4];
+            let mut n = 0;
+            for k in 0..3 {
+                let a = &p[k];
+                let b = &p[(k + 1) % 3];
+                let (wa, wb) = (wet[k], wet[(k + 1) % 3]);
+                if wa {
+                    poly[n] = *a;
+                    n += 1;
+                }
+                if wa != wb {
+                    let t = a[2] / (a[2] - b[2]);
+                    let q = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), 0.0];
+                    acc.waterline_point(&q);
+                    poly[n] = q;
+                    n += 1;
+                }
+            }
+            acc.add(&poly[0], &poly[1], &poly[2]);
+            if n == 4 {
+                acc.add(&poly[0], &poly[2], &poly[3]);
+            }
+        }
     }
-    acc
 }
 
 /// Running sums; every term is accumulated as 2·N_Z × (polynomial average) and scaled once.
@@ -267,6 +295,21 @@ impl Accumulator {
         self.axx += nz * xx;
         self.ayy += nz * yy;
         self.axy += nz * xy;
+    }
+
+    /// Adds the contracted sums of wholly wet triangles.
+    pub(super) fn add_contracted(&mut self, c: &super::bvh::Contracted) {
+        self.vol += c.vol;
+        self.mx += c.mx;
+        self.my += c.my;
+        self.mz += c.mz;
+        self.aw += c.aw;
+        self.ax += c.ax;
+        self.ay += c.ay;
+        self.axx += c.axx;
+        self.ayy += c.ayy;
+        self.axy += c.axy;
+        self.wetted += c.wetted;
     }
 
     pub(super) fn merge(&mut self, o: &Accumulator) {

@@ -1,5 +1,6 @@
 //! Hydrostatics: exact integrals of the clipped hull, equilibrium, GZ curves.
 
+mod bvh;
 pub mod condition;
 pub mod curve;
 pub mod equilibrium;

@@ -173,7 +173,8 @@ mod tests {
         ] {
             for crest in [0.0, 37.0] {
                 let w = LongitudinalWave::new(80.0, 0.0, crest).unwrap();
-                let calm = hull.integrate(&pos);
+                // The wave cut clips every triangle, as the exhaustive calm pass does.
+                let calm = hull.integrate_exhaustive(&pos);
                 assert_eq!(hull.integrate_wave(&pos, &w), calm);
                 assert_eq!(hull.integrate_in(&pos, &Water::Wave(w)), calm);
             }
