@@ -1,7 +1,7 @@
 //! Benchmarks of the hydrostatic engine and the assessment.
 //!
 //! `cargo bench --bench engine`. One free-trim GZ curve 0–90° in 1° steps on: Wigley hulls of
-//! growing resolution (linear scaling), the S175 sample, and the DTMB 5415 and DTC meshes,
+//! growing resolution (the growth with triangles), the S175 sample, and the DTMB 5415 and DTC meshes,
 //! which are read from the shared data folder (`INTACT_SHARED_DATA`, else `../shared/data`;
 //! checking data, not part of the project) and skipped when absent. Also `assess` (default IS Code set) and `kg-limit` (13 drafts) on the S175.
 
@@ -65,8 +65,9 @@ fn case(
     (hull, loading)
 }
 
-/// Wigley hulls of increasing resolution: the cost should grow linearly with triangles.
-#[divan::bench(args = [(25, 8), (50, 16), (100, 32), (200, 64)])]
+/// Wigley hulls of increasing resolution (about 1 k, 5 k, 13 k, 21 k, 85 k and 117 k
+/// triangles): with the hierarchy the cost grows with the waterline, not the triangle count.
+#[divan::bench(args = [(25, 8), (50, 16), (80, 24), (100, 32), (200, 64), (250, 72)])]
 fn gz_wigley(bencher: divan::Bencher, (nx, nz): (usize, usize)) {
     let mesh = wigley(100.0, 10.0, 6.25, 10.0, nx, nz);
     eprintln!("wigley {nx}x{nz}: {} triangles", mesh.triangle_count());

@@ -21,7 +21,12 @@ use super::integrals::{clip_triangle, earth_of, Accumulator};
 use super::pose::FloatingPosition;
 
 /// Triangles per leaf.
-const LEAF_TRIANGLES: usize = 8;
+const LEAF_TRIANGLES: usize = 4;
+
+/// Weights of the centroid extents when choosing the split axis: the earth Z of a body point
+/// depends on its x only through sin θ (trims are small), on y and z through the heel, so a
+/// node long in x but thin in y and z is classified as well as a short one.
+const SPLIT_WEIGHT: [f64; 3] = [0.05, 1.0, 1.0];
 
 /// Σ|n|, Σn (1..4), Σ n_a S_b at 4 + 3a + b, Σ n_a M_ij at 13 + 6a + k with
 /// k over (00, 11, 22, 01, 02, 12).
@@ -93,7 +98,8 @@ fn add_sums(into: &mut Sums, s: &Sums) {
 
 impl Bvh {
     /// Builds the hierarchy over `corners` (9 relative coordinates per triangle): median
-    /// splits along the longest axis of the triangles' centroids, ties broken by index, so
+    /// splits along the longest axis of the triangles' centroids (weighted by
+    /// [`SPLIT_WEIGHT`]), ties broken by index, so
     /// the tree depends on the mesh alone.
     pub(super) fn new(corners: &[[f64; 9]]) -> Self {
         let mut order: Vec<u32> = (0..corners.len() as u32).collect();
@@ -141,7 +147,10 @@ impl Bvh {
                     }
                 }
                 let axis = (0..3)
-                    .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+                    .max_by(|&a, &b| {
+                        let w = |k: usize| SPLIT_WEIGHT[k] * (hi[k] - lo[k]);
+                        w(a).total_cmp(&w(b))
+                    })
                     .expect("three axes");
                 slice.sort_by(|&a, &b| {
                     centroids[a as usize][axis]
