@@ -123,7 +123,17 @@ fn s175_booklet_prints_as_a_booklet() {
     }
     for heading in [
         "Identity",
+        "Contents",
+        "Particulars",
+        "Down-flooding openings",
+        "engine-room ventilator",
         "Assumptions",
+        "Defaults the tool chose",
+        "Hydrostatic table",
+        "Curves of form",
+        "KN cross curves",
+        "GZ curve “design” every",
+        "Weather criterion inputs",
         "Parametric roll",
         "Level 1",
         "C1 = Σ",
@@ -138,8 +148,15 @@ fn s175_booklet_prints_as_a_booklet() {
     for id in [
         "cover",
         "identity",
+        "contents",
         "signatures",
+        "particulars",
+        "openings",
+        "assumptions",
+        "hydrostatic-table",
+        "cross-curves",
         "condition-design",
+        "gz-table-design",
         "weather-inputs-design",
         "dynamic-design",
         "parametric-roll-design",
@@ -147,6 +164,42 @@ fn s175_booklet_prints_as_a_booklet() {
         "warnings",
     ] {
         assert!(page.contains(&format!("id=\"{id}\"")), "section {id}");
+    }
+    // The order of the sections.
+    let at = |id: &str| page.find(&format!("id=\"{id}\"")).unwrap();
+    let order = [
+        "cover",
+        "particulars",
+        "openings",
+        "assumptions",
+        "hydrostatic-table",
+        "cross-curves",
+        "condition-design",
+        "gz-table-design",
+        "weather-inputs-design",
+        "dynamic-design",
+        "parametric-roll-design",
+        "kg-limit",
+        "warnings",
+    ];
+    for w in order.windows(2) {
+        assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
+    }
+    // The cover is one page: the first page ends before the particulars.
+    assert!(
+        pages[0].contains("Contents") && !pages[0].contains("Input files"),
+        "the cover spills over page 1"
+    );
+    // The contents list links every section that follows.
+    let contents = &page[page.find("id=\"contents\"").unwrap()..];
+    let contents = &contents[..contents.find("</ul>").unwrap()];
+    for id in &order[1..] {
+        if !id.starts_with("gz-table") && !id.starts_with("weather") && !id.starts_with("dynamic") {
+            assert!(
+                contents.contains(&format!("href=\"#{id}\"")),
+                "contents lacks {id}"
+            );
+        }
     }
     // The print layout: A4, page numbers, running head, repeated table headers.
     for css in [

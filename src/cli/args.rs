@@ -142,6 +142,10 @@ pub enum CommandArgs {
         /// `chromium`); the HTML stays the primary output.
         #[arg(long, value_name = "FILE")]
         pdf: Option<PathBuf>,
+        /// Also write every table of the report as CSV into this directory (created when
+        /// missing), one `<table id>.csv` each, units in the header row.
+        #[arg(long, value_name = "DIR")]
+        csv: Option<PathBuf>,
         /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
         /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
         /// angle); overrides the rule file's `outside_range`.

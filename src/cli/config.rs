@@ -235,6 +235,8 @@ pub enum Command {
         outside_range: Option<OutsideRangePolicy>,
         /// Also print the report to this PDF.
         pdf: Option<PathBuf>,
+        /// Also write the report's tables as CSV into this directory.
+        csv: Option<PathBuf>,
     },
     Compare {
         old: PathBuf,
@@ -536,8 +538,10 @@ impl Command {
                 no_kg_limit,
                 outside_range,
                 pdf,
+                csv,
             } => Command::Report {
                 pdf,
+                csv,
                 outside_range: policy(outside_range)?,
                 ship,
                 rules: criteria_rules(rules)?,

@@ -4,9 +4,11 @@
 
 pub mod charts;
 pub mod compare;
+pub mod csv;
 pub mod date;
 mod dynamic_view;
 pub mod sections;
+pub mod table;
 pub mod view;
 mod warnings;
 
@@ -19,6 +21,10 @@ pub struct Extras {
     /// Date line of the cover, e.g. from [`date::report_date`].
     pub date: String,
 }
+
+/// The ship-level tables of the booklet ([`sections::ship_tables::compute`]); `None`: the
+/// hydrostatic, cross-curve, openings and tank sections are left out (e.g. `assess --html`).
+pub type ShipTablesArg<'a> = Option<&'a sections::ship_tables::ShipTables>;
 
 #[derive(Template)]
 #[template(path = "report.html")]
@@ -75,8 +81,40 @@ pub fn charts_of(a: &Assessment) -> Vec<charts::Chart> {
     out
 }
 
-/// The report as one HTML document.
+/// The report as one HTML document (without the ship-level tables).
 pub fn render(a: &Assessment, x: &Extras) -> Result<String, ReportError> {
-    let v = view::build(a, x);
+    render_booklet(a, x, None)
+}
+
+/// The report as one HTML document, with the ship-level tables `st` when given.
+pub fn render_booklet(
+    a: &Assessment,
+    x: &Extras,
+    st: ShipTablesArg,
+) -> Result<String, ReportError> {
+    let v = view::build_with(a, x, st);
     Ok(Page { v: &v }.render()?)
+}
+
+/// Every table of the report that has a CSV form, in the report's order: openings, tool
+/// defaults, hydrostatic table, cross curves, tanks, loading tables, then per condition the
+/// GZ table, criteria and weather-criterion inputs, and the limiting KG.
+pub fn tables(a: &Assessment, x: &Extras, st: ShipTablesArg) -> Vec<table::Table> {
+    let v = view::build_with(a, x, st);
+    let b = v.booklet;
+    let mut out: Vec<table::Table> = vec![];
+    out.extend(b.openings);
+    out.push(b.defaults);
+    out.extend(b.hydro.table);
+    out.extend(b.kn.table);
+    out.extend(b.tanks);
+    out.extend(b.loading.into_iter().filter_map(|l| l.table));
+    for c in v.conditions {
+        out.push(c.gz_table);
+        out.push(c.criteria_table);
+        out.extend(c.weather_inputs);
+    }
+    out.extend(a.kg_limits.as_ref().map(sections::criteria::kg_limit));
+    out.retain(|t| !t.keys.is_empty());
+    out
 }

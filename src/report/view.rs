@@ -74,6 +74,14 @@ pub struct CondView {
     /// The parametric-roll verdict for the cover, e.g. "✗ VULNERABLE".
     pub pr_line: String,
     pub pr_class: &'static str,
+    /// Heel, GZ, KN, draft and trim at the computed heels (`gz-table-<name>`).
+    pub gz_table: super::table::Table,
+    /// The same, heels across (as printed).
+    pub gz_table_wide: super::table::Table,
+    /// The weather criterion's inputs (`weather-inputs-<name>`), when the rule set has one.
+    pub weather_inputs: Option<super::table::Table>,
+    /// The criteria as a table, for the CSV.
+    pub criteria_table: super::table::Table,
 }
 
 /// A dynamic finding on the cover.
@@ -141,6 +149,10 @@ pub struct ReportView {
     pub conditions: Vec<CondView>,
     pub kg: Option<KgView>,
     pub warnings: Vec<String>,
+    /// The ship-level sections (particulars to loading tables).
+    pub booklet: super::sections::Booklet,
+    /// The cover's contents list.
+    pub contents: Vec<super::sections::ContentsEntry>,
 }
 
 /// The policy line of cover and limiting-KG page.
@@ -385,7 +397,12 @@ fn condition(c: &ConditionResult) -> CondView {
         .and_then(|cr| cr.details.get("phi2_deg")?.as_f64());
     let mut particulars = particulars(c);
     let particulars_more = particulars.split_off(particulars.len().div_ceil(2));
+    let criteria: Vec<CritRow> = c.criteria.iter().map(crit_row).collect();
     CondView {
+        gz_table: super::sections::gz_table::build(c),
+        gz_table_wide: super::sections::gz_table::build(c).transposed(),
+        weather_inputs: super::sections::weather_inputs::build(c),
+        criteria_table: super::sections::criteria::criteria(&c.name, &criteria),
         name: c.name.clone(),
         anchor: anchor(&c.name),
         result,
@@ -393,7 +410,7 @@ fn condition(c: &ConditionResult) -> CondView {
         particulars,
         particulars_more,
         gz: gz::gz_chart(c).into(),
-        criteria: c.criteria.iter().map(crit_row).collect(),
+        criteria,
         weather: weather::weather_chart(c).map(Into::into),
         weather_rows: weather_rows(c),
         sim: c
@@ -598,11 +615,18 @@ fn dynamic_cover(a: &Assessment) -> (Option<String>, &'static str, Vec<CoverFind
 }
 
 pub fn build(a: &Assessment, x: &Extras) -> ReportView {
+    build_with(a, x, None)
+}
+
+/// The view with the ship-level tables `st` (see [`super::ShipTablesArg`]).
+pub fn build_with(a: &Assessment, x: &Extras, st: super::ShipTablesArg) -> ReportView {
     let (result, class) = pass_word(a.pass);
     let (dynamic_result, dynamic_class, dynamic_findings) = dynamic_cover(a);
     let (paramroll_result, paramroll_class) = paramroll_cover(a);
     let s = &a.ship;
-    ReportView {
+    let mut v = ReportView {
+        booklet: super::sections::booklet(a, st),
+        contents: vec![],
         title: format!("Intact stability — {}", s.name),
         running_head: css_string(&format!("Intact stability — {}", s.name)),
         running_doc: css_string(&running_doc(&s.identity)),
@@ -667,5 +691,7 @@ pub fn build(a: &Assessment, x: &Extras) -> ReportView {
         conditions: a.conditions.iter().map(condition).collect(),
         kg: kg_view(a),
         warnings: super::warnings::collect(a, x),
-    }
+    };
+    v.contents = super::sections::contents(&v);
+    v
 }

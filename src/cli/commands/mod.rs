@@ -135,6 +135,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             kg_drafts,
             outside_range,
             pdf,
+            csv,
         } => report::run(
             &ship,
             &RulesArg::new(&rules, outside_range),
@@ -143,6 +144,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             &kg_drafts,
             progress,
             pdf.as_deref(),
+            csv.as_deref(),
         ),
         Command::Compare {
             old,

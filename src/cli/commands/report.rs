@@ -12,7 +12,8 @@ use intact::assessment::{
 };
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
-use intact::report::{date::report_date, render, Extras};
+use intact::report::sections::ship_tables;
+use intact::report::{date::report_date, render_booklet, tables, Extras};
 use intact::rules::RuleSet;
 use std::path::Path;
 use std::time::Instant;
@@ -55,13 +56,21 @@ fn kg_curve(
     Ok(vec![])
 }
 
-/// Writes the report; the note for the table, or the report itself for standard output.
-fn write_report(a: &Assessment, out: &Destination, pdf: Option<&Path>) -> anyhow::Result<Written> {
+/// Writes the report (and its CSV tables into `csv`); the note for the table, or the report
+/// itself for standard output.
+fn write_report(
+    a: &Assessment,
+    out: &Destination,
+    pdf: Option<&Path>,
+    csv: Option<&Path>,
+    tables_of_ship: Option<ship_tables::ShipTables>,
+) -> anyhow::Result<Written> {
     let x = Extras {
         date: report_date().map_err(anyhow::Error::msg)?,
     };
+    let st = tables_of_ship.as_ref();
     let t = Instant::now();
-    let html = render(a, &x)?;
+    let html = render_booklet(a, &x, st)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
     let pdf_note = match pdf {
         Some(p) => {
@@ -70,12 +79,19 @@ fn write_report(a: &Assessment, out: &Destination, pdf: Option<&Path>) -> anyhow
         }
         None => String::new(),
     };
+    let csv_note = match csv {
+        Some(dir) => {
+            let written = intact::report::csv::write_tables(dir, &tables(a, &x, st), &shown_path)?;
+            format!("CSV: {} tables in {}\n", written.len(), shown_path(dir))
+        }
+        None => String::new(),
+    };
     Ok(match out {
         Destination::Stdout => Written::Stdout(html),
         Destination::File(p) => {
             write_atomically(p, html.as_bytes(), "the report")?;
             Written::Note(format!(
-                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n{pdf_note}",
+                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n{pdf_note}{csv_note}",
                 shown_path(p),
                 html.len() / 1024
             ))
@@ -107,8 +123,12 @@ pub fn run(
     k: &KgDrafts,
     progress: &dyn Progress,
     pdf: Option<&Path>,
+    csv: Option<&Path>,
 ) -> anyhow::Result<Outcome> {
     out.check("the report")?;
+    if let Some(dir) = csv {
+        check_csv_dir(dir)?;
+    }
     if pdf.is_some() && crate::cli::pdf::find_chromium().is_none() {
         return Err(crate::cli::pdf::PdfError::NoChromium.into());
     }
@@ -126,7 +146,8 @@ pub fn run(
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let stdout = match write_report(&a, out, pdf)? {
+    let booklet_tables = ship_tables::compute(&model, &cases);
+    let stdout = match write_report(&a, out, pdf, csv, Some(booklet_tables))? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
     };
@@ -153,7 +174,7 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let stdout = match write_report(&a, out, None)? {
+    let stdout = match write_report(&a, out, None, None, None)? {
         Written::Stdout(html) => html,
         Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
         Written::Note(note) => assess::text(&a) + &note,
@@ -166,6 +187,20 @@ pub fn assess_with_html(
             .collect(),
         status: status(&a),
     })
+}
+
+/// `--csv DIR` takes a directory: not `-`, not an existing file.
+fn check_csv_dir(dir: &Path) -> anyhow::Result<()> {
+    if dir.as_os_str() == "-" {
+        anyhow::bail!("--csv -: the CSV tables go into a directory (one file per table), not standard output; give a directory");
+    }
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!(
+            "--csv {}: not a directory (the CSV tables go into a directory, one file per table)",
+            shown_path(dir)
+        );
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -102,23 +102,7 @@ pub struct Level2Json {
     pub c2_reason: Option<String>,
 }
 
-/// A table: header cells (with units) and rows of rounded cells.
-#[derive(Debug, Clone, Default)]
-pub struct Table {
-    pub id: String,
-    pub caption: String,
-    pub head: Vec<String>,
-    pub rows: Vec<Row>,
-    /// Totals line under the rows, e.g. "C1 = Σ Wᵢ·Cᵢ = 0.0000".
-    pub total: String,
-}
-
-#[derive(Debug, Clone, Default)]
-pub struct Row {
-    pub cells: Vec<String>,
-    /// CSS class of the last (verdict) cell.
-    pub class: &'static str,
-}
+pub use crate::report::table::{Row, Table};
 
 /// One line of the verdict table.
 pub struct VerdictLine {
@@ -330,6 +314,8 @@ fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
             sig4(total),
             l2.c1_cases.len()
         ),
+        class: "compact",
+        ..Default::default()
     })
 }
 
@@ -372,6 +358,8 @@ fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
             l2.c2_cases.len(),
             sig4(mean)
         ),
+        class: "compact",
+        ..Default::default()
     })
 }
 
@@ -419,7 +407,7 @@ fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
             ],
             class: "",
         }],
-        total: String::new(),
+        ..Default::default()
     };
     (Some(t), String::new())
 }

@@ -1,0 +1,180 @@
+//! The `weather-inputs-<name>` section: every input and intermediate of the severe wind and
+//! rolling criterion (IS Code 2008 Part A 2.3): A, Z, P, lw1, lw2, k, X1, X2, r, s, OG, T,
+//! φ0 with its limit, φ1 with its source, φ2 with its cause, the areas a and b. Read from the
+//! criterion's details (the JSON keys of `assess --json`).
+
+use crate::assessment::ConditionResult;
+use crate::report::table::{col, Table};
+use crate::report::view::{anchor, f};
+
+/// The cause of φ2 = min(φ2 limit, φf, φc), IS Code 2008 Part A 2.3.1.
+fn phi2_cause(
+    phi2: Option<f64>,
+    limit: Option<f64>,
+    phif: Option<f64>,
+    phic: Option<f64>,
+) -> &'static str {
+    let is = |x: Option<f64>| matches!((phi2, x), (Some(a), Some(b)) if (a - b).abs() < 1e-9);
+    if is(phif) {
+        "the down-flooding angle φf"
+    } else if is(phic) {
+        "the second intercept φc of lw2 with GZ"
+    } else if is(limit) {
+        "the rule's limit"
+    } else {
+        "—"
+    }
+}
+
+/// The weather-criterion inputs of condition `c`; `None` when the rule set has none.
+pub fn build(c: &ConditionResult) -> Option<Table> {
+    let cr = c.criteria.iter().find(|cr| cr.kind == "weather")?;
+    let d = &cr.details;
+    let n = |k: &str| d.get(k).and_then(serde_json::Value::as_f64);
+    let s = |k: &str| {
+        d.get(k)
+            .and_then(serde_json::Value::as_str)
+            .unwrap_or("—")
+            .replace('_', " ")
+    };
+    let mut t = Table::new(
+        format!("weather-inputs-{}-rows", anchor(&c.name)),
+        format!(
+            "Weather criterion inputs (IS Code 2008 Part A 2.3) — {}",
+            c.name
+        ),
+        &[
+            col("quantity", "", "quantity"),
+            col("symbol", "", "symbol"),
+            col("value", "", "value"),
+            col("unit", "", "unit"),
+            col("note", "", "note"),
+        ],
+    );
+    let mut row = |q: &str, sym: &str, v: String, unit: &str, note: String| {
+        t.push(vec![q.into(), sym.into(), v, unit.into(), note]);
+    };
+    let clamped = |k: &str| {
+        if d.get(k).and_then(serde_json::Value::as_bool) == Some(true) {
+            "held at the table's end row".to_string()
+        } else {
+            String::new()
+        }
+    };
+    row(
+        "lateral windage area",
+        "A",
+        f(n("windage_area_m2"), 1),
+        "m²",
+        String::new(),
+    );
+    row(
+        "windage lever, centroid to the lateral resistance point",
+        "Z",
+        f(n("lever_z_m"), 3),
+        "m",
+        format!("reference: {}", s("z_reference")),
+    );
+    row(
+        "wind pressure",
+        "P",
+        f(n("wind_pressure_pa"), 1),
+        "Pa",
+        String::new(),
+    );
+    row(
+        "steady wind lever",
+        "lw1",
+        f(n("lw1_m"), 3),
+        "m",
+        String::new(),
+    );
+    row(
+        "gust wind lever",
+        "lw2",
+        f(n("lw2_m"), 3),
+        "m",
+        format!("gust factor {}", f(n("gust_factor"), 2)),
+    );
+    row(
+        "bilge-keel factor",
+        "k",
+        f(n("k"), 3),
+        "–",
+        clamped("k_clamped"),
+    );
+    row(
+        "factor of B/d",
+        "X1",
+        f(n("x1"), 3),
+        "–",
+        clamped("x1_clamped"),
+    );
+    row(
+        "factor of CB",
+        "X2",
+        f(n("x2"), 3),
+        "–",
+        clamped("x2_clamped"),
+    );
+    row("r = 0.73 + 0.6·OG/d", "r", f(n("r"), 3), "–", String::new());
+    row("factor of T", "s", f(n("s"), 4), "–", clamped("s_clamped"));
+    row(
+        "KG − d",
+        "OG",
+        f(n("og_m"), 3),
+        "m",
+        format!("KG {} m", f(n("kg_for_og_m"), 3)),
+    );
+    row(
+        "roll period",
+        "T",
+        f(n("roll_period_s"), 2),
+        "s",
+        format!("from the {}", s("roll_period_source")),
+    );
+    row(
+        "steady heel under lw1",
+        "φ0",
+        f(n("phi0_deg"), 1),
+        "deg",
+        format!("limit {}°", f(n("phi0_limit_deg"), 1)),
+    );
+    row(
+        "roll amplitude",
+        "φ1",
+        f(n("phi1_deg"), 1),
+        "deg",
+        format!("from the {}", s("phi1_source")),
+    );
+    row(
+        "angle limiting area b",
+        "φ2",
+        f(n("phi2_deg"), 1),
+        "deg",
+        format!(
+            "set by {}",
+            phi2_cause(
+                n("phi2_deg"),
+                n("phi2_limit_deg"),
+                n("phif_deg"),
+                n("phic_deg")
+            )
+        ),
+    );
+    row(
+        "area a (roll-back side)",
+        "a",
+        f(n("area_a_mrad"), 4),
+        "m·rad",
+        String::new(),
+    );
+    row(
+        "area b",
+        "b",
+        f(n("area_b_mrad"), 4),
+        "m·rad",
+        "required b ≥ a".into(),
+    );
+    Some(t)
+}
