@@ -252,3 +252,50 @@ fn box_barge_tables_equal_the_closed_forms() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn tank_and_loading_tables_equal_the_tanks_and_hydrostatics_commands() {
+    let (dir, files) = report_csv("ships/s175/loading.toml", &["--no-kg-limit"], "loading");
+    let j = json(&["tanks", "ships/s175/loading.toml", "--json"]);
+    let tanks = j["tanks"].as_array().unwrap();
+    let cap = &files["tanks-capacity"];
+    assert_eq!(cap.rows.len(), tanks.len());
+    for (r, t) in cap.col("capacity_m3").iter().zip(tanks) {
+        rounded_eq(*r, t["capacity_m3"].as_f64().unwrap(), 1, "capacity_m3");
+    }
+    for t in tanks {
+        let id = format!(
+            "tank-{}",
+            t["name"]
+                .as_str()
+                .unwrap()
+                .to_lowercase()
+                .replace(|c: char| !c.is_ascii_alphanumeric(), "-")
+        );
+        let s = &files[&id];
+        let rows = t["rows"].as_array().unwrap();
+        assert_eq!(s.rows.len(), rows.len(), "{id}");
+        for (v, r) in s.col("volume_m3").iter().zip(rows) {
+            rounded_eq(*v, r["volume_m3"].as_f64().unwrap(), 2, &id);
+        }
+    }
+    for cond in ["departure", "arrival"] {
+        let j = json(&[
+            "hydrostatics",
+            "ships/s175/loading.toml",
+            "--condition",
+            cond,
+            "--json",
+        ]);
+        let l = &j["loading"];
+        let t = &files[&format!("loading-{cond}-rows")];
+        let last = t.rows.last().unwrap();
+        assert_eq!(last[0], "displacement");
+        let n = |i: usize| last[i].parse::<f64>().unwrap();
+        rounded_eq(n(2), l["displacement_t"].as_f64().unwrap(), 1, "Δ");
+        rounded_eq(n(3), l["lcg_m"].as_f64().unwrap(), 3, "LCG");
+        rounded_eq(n(5), l["kg_m"].as_f64().unwrap(), 3, "KG solid");
+        rounded_eq(n(6), l["fsm_tm"].as_f64().unwrap(), 1, "ΣFSM");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
