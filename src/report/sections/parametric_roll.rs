@@ -1,106 +1,17 @@
 //! The parametric-roll section (MSC.1/Circ.1627, parametric rolling Level 1 and 2) as designed
 //! tables: the verdict first, then Level 1 per method, C1 per wave case, C2 per speed case
 //! with the weighted totals, the time-domain check, the charts. Never a key–value dump: the
-//! full data stays in the JSON.
-//!
-//! The stages' results arrive as serialised JSON in [`ParamRollSummary`]; [`Level1Json`] and
-//! [`Level2Json`] read back the fields this section shows (a stage that was not evaluated
-//! reads as `None`, with the reason the stage gave).
+//! full data stays in the JSON. Read from the typed stage results of [`ParamRollSummary`].
 
-use crate::paramroll::summary::ParamRollSummary;
+use crate::paramroll::level1::{CrestGm, Level1Method, Level1Result};
+use crate::paramroll::level2::C1Case;
+use crate::paramroll::summary::{
+    Level1Summary, Level2Checks, Level2Summary, ParamRollSummary, TimeDomainSummary,
+};
 use crate::paramroll::verdict::{CheckVerdict, DecidedBy, Vulnerability};
 use crate::report::charts::paramroll as pr;
 use crate::report::dynamic_view::sig4;
 use crate::report::view::{anchor, f, vulnerability_word, ChartView};
-use serde::Deserialize;
-use serde_json::Value;
-
-/// A GM at one crest position.
-#[derive(Debug, Clone, Deserialize)]
-pub struct CrestGmJson {
-    pub gm_m: f64,
-}
-
-/// One Level 1 method's result (`level1::Level1Result`).
-#[derive(Debug, Clone, Deserialize)]
-pub struct MethodJson {
-    pub method: String,
-    pub delta_gm_m: f64,
-    pub gm_m: f64,
-    pub ratio: f64,
-    pub r_pr: RprJson,
-    pub vulnerable: bool,
-    pub d_h_m: Option<f64>,
-    pub d_l_m: Option<f64>,
-    pub wave_length_m: Option<f64>,
-    pub wave_height_m: Option<f64>,
-    #[serde(default)]
-    pub crest_gm: Vec<CrestGmJson>,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct RprJson {
-    pub value: f64,
-}
-
-#[derive(Debug, Clone, Deserialize)]
-pub struct PreconditionJson {
-    pub value: f64,
-    pub required: f64,
-    pub met: bool,
-}
-
-/// The `level1` JSON of the screening.
-#[derive(Debug, Clone, Deserialize)]
-pub struct Level1Json {
-    pub method: String,
-    pub precondition: PreconditionJson,
-    pub waterplane_inertia: Option<MethodJson>,
-    pub waterplane_inertia_error: Option<String>,
-    pub direct_wave: MethodJson,
-}
-
-/// One C1 wave case (`level2::C1Case`).
-#[derive(Debug, Clone, Deserialize)]
-pub struct C1CaseJson {
-    pub tz_s: f64,
-    pub weight: f64,
-    pub wave_length_m: f64,
-    pub wave_height_m: f64,
-    pub recalled_unverified: bool,
-    pub gm_mean_m: f64,
-    pub ratio: Option<f64>,
-    pub v_pr_m_s: Option<f64>,
-    pub small_variation: bool,
-    pub resonance_out_of_reach: bool,
-    pub c: f64,
-    #[serde(default)]
-    pub crest_gm: Vec<CrestGmJson>,
-}
-
-/// One C2 speed/heading case.
-#[derive(Debug, Clone, Deserialize)]
-pub struct C2CaseJson {
-    pub heading: String,
-    pub speed_factor: f64,
-    pub speed_kn: f64,
-    pub froude_number: f64,
-    pub c2: f64,
-    pub exceeding_sea_states: usize,
-}
-
-/// The `level2` JSON of the screening.
-#[derive(Debug, Clone, Deserialize)]
-pub struct Level2Json {
-    pub r_pr: f64,
-    pub service_speed_kn: f64,
-    pub roll_period_s: f64,
-    #[serde(default)]
-    pub c1_cases: Vec<C1CaseJson>,
-    #[serde(default)]
-    pub c2_cases: Vec<C2CaseJson>,
-    pub c2_reason: Option<String>,
-}
 
 pub use crate::report::table::{Row, Table};
 
@@ -141,7 +52,7 @@ fn word(v: &Vulnerability) -> (String, &'static str) {
     (w, c)
 }
 
-fn gm_range(c: &[CrestGmJson]) -> (Option<f64>, Option<f64>) {
+fn gm_range(c: &[CrestGm]) -> (Option<f64>, Option<f64>) {
     let min = c.iter().map(|x| x.gm_m).reduce(f64::min);
     let max = c.iter().map(|x| x.gm_m).reduce(f64::max);
     (min, max)
@@ -158,15 +69,14 @@ fn check_line(c: &CheckVerdict) -> VerdictLine {
     }
 }
 
-fn method_name(m: &str) -> &'static str {
+fn method_name(m: Level1Method) -> &'static str {
     match m {
-        "waterplane_inertia" => "(a) waterplane inertia",
-        "direct_wave" => "(b) direct wave",
-        _ => "method",
+        Level1Method::WaterplaneInertia => "(a) waterplane inertia",
+        Level1Method::DirectWave => "(b) direct wave",
     }
 }
 
-fn method_row(m: &MethodJson, governing: bool) -> Row {
+fn method_row(m: &Level1Result, governing: bool) -> Row {
     let (lo, hi) = gm_range(&m.crest_gm);
     let (lambda, height) = match (m.wave_length_m, m.wave_height_m, m.d_h_m, m.d_l_m) {
         (Some(l), Some(h), _, _) => (f(Some(l), 1), f(Some(h), 3)),
@@ -178,7 +88,7 @@ fn method_row(m: &MethodJson, governing: bool) -> Row {
         cells: vec![
             format!(
                 "{}{}",
-                method_name(&m.method),
+                method_name(m.method),
                 if governing { " — governs" } else { "" }
             ),
             lambda,
@@ -199,7 +109,7 @@ fn method_row(m: &MethodJson, governing: bool) -> Row {
     }
 }
 
-fn level1_table(id: &str, l1: Option<&Level1Json>, raw: &Value) -> (Table, String) {
+fn level1_table(id: &str, l1: &Level1Summary) -> (Table, String) {
     let mut t = Table {
         id: format!("{id}-level1"),
         caption: "Level 1 (MSC.1/Circ.1627): ΔGM/GM against R_PR in the Level 1 wave (λ = L)"
@@ -219,14 +129,7 @@ fn level1_table(id: &str, l1: Option<&Level1Json>, raw: &Value) -> (Table, Strin
         .to_vec(),
         ..Default::default()
     };
-    let Some(l1) = l1 else {
-        let why = raw
-            .get("reason")
-            .and_then(Value::as_str)
-            .unwrap_or("its result could not be read");
-        return (t, format!("Level 1 not shown: {why}."));
-    };
-    let a_governs = l1.method == "waterplane_inertia";
+    let a_governs = l1.method == Level1Method::WaterplaneInertia;
     if let Some(a) = &l1.waterplane_inertia {
         t.rows.push(method_row(a, a_governs));
     }
@@ -243,7 +146,7 @@ fn level1_table(id: &str, l1: Option<&Level1Json>, raw: &Value) -> (Table, Strin
     (t, note)
 }
 
-fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
+fn c1_table(id: &str, l2: &Level2Checks) -> Option<Table> {
     if l2.c1_cases.is_empty() {
         return None;
     }
@@ -251,6 +154,7 @@ fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
         .c1_cases
         .iter()
         .map(|c| {
+            let c: &C1Case = c;
             let (lo, hi) = gm_range(&c.crest_gm);
             let why = match (c.small_variation, c.resonance_out_of_reach) {
                 (true, true) => " (a, b)",
@@ -319,7 +223,7 @@ fn c1_table(id: &str, l2: &Level2Json) -> Option<Table> {
     })
 }
 
-fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
+fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
     if l2.c2_cases.is_empty() {
         return None;
     }
@@ -328,7 +232,7 @@ fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
         .iter()
         .map(|c| Row {
             cells: vec![
-                c.heading.replace('_', " "),
+                c.heading.name().to_string(),
                 f(Some(c.speed_factor), 3),
                 f(Some(c.speed_kn), 1),
                 f(Some(c.froude_number), 3),
@@ -363,21 +267,15 @@ fn c2_table(id: &str, l2: &Level2Json) -> Option<Table> {
     })
 }
 
-fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
-    let n = |k: &str| td.get(k).and_then(Value::as_f64);
-    if td.get("evaluated").and_then(Value::as_bool) != Some(true) {
-        let why = td
-            .get("reason")
-            .and_then(Value::as_str)
-            .unwrap_or("not run");
-        return (None, format!("Time-domain check not evaluated: {why}."));
-    }
-    let heading = td
-        .get("heading")
-        .and_then(Value::as_str)
-        .unwrap_or("—")
-        .to_string();
-    let onset = match n("onset_periods") {
+fn time_domain_table(id: &str, td: &TimeDomainSummary) -> (Option<Table>, String) {
+    let w = match (&td.worst, td.evaluated) {
+        (Some(w), true) => w,
+        _ => {
+            let why = td.reason.as_deref().unwrap_or("not run");
+            return (None, format!("Time-domain check not evaluated: {why}."));
+        }
+    };
+    let onset = match w.onset_periods {
         Some(p) => f(Some(p), 1),
         None => "no onset".into(),
     };
@@ -397,13 +295,13 @@ fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
         .to_vec(),
         rows: vec![Row {
             cells: vec![
-                heading,
-                f(n("speed_kn"), 1),
-                f(n("wave_length_m"), 1),
-                f(n("wave_height_m"), 2),
-                f(n("roll_amplitude_deg"), 1),
+                w.heading.replace('_', " "),
+                f(Some(w.speed_kn), 1),
+                f(Some(w.wave_length_m), 1),
+                f(Some(w.wave_height_m), 2),
+                f(Some(w.roll_amplitude_deg), 1),
                 onset,
-                f(n("roll_period_s"), 2),
+                f(Some(w.roll_period_s), 2),
             ],
             class: "",
         }],
@@ -412,25 +310,25 @@ fn time_domain_table(id: &str, td: &Value) -> (Option<Table>, String) {
     (Some(t), String::new())
 }
 
+/// The Level 2 checks when Level 2 was evaluated.
+fn level2_checks(l2: &Level2Summary) -> Option<&Level2Checks> {
+    l2.checks.as_ref().filter(|_| l2.evaluated)
+}
+
 /// The section of condition `cond`.
 pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
-    // the tables read the stages' JSON shape (the same keys as `--json`)
-    let json_of = |v: Result<Value, serde_json::Error>| v.unwrap_or(Value::Null);
-    let level1_json = json_of(serde_json::to_value(&p.level1));
-    let level2_json = json_of(serde_json::to_value(&p.level2));
-    let time_domain_json = json_of(serde_json::to_value(&p.time_domain));
     let id = format!("parametric-roll-{}", anchor(cond));
     let v = &p.verdict;
     let (verdict, verdict_class) = word(&v.overall);
     let (l1w, l1c) = word(&v.level1);
     let (l2w, l2c) = word(&v.level2.verdict);
-    let l1: Option<Level1Json> = serde_json::from_value(level1_json.clone()).ok();
-    let l2: Option<Level2Json> = serde_json::from_value(level2_json.clone()).ok();
-    let (level1, level1_note) = level1_table(&id, l1.as_ref(), &level1_json);
-    let l1_value = l1.as_ref().map(|l| {
-        let g = match (&l.waterplane_inertia, l.method.as_str()) {
-            (Some(a), "waterplane_inertia") => a,
-            _ => &l.direct_wave,
+    let l1 = &p.level1;
+    let l2: Option<&Level2Checks> = level2_checks(&p.level2);
+    let (level1, level1_note) = level1_table(&id, l1);
+    let l1_value = Some({
+        let g = match (&l1.waterplane_inertia, l1.method) {
+            (Some(a), Level1Method::WaterplaneInertia) => a,
+            _ => &l1.direct_wave,
         };
         (g.ratio, g.r_pr.value)
     });
@@ -455,13 +353,10 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
             class: l2c,
         },
     ];
-    let level2_note = match &l2 {
+    let level2_note = match l2 {
         None => format!(
             "Level 2 not shown: {}.",
-            level2_json
-                .get("reason")
-                .and_then(Value::as_str)
-                .unwrap_or("its result could not be read")
+            p.level2.reason.as_deref().unwrap_or("not evaluated")
         ),
         Some(l) => {
             let mut s = format!(
@@ -475,7 +370,7 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
             s
         }
     };
-    let (time_domain, td_note) = time_domain_table(&id, &time_domain_json);
+    let (time_domain, td_note) = time_domain_table(&id, &p.time_domain);
     let chart_id = |k: &str| format!("{k}-{}", anchor(cond));
     let mut charts: Vec<ChartView> = vec![];
     if !p.gm_vs_crest.is_empty() {
@@ -509,8 +404,8 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         damping_assumed: v.damping.assumed,
         level1,
         level1_note,
-        c1: l2.as_ref().and_then(|l| c1_table(&id, l)),
-        c2: l2.as_ref().and_then(|l| c2_table(&id, l)),
+        c1: l2.and_then(|l| c1_table(&id, l)),
+        c2: l2.and_then(|l| c2_table(&id, l)),
         id,
         level2_note: if td_note.is_empty() {
             level2_note
