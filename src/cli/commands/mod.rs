@@ -143,8 +143,10 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             &out,
             &kg_drafts,
             progress,
-            pdf.as_deref(),
-            csv.as_deref(),
+            report::Also {
+                pdf: pdf.as_deref(),
+                csv: csv.as_deref(),
+            },
         ),
         Command::Compare {
             old,

@@ -122,9 +122,9 @@ pub fn run(
     out: &Destination,
     k: &KgDrafts,
     progress: &dyn Progress,
-    pdf: Option<&Path>,
-    csv: Option<&Path>,
+    also: Also,
 ) -> anyhow::Result<Outcome> {
+    let Also { pdf, csv } = also;
     out.check("the report")?;
     if let Some(dir) = csv {
         check_csv_dir(dir)?;
@@ -187,6 +187,15 @@ pub fn assess_with_html(
             .collect(),
         status: status(&a),
     })
+}
+
+/// What `report` writes besides the HTML.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Also<'a> {
+    /// `--pdf FILE`.
+    pub pdf: Option<&'a Path>,
+    /// `--csv DIR`.
+    pub csv: Option<&'a Path>,
 }
 
 /// `--csv DIR` takes a directory: not `-`, not an existing file.
