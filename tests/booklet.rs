@@ -190,6 +190,37 @@ fn s175_booklet_prints_as_a_booklet() {
         pages[0].contains("Contents") && !pages[0].contains("Input files"),
         "the cover spills over page 1"
     );
+    // The contents list on the cover gives each section's page: the page that holds its heading.
+    let mut last = 0;
+    for (entry, heading) in [
+        ("Particulars and input files", "Particulars"),
+        ("Down-flooding openings", "Down-flooding openings"),
+        ("Assumptions and defaults", "Assumptions"),
+        ("Hydrostatic table", "Hydrostatic table"),
+        ("KN cross curves", "KN cross curves"),
+        ("Condition “design”: GZ", "Condition “design” —"),
+        ("Parametric roll “design”", "Parametric roll —"),
+        ("Limiting KG", "Limiting KG"),
+        ("Warnings", "Warnings ("),
+    ] {
+        let line = pages[0]
+            .lines()
+            .find(|l| l.contains(entry))
+            .unwrap_or_else(|| panic!("contents entry {entry:?} missing on the cover"));
+        let n: usize = line
+            .split_whitespace()
+            .last()
+            .and_then(|t| t.parse().ok())
+            .unwrap_or_else(|| panic!("no page number for {entry:?}: {line:?}"));
+        assert!(n >= last && n <= pages.len(), "{entry:?} on page {n}");
+        assert!(
+            pages[n - 1]
+                .lines()
+                .any(|l| l.trim_start().starts_with(heading)),
+            "{entry:?}: page {n} lacks {heading:?}"
+        );
+        last = n;
+    }
     // The contents list links every section that follows.
     let contents = &page[page.find("id=\"contents\"").unwrap()..];
     let contents = &contents[..contents.find("</ul>").unwrap()];

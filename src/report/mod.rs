@@ -92,7 +92,21 @@ pub fn render_booklet(
     x: &Extras,
     st: ShipTablesArg,
 ) -> Result<String, ReportError> {
-    let v = view::build_with(a, x, st);
+    render_paged(a, x, st, &Default::default())
+}
+
+/// The report with the contents list's page numbers `pages` (read from a first print by
+/// [`sections::contents_pages::dest_pages`]).
+pub fn render_paged(
+    a: &Assessment,
+    x: &Extras,
+    st: ShipTablesArg,
+    pages: &sections::contents_pages::ContentsPages,
+) -> Result<String, ReportError> {
+    let mut v = view::build_with(a, x, st);
+    for e in &mut v.contents {
+        e.page = pages.get(&e.id).map(|p| p.to_string()).unwrap_or_default();
+    }
     Ok(Page { v: &v }.render()?)
 }
 

@@ -12,8 +12,9 @@ use intact::assessment::{
 };
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
+use intact::report::sections::contents_pages::dest_pages;
 use intact::report::sections::ship_tables;
-use intact::report::{date::report_date, render_booklet, tables, Extras};
+use intact::report::{date::report_date, render_booklet, render_paged, tables, Extras};
 use intact::rules::RuleSet;
 use std::path::Path;
 use std::time::Instant;
@@ -70,11 +71,26 @@ fn write_report(
     };
     let st = tables_of_ship.as_ref();
     let t = Instant::now();
-    let html = render_booklet(a, &x, st)?;
+    let mut html = render_booklet(a, &x, st)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
     let pdf_note = match pdf {
         Some(p) => {
             crate::cli::pdf::print_pdf(&html, p)?;
+            // The contents list's page numbers from the first print, printed again until
+            // they hold (the numbers do not move a page break; two rounds at most).
+            let mut pages = dest_pages(&std::fs::read(p)?);
+            for _ in 0..2 {
+                if pages.is_empty() {
+                    break;
+                }
+                html = render_paged(a, &x, st, &pages)?;
+                crate::cli::pdf::print_pdf(&html, p)?;
+                let again = dest_pages(&std::fs::read(p)?);
+                if again == pages {
+                    break;
+                }
+                pages = again;
+            }
             format!("\nPDF: {}\n", shown_path(p))
         }
         None => String::new(),

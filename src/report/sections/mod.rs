@@ -3,6 +3,7 @@
 //! [`ship_tables::ShipTables`].
 
 pub mod assumptions;
+pub mod contents_pages;
 pub mod criteria;
 pub mod cross_curves;
 pub mod gz_table;
@@ -20,6 +21,8 @@ use crate::report::table::Table;
 pub struct ContentsEntry {
     pub id: String,
     pub title: String,
+    /// Its page in print (empty until the booklet has been printed once).
+    pub page: String,
 }
 
 /// A condition's loading table, or why it is missing.
@@ -78,6 +81,7 @@ pub fn contents(v: &crate::report::view::ReportView) -> Vec<ContentsEntry> {
     let e = |id: &str, title: &str| ContentsEntry {
         id: id.into(),
         title: title.into(),
+        page: String::new(),
     };
     let b = &v.booklet;
     let mut out = vec![e("particulars", "Particulars and input files")];
