@@ -145,28 +145,11 @@ fn s175_booklet_prints_as_a_booklet() {
         assert!(text.contains(heading), "{heading:?} missing from the PDF");
     }
     let page = std::fs::read_to_string(&html).unwrap();
-    for id in [
-        "cover",
-        "identity",
-        "contents",
-        "signatures",
-        "particulars",
-        "openings",
-        "assumptions",
-        "hydrostatic-table",
-        "cross-curves",
-        "condition-design",
-        "gz-table-design",
-        "weather-inputs-design",
-        "dynamic-design",
-        "parametric-roll-design",
-        "kg-limit",
-        "warnings",
-    ] {
-        assert!(page.contains(&format!("id=\"{id}\"")), "section {id}");
-    }
     // The order of the sections.
-    let at = |id: &str| page.find(&format!("id=\"{id}\"")).unwrap();
+    let at = |id: &str| {
+        page.find(&format!("id=\"{id}\""))
+            .unwrap_or_else(|| panic!("section {id}"))
+    };
     let order = [
         "cover",
         "particulars",
@@ -182,6 +165,9 @@ fn s175_booklet_prints_as_a_booklet() {
         "kg-limit",
         "warnings",
     ];
+    for id in ["identity", "contents", "signatures"] {
+        assert!(page.contains(&format!("id=\"{id}\"")), "section {id}");
+    }
     for w in order.windows(2) {
         assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
     }

@@ -3,18 +3,12 @@
 //! [`crate::hydrostatics::table::kn_cross_curves`]; the LCG policy is stated.
 
 use super::ship_tables::TABLE_DENSITY_T_M3;
+use super::TableSection;
 use crate::hydrostatics::table::KnTable;
 use crate::report::charts::frame::{nice_range, Axes};
 use crate::report::charts::plot::{Plot, Stroke, BLUE, GREEN, INK, ORANGE, RED};
 use crate::report::table::{m3, Row, Table};
 use crate::report::view::{f, ChartView};
-
-/// The section: the table and its chart, or why they are missing.
-pub struct KnSection {
-    pub table: Option<Table>,
-    pub chart: Option<ChartView>,
-    pub note: String,
-}
 
 /// The KN table: one row per displacement, one column per heel.
 pub fn table(k: &KnTable) -> Table {
@@ -100,22 +94,11 @@ fn chart(k: &KnTable) -> ChartView {
 }
 
 /// The section from the computed table (`None`: no displacement range; `Err`: the reason).
-pub fn build(k: Option<&Result<KnTable, String>>) -> KnSection {
-    match k {
-        Some(Ok(k)) if !k.rows.is_empty() => KnSection {
-            table: Some(table(k)),
-            chart: Some(chart(k)),
-            note: String::new(),
-        },
-        Some(Err(e)) => KnSection {
-            table: None,
-            chart: None,
-            note: format!("KN cross curves not computed: {e}."),
-        },
-        _ => KnSection {
-            table: None,
-            chart: None,
-            note: "KN cross curves not computed: no displacement range (the hydrostatic table was not computed).".into(),
-        },
-    }
+pub fn build(k: Option<&Result<KnTable, String>>) -> TableSection {
+    TableSection::of(
+        k,
+        "KN cross curves",
+        "no displacement range (the hydrostatic table was not computed)",
+        |k| (!k.rows.is_empty()).then(|| (table(k), chart(k))),
+    )
 }

@@ -3,18 +3,12 @@
 //! [`crate::hydrostatics::table::hydrostatic_table`], with a chart of KB and KMt.
 
 use super::ship_tables::{DRAFT_STEP_M, TABLE_DENSITY_T_M3};
+use super::TableSection;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::report::charts::frame::{nice_range, Axes};
 use crate::report::charts::plot::{Plot, Stroke, BLUE, INK};
 use crate::report::table::{col, m3, Table};
 use crate::report::view::{f, ChartView};
-
-/// The section: the table and its chart, or why they are missing.
-pub struct HydroSection {
-    pub table: Option<Table>,
-    pub chart: Option<ChartView>,
-    pub note: String,
-}
 
 /// The table of `rows` (one per draft).
 pub fn table(rows: &[Hydrostatics]) -> Table {
@@ -92,23 +86,11 @@ fn chart(rows: &[Hydrostatics]) -> ChartView {
 }
 
 /// The section from the computed rows (`None`: no draft range; `Err`: the reason).
-pub fn build(rows: Option<&Result<Vec<Hydrostatics>, String>>) -> HydroSection {
-    match rows {
-        Some(Ok(r)) if !r.is_empty() => HydroSection {
-            table: Some(table(r)),
-            chart: Some(chart(r)),
-            note: String::new(),
-        },
-        Some(Err(e)) => HydroSection {
-            table: None,
-            chart: None,
-            note: format!("Hydrostatic table not computed: {e}."),
-        },
-        _ => HydroSection {
-            table: None,
-            chart: None,
-            note: "Hydrostatic table not computed: no draft range (no condition floats upright)."
-                .into(),
-        },
-    }
+pub fn build(rows: Option<&Result<Vec<Hydrostatics>, String>>) -> TableSection {
+    TableSection::of(
+        rows,
+        "Hydrostatic table",
+        "no draft range (no condition floats upright)",
+        |r| (!r.is_empty()).then(|| (table(r), chart(r))),
+    )
 }

@@ -17,6 +17,42 @@ pub mod weather_inputs;
 use crate::assessment::Assessment;
 use crate::report::table::Table;
 
+/// A ship-level table section: its table and chart, or why they are missing.
+pub struct TableSection {
+    pub table: Option<Table>,
+    pub chart: Option<crate::report::view::ChartView>,
+    pub note: String,
+}
+
+impl TableSection {
+    /// The table and chart drawn from `data` when computed; else the reason, prefixed by `what`
+    /// ("KN cross curves not computed: …"), or `none` when there was nothing to compute.
+    pub fn of<T, E: std::fmt::Display>(
+        data: Option<&Result<T, E>>,
+        what: &str,
+        none: &str,
+        draw: impl FnOnce(&T) -> Option<(Table, crate::report::view::ChartView)>,
+    ) -> Self {
+        let missing = |note: String| Self {
+            table: None,
+            chart: None,
+            note,
+        };
+        match data {
+            Some(Ok(d)) => match draw(d) {
+                Some((t, c)) => Self {
+                    table: Some(t),
+                    chart: Some(c),
+                    note: String::new(),
+                },
+                None => missing(format!("{what} not computed: {none}.")),
+            },
+            Some(Err(e)) => missing(format!("{what} not computed: {e}.")),
+            None => missing(format!("{what} not computed: {none}.")),
+        }
+    }
+}
+
 /// One entry of the cover's contents list.
 pub struct ContentsEntry {
     pub id: String,
@@ -39,8 +75,8 @@ pub struct Booklet {
     pub defaults: Table,
     /// `false`: the report was rendered without the ship-level tables (e.g. `assess --html`).
     pub has_tables: bool,
-    pub hydro: hydrostatic_table::HydroSection,
-    pub kn: cross_curves::KnSection,
+    pub hydro: TableSection,
+    pub kn: TableSection,
     /// Capacity table first, then a sounding table per tank (empty: no tanks).
     pub tanks: Vec<Table>,
     pub tanks_failed: Vec<String>,
