@@ -123,7 +123,17 @@ fn s175_booklet_prints_as_a_booklet() {
     }
     for heading in [
         "Identity",
+        "Contents",
+        "Particulars",
+        "Down-flooding openings",
+        "engine-room ventilator",
         "Assumptions",
+        "Defaults the tool chose",
+        "Hydrostatic table",
+        "Curves of form",
+        "KN cross curves",
+        "GZ curve “design” every",
+        "Weather criterion inputs",
         "Parametric roll",
         "Level 1",
         "C1 = Σ",
@@ -135,18 +145,78 @@ fn s175_booklet_prints_as_a_booklet() {
         assert!(text.contains(heading), "{heading:?} missing from the PDF");
     }
     let page = std::fs::read_to_string(&html).unwrap();
-    for id in [
+    // The order of the sections.
+    let at = |id: &str| {
+        page.find(&format!("id=\"{id}\""))
+            .unwrap_or_else(|| panic!("section {id}"))
+    };
+    let order = [
         "cover",
-        "identity",
-        "signatures",
+        "particulars",
+        "openings",
+        "assumptions",
+        "hydrostatic-table",
+        "cross-curves",
         "condition-design",
+        "gz-table-design",
         "weather-inputs-design",
         "dynamic-design",
         "parametric-roll-design",
         "kg-limit",
         "warnings",
-    ] {
+    ];
+    for id in ["identity", "contents", "signatures"] {
         assert!(page.contains(&format!("id=\"{id}\"")), "section {id}");
+    }
+    for w in order.windows(2) {
+        assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
+    }
+    // The cover is one page: the first page ends before the particulars.
+    assert!(
+        pages[0].contains("Contents") && !pages[0].contains("Input files"),
+        "the cover spills over page 1"
+    );
+    // The contents list on the cover gives each section's page: the page that holds its heading.
+    let mut last = 0;
+    for (entry, heading) in [
+        ("Particulars and input files", "Particulars"),
+        ("Down-flooding openings", "Down-flooding openings"),
+        ("Assumptions and defaults", "Assumptions"),
+        ("Hydrostatic table", "Hydrostatic table"),
+        ("KN cross curves", "KN cross curves"),
+        ("Condition “design”: GZ", "Condition “design” —"),
+        ("Parametric roll “design”", "Parametric roll —"),
+        ("Limiting KG", "Limiting KG"),
+        ("Warnings", "Warnings ("),
+    ] {
+        let line = pages[0]
+            .lines()
+            .find(|l| l.contains(entry))
+            .unwrap_or_else(|| panic!("contents entry {entry:?} missing on the cover"));
+        let n: usize = line
+            .split_whitespace()
+            .last()
+            .and_then(|t| t.parse().ok())
+            .unwrap_or_else(|| panic!("no page number for {entry:?}: {line:?}"));
+        assert!(n >= last && n <= pages.len(), "{entry:?} on page {n}");
+        assert!(
+            pages[n - 1]
+                .lines()
+                .any(|l| l.trim_start().starts_with(heading)),
+            "{entry:?}: page {n} lacks {heading:?}"
+        );
+        last = n;
+    }
+    // The contents list links every section that follows.
+    let contents = &page[page.find("id=\"contents\"").unwrap()..];
+    let contents = &contents[..contents.find("</ul>").unwrap()];
+    for id in &order[1..] {
+        if !id.starts_with("gz-table") && !id.starts_with("weather") && !id.starts_with("dynamic") {
+            assert!(
+                contents.contains(&format!("href=\"#{id}\"")),
+                "contents lacks {id}"
+            );
+        }
     }
     // The print layout: A4, page numbers, running head, repeated table headers.
     for css in [

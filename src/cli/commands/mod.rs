@@ -144,6 +144,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             kg_drafts,
             outside_range,
             pdf,
+            csv,
         } => report::run(
             &ship,
             &RulesArg::new(&rules, outside_range),
@@ -151,7 +152,10 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             &out,
             &kg_drafts,
             progress,
-            pdf.as_deref(),
+            report::Also {
+                pdf: pdf.as_deref(),
+                csv: csv.as_deref(),
+            },
         ),
         Command::Compare {
             old,

@@ -12,7 +12,9 @@ use intact::assessment::{
 };
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
-use intact::report::{date::report_date, render, Extras};
+use intact::report::sections::contents_pages::dest_pages;
+use intact::report::sections::ship_tables;
+use intact::report::{date::report_date, render_booklet, render_paged, tables, Extras};
 use intact::rules::RuleSet;
 use std::path::Path;
 use std::time::Instant;
@@ -55,18 +57,48 @@ fn kg_curve(
     Ok(vec![])
 }
 
-/// Writes the report; the note for the table, or the report itself for standard output.
-fn write_report(a: &Assessment, out: &Destination, pdf: Option<&Path>) -> anyhow::Result<Written> {
+/// Writes the report (and its CSV tables into `csv`); the note for the table, or the report
+/// itself for standard output.
+fn write_report(
+    a: &Assessment,
+    out: &Destination,
+    pdf: Option<&Path>,
+    csv: Option<&Path>,
+    tables_of_ship: Option<ship_tables::ShipTables>,
+) -> anyhow::Result<Written> {
     let x = Extras {
         date: report_date().map_err(anyhow::Error::msg)?,
     };
+    let st = tables_of_ship.as_ref();
     let t = Instant::now();
-    let html = render(a, &x)?;
+    let mut html = render_booklet(a, &x, st)?;
     let ms = t.elapsed().as_secs_f64() * 1e3;
     let pdf_note = match pdf {
         Some(p) => {
             crate::cli::pdf::print_pdf(&html, p)?;
+            // The contents list's page numbers from the first print, printed again until
+            // they hold (the numbers do not move a page break; two rounds at most).
+            let mut pages = dest_pages(&std::fs::read(p)?);
+            for _ in 0..2 {
+                if pages.is_empty() {
+                    break;
+                }
+                html = render_paged(a, &x, st, &pages)?;
+                crate::cli::pdf::print_pdf(&html, p)?;
+                let again = dest_pages(&std::fs::read(p)?);
+                if again == pages {
+                    break;
+                }
+                pages = again;
+            }
             format!("\nPDF: {}\n", shown_path(p))
+        }
+        None => String::new(),
+    };
+    let csv_note = match csv {
+        Some(dir) => {
+            let written = intact::report::csv::write_tables(dir, &tables(a, &x, st), &shown_path)?;
+            format!("CSV: {} tables in {}\n", written.len(), shown_path(dir))
         }
         None => String::new(),
     };
@@ -75,7 +107,7 @@ fn write_report(a: &Assessment, out: &Destination, pdf: Option<&Path>) -> anyhow
         Destination::File(p) => {
             write_atomically(p, html.as_bytes(), "the report")?;
             Written::Note(format!(
-                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n{pdf_note}",
+                "\nreport: {} ({} kB, HTML rendered in {ms:.1} ms)\n{pdf_note}{csv_note}",
                 shown_path(p),
                 html.len() / 1024
             ))
@@ -106,9 +138,13 @@ pub fn run(
     out: &Destination,
     k: &KgDrafts,
     progress: &dyn Progress,
-    pdf: Option<&Path>,
+    also: Also,
 ) -> anyhow::Result<Outcome> {
+    let Also { pdf, csv } = also;
     out.check("the report")?;
+    if let Some(dir) = csv {
+        check_csv_dir(dir)?;
+    }
     if pdf.is_some() && crate::cli::pdf::find_chromium().is_none() {
         return Err(crate::cli::pdf::PdfError::NoChromium.into());
     }
@@ -126,7 +162,8 @@ pub fn run(
     warnings.extend(kg_warnings);
     warnings.extend(a.warnings.iter().cloned());
     warnings.extend(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let stdout = match write_report(&a, out, pdf)? {
+    let booklet_tables = ship_tables::compute(&model, &cases);
+    let stdout = match write_report(&a, out, pdf, csv, Some(booklet_tables))? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
     };
@@ -153,7 +190,7 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
-    let stdout = match write_report(&a, out, None)? {
+    let stdout = match write_report(&a, out, None, None, None)? {
         Written::Stdout(html) => html,
         Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
         Written::Note(note) => assess::text(&a) + &note,
@@ -166,6 +203,29 @@ pub fn assess_with_html(
             .collect(),
         status: status(&a),
     })
+}
+
+/// What `report` writes besides the HTML.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Also<'a> {
+    /// `--pdf FILE`.
+    pub pdf: Option<&'a Path>,
+    /// `--csv DIR`.
+    pub csv: Option<&'a Path>,
+}
+
+/// `--csv DIR` takes a directory: not `-`, not an existing file.
+fn check_csv_dir(dir: &Path) -> anyhow::Result<()> {
+    if dir.as_os_str() == "-" {
+        anyhow::bail!("--csv -: the CSV tables go into a directory (one file per table), not standard output; give a directory");
+    }
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!(
+            "--csv {}: not a directory (the CSV tables go into a directory, one file per table)",
+            shown_path(dir)
+        );
+    }
+    Ok(())
 }
 
 #[cfg(test)]
