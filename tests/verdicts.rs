@@ -38,8 +38,9 @@ fn the_simulated_policy_takes_the_roll_back_angle_weather_sim_reports() {
     let a = assess_ship(&s175, &rules, &[]).unwrap();
     let c = &a.conditions[0];
     let w = c.criteria.iter().find(|x| x.kind == "weather").unwrap();
-    assert_eq!(w.details["phi1_source"], "simulated", "{}", w.details);
-    let phi1 = w.details["phi1_deg"].as_f64().unwrap();
+    let d = w.details.weather().unwrap();
+    assert_eq!(d.phi1_source, Some("simulated"), "{d:?}");
+    let phi1 = d.phi1_deg.unwrap();
     let Some(SimulatedRollBack::Computed { phi1_deg, .. }) = &c.simulated_rollback else {
         panic!("{:?}", c.simulated_rollback)
     };
@@ -68,7 +69,7 @@ fn the_simulated_policy_takes_the_roll_back_angle_weather_sim_reports() {
         .fold(0.0, f64::max);
     assert!(phi1 >= 0.7 * listed - 1e-9, "{phi1} vs 0.7 × {listed}");
     // The scenarios start from the Code's φ1 whatever the policy.
-    assert_eq!(o.classical.phi1_deg, w.details["phi1_tables_deg"].as_f64());
+    assert_eq!(o.classical.phi1_deg, d.phi1_tables_deg);
 
     rules.set_outside_range(OutsideRangePolicy::Fail);
     let a = assess_ship(&s175, &rules, &[]).unwrap();

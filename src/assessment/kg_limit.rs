@@ -371,7 +371,7 @@ mod tests {
                 Verdict::Fail { reason: None }
             },
             margin,
-            details: serde_json::Value::Null,
+            details: crate::rules::CriterionDetails::None,
             outside_range: PolicyUse::NotApplicable,
             warnings: vec![],
         }

@@ -340,24 +340,27 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
 }
 
 fn weather_rows(c: &ConditionResult) -> Vec<Kv> {
-    let Some(cr) = c.criteria.iter().find(|cr| cr.kind == "weather") else {
+    let Some(d) = c
+        .criteria
+        .iter()
+        .find(|cr| cr.kind == "weather")
+        .and_then(|cr| cr.details.weather())
+    else {
         return vec![];
     };
-    let d = &cr.details;
-    let n = |k: &str| d.get(k).and_then(serde_json::Value::as_f64);
     vec![
         kv(
             "lw1 / lw2 [m]",
-            format!("{} / {}", f(n("lw1_m"), 4), f(n("lw2_m"), 4)),
+            format!("{} / {}", f(d.lw1_m, 4), f(d.lw2_m, 4)),
         ),
-        kv("φ0 (steady heel) [deg]", f(n("phi0_deg"), 2)),
-        kv("φ1 (roll amplitude) [deg]", f(n("phi1_deg"), 2)),
+        kv("φ0 (steady heel) [deg]", f(d.phi0_deg, 2)),
+        kv("φ1 (roll amplitude) [deg]", f(d.phi1_deg, 2)),
         kv(
             "φ1 from",
-            match d.get("phi1_source").and_then(serde_json::Value::as_str) {
+            match d.phi1_source {
                 Some("simulated") => format!(
                     "the simulated roll-back angle (outside-range policy `simulated`); tables: {}°",
-                    f(n("phi1_tables_deg"), 2)
+                    f(d.phi1_tables_deg, 2)
                 ),
                 Some("tables_outside_range") => {
                     "the tables, outside their range (held at their end rows)".into()
@@ -366,13 +369,13 @@ fn weather_rows(c: &ConditionResult) -> Vec<Kv> {
                 _ => "not reached".into(),
             },
         ),
-        kv("φ0 − φ1 (roll-back) [deg]", f(n("phi_rollback_deg"), 2)),
-        kv("φ2 [deg]", f(n("phi2_deg"), 2)),
+        kv("φ0 − φ1 (roll-back) [deg]", f(d.phi_rollback_deg, 2)),
+        kv("φ2 [deg]", f(d.phi2_deg, 2)),
         kv(
             "area a / b [m·rad]",
-            format!("{} / {}", f(n("area_a_mrad"), 4), f(n("area_b_mrad"), 4)),
+            format!("{} / {}", f(d.area_a_mrad, 4), f(d.area_b_mrad, 4)),
         ),
-        kv("roll period T [s]", f(n("roll_period_s"), 2)),
+        kv("roll period T [s]", f(d.roll_period_s, 2)),
     ]
 }
 
@@ -382,7 +385,7 @@ fn condition(c: &ConditionResult) -> CondView {
         .criteria
         .iter()
         .find(|cr| cr.kind == "weather")
-        .and_then(|cr| cr.details.get("phi2_deg")?.as_f64());
+        .and_then(|cr| cr.details.weather()?.phi2_deg);
     let mut particulars = particulars(c);
     let particulars_more = particulars.split_off(particulars.len().div_ceil(2));
     CondView {

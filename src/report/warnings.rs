@@ -13,13 +13,9 @@ pub fn collect(a: &Assessment, _x: &Extras) -> Vec<String> {
     let mut w: Vec<String> = a.warnings.clone();
     for c in &a.conditions {
         for cr in c.criteria.iter().filter(|cr| cr.kind == "weather") {
-            if let Some(notes) = cr
-                .details
-                .get("empirical_range_notes")
-                .and_then(|n| n.as_array())
-            {
+            if let Some(d) = cr.details.weather() {
                 w.extend(
-                    notes.iter().filter_map(|n| n.as_str()).map(|n| {
+                    d.empirical_range_notes.iter().map(|n| {
                         format!("{} / {}: outside the empirical range: {n}", c.name, cr.id)
                     }),
                 );

@@ -26,7 +26,7 @@ pub use kinds::{CriterionKind, KINDS};
 pub use outside_range::{
     OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack,
 };
-pub use result::{ConditionAssessment, CriterionResult, Outcome, Verdict};
+pub use result::{ConditionAssessment, CriterionDetails, CriterionResult, Outcome, Verdict};
 pub use roll_period::RollPeriodFormula;
 pub use ruleset::{
     load_rule_set, parse_rule_set_str, parse_rule_set_with, Criterion, IncludeLoader, RuleSet,

@@ -2,7 +2,13 @@
 //! Serialised as JSON `{id, title, kind, reference, value, required, unit, pass, verdict,
 //! margin, details, outside_range, warnings}`.
 
+use super::kinds::{
+    angle_of_max_gz::AngleOfMaxGzDetails, area::AreaDetails, gz_at_or_beyond::GzAtOrBeyondDetails,
+    heel_under_moment::HeelUnderMomentDetails, initial_gm::InitialGmDetails,
+    steady_heel::SteadyHeelDetails,
+};
 use super::outside_range::PolicyUse;
+use super::weather::WeatherDetails;
 use serde::Serialize;
 
 /// Outcome of one criterion. Only `Pass` counts as passing.
@@ -62,6 +68,40 @@ impl Verdict {
     }
 }
 
+/// What a criterion kind reports beside its value, one struct per kind. Serialised untagged:
+/// the kind's own object, or `null` when the criterion stopped before computing any.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum CriterionDetails {
+    /// Nothing computed (the criterion could not be evaluated).
+    None,
+    Area(AreaDetails),
+    GzAtOrBeyond(GzAtOrBeyondDetails),
+    AngleOfMaxGz(AngleOfMaxGzDetails),
+    InitialGm(InitialGmDetails),
+    Weather(Box<WeatherDetails>),
+    HeelUnderMoment(HeelUnderMomentDetails),
+    SteadyHeel(SteadyHeelDetails),
+}
+
+impl CriterionDetails {
+    /// The weather criterion's quantities (IS Code 2008 Part A 2.3), if these are they.
+    pub fn weather(&self) -> Option<&WeatherDetails> {
+        match self {
+            Self::Weather(d) => Some(d),
+            _ => None,
+        }
+    }
+
+    /// An area criterion's limits (IS Code 2008 Part A 2.2.1), if these are they.
+    pub fn area(&self) -> Option<&AreaDetails> {
+        match self {
+            Self::Area(d) => Some(d),
+            _ => None,
+        }
+    }
+}
+
 /// What a criterion kind computes, before the rule's id and title are attached.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Outcome {
@@ -72,7 +112,7 @@ pub struct Outcome {
     /// `value − required` for minimum limits, `required − value` for maximum limits: positive
     /// means met with room to spare.
     pub margin: Option<f64>,
-    pub details: serde_json::Value,
+    pub details: CriterionDetails,
     /// How the outside-range policy bore on the verdict (kinds without a range: not applicable).
     pub outside_range: PolicyUse,
     pub warnings: Vec<String>,
@@ -87,7 +127,7 @@ impl Outcome {
             unit,
             pass: Verdict::not_evaluable(reason),
             margin: None,
-            details: serde_json::Value::Null,
+            details: CriterionDetails::None,
             outside_range: PolicyUse::NotApplicable,
             warnings: Vec::new(),
         }
@@ -98,7 +138,7 @@ impl Outcome {
         value: f64,
         required: f64,
         unit: &'static str,
-        details: serde_json::Value,
+        details: CriterionDetails,
     ) -> Self {
         Self {
             value: Some(value),
@@ -113,7 +153,7 @@ impl Outcome {
     }
 
     /// `value ≤ limit`.
-    pub fn maximum(value: f64, limit: f64, unit: &'static str, details: serde_json::Value) -> Self {
+    pub fn maximum(value: f64, limit: f64, unit: &'static str, details: CriterionDetails) -> Self {
         Self {
             value: Some(value),
             required: Some(limit),
@@ -141,7 +181,7 @@ pub struct CriterionResult {
     pub pass: bool,
     pub verdict: Verdict,
     pub margin: Option<f64>,
-    pub details: serde_json::Value,
+    pub details: CriterionDetails,
     /// Which outside-range policy set the verdict, and whether it decided it.
     pub outside_range: PolicyUse,
     pub warnings: Vec<String>,

@@ -11,7 +11,7 @@ use super::input::AssessmentInput;
 use super::outside_range::{
     OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack, POLICY_NAMES,
 };
-use super::result::{Outcome, Verdict};
+use super::result::{CriterionDetails, Outcome, Verdict};
 use super::roll_period::RollPeriodFormula;
 use super::source::Params;
 use super::tables::{lookup, RollTables, TABLE_KEYS};
@@ -235,7 +235,7 @@ impl WeatherRule {
             required: d.area_a_mrad,
             unit: UNIT,
             margin: d.area_b_mrad.zip(d.area_a_mrad).map(|(b, a)| b - a),
-            details: serde_json::to_value(d).unwrap_or(serde_json::Value::Null),
+            details: CriterionDetails::Weather(Box::new(e.details)),
             pass: e.pass,
             outside_range: e.outside_range,
             warnings,

@@ -289,10 +289,11 @@ fn long_roll_period_and_kg_ratio_are_flagged() {
     inp.roll_period_s = Some(22.0);
     inp.kg_fluid_m = D * 1.6; // KG/d − 1 = 0.6 > 0.5
     let o = rule().evaluate(&inp);
-    let notes = o.details["empirical_range_notes"].as_array().unwrap();
+    let d = o.details.weather().unwrap();
+    let notes = &d.empirical_range_notes;
     assert_eq!(notes.len(), 2, "{notes:?}");
-    assert_eq!(o.details["s"], 0.035);
-    assert_eq!(o.details["s_clamped"], true);
+    assert_eq!(d.s, Some(0.035));
+    assert!(d.s_clamped);
     assert!(o.warnings.iter().any(|w| w.contains("table s")));
 }
 
@@ -383,6 +384,7 @@ fn missing_inputs_are_not_evaluable() {
 fn json_has_the_documented_detail_keys() {
     let c = sine(0.8, 2.0);
     let o = rule().evaluate(&ship(&c));
+    let json = serde_json::to_value(&o.details).unwrap();
     for key in [
         "lw1_m",
         "lw2_m",
@@ -403,8 +405,9 @@ fn json_has_the_documented_detail_keys() {
         "area_b_mrad",
         "outside_empirical_range",
     ] {
-        assert!(o.details.get(key).is_some(), "missing {key}");
+        assert!(json.get(key).is_some(), "missing {key}");
     }
-    assert_eq!(o.value, o.details["area_b_mrad"].as_f64());
-    assert_eq!(o.required, o.details["area_a_mrad"].as_f64());
+    let d = o.details.weather().unwrap();
+    assert_eq!(o.value, d.area_b_mrad);
+    assert_eq!(o.required, d.area_a_mrad);
 }

@@ -54,9 +54,7 @@ pub fn gz_chart(c: &ConditionResult) -> Chart {
     let colors = [BLUE, GREEN, ORANGE];
     let mut k = 0;
     for cr in c.criteria.iter().filter(|cr| cr.kind == "area") {
-        let from = cr.details.get("from_deg").and_then(|v| v.as_f64());
-        let to = cr.details.get("to_deg").and_then(|v| v.as_f64());
-        if let (Some(f), Some(t)) = (from, to) {
+        if let Some((f, t)) = cr.details.area().map(|d| (d.from_deg, d.to_deg)) {
             if t > f {
                 let label = format!("area {f:.0}°–{t:.1}° ({})", cr.id);
                 p.shade(&label, area_polygon(gz, f, t), colors[k % colors.len()]);

@@ -7,21 +7,16 @@ use super::frame::{nice_range, Axes};
 use super::gz::samples_between;
 use super::plot::{Chart, Plot, Stroke, BLUE, GREEN, INK, ORANGE, RED};
 use crate::assessment::ConditionResult;
-use serde_json::Value;
-
-fn num(d: &Value, k: &str) -> Option<f64> {
-    d.get(k).and_then(Value::as_f64)
-}
 
 /// The diagram, when the condition has a weather criterion evaluated far enough to draw it.
 pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
     let cr = c.criteria.iter().find(|cr| cr.kind == "weather")?;
-    let d = &cr.details;
-    let (lw1, lw2) = (num(d, "lw1_m")?, num(d, "lw2_m")?);
-    let back = num(d, "phi_rollback_deg")?;
-    let phi0 = num(d, "phi0_deg");
-    let cross = num(d, "phi_lw2_deg");
-    let phi2 = num(d, "phi2_deg");
+    let d = cr.details.weather()?;
+    let (lw1, lw2) = (d.lw1_m?, d.lw2_m?);
+    let back = d.phi_rollback_deg?;
+    let phi0 = d.phi0_deg;
+    let cross = d.phi_lw2_deg;
+    let phi2 = d.phi2_deg;
     let gz = &c.gz;
     let first = gz.heel_deg.first().copied().unwrap_or(back);
     let x0 = (back - 5.0).max(first).floor();
@@ -44,15 +39,11 @@ pub fn weather_chart(c: &ConditionResult) -> Option<Chart> {
     if let Some(x) = cross {
         let mut a = vec![(back, lw2), (x, lw2)];
         a.extend(samples_between(gz, back, x).into_iter().rev());
-        p.shade(&format!("area a = {}", fmt(num(d, "area_a_mrad"))), a, RED);
+        p.shade(&format!("area a = {}", fmt(d.area_a_mrad)), a, RED);
         if let Some(p2) = phi2.filter(|p2| *p2 > x) {
             let mut b = samples_between(gz, x, p2);
             b.extend([(p2, lw2), (x, lw2)]);
-            p.shade(
-                &format!("area b = {}", fmt(num(d, "area_b_mrad"))),
-                b,
-                GREEN,
-            );
+            p.shade(&format!("area b = {}", fmt(d.area_b_mrad)), b, GREEN);
         }
     }
     p.line("GZ", pts, INK, Stroke::Solid);

@@ -5,13 +5,20 @@ use super::eval_angle;
 use crate::rules::angle::AngleExpr;
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::{Outcome, Verdict};
+use crate::rules::result::{CriterionDetails, Outcome, Verdict};
 use crate::rules::source::Params;
-use serde_json::json;
+use serde::Serialize;
 
 pub const KIND: &str = "angle_of_max_gz";
 pub const KEYS: &[&str] = &["min_deg"];
 const UNIT: &str = "deg";
+
+/// What the criterion reports beside the angle: the largest GZ and the minimum's expression.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AngleOfMaxGzDetails {
+    pub max_gz_m: f64,
+    pub min_expr: String,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AngleOfMaxGzRule {
@@ -35,7 +42,10 @@ impl AngleOfMaxGzRule {
             return Outcome::not_evaluable(UNIT, "the curve has no positive heels");
         }
         let (_, end) = input.curve_range_deg();
-        let details = json!({ "max_gz_m": c.max_gz_m, "min_expr": self.min_deg.text() });
+        let details = CriterionDetails::AngleOfMaxGz(AngleOfMaxGzDetails {
+            max_gz_m: c.max_gz_m,
+            min_expr: self.min_deg.text().to_string(),
+        });
         let mut o = Outcome::minimum(c.angle_max_gz_deg, min, UNIT, details);
         if !o.pass.passed() && (c.angle_max_gz_deg - end).abs() < 1e-6 {
             o.pass = Verdict::not_evaluable(format!(

@@ -9,10 +9,10 @@ use crate::numeric::LinearTable;
 use crate::rules::angle::{AngleExpr, RULE_HEEL_RANGE_DEG};
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::{Outcome, Verdict};
+use crate::rules::result::{CriterionDetails, Outcome, Verdict};
 use crate::rules::source::Params;
-use crate::rules::tables::lookup;
-use serde_json::json;
+use crate::rules::tables::{lookup, TableLookup};
+use serde::Serialize;
 
 /// The required area.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,6 +34,18 @@ pub const KEYS: &[&str] = &[
     "min_mrad_against_deg",
 ];
 const UNIT: &str = "m·rad";
+
+/// What the criterion reports beside the area: its limits (evaluated and as written) and, for
+/// a tabulated minimum, the look-up.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AreaDetails {
+    pub from_deg: f64,
+    pub to_deg: f64,
+    pub from_expr: String,
+    pub to_expr: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub required_from_table: Option<TableLookup>,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct AreaRule {
@@ -80,19 +92,23 @@ impl AreaRule {
     fn try_evaluate(&self, input: &AssessmentInput) -> Result<Outcome, Box<Outcome>> {
         let from = eval_angle(&self.from_deg, "from_deg", input, UNIT)?;
         let to = eval_angle(&self.to_deg, "to_deg", input, UNIT)?;
-        let mut details = json!({
-            "from_deg": from, "to_deg": to,
-            "from_expr": self.from_deg.text(), "to_expr": self.to_deg.text(),
-        });
+        let mut details = AreaDetails {
+            from_deg: from,
+            to_deg: to,
+            from_expr: self.from_deg.text().to_string(),
+            to_expr: self.to_deg.text().to_string(),
+            required_from_table: None,
+        };
         let required = match &self.min_mrad {
             RequiredArea::Fixed(v) => *v,
             RequiredArea::Table { against_deg, table } => {
                 let x = eval_angle(against_deg, "min_mrad_against_deg", input, UNIT)?;
                 let l = lookup(table, x);
-                details["required_from_table"] = json!(l);
+                details.required_from_table = Some(l);
                 l.value
             }
         };
+        let details = CriterionDetails::Area(details);
         if to < from {
             let mut o = Outcome::minimum(0.0, required, UNIT, details);
             o.value = None;
@@ -164,7 +180,7 @@ mod tests {
         inp.downflooding_deg = Some(35.0);
         let o = r.evaluate(&inp);
         assert!((o.value.unwrap() - area(30.0, 35.0)).abs() < 1e-6);
-        assert_eq!(o.details["to_deg"], 35.0);
+        assert_eq!(o.details.area().unwrap().to_deg, 35.0);
         // a = 0.4: 30–35° area 0.0337 passes 0.03; at φf = 33° 0.0216 fails
         assert!(o.pass.passed());
         inp.downflooding_deg = Some(33.0);

@@ -6,13 +6,21 @@ use crate::rules::angle::AngleExpr;
 use crate::rules::crossing::max_on;
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::{Outcome, Verdict};
+use crate::rules::result::{CriterionDetails, Outcome, Verdict};
 use crate::rules::source::Params;
-use serde_json::json;
+use serde::Serialize;
 
 pub const KIND: &str = "gz_at_or_beyond";
 pub const KEYS: &[&str] = &["from_deg", "to_deg", "min_m"];
 const UNIT: &str = "m";
+
+/// What the criterion reports beside the largest GZ: the range searched and where it lies.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GzAtOrBeyondDetails {
+    pub from_deg: f64,
+    pub to_deg: f64,
+    pub at_deg: f64,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct GzAtOrBeyondRule {
@@ -55,7 +63,11 @@ impl GzAtOrBeyondRule {
         check_in_curve(input, from, to, UNIT)?;
         let m = max_on(input.curve, from, to)
             .ok_or_else(|| Box::new(Outcome::not_evaluable(UNIT, "GZ outside the curve")))?;
-        let details = json!({ "from_deg": from, "to_deg": to, "at_deg": m.at_deg });
+        let details = CriterionDetails::GzAtOrBeyond(GzAtOrBeyondDetails {
+            from_deg: from,
+            to_deg: to,
+            at_deg: m.at_deg,
+        });
         let mut o = Outcome::minimum(m.gz_m, self.min_m, UNIT, details);
         let still_rising = input.curve.slope_per_rad(to).is_some_and(|s| s > 0.0);
         if !o.pass.passed() && to >= end && (m.at_deg - end).abs() < 1e-6 && still_rising {
@@ -83,7 +95,10 @@ mod tests {
         };
         let o = r.evaluate(&input_for(&c));
         assert!((o.value.unwrap() - 0.3).abs() < 1e-6);
-        assert!((o.details["at_deg"].as_f64().unwrap() - 45.0).abs() < 1e-2);
+        let CriterionDetails::GzAtOrBeyond(d) = &o.details else {
+            panic!("{:?}", o.details)
+        };
+        assert!((d.at_deg - 45.0).abs() < 1e-2);
         assert!(o.pass.passed());
         // beyond 60° the largest is at 60°: 0.3 sin 120° = 0.2598
         let r = GzAtOrBeyondRule {

@@ -8,9 +8,9 @@ use crate::rules::angle::AngleExpr;
 use crate::rules::crossing::{first_intercept_down, first_intercept_up, static_heel_deg};
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::{Outcome, Verdict};
+use crate::rules::result::{CriterionDetails, Outcome, Verdict};
 use crate::rules::source::Params;
-use serde_json::json;
+use serde::Serialize;
 
 pub const KIND: &str = "heel_under_moment";
 pub const KEYS: &[&str] = &[
@@ -37,6 +37,20 @@ pub enum MomentSource {
     },
     /// A fixed moment written in the rule (t·m).
     Constant { moment_tm: f64 },
+}
+
+/// What the criterion reports beside the heel: the lever, the static heel it starts from, the
+/// intercepts on each side (absent: none within the curve) and the GM-based heel atan(l0/GM).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct HeelUnderMomentDetails {
+    pub lever_upright_m: f64,
+    /// `cos` or `constant`.
+    pub lever_variation: &'static str,
+    pub static_heel_deg: f64,
+    pub heel_starboard_deg: Option<f64>,
+    pub heel_port_deg: Option<f64>,
+    pub gm_based_heel_deg: f64,
+    pub limit_expr: String,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -138,14 +152,14 @@ impl HeelUnderMomentRule {
         let down = first_intercept_down(input.curve, start, |h| -lever(h));
         let (lo, hi) = input.curve_range_deg();
         let gm_heel = (l0 / input.gm0_m).atan().to_degrees();
-        let details = json!({
-            "lever_upright_m": l0,
-            "lever_variation": if cosv { "cos" } else { "constant" },
-            "static_heel_deg": start,
-            "heel_starboard_deg": up,
-            "heel_port_deg": down,
-            "gm_based_heel_deg": gm_heel,
-            "limit_expr": self.max_heel_deg.text(),
+        let details = CriterionDetails::HeelUnderMoment(HeelUnderMomentDetails {
+            lever_upright_m: l0,
+            lever_variation: if cosv { "cos" } else { "constant" },
+            static_heel_deg: start,
+            heel_starboard_deg: up,
+            heel_port_deg: down,
+            gm_based_heel_deg: gm_heel,
+            limit_expr: self.max_heel_deg.text().to_string(),
         });
         // No intercept on a side: fails if the curve already reaches past the limit there.
         let side = |found: Option<f64>, end: f64| -> Result<f64, Verdict> {
@@ -180,6 +194,13 @@ mod tests {
     use super::*;
     use crate::rules::kinds::testing::{input_for, sin2_curve, wall_sided_curve, BOX};
 
+    fn gm_based_heel_deg(o: &Outcome) -> f64 {
+        match &o.details {
+            CriterionDetails::HeelUnderMoment(d) => d.gm_based_heel_deg,
+            d => panic!("{d:?}"),
+        }
+    }
+
     fn crowding(cos: bool, limit: f64) -> HeelUnderMomentRule {
         HeelUnderMomentRule {
             moment: MomentSource::PassengerCrowding,
@@ -204,12 +225,7 @@ mod tests {
             o.value
         );
         assert!(o.pass.passed());
-        assert!(
-            (o.details["gm_based_heel_deg"].as_f64().unwrap()
-                - (l / (2.0 * a)).atan().to_degrees())
-            .abs()
-                < 1e-12
-        );
+        assert!((gm_based_heel_deg(&o) - (l / (2.0 * a)).atan().to_degrees()).abs() < 1e-12);
         // constant lever: a sin 2φ = l → φ = ½ asin(l/a)
         let o = crowding(false, 8.0).evaluate(&inp);
         let exact = 0.5 * (l / a).asin().to_degrees();

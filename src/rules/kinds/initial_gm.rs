@@ -3,12 +3,18 @@
 
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::Outcome;
+use crate::rules::result::{CriterionDetails, Outcome};
 use crate::rules::source::Params;
-use serde_json::json;
+use serde::Serialize;
 
 pub const KIND: &str = "initial_gm";
 pub const KEYS: &[&str] = &["min_m"];
+
+/// What the criterion reports beside GM0: the free-surface corrected KG it rests on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InitialGmDetails {
+    pub kg_fluid_m: f64,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct InitialGmRule {
@@ -30,7 +36,9 @@ impl InitialGmRule {
             input.gm0_m,
             self.min_m,
             "m",
-            json!({ "kg_fluid_m": input.kg_fluid_m }),
+            CriterionDetails::InitialGm(InitialGmDetails {
+                kg_fluid_m: input.kg_fluid_m,
+            }),
         )
     }
 }

@@ -6,13 +6,19 @@ use crate::rules::angle::AngleExpr;
 use crate::rules::crossing::static_heel_deg;
 use crate::rules::error::RuleError;
 use crate::rules::input::AssessmentInput;
-use crate::rules::result::Outcome;
+use crate::rules::result::{CriterionDetails, Outcome};
 use crate::rules::source::Params;
-use serde_json::json;
+use serde::Serialize;
 
 pub const KIND: &str = "max_steady_heel";
 pub const KEYS: &[&str] = &["max_deg"];
 const UNIT: &str = "deg";
+
+/// What the criterion reports beside the heel: the signed static heel (negative: to port).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SteadyHeelDetails {
+    pub static_heel_deg: f64,
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteadyHeelRule {
@@ -32,7 +38,12 @@ impl SteadyHeelRule {
             Err(o) => return *o,
         };
         match static_heel_deg(input.curve) {
-            Some(h) => Outcome::maximum(h.abs(), limit, UNIT, json!({ "static_heel_deg": h })),
+            Some(h) => Outcome::maximum(
+                h.abs(),
+                limit,
+                UNIT,
+                CriterionDetails::SteadyHeel(SteadyHeelDetails { static_heel_deg: h }),
+            ),
             None => Outcome::not_evaluable(
                 UNIT,
                 "GZ does not return to zero on the side of the list within the computed curve",
@@ -96,6 +107,9 @@ mod tests {
         }
         .evaluate(&input_for(&c));
         assert!((o.value.unwrap() - lo).abs() < 1e-5, "{:?} {lo}", o.value);
-        assert!(o.details["static_heel_deg"].as_f64().unwrap() > 0.0);
+        let CriterionDetails::SteadyHeel(d) = &o.details else {
+            panic!("{:?}", o.details)
+        };
+        assert!(d.static_heel_deg > 0.0);
     }
 }
