@@ -8,7 +8,7 @@ use crate::rules::SimulatedRollBack;
 use serde::Serialize;
 
 /// How a simulated run ended.
-#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum RunEnd {
     /// Ran for its whole duration.
@@ -43,7 +43,7 @@ impl RunEnd {
 }
 
 /// Whether a derived value was computed, and why not.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum ValueStatus {
     Computed,
@@ -60,7 +60,7 @@ impl ValueStatus {
 }
 
 /// Whether a dynamic stage ran for a condition.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum StageStatus {
     /// The command did not ask for it (e.g. `assess` without dynamics).
@@ -73,7 +73,7 @@ pub enum StageStatus {
 }
 
 /// A gust scenario simulated in the time domain (scenarios 1 and 2).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct GustSummary {
     /// Largest heel until the run ended (see `end`).
     pub max_heel_deg: f64,
@@ -94,7 +94,7 @@ pub struct GustSummary {
 }
 
 /// One frequency of the regular beam-sea response.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct ResponsePoint {
     pub omega_ratio: f64,
     /// Steady roll amplitude; `None` when the run stopped (see `status`).
@@ -102,7 +102,7 @@ pub struct ResponsePoint {
     pub status: ResponseStatus,
 }
 
-#[derive(Debug, Clone, Copy, Serialize, PartialEq)]
+#[derive(Debug, Clone, Copy, Serialize, PartialEq, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum ResponseStatus {
     Steady,
@@ -134,7 +134,7 @@ impl ResponseStatus {
 }
 
 /// Resonant beam seas and the simulated roll-back angle (MSC.1/Circ.1200 §4).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct BeamSeaSummary {
     /// Peak steady roll amplitude φ1r over the frequencies that reached a steady state
     /// (`None`: none did).
@@ -155,7 +155,7 @@ pub struct BeamSeaSummary {
 }
 
 /// Irregular beam seas with gusty wind, N seeded realisations.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct IrregularSummary {
     pub realisations: usize,
     pub duration_s: f64,
@@ -176,7 +176,7 @@ pub struct IrregularSummary {
 }
 
 /// The weather criterion simulated.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct WeatherSimSummary {
     pub gust: Option<GustSummary>,
     pub sway_roll: Option<GustSummary>,

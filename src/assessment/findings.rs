@@ -7,7 +7,7 @@ use crate::rules::SimulatedRollBack;
 use serde::Serialize;
 
 /// How much a finding weighs, most severe first.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Severity {
     /// The simulated ship capsized, left its GZ curve or exceeded φ2.
@@ -30,7 +30,7 @@ impl Severity {
 }
 
 /// A gust scenario.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum GustScenario {
     /// 1-DOF roll from the roll-back angle under lw2.
@@ -49,7 +49,7 @@ impl GustScenario {
 }
 
 /// What was found, with its numbers.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "finding", rename_all = "snake_case")]
 pub enum Finding {
     GustCapsize {
@@ -108,7 +108,7 @@ pub enum Finding {
 }
 
 /// One finding: its severity, what and the numbers, and a sentence.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DynamicFinding {
     pub severity: Severity,
     #[serde(flatten)]

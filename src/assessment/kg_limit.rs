@@ -30,7 +30,7 @@ pub const SCAN_STEPS: usize = 12;
 const MAX_EVALUATIONS: usize = 120;
 
 /// What a row's limit is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LimitStatus {
     /// Every criterion passes at `kg_max_m`, something fails 1 mm above it.
@@ -41,7 +41,7 @@ pub enum LimitStatus {
     NoPassingKg,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct KgLimitRow {
     pub draft_m: f64,
     pub trim_m: f64,
@@ -71,7 +71,7 @@ pub struct KgLimitRow {
     pub note: Option<String>,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct KgLimits {
     pub rule_set: String,
     pub based_on_condition: String,

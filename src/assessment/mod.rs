@@ -27,7 +27,7 @@ use serde::Serialize;
 /// (2: the limiting-KG curve `kg_limits`).
 pub const SCHEMA_VERSION: u32 = 2;
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct Assessment {
     pub schema_version: u32,
     pub tool: ToolInfo,
@@ -47,13 +47,13 @@ pub struct Assessment {
     pub warnings: Vec<String>,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ToolInfo {
     pub name: &'static str,
     pub version: &'static str,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ShipInfo {
     pub name: String,
     pub file: String,
@@ -71,7 +71,7 @@ pub struct ShipInfo {
     pub assumed: Vec<String>,
 }
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct RuleSetInfo {
     pub name: String,
     pub instrument: String,
@@ -79,7 +79,7 @@ pub struct RuleSetInfo {
 }
 
 /// One condition: its hydrostatics, its GZ curve and its criteria.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ConditionResult {
     pub name: String,
     pub pass: bool,
@@ -107,7 +107,7 @@ pub struct ConditionResult {
 }
 
 /// How hard the equilibrium solver worked on the curve.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct SolverRecord {
     pub max_iterations_per_heel: usize,
     pub iteration_limit: usize,

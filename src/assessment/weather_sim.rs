@@ -126,7 +126,7 @@ impl Default for WeatherSimOptions {
 }
 
 /// The roll model as built for this condition.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct RollModelInfo {
     pub displacement_t: f64,
     pub gm_m: f64,
@@ -150,7 +150,7 @@ pub struct RollModelInfo {
 }
 
 /// Extra numbers of the scenarios beyond the summary's keys.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ScenarioDetails {
     pub time_step_s: f64,
     pub gust_duration_s: f64,
@@ -172,7 +172,7 @@ pub struct ScenarioDetails {
 /// Everything `weather-sim` reports: the classical details (`classical`, the Code's tables
 /// whatever the policy: the scenarios start from them), the rule's verdict under its
 /// outside-range policy, and the summary.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct WeatherSimOutput {
     pub ship: String,
     pub condition: String,

@@ -371,6 +371,15 @@ pub enum CommandArgs {
         /// itself, which lists every command).
         command: Vec<String>,
     },
+    /// Print the JSON Schema of a command's `--json` output (also in docs/schema/).
+    #[command(
+        after_help = "Examples:\n  intact schema assess > assess.schema.json\n  intact schema damping fit"
+    )]
+    Schema {
+        /// The command, e.g. `assess`, `kg-limit` or `damping fit`.
+        #[arg(required = true)]
+        command: Vec<String>,
+    },
 }
 
 #[derive(Debug, Subcommand)]

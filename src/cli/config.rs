@@ -282,6 +282,8 @@ pub enum Command {
     Completions(clap_complete::Shell),
     /// The manual page of the command at this path below `intact` (empty: `intact`).
     Man(Vec<String>),
+    /// The JSON Schema of the `--json` output of the command at this path.
+    Schema(Vec<String>),
 }
 
 impl Command {
@@ -294,9 +296,10 @@ impl Command {
             | Command::WeatherSim {
                 timeseries: html, ..
             } => html.as_ref().is_some_and(Destination::is_stdout),
-            Command::Rules(RulesCommand::Show(_)) | Command::Completions(_) | Command::Man(_) => {
-                true
-            }
+            Command::Rules(RulesCommand::Show(_))
+            | Command::Completions(_)
+            | Command::Man(_)
+            | Command::Schema(_) => true,
             _ => false,
         }
     }
@@ -716,6 +719,7 @@ impl Command {
             }),
             CommandArgs::Completions { shell } => Command::Completions(shell),
             CommandArgs::Man { command } => Command::Man(command),
+            CommandArgs::Schema { command } => Command::Schema(command),
         })
     }
 }

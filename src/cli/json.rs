@@ -6,21 +6,48 @@
 
 use intact::assessment::inputs::{sha256_hex, shown_path, InputFile};
 use intact::assessment::{ToolInfo, SCHEMA_VERSION};
+use schemars::JsonSchema;
 use serde::Serialize;
 use std::path::Path;
 
-#[derive(Serialize)]
-struct Envelope<'a, T: Serialize + ?Sized> {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    schema_version: Option<u32>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    tool: Option<ToolInfo>,
-    command: &'a str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    inputs: Option<&'a [InputFile]>,
-    all_warnings: &'a [String],
+/// The leading keys of a command whose result carries none of its own.
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct Envelope<'a, T: ?Sized> {
+    pub schema_version: u32,
+    pub tool: ToolInfo,
+    pub command: &'a str,
+    pub inputs: &'a [InputFile],
+    pub all_warnings: &'a [String],
     #[serde(flatten)]
-    result: &'a T,
+    pub result: &'a T,
+}
+
+/// The leading keys of a result that carries its own `schema_version` (a comparison).
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct EnvelopeOwnVersion<'a, T: ?Sized> {
+    pub tool: ToolInfo,
+    pub command: &'a str,
+    pub inputs: &'a [InputFile],
+    pub all_warnings: &'a [String],
+    #[serde(flatten)]
+    pub result: &'a T,
+}
+
+/// The leading keys of a result that carries the schema version, the tool and the inputs
+/// itself (an assessment).
+#[derive(Serialize, JsonSchema)]
+pub(crate) struct EnvelopeOfAssessment<'a, T: ?Sized> {
+    pub command: &'a str,
+    pub all_warnings: &'a [String],
+    #[serde(flatten)]
+    pub result: &'a T,
+}
+
+fn tool() -> ToolInfo {
+    ToolInfo {
+        name: "intact",
+        version: env!("CARGO_PKG_VERSION"),
+    }
 }
 
 /// Pretty JSON of `result` (a struct or map) under the leading keys, without a final newline.
@@ -31,13 +58,10 @@ pub fn json_text<T: Serialize + ?Sized>(
     result: &T,
 ) -> serde_json::Result<String> {
     serde_json::to_string_pretty(&Envelope {
-        schema_version: Some(SCHEMA_VERSION),
-        tool: Some(ToolInfo {
-            name: "intact",
-            version: env!("CARGO_PKG_VERSION"),
-        }),
+        schema_version: SCHEMA_VERSION,
+        tool: tool(),
         command,
-        inputs: Some(inputs),
+        inputs,
         all_warnings: warnings,
         result,
     })
@@ -50,14 +74,10 @@ pub fn json_text_own_version<T: Serialize + ?Sized>(
     warnings: &[String],
     result: &T,
 ) -> serde_json::Result<String> {
-    serde_json::to_string_pretty(&Envelope {
-        schema_version: None,
-        tool: Some(ToolInfo {
-            name: "intact",
-            version: env!("CARGO_PKG_VERSION"),
-        }),
+    serde_json::to_string_pretty(&EnvelopeOwnVersion {
+        tool: tool(),
         command,
-        inputs: Some(inputs),
+        inputs,
         all_warnings: warnings,
         result,
     })
@@ -70,11 +90,8 @@ pub fn json_text_of_assessment<T: Serialize + ?Sized>(
     warnings: &[String],
     result: &T,
 ) -> serde_json::Result<String> {
-    serde_json::to_string_pretty(&Envelope {
-        schema_version: None,
-        tool: None,
+    serde_json::to_string_pretty(&EnvelopeOfAssessment {
         command,
-        inputs: None,
         all_warnings: warnings,
         result,
     })

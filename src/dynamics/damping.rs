@@ -34,7 +34,7 @@ impl LinQuad {
 }
 
 /// One row of Bertin's N against mean amplitude.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct BertinPoint {
     pub amplitude_deg: f64,
     /// N in 1/deg.
@@ -42,7 +42,7 @@ pub struct BertinPoint {
 }
 
 /// Ikeda damping already reduced to b1, b2 (see `ikeda::fit_linear_quadratic`).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, schemars::JsonSchema)]
 pub struct IkedaDamping {
     pub b1: f64,
     pub b2: f64,

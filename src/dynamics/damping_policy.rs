@@ -53,7 +53,7 @@ pub struct DampingInputs<'a> {
 }
 
 /// Where the damping came from.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "source", rename_all = "snake_case")]
 pub enum DampingSource {
     /// The condition's `roll_damping_ratio`.
@@ -71,7 +71,7 @@ pub enum DampingSource {
 }
 
 /// A condition's roll damping and its provenance.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ResolvedDamping {
     #[serde(flatten)]
     pub source: DampingSource,

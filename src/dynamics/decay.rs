@@ -260,7 +260,7 @@ impl Default for DecayOptions {
 }
 
 /// A half-period left out of the fit.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct RejectedHalfPeriod {
     /// Times of the two extremes (record time), s.
     pub from_s: f64,
@@ -269,21 +269,21 @@ pub struct RejectedHalfPeriod {
     pub deviation: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Peak {
     /// Record time (model scale when the record is), s.
     pub time_s: f64,
     pub heel_deg: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ZetaPoint {
     pub amplitude_deg: f64,
     pub zeta: f64,
 }
 
 /// Result of [`fit_decay`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DecayFit {
     pub scale_factor: f64,
     /// Damped period in the record's scale and at full scale, s.

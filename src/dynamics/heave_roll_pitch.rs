@@ -47,7 +47,7 @@ pub enum ThreeDofError {
 
 /// Mass properties. The roll inertia includes the roll added inertia (the 1-DOF model's
 /// I + A₄₄); pitch and yaw are rigid-body values (added pitch inertia is in [`Radiation`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct MassProperties {
     pub mass_kg: f64,
     /// G in the ship frame (x from AP, y to port, z from baseline), m.
@@ -58,7 +58,7 @@ pub struct MassProperties {
 }
 
 /// Linear heave–pitch radiation: index 0 heave (m, up), 1 pitch (rad, bow down).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, schemars::JsonSchema)]
 pub struct Radiation {
     /// A₃₃ kg, A₃₅ kg·m / A₅₃, A₅₅ kg·m².
     pub added_mass: [[f64; 2]; 2],

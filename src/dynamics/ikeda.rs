@@ -20,7 +20,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Inputs (SI; angles in degrees at this interface).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct IkedaInput {
     pub lpp_m: f64,
     pub beam_m: f64,

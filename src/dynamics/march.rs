@@ -12,7 +12,7 @@ use std::cell::Cell;
 use std::ops::ControlFlow;
 
 /// Why a run stopped early.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub enum Stop {
     /// Heel beyond the vanishing angle: capsize.
     Capsize { time_s: f64, heel_deg: f64 },

@@ -106,7 +106,7 @@ pub struct RollSetupInputs<'a> {
 
 /// Roll damping coefficients of φ̈ + 2αφ̇ + γφ̇³ + … (MSC.1/Circ.1627 Level 2, the averaging
 /// method of the C2 check).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct RollDamping {
     pub alpha_per_s: f64,
     pub gamma_s: f64,

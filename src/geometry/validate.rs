@@ -56,7 +56,7 @@ pub struct ValidationHints {
 }
 
 /// One edge used for a message: end-point indices and coordinates, and the triangles using it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct EdgeSample {
     pub vertex_indices: [u32; 2],
     pub a: Xyz,
@@ -68,7 +68,7 @@ pub struct EdgeSample {
 }
 
 /// Everything the checks found; [`inspect`] always produces one.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct MeshReport {
     pub vertices: usize,
     pub triangles: usize,
@@ -85,6 +85,7 @@ pub struct MeshReport {
     pub volume_m3: f64,
     pub surface_area_m2: f64,
     #[serde(serialize_with = "serialize_bounds")]
+    #[schemars(with = "BoundsJson")]
     pub bounds: Bounds,
     pub size_warning: Option<String>,
     /// Extents that do not match the particulars ([`extent_check`]).
@@ -100,7 +101,7 @@ pub struct MeshReport {
 }
 
 /// How far a hull reaches below the baseline z = 0.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct BelowBaseline {
     /// Depth of the lowest point under the baseline, m (positive).
     pub depth_m: f64,
@@ -108,15 +109,17 @@ pub struct BelowBaseline {
     pub lowest_point: Xyz,
 }
 
+/// [`Bounds`] as serialised: corners and size, `[x, y, z]` in metres.
+#[derive(Serialize, schemars::JsonSchema)]
+struct BoundsJson {
+    min: [f64; 3],
+    max: [f64; 3],
+    size: [f64; 3],
+}
+
 fn serialize_bounds<S: Serializer>(b: &Bounds, s: S) -> Result<S::Ok, S::Error> {
-    #[derive(Serialize)]
-    struct B {
-        min: [f64; 3],
-        max: [f64; 3],
-        size: [f64; 3],
-    }
     let size = b.size();
-    B {
+    BoundsJson {
         min: [b.min.x, b.min.y, b.min.z],
         max: [b.max.x, b.max.y, b.max.z],
         size: [size.x, size.y, size.z],

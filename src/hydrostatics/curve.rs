@@ -10,7 +10,7 @@ pub const INTERPOLATION_RULE: &str =
 (three-point slopes, Fritsch-Carlson limited); areas are its exact integrals";
 
 /// Whether the angle of vanishing stability was found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum VanishingStatus {
     /// GZ returns to zero beyond its maximum within the computed heels.
@@ -24,7 +24,7 @@ pub enum VanishingStatus {
 }
 
 /// Whether the maximum of GZ was found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum MaxGzStatus {
     /// A maximum inside the computed heels.
@@ -38,7 +38,7 @@ pub enum MaxGzStatus {
 }
 
 /// Whether a point (deck edge, opening) reaches the water within the computed heels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ImmersionStatus {
     /// Reaches the water at the given heel.
@@ -54,7 +54,7 @@ pub enum ImmersionStatus {
 }
 
 /// The upright state: stable, lolling, or capsizing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LollStatus {
     /// GM > 0 (or GZ positive from the first heel): the ship is stable upright, no loll.
@@ -114,7 +114,7 @@ impl LollStatus {
 
 /// A GZ curve and the angles and areas read from it. Angles in degrees, levers in metres,
 /// areas in metre·radians. Every value that can be absent has a status beside it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct GzCurve {
     pub heel_deg: Vec<f64>,
     pub gz_m: Vec<f64>,

@@ -21,7 +21,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Pressure model under the wave.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FkPressure {
     /// p = ρg(ζ − Z): hydrostatic below the profile, no Smith effect.

@@ -89,7 +89,7 @@ pub fn hydrostatic_table(
 }
 
 /// KN cross curves: for each displacement, KN(φ) with G at the keel (KG = 0) and free trim.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct KnTable {
     pub heel_deg: Vec<f64>,
     pub rows: Vec<KnRow>,
@@ -107,7 +107,7 @@ pub const LCG_DEFAULT_POLICY: &str =
 /// The policy stated when an LCG is given.
 pub const LCG_GIVEN_POLICY: &str = "LCG given, the same at every displacement";
 
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct KnRow {
     pub displacement_t: f64,
     pub lcg_m: f64,

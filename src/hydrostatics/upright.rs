@@ -9,7 +9,7 @@ use serde::Serialize;
 /// at Lpp/2: C_B = ∇/(Lpp·B_WL·T), C_W = A_W/(Lpp·B_WL), C_M = A_M/(B_WL·T).
 /// MCT 1 cm = Δ·GM_L/(100·Lpp) with GM_L = KB + BM_L − KG (KG when known, else 0 is not
 /// assumed: BM_L alone is used and said in `mct_basis`).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Hydrostatics {
     pub draft_m: f64,
     pub trim_m: f64,

@@ -26,7 +26,7 @@ pub enum GzFitError {
 }
 
 /// The fitted odd polynomial.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct OddPolynomialFit {
     pub order: usize,
     /// [a1, a3, a5, …], metres per radian^k.

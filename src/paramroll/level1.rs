@@ -52,7 +52,7 @@ pub struct HullForm {
 }
 
 /// R_PR and how it was obtained.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Rpr {
     pub value: f64,
     /// 100·Ak/(L·B) before the cap.
@@ -112,7 +112,7 @@ pub struct Level1Condition {
     pub gm_m: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Level1Method {
     WaterplaneInertia,
@@ -120,7 +120,7 @@ pub enum Level1Method {
 }
 
 /// Method (a) precondition (V_D − V)/(A_W (D − d)) ≥ required.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WaterplanePrecondition {
     pub value: f64,
     pub required: f64,
@@ -129,13 +129,13 @@ pub struct WaterplanePrecondition {
 }
 
 /// GM at one crest position (method b).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CrestGm {
     pub crest_from_ap_m: f64,
     pub gm_m: f64,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Level1Result {
     pub method: Level1Method,
     pub delta_gm_m: f64,

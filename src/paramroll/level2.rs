@@ -80,7 +80,7 @@ pub struct Level2Input<'a> {
 }
 
 /// One C1 wave case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct C1Case {
     pub tz_s: f64,
     pub weight: f64,
@@ -102,7 +102,7 @@ pub struct C1Case {
 }
 
 /// GM mean and half-range in the C2 wave (λ = L) at one height.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WaveGmRow {
     pub wave_height_m: f64,
     pub gm_mean_m: f64,

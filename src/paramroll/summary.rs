@@ -11,14 +11,14 @@ use crate::dynamics::in_waves::onset::OnsetRun;
 use crate::dynamics::waves::Heading;
 use serde::Serialize;
 
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct CrestPoint {
     pub crest_from_ap_m: f64,
     pub gm_m: f64,
 }
 
 /// One point of an onset map (speed × wave height).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct OnsetPoint {
     /// "head" or "following".
     pub heading: String,
@@ -29,7 +29,7 @@ pub struct OnsetPoint {
 }
 
 /// An operating point on the Ince–Strutt chart.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct OperatingPoint {
     pub label: String,
     /// ω_e / ω_φ.
@@ -39,7 +39,7 @@ pub struct OperatingPoint {
 }
 
 /// The Ince–Strutt chart as a boundary curve and the ship's operating points.
-#[derive(Debug, Clone, Default, Serialize, PartialEq)]
+#[derive(Debug, Clone, Default, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct InceStruttSummary {
     pub zeta: f64,
     /// Boundary of the first (principal) instability region: (ω_e/ω_φ, h) pairs.
@@ -50,7 +50,7 @@ pub struct InceStruttSummary {
 /// Parametric-roll screening. `verdict` is the typed outcome (Level 1, Level 2 with C1 and
 /// C2, the condition, the damping it rests on); `level1`, `level2` and `time_domain` the
 /// stages' numbers.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct ParamRollSummary {
     pub verdict: super::verdict::ParamRollVerdict,
     pub level1: Level1Summary,
@@ -67,7 +67,7 @@ pub struct ParamRollSummary {
 
 /// Level 1 as screened: the governing method's numbers (method (a) when its precondition is
 /// met and it could be evaluated, else method (b)) and both methods' results.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Level1Summary {
     pub method: Level1Method,
     pub delta_gm_m: f64,
@@ -84,7 +84,7 @@ pub struct Level1Summary {
 }
 
 /// A Level 2 criterion threshold (R_PR0 for C1, R_PR1 for C2).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Level2Threshold {
     pub check: String,
     pub name: String,
@@ -92,7 +92,7 @@ pub struct Level2Threshold {
 }
 
 /// One C2 speed case as screened.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct C2CaseSummary {
     pub heading: Heading,
     pub speed_factor: f64,
@@ -114,7 +114,7 @@ fn is_true(b: &bool) -> bool {
 /// Level 2 (C1, C2) as screened. Without a service speed it is not evaluated (`evaluated`
 /// false, `reason`, `verdict` only); when the damping gives no (α, γ), C1 alone (`c2` null,
 /// `c2_reason`).
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Level2Summary {
     /// Written only when false.
     #[serde(skip_serializing_if = "is_true")]
@@ -127,7 +127,7 @@ pub struct Level2Summary {
 }
 
 /// The numbers of an evaluated Level 2.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct Level2Checks {
     pub c1: f64,
     pub c2: Option<f64>,
@@ -155,7 +155,7 @@ pub struct Level2Checks {
 }
 
 /// The time-domain onset map: whether it ran, why not, and its worst run.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct TimeDomainSummary {
     pub evaluated: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -165,7 +165,7 @@ pub struct TimeDomainSummary {
 }
 
 /// The run of the onset map with the largest roll, and every run.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct WorstOnsetRun {
     pub speed_kn: f64,
     pub heading: String,
@@ -182,7 +182,7 @@ pub struct WorstOnsetRun {
 }
 
 /// Settings of the onset runs.
-#[derive(Debug, Clone, Serialize, PartialEq)]
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct OnsetRunSettings {
     pub initial_roll_deg: f64,
     pub onset_threshold_deg: f64,

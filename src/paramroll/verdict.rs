@@ -15,7 +15,7 @@ use crate::dynamics::damping_policy::ResolvedDamping;
 use serde::Serialize;
 
 /// Outcome of a check, a level or a condition.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Vulnerability {
     NotVulnerable,
@@ -56,7 +56,7 @@ impl Vulnerability {
 }
 
 /// One Level 2 check against its threshold.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CheckVerdict {
     /// `C1` or `C2`.
     pub check: String,
@@ -69,7 +69,7 @@ pub struct CheckVerdict {
 }
 
 /// Level 2: both checks and their combination.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Level2Verdict {
     pub c1: CheckVerdict,
     pub c2: CheckVerdict,
@@ -102,7 +102,7 @@ impl Level2Verdict {
 }
 
 /// Which stage decided the condition's verdict.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum DecidedBy {
     Level1,
@@ -110,7 +110,7 @@ pub enum DecidedBy {
 }
 
 /// The parametric-roll verdict of one condition, with the damping it rests on.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ParamRollVerdict {
     pub level1: Vulnerability,
     pub level2: Level2Verdict,

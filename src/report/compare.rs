@@ -24,7 +24,7 @@ pub enum CompareError {
 }
 
 /// One criterion in one revision.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Side {
     pub value: Option<f64>,
     pub margin: Option<f64>,
@@ -34,7 +34,7 @@ pub struct Side {
     pub status: String,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Change {
     pub condition: String,
     pub id: String,
@@ -92,7 +92,7 @@ impl Change {
 }
 
 /// What a result was computed from, as its JSON records it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ResultIdentity {
     /// The JSON file compared.
     pub file: String,
@@ -104,7 +104,7 @@ pub struct ResultIdentity {
 }
 
 /// One input file of a result and its SHA-256.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct InputHash {
     pub role: String,
     pub path: String,
@@ -241,7 +241,7 @@ impl Comparison {
 pub const COMPARISON_SCHEMA_VERSION: u32 = 1;
 
 /// `intact compare --json`.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, schemars::JsonSchema)]
 pub struct ComparisonReport<'a> {
     pub schema_version: u32,
     pub old: &'a ResultIdentity,
@@ -257,7 +257,7 @@ pub struct ComparisonReport<'a> {
 }
 
 /// One changed criterion with its margin change.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Serialize, schemars::JsonSchema)]
 pub struct ChangeReport<'a> {
     #[serde(flatten)]
     pub change: &'a Change,

@@ -7,7 +7,7 @@
 use serde::Serialize;
 
 /// Outside the tables' range, the weather criterion …
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum OutsideRangePolicy {
     /// … is not assessed by the tables, so it fails as "not assessed" (the default).
@@ -42,7 +42,7 @@ impl OutsideRangePolicy {
 }
 
 /// Who chose the policy.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PolicySource {
     /// Neither the rule file nor the command line: `fail`.
@@ -62,7 +62,7 @@ impl PolicySource {
 }
 
 /// The policy in force and who set it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 pub struct OutsideRange {
     pub policy: OutsideRangePolicy,
     pub set_by: PolicySource,
@@ -90,7 +90,7 @@ impl OutsideRange {
 
 /// The roll-back angle from the tool's own resonant beam-sea simulation (MSC.1/Circ.1200
 /// §4.1: φ1 = 0.7·φ1r), computed by the assessment layer for the condition.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum SimulatedRollBack {
     Computed {
@@ -107,7 +107,7 @@ pub enum SimulatedRollBack {
 }
 
 /// How the outside-range policy bore on one criterion result.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum PolicyUse {
     /// The criterion kind has no empirical range of validity.

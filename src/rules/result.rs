@@ -12,7 +12,7 @@ use super::weather::WeatherDetails;
 use serde::Serialize;
 
 /// Outcome of one criterion. Only `Pass` counts as passing.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Verdict {
     Pass,
@@ -70,7 +70,7 @@ impl Verdict {
 
 /// What a criterion kind reports beside its value, one struct per kind. Serialised untagged:
 /// the kind's own object, or `null` when the criterion stopped before computing any.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum CriterionDetails {
     /// Nothing computed (the criterion could not be evaluated).
@@ -168,7 +168,7 @@ impl Outcome {
 }
 
 /// One criterion of the rule set, evaluated.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CriterionResult {
     pub id: String,
     pub title: String,

@@ -20,7 +20,7 @@ pub struct RollTables {
 pub const TABLE_KEYS: [&str; 4] = ["x1_table", "x2_table", "k_table", "s_table"];
 
 /// One look-up as reported: argument, value and whether the argument lay outside the table.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct TableLookup {
     pub argument: f64,
     pub value: f64,

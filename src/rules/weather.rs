@@ -79,7 +79,7 @@ pub struct WeatherRule {
 
 /// Every quantity of one weather-criterion evaluation (angles in degrees, areas in m·rad).
 /// Quantities not reached (evaluation stopped earlier) are `None`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WeatherDetails {
     pub wind_pressure_pa: f64,
     pub gust_factor: f64,
@@ -140,7 +140,7 @@ pub struct WeatherDetails {
 }
 
 /// Whether an intercept was looked for and found.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum InterceptStatus {
     /// The evaluation stopped before looking for it.

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 /// Where the lever Z is measured to (Part A 2.3.2: either is allowed; the report says which).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "to", rename_all = "snake_case")]
 pub enum LeverReference {
     /// Approximation: a point at half the mean draft.
@@ -15,7 +15,7 @@ pub enum LeverReference {
 }
 
 /// Windage at the condition's draft.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WindageInput {
     /// Projected lateral area A above the waterline, ship and deck cargo (m²).
     pub area_m2: f64,

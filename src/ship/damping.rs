@@ -23,7 +23,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Which table of the ship file the damping came from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum DampingScope {
     /// `[damping]`, for every condition without its own.
@@ -33,14 +33,14 @@ pub enum DampingScope {
 }
 
 /// One row of a ζ(φ) table.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ZetaRow {
     pub amplitude_deg: f64,
     pub zeta: f64,
 }
 
 /// The measured damping as given.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "form", rename_all = "snake_case")]
 pub enum MeasuredForm {
     /// b1/I (1/s, full scale) and b2/I (1/rad).
@@ -57,7 +57,7 @@ pub enum MeasuredForm {
 }
 
 /// Measured roll damping of a condition, with the table it came from.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct MeasuredDamping {
     pub scope: DampingScope,
     #[serde(flatten)]

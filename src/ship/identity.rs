@@ -8,7 +8,7 @@ use super::raw::S;
 use serde::{Deserialize, Serialize};
 
 /// The ship's identity and the document's signatures; an absent key is a blank line to fill in.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Identity {
     pub imo_number: Option<String>,

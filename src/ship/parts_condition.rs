@@ -7,7 +7,7 @@ use super::span::LineCol;
 use serde::Serialize;
 
 /// How much liquid a tank holds, as the condition gives it.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum TankAmount {
     /// Fraction of the tank's capacity (0 … 1).
@@ -33,7 +33,7 @@ pub struct TankFill {
 }
 
 /// How slack tanks act on stability.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum FreeSurfaceMode {
     /// Each slack tank's free-surface moment raises G (IS Code 2008 Part B 3.1, the

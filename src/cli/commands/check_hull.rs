@@ -9,8 +9,8 @@ use intact::ship::read_hull;
 use serde::Serialize;
 use std::path::Path;
 
-#[derive(Serialize)]
-struct CheckJson<'a> {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct CheckJson<'a> {
     hull: String,
     valid: bool,
     defect: Option<String>,
@@ -20,8 +20,8 @@ struct CheckJson<'a> {
     warnings: &'a [String],
 }
 
-#[derive(Serialize)]
-struct PartJson {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct PartJson {
     mesh: String,
     volume_m3: f64,
 }

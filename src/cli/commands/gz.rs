@@ -15,8 +15,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// The JSON record, with exactly the documented keys.
-#[derive(Serialize)]
-struct GzJson<'a> {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct GzJson<'a> {
     heel_deg: &'a [f64],
     gz_m: &'a [f64],
     kn_m: &'a [f64],

@@ -19,8 +19,8 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
-#[derive(Serialize)]
-struct CurveJson<'a> {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct CurveJson<'a> {
     wave_length_m: f64,
     wave_height_m: f64,
     crest_from_ap_m: f64,
@@ -43,8 +43,8 @@ struct CurveJson<'a> {
     loll_status: LollStatus,
 }
 
-#[derive(Serialize)]
-struct SweepJson {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct SweepJson {
     wave_length_m: f64,
     wave_height_m: f64,
     calm: BalancedGm,

@@ -13,8 +13,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 /// The JSON record, with exactly the documented keys.
-#[derive(Serialize)]
-struct HydroJson {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct HydroJson {
     draft_m: f64,
     trim_m: f64,
     displacement_t: f64,

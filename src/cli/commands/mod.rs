@@ -15,6 +15,7 @@ mod paramroll;
 mod report;
 mod roll3dof;
 mod rules;
+pub(crate) mod schema;
 mod tanks;
 mod weather_sim;
 
@@ -211,6 +212,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
         Command::Rules(r) => rules::run(&r),
         Command::Completions(shell) => Ok(completions::run(shell)),
         Command::Man(path) => man::run(&path),
+        Command::Schema(path) => schema::run(&path),
     }
 }
 

@@ -8,8 +8,8 @@ use serde::Serialize;
 use std::fmt::Write;
 
 /// One built-in set as `rules list` prints it.
-#[derive(Debug, Serialize)]
-struct Listed {
+#[derive(Debug, Serialize, schemars::JsonSchema)]
+pub(crate) struct Listed {
     /// `builtin:NAME`, the value for `--rules`.
     name: String,
     /// `criteria` or `parametric_roll`.

@@ -11,8 +11,8 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;
 
-#[derive(Serialize)]
-struct TankTables<'a> {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct TankTables<'a> {
     ship: &'a str,
     /// T_fwd − T_aft, m.
     trim_m: f64,

@@ -82,7 +82,7 @@ pub enum DirectError {
 }
 
 /// The wave, speed and run length of one direct run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DirectCase {
     pub speed_kn: f64,
     pub heading: Heading,
@@ -95,7 +95,7 @@ pub struct DirectCase {
 }
 
 /// Summary of one model's run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct RunSummary {
     /// Largest |φ| over the last `steady_window_periods` periods; `None` if the run stopped.
     pub steady_amplitude_deg: Option<f64>,
@@ -112,7 +112,7 @@ pub struct RunSummary {
 }
 
 /// Heave and pitch of the 3-DOF run, and its cost.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ThreeDofSummary {
     #[serde(flatten)]
     pub roll: RunSummary,
@@ -127,7 +127,7 @@ pub struct ThreeDofSummary {
 }
 
 /// The comparison of the direct 3-DOF run with the 1-DOF model.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct DirectComparison {
     pub condition: String,
     pub case: DirectCase,

@@ -149,7 +149,7 @@ pub struct RollParameters {
 }
 
 /// Run length, resolution and the onset definition.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct OnsetSettings {
     pub initial_roll_deg: f64,
     pub onset_threshold_deg: f64,
@@ -172,7 +172,7 @@ impl Default for OnsetSettings {
 }
 
 /// One time-domain run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct OnsetRun {
     pub heading: Heading,
     pub speed_m_s: f64,

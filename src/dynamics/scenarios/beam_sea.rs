@@ -18,7 +18,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use std::ops::ControlFlow;
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct ResponsePoint {
     pub omega_ratio: f64,
     /// Half the range of the last excitation period; `None` when the run stopped (`stop`).

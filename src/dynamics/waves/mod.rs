@@ -37,7 +37,7 @@ pub fn group_speed_deep(omega: f64) -> f64 {
 }
 
 /// Heading of the ship relative to the waves of a longitudinal sea.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Heading {
     Head,

@@ -67,7 +67,7 @@ pub struct ChainBalanceError {
 }
 
 /// GM of the balanced ship in one water (calm or a wave).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct BalancedGm {
     /// Crest position from AP (`None` in calm water).
     pub crest_from_ap_m: Option<f64>,

@@ -16,7 +16,7 @@ use crate::ship::{
 use serde::Serialize;
 
 /// The trim at which tank contents are computed.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "basis", rename_all = "snake_case")]
 pub enum TankTrim {
     /// Even keel: the convention when the condition's trim is not known yet.
@@ -26,7 +26,7 @@ pub enum TankTrim {
 }
 
 /// A weight at a point: the lightship or a deadweight item.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WeightRow {
     pub name: String,
     pub mass_t: f64,
@@ -36,7 +36,7 @@ pub struct WeightRow {
 }
 
 /// One tank's contents in the condition.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct TankRow {
     pub name: String,
     pub content: Option<String>,
@@ -59,7 +59,7 @@ pub struct TankRow {
 }
 
 /// The loading table of one condition.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct LoadingTable {
     pub condition: String,
     pub free_surface: FreeSurfaceMode,

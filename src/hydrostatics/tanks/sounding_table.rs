@@ -7,7 +7,7 @@ use super::model::{Attitude, TankModel};
 use serde::Serialize;
 
 /// One row of a sounding table.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct SoundingRow {
     /// Height of the liquid surface above the tank's lowest point, m.
     pub sounding_m: f64,
@@ -24,7 +24,7 @@ pub struct SoundingRow {
 }
 
 /// A tank's capacity and its sounding table.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct SoundingTable {
     pub name: String,
     pub content: Option<String>,

@@ -14,7 +14,7 @@ pub const KEYS: &[&str] = &["min_deg"];
 const UNIT: &str = "deg";
 
 /// What the criterion reports beside the angle: the largest GZ and the minimum's expression.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct AngleOfMaxGzDetails {
     pub max_gz_m: f64,
     pub min_expr: String,

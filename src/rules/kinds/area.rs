@@ -37,7 +37,7 @@ const UNIT: &str = "m·rad";
 
 /// What the criterion reports beside the area: its limits (evaluated and as written) and, for
 /// a tabulated minimum, the look-up.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct AreaDetails {
     pub from_deg: f64,
     pub to_deg: f64,

@@ -15,7 +15,7 @@ pub const KEYS: &[&str] = &["from_deg", "to_deg", "min_m"];
 const UNIT: &str = "m";
 
 /// What the criterion reports beside the largest GZ: the range searched and where it lies.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct GzAtOrBeyondDetails {
     pub from_deg: f64,
     pub to_deg: f64,

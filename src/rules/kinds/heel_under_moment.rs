@@ -41,7 +41,7 @@ pub enum MomentSource {
 
 /// What the criterion reports beside the heel: the lever, the static heel it starts from, the
 /// intercepts on each side (absent: none within the curve) and the GM-based heel atan(l0/GM).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct HeelUnderMomentDetails {
     pub lever_upright_m: f64,
     /// `cos` or `constant`.

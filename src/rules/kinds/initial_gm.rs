@@ -11,7 +11,7 @@ pub const KIND: &str = "initial_gm";
 pub const KEYS: &[&str] = &["min_m"];
 
 /// What the criterion reports beside GM0: the free-surface corrected KG it rests on.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct InitialGmDetails {
     pub kg_fluid_m: f64,
 }

@@ -15,7 +15,7 @@ pub const KEYS: &[&str] = &["max_deg"];
 const UNIT: &str = "deg";
 
 /// What the criterion reports beside the heel: the signed static heel (negative: to port).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct SteadyHeelDetails {
     pub static_heel_deg: f64,
 }
