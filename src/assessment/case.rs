@@ -5,7 +5,7 @@
 //! roll setup (period, inertia, damping) built from them. No stage after the resolution goes
 //! back to the ship file.
 
-use crate::dynamics::roll_setup::{RollPeriod, RollSetup, RollSetupInputs};
+use crate::dynamics::roll_setup::{RollPeriod, RollSetup, RollSetupError, RollSetupInputs};
 use crate::hydrostatics::condition::ResolvedCondition;
 use crate::hydrostatics::condition::{condition_gz, hull_model, resolve, ConditionError};
 use crate::hydrostatics::gz::{upright_equilibrium, GzResult};
@@ -13,7 +13,7 @@ use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::GzCurve;
 use crate::rules::windage::{LeverReference, WindageInput};
-use crate::rules::AssessmentInput;
+use crate::rules::{AssessmentInput, RollPeriodFormula};
 use crate::ship::{Condition, Particulars, Ship, ShipError};
 use std::sync::Arc;
 use thiserror::Error;
@@ -113,8 +113,29 @@ pub struct Case {
     /// Windage at the case's own waterline (`None`: none given, the weather criterion is not
     /// evaluable).
     pub windage: Option<WindageInput>,
+    /// The natural roll period every roll model of the case uses (weather simulation,
+    /// simulated roll-back, parametric roll, direct 3-DOF): see [`case_roll_period`].
+    pub roll_period: Result<RollPeriod, RollSetupError>,
     /// The resolution's warnings (deck edge, draft-given trim).
     pub warnings: Vec<String>,
+}
+
+/// The case's natural roll period: the condition's `roll_period_s`, else IS Code 2008 Part A
+/// 2.3.4, T = 2·C·B/√GM with the Code's C, at the upright equilibrium — GM corrected for free
+/// surface, d the mean moulded draught, Lwl its waterline length.
+pub fn case_roll_period(
+    particulars: &Particulars,
+    condition: &Condition,
+    upright: &Hydrostatics,
+) -> Result<RollPeriod, RollSetupError> {
+    RollPeriod::resolve(
+        condition.roll_period_s,
+        &RollPeriodFormula::IS_CODE_2008,
+        particulars.breadth_m,
+        0.5 * (upright.draft_aft_m + upright.draft_fwd_m),
+        upright.lwl_m,
+        upright.gmt_m.unwrap_or(f64::NAN),
+    )
 }
 
 impl Case {
@@ -138,6 +159,7 @@ impl Case {
             particulars: ship.particulars.clone(),
             hull: Arc::clone(hull),
             condition: cond.clone(),
+            roll_period: case_roll_period(&ship.particulars, cond, &gz.upright),
             resolved,
             gz,
             windage,
@@ -202,5 +224,34 @@ impl Case {
             gm_m,
             period,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The box barge 100 × 20 m at T = 5 m, KG 6 m: GM = KB + BM − KG = 2.5 + B²/12T − 6, and
+    /// T_φ = 2·C·B/√GM with C = 0.373 + 0.023·B/d − 0.043·L/100 (IS Code 2008 Part A 2.3.4).
+    #[test]
+    fn the_case_period_is_the_code_formula_at_the_upright_equilibrium() {
+        let path =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("ships/box-barge/ship.toml");
+        let ship = crate::ship::load_ship(&path).unwrap();
+        let case = ShipModel::new(&ship).case_named("design").unwrap();
+        let (b, d, l): (f64, f64, f64) = (20.0, 5.0, 100.0);
+        let gm = 2.5 + b * b / (12.0 * d) - 6.0;
+        let c = 0.373 + 0.023 * b / d - 0.043 * l / 100.0;
+        let t = case.roll_period.clone().unwrap();
+        assert_eq!(t.source, crate::dynamics::roll_setup::PeriodSource::Formula);
+        assert!((t.period_s - 2.0 * c * b / gm.sqrt()).abs() < 1e-9, "{t:?}");
+        // a given period wins
+        let mut cond = case.condition.clone();
+        cond.roll_period_s = Some(12.5);
+        let t = case_roll_period(&case.particulars, &cond, case.upright()).unwrap();
+        assert_eq!(
+            (t.period_s, t.source),
+            (12.5, crate::dynamics::roll_setup::PeriodSource::Given)
+        );
     }
 }

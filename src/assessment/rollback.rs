@@ -10,7 +10,7 @@ use super::case::Case;
 use super::weather_sim::OMEGA_RATIOS;
 use crate::dynamics::restoring::{Restoring, RestoringError};
 use crate::dynamics::roll::{RollError, RollModel};
-use crate::dynamics::roll_setup::{PeriodSource, RollPeriod, RollSetup};
+use crate::dynamics::roll_setup::{RollSetup, RollSetupError};
 use crate::dynamics::scenarios::{
     beam_sea_response, circ1200_steepness, BeamSeaResult, ScenarioError,
 };
@@ -23,6 +23,8 @@ pub enum RollModelError {
     Restoring(#[from] RestoringError),
     #[error("roll model: {0}")]
     Roll(#[from] RollError),
+    #[error("roll period: {0}")]
+    Period(#[from] RollSetupError),
 }
 
 /// The 1-DOF roll model of a condition and the roll setup it was built from.
@@ -31,12 +33,10 @@ pub(crate) struct ConditionRollModel {
     pub setup: RollSetup,
 }
 
-/// The 1-DOF roll model of `case` on its GZ curve at natural period `period`: inertia on the
-/// displacement and GM of the upright equilibrium the curve starts from.
-pub(crate) fn condition_roll_model(
-    case: &Case,
-    period: RollPeriod,
-) -> Result<ConditionRollModel, RollModelError> {
+/// The 1-DOF roll model of `case` on its GZ curve at the case's natural period: inertia on
+/// the displacement and GM of the upright equilibrium the curve starts from.
+pub(crate) fn condition_roll_model(case: &Case) -> Result<ConditionRollModel, RollModelError> {
+    let period = case.roll_period.clone()?;
     let restoring = Restoring::from_curve(case.curve())?;
     let setup = case.roll_setup(case.upright().displacement_t, restoring.gm_m, period);
     let model = setup.roll_model(restoring)?;
@@ -138,19 +138,9 @@ pub(crate) fn beam_sea_rollback(
     })
 }
 
-/// The rule's natural period and its source, as the roll setup takes it.
-pub(crate) fn rule_period(d: &WeatherDetails, period_s: f64) -> RollPeriod {
-    RollPeriod {
-        period_s,
-        source: match d.roll_period_source {
-            Some("measured") => PeriodSource::Given,
-            _ => PeriodSource::Formula,
-        },
-    }
-}
-
 /// The simulated roll-back angle for the first weather criterion of `rules` that needs it
-/// (policy `simulated`, ship outside the tables), from that rule's natural period and r.
+/// (policy `simulated`, ship outside the tables), at the case's natural period with that
+/// rule's r.
 /// Whatever stops the simulation comes back as [`SimulatedRollBack::Unavailable`].
 pub fn simulated_rollback_for(
     case: &Case,
@@ -165,18 +155,17 @@ pub fn simulated_rollback_for(
         return unavailable("no weather criterion asks for it".into());
     };
     let mut d = WeatherDetails::default();
-    let roll = match rule.roll_amplitude(input, &mut d) {
-        Ok(r) => r,
-        Err(e) => return unavailable(e),
-    };
+    if let Err(e) = rule.roll_amplitude(input, &mut d) {
+        return unavailable(e);
+    }
     let Some(r) = d.r else {
         return unavailable("the rule gives no effective wave slope coefficient r".into());
     };
-    let m = match condition_roll_model(case, rule_period(&d, roll.roll_period_s)) {
+    let m = match condition_roll_model(case) {
         Ok(m) => m,
         Err(e) => return unavailable(e.to_string()),
     };
-    match beam_sea_rollback(&m, roll.roll_period_s, r) {
+    match beam_sea_rollback(&m, m.setup.period_s(), r) {
         Ok(run) => run.rollback,
         Err(e) => unavailable(format!("beam seas: {e}")),
     }
@@ -187,6 +176,7 @@ mod tests {
     use super::*;
     use crate::dynamics::damping::Damping;
     use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
+    use crate::dynamics::roll_setup::{PeriodSource, RollPeriod};
     use std::f64::consts::PI;
 
     /// A linear restoring of slope k·GM declared with GM: its natural frequency is √k·ω0,

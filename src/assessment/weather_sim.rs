@@ -24,7 +24,7 @@
 //!   steady-wind moment Δ g lw1 with (U(t)/U)².
 
 use super::case::Case;
-use super::rollback::{beam_sea_rollback, condition_roll_model, rule_period, RollModelError};
+use super::rollback::{beam_sea_rollback, condition_roll_model, RollModelError};
 use crate::assessment::dynamic::{
     BeamSeaSummary, GustSummary, IrregularSummary, ResponsePoint, ResponseStatus, RunEnd,
     ValueStatus, WeatherSimSummary,
@@ -308,7 +308,15 @@ pub fn weather_sim_observed(
     )?;
     let phi1_rule = need(d.phi1_deg, name, "roll angle φ1", &c.verdict)?;
     let phi2 = need(d.phi2_deg, name, "angle φ2", &c.verdict)?;
-    let period = need(d.roll_period_s, name, "roll period", &c.verdict)?;
+    // the case's period, which every roll model of the case uses
+    let period = case
+        .roll_period
+        .clone()
+        .map_err(|e| WeatherSimError::RollModel {
+            condition: name.into(),
+            source: e.into(),
+        })?
+        .period_s;
     let r_coef = need(d.r, name, "effective wave slope coefficient r", &c.verdict)?;
     let centroid = need(
         d.windage_centroid_above_wl_m,
@@ -326,16 +334,22 @@ pub fn weather_sim_observed(
         });
     }
     let mut warnings = case.warnings.clone();
+    if let Some(t) = d
+        .roll_period_s
+        .filter(|t| (t - period).abs() > 1e-9 * period)
+    {
+        warnings.push(format!(
+            "the weather criterion's roll period {t:.3} s (its rule file's constants) differs from the case's {period:.3} s (IS Code 2008 Part A 2.3.4), which the simulation uses"
+        ));
+    }
     progress.begin(
         &format!("weather simulation, condition {name:?}"),
         3 + opt.realisations as u64,
     );
 
-    let crm = condition_roll_model(case, rule_period(d, period)).map_err(|source| {
-        WeatherSimError::RollModel {
-            condition: name.into(),
-            source,
-        }
+    let crm = condition_roll_model(case).map_err(|source| WeatherSimError::RollModel {
+        condition: name.into(),
+        source,
     })?;
     let model = &crm.model;
     let damping = &crm.setup.damping;

@@ -49,7 +49,6 @@ use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::GzCurve;
 use crate::progress::{Progress, Silent};
-use crate::rules::RollPeriodFormula;
 use crate::ship::{Condition, Particulars, ShipError};
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -117,6 +116,9 @@ pub struct ScreenInput<'a> {
     /// The Level 1 full-load draft d_full at Lpp/2, and the condition it comes from.
     pub full_load_draft_m: f64,
     pub full_load_condition: &'a str,
+    /// The case's natural roll period (IS Code 2008 Part A 2.3.4 at the upright equilibrium,
+    /// or the condition's).
+    pub roll_period: &'a Result<RollPeriod, RollSetupError>,
     /// The resolution's warnings.
     pub warnings: &'a [String],
 }
@@ -234,14 +236,7 @@ pub fn screen_observed(
         cm: hydro.cm,
         kg_solid_m: rc.kg_solid_m,
         gm_m: gm,
-        period: RollPeriod::resolve(
-            cond.roll_period_s,
-            &RollPeriodFormula::IS_CODE_2008,
-            p.breadth_m,
-            hydro.draft_m,
-            hydro.lwl_m,
-            gm,
-        )?,
+        period: input.roll_period.clone()?,
     });
     let period_s = roll.period_s();
     if roll.damping.assumed {

@@ -24,7 +24,9 @@ use crate::dynamics::heave_roll_pitch::{
 };
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
-use crate::dynamics::roll_setup::{RollDamping, RollPeriod, RollSetup, RollSetupInputs};
+use crate::dynamics::roll_setup::{
+    RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
+};
 use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::froude_krylov::FkPressure;
@@ -35,7 +37,6 @@ use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::progress::{Progress, Silent};
-use crate::rules::RollPeriodFormula;
 use crate::ship::{Condition, Particulars, ShipError};
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -230,6 +231,9 @@ pub struct DirectInput<'a> {
     pub resolved: &'a ResolvedCondition,
     /// The upright free-trim equilibrium.
     pub upright: &'a Hydrostatics,
+    /// The case's natural roll period (IS Code 2008 Part A 2.3.4 at the upright equilibrium,
+    /// or the condition's).
+    pub roll_period: &'a Result<RollPeriod, RollSetupError>,
     /// The resolution's warnings.
     pub warnings: &'a [String],
 }
@@ -256,15 +260,10 @@ impl DirectSetup {
             )));
         }
         let p = input.particulars;
-        let period = RollPeriod::resolve(
-            cond.roll_period_s,
-            &RollPeriodFormula::IS_CODE_2008,
-            p.breadth_m,
-            hydro.draft_m,
-            hydro.lwl_m,
-            gm,
-        )
-        .map_err(|e| not_evaluable(format!("roll period: {e}")))?;
+        let period = input
+            .roll_period
+            .clone()
+            .map_err(|e| not_evaluable(format!("roll period: {e}")))?;
         let roll = RollSetup::resolve(&RollSetupInputs {
             particulars: p,
             condition: cond,
