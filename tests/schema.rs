@@ -144,6 +144,11 @@ fn every_samples_output_of_every_command_meets_its_schema() {
         std::fs::write(&file, serde_json::to_string(&a).unwrap()).unwrap();
         assessed.push(file);
         check("assess", &["assess", ship, "--outside-range", "simulated"]);
+        let html = dir.join(format!("{sample}.html"));
+        check(
+            "assess",
+            &["assess", ship, "--html", html.to_str().unwrap()],
+        );
         check("check-hull", &["check-hull", ship]);
         check("gz", &design("gz", &["--heels", "0:60:10"]));
         let wave = ["--wave-length", "50", "--wave-height", "1"];

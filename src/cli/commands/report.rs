@@ -153,17 +153,21 @@ pub fn assess_with_html(
         None => vec![],
     };
     let a = assess_ship(&ship, &rules, &names)?;
+    let warnings: Vec<String> = rule_warnings
+        .into_iter()
+        .chain(a.warnings.clone())
+        .collect();
     let stdout = match write_report(&a, out, None)? {
         Written::Stdout(html) => html,
-        Written::Note(_) if json => serde_json::to_string_pretty(&a)? + "\n",
+        // the same JSON as `assess --json`
+        Written::Note(_) if json => {
+            crate::cli::json::json_text_of_assessment("assess", &warnings, &a)? + "\n"
+        }
         Written::Note(note) => assess::text(&a) + &note,
     };
     Ok(Outcome {
         stdout,
-        warnings: rule_warnings
-            .into_iter()
-            .chain(a.warnings.clone())
-            .collect(),
+        warnings,
         status: status(&a),
     })
 }
