@@ -296,6 +296,8 @@ pub enum Command {
     Completions(clap_complete::Shell),
     /// The manual page of the command at this path below `intact` (empty: `intact`).
     Man(Vec<String>),
+    /// The JSON Schema of the `--json` output of the command at this path.
+    Schema(Vec<String>),
 }
 
 impl Command {
@@ -308,9 +310,10 @@ impl Command {
             | Command::WeatherSim {
                 timeseries: html, ..
             } => html.as_ref().is_some_and(Destination::is_stdout),
-            Command::Rules(RulesCommand::Show(_)) | Command::Completions(_) | Command::Man(_) => {
-                true
-            }
+            Command::Rules(RulesCommand::Show(_))
+            | Command::Completions(_)
+            | Command::Man(_)
+            | Command::Schema(_) => true,
             _ => false,
         }
     }
@@ -809,6 +812,7 @@ impl Command {
             }),
             CommandArgs::Completions { shell } => Command::Completions(shell),
             CommandArgs::Man { command } => Command::Man(command),
+            CommandArgs::Schema { command } => Command::Schema(command),
         })
     }
 }

@@ -11,7 +11,7 @@ use super::input::AssessmentInput;
 use super::outside_range::{
     OutsideRange, OutsideRangePolicy, PolicySource, PolicyUse, SimulatedRollBack, POLICY_NAMES,
 };
-use super::result::{Outcome, Verdict};
+use super::result::{CriterionDetails, Outcome, Verdict};
 use super::roll_period::RollPeriodFormula;
 use super::source::Params;
 use super::tables::{lookup, RollTables, TABLE_KEYS};
@@ -79,7 +79,7 @@ pub struct WeatherRule {
 
 /// Every quantity of one weather-criterion evaluation (angles in degrees, areas in m·rad).
 /// Quantities not reached (evaluation stopped earlier) are `None`.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WeatherDetails {
     pub wind_pressure_pa: f64,
     pub gust_factor: f64,
@@ -140,7 +140,7 @@ pub struct WeatherDetails {
 }
 
 /// Whether an intercept was looked for and found.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum InterceptStatus {
     /// The evaluation stopped before looking for it.
@@ -235,7 +235,7 @@ impl WeatherRule {
             required: d.area_a_mrad,
             unit: UNIT,
             margin: d.area_b_mrad.zip(d.area_a_mrad).map(|(b, a)| b - a),
-            details: serde_json::to_value(d).unwrap_or(serde_json::Value::Null),
+            details: CriterionDetails::Weather(Box::new(e.details)),
             pass: e.pass,
             outside_range: e.outside_range,
             warnings,

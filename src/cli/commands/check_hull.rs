@@ -11,8 +11,8 @@ use intact::ship::{read_hull, RawHull};
 use serde::Serialize;
 use std::path::Path;
 
-#[derive(Serialize)]
-struct CheckJson<'a> {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct CheckJson<'a> {
     hull: String,
     valid: bool,
     defect: Option<String>,
@@ -22,8 +22,8 @@ struct CheckJson<'a> {
     warnings: &'a [String],
 }
 
-#[derive(Serialize)]
-struct PartJson {
+#[derive(Serialize, schemars::JsonSchema)]
+pub(crate) struct PartJson {
     mesh: String,
     volume_m3: f64,
 }

@@ -17,6 +17,7 @@ mod refine;
 mod report;
 mod roll3dof;
 mod rules;
+pub(crate) mod schema;
 mod tanks;
 mod weather_sim;
 
@@ -224,6 +225,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
         Command::Rules(r) => rules::run(&r),
         Command::Completions(shell) => Ok(completions::run(shell)),
         Command::Man(path) => man::run(&path),
+        Command::Schema(path) => schema::run(&path),
     }
 }
 

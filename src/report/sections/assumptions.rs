@@ -56,20 +56,18 @@ pub fn tool_defaults(a: &Assessment) -> Table {
         let Some(w) = c.criteria.iter().find(|cr| cr.kind == "weather") else {
             continue;
         };
-        let s = |k: &str| {
-            w.details
-                .get(k)
-                .and_then(serde_json::Value::as_str)
-                .map(|s| s.replace('_', " "))
+        let Some(d) = w.details.weather() else {
+            continue;
         };
-        if let Some(z) = s("z_reference") {
+        let s = |v: Option<&str>| v.map(|s| s.replace('_', " "));
+        if let Some(z) = s(d.z_reference) {
             row(
                 "windage lever Z reference",
                 z,
                 &format!("weather criterion, “{}”", c.name),
             );
         }
-        if let Some(src) = s("roll_period_source") {
+        if let Some(src) = s(d.roll_period_source) {
             row(
                 "roll period T",
                 src,
