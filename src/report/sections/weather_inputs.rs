@@ -104,13 +104,7 @@ pub fn build(c: &ConditionResult) -> Option<Table> {
         "–",
         clamped(d.x1_clamped),
     );
-    row(
-        "factor of CB",
-        "X2",
-        f(d.x2, 3),
-        "–",
-        clamped(d.x2_clamped),
-    );
+    row("factor of CB", "X2", f(d.x2, 3), "–", clamped(d.x2_clamped));
     row("r = 0.73 + 0.6·OG/d", "r", f(d.r, 3), "–", String::new());
     row("factor of T", "s", f(d.s, 4), "–", clamped(d.s_clamped));
     row(
@@ -148,12 +142,7 @@ pub fn build(c: &ConditionResult) -> Option<Table> {
         "deg",
         format!(
             "set by {}",
-            phi2_cause(
-                d.phi2_deg,
-                d.phi2_limit_deg,
-                d.phif_deg,
-                d.phic_deg
-            )
+            phi2_cause(d.phi2_deg, d.phi2_limit_deg, d.phif_deg, d.phic_deg)
         ),
     );
     row(
