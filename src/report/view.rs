@@ -159,7 +159,7 @@ pub struct ReportView {
 pub fn policy_text(o: Option<&OutsideRange>) -> String {
     match o {
         Some(o) => format!(
-            "weather criterion outside its tables' range (IS Code 2.3.5): {}",
+            "if a condition lies outside the weather tables' range (IS Code 2.3.5): {}",
             o.label()
         ),
         None => "the rule set has no weather criterion (no outside-range policy)".into(),

@@ -69,7 +69,7 @@ pub fn text(a: &Assessment) -> String {
     if let Some(o) = &a.outside_range {
         let _ = writeln!(
             s,
-            "weather criterion outside its tables' range (IS Code 2.3.5): {}",
+            "if a condition lies outside the weather tables' range (IS Code 2.3.5): {}",
             o.label()
         );
     }
