@@ -40,6 +40,7 @@ fn s175_screening_runs_and_is_plausible() {
     );
     assert_eq!(l2["c1_cases"].as_array().unwrap().len(), 16);
     assert_eq!(l2["c2_cases"].as_array().unwrap().len(), 7);
+    assert!(c2_contributions_sum_to_each_case(l2) > 0);
     let td = &v["time_domain"];
     for k in ["speed_kn", "wave_height_m", "roll_amplitude_deg"] {
         num(td, k);
@@ -86,6 +87,49 @@ fn s175_screening_runs_and_is_plausible() {
             .len(),
         7
     );
+}
+
+/// Level 2 C2 = Σ Wᵢ·Cᵢ (MSC.1/Circ.1627): per C2 case the sea states kept in the JSON are
+/// exactly those with Wᵢ·Cᵢ > 0 (Cᵢ = 1, roll beyond the 25° limit or unbounded), largest
+/// first, and their Wᵢ·Cᵢ sum to the case's C2 to 1e-12 relative; the mean over the cases is
+/// the headline C2. Returns how many sea states were kept over all cases.
+fn c2_contributions_sum_to_each_case(l2: &Value) -> usize {
+    let cases = l2["c2_cases"].as_array().unwrap();
+    let mut kept = 0;
+    let mut mean = 0.0;
+    for case in cases {
+        let c2 = num(case, "c2");
+        let seas = case["sea_states"].as_array().unwrap();
+        assert_eq!(
+            seas.len() as f64,
+            num(case, "exceeding_sea_states"),
+            "{case}"
+        );
+        let mut sum = 0.0;
+        let mut last = f64::INFINITY;
+        for s in seas {
+            let wc = num(s, "weighted_c");
+            assert_eq!(num(s, "c"), 1.0, "{s}");
+            assert_eq!(wc, num(s, "weight"), "{s}");
+            assert!(wc > 0.0 && wc <= last, "not largest first: {s}");
+            assert!(s["max_roll_deg"].as_f64().is_none_or(|a| a > 25.0), "{s}");
+            last = wc;
+            sum += wc;
+        }
+        if c2 == 0.0 {
+            assert!(seas.is_empty(), "{case}");
+        } else {
+            assert!(((sum - c2) / c2).abs() <= 1e-12, "Σ Wᵢ·Cᵢ {sum} vs C2 {c2}");
+        }
+        kept += seas.len();
+        mean += c2 / cases.len() as f64;
+    }
+    let c2 = num(l2, "c2");
+    assert!(
+        (mean - c2).abs() <= 1e-12 * c2.abs().max(1e-300),
+        "{mean} vs {c2}"
+    );
+    kept
 }
 
 /// Wall-sided box barge: method (a) gives ΔGM1 = 0 exactly; it has no service speed, so
@@ -169,6 +213,7 @@ fn dtmb_assumed_damping_never_gives_a_c2_verdict() {
     let c2 = &verdict["level2"]["c2"];
     assert_eq!(c2["verdict"]["status"], "not_assessed", "{c2}");
     assert!(c2["value"].is_number());
+    assert!(c2_contributions_sum_to_each_case(&v["level2"]) > 0);
     assert_eq!(v["time_domain"]["evaluated"], true, "{}", v["time_domain"]);
     assert_eq!(v["time_domain"]["damping_assumed"], true);
     assert_eq!(verdict["level1"]["status"], "not_vulnerable");
@@ -208,6 +253,7 @@ fn dtmb_not_assessed_exits_1_and_measured_damping_decides_c2() {
     let status = c2["verdict"]["status"].as_str().unwrap();
     assert!(status == "vulnerable" || status == "not_vulnerable", "{c2}");
     let c2_measured = num(c2, "value");
+    c2_contributions_sum_to_each_case(&v["level2"]);
     assert!(c2_measured <= c2_assumed, "{c2_measured} vs {c2_assumed}");
     assert_eq!(
         status == "not_vulnerable",

@@ -120,7 +120,12 @@ const LEFT_CURVE_HEEL: &str = "beam-sea runs that left the GZ curve reported the
 const MAPPING: Mapping = Mapping {
     renamed: &[],
     // The assessment carries the limiting-KG curve (compared beside it, as the baseline has it).
-    added: &["/assessment/kg_limits"],
+    added: &[
+        "/assessment/kg_limits",
+        // Per C2 case, the sea states that make up its C2 (W·C > 0, largest first).
+        "/level2/c2_cases/*/sea_states",
+        "/assessment/conditions/*/paramroll/level2/c2_cases/*/sea_states",
+    ],
     // The assessment's layout version, raised for `kg_limits`.
     versioned: &[
         ("/schema_version", 1, 2),

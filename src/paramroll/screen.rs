@@ -28,9 +28,9 @@ use super::level2::{
 use super::mathieu::{ince_strutt_chart, MathieuError};
 use super::rules::ParamRollRules;
 use super::summary::{
-    C2CaseSummary, CrestPoint, InceStruttSummary, Level1Summary, Level2Checks, Level2Summary,
-    Level2Threshold, OnsetPoint, OnsetRunSettings, OperatingPoint, ParamRollSummary,
-    TimeDomainSummary, WorstOnsetRun,
+    C2CaseSummary, C2SeaStateContribution, CrestPoint, InceStruttSummary, Level1Summary,
+    Level2Checks, Level2Summary, Level2Threshold, OnsetPoint, OnsetRunSettings, OperatingPoint,
+    ParamRollSummary, TimeDomainSummary, WorstOnsetRun,
 };
 use super::verdict::{CheckVerdict, Level2Verdict, ParamRollVerdict, Vulnerability};
 use crate::dynamics::damping_policy::ASSUMED_ZETA;
@@ -603,6 +603,7 @@ fn level2_json(
         .c2_cases
         .iter()
         .map(|c| C2CaseSummary {
+            sea_states: C2SeaStateContribution::of_case(&r.c2_sea_states, &c.outcomes),
             heading: c.heading,
             speed_factor: c.speed_factor,
             speed_kn: c.speed_m_s / KNOT_M_S,

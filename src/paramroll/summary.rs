@@ -4,7 +4,7 @@
 
 use super::gzfit::OddPolynomialFit;
 use super::level1::{Level1Method, Level1Result, WaterplanePrecondition};
-use super::level2::{C1Case, WaveGmRow};
+use super::level2::{C1Case, C2Outcome, C2SeaState, WaveGmRow};
 use super::verdict::Vulnerability;
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::in_waves::onset::OnsetRun;
@@ -105,6 +105,48 @@ pub struct C2CaseSummary {
     pub c2: f64,
     /// Sea states whose maximum roll exceeds the limit (or is unbounded).
     pub exceeding_sea_states: usize,
+    /// The sea states that make up `c2` (Wᵢ·Cᵢ > 0), largest contribution first (ties in
+    /// scatter-table order): their Wᵢ·Cᵢ sum to `c2` (MSC.1/Circ.1627 Level 2, C2 = Σ Wᵢ·Cᵢ).
+    pub sea_states: Vec<C2SeaStateContribution>,
+}
+
+/// One sea state of the wave scatter table and its share of a C2 case.
+#[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
+pub struct C2SeaStateContribution {
+    pub hs_m: f64,
+    pub tz_s: f64,
+    /// Wᵢ: the sea state's occurrences over the table's total.
+    pub weight: f64,
+    /// Maximum roll by the averaging method; `None` when it is unbounded (upright unstable,
+    /// no steady amplitude within the GZ-fit range).
+    pub max_roll_deg: Option<f64>,
+    /// Cᵢ: 1 where the roll exceeds the limit angle.
+    pub c: f64,
+    /// Wᵢ·Cᵢ.
+    pub weighted_c: f64,
+}
+
+impl C2SeaStateContribution {
+    /// The sea states of one case with Wᵢ·Cᵢ > 0, largest first; a stable sort keeps the
+    /// scatter-table order among equal contributions (reproducible output). `outcomes` is
+    /// parallel to `seas`.
+    pub fn of_case(seas: &[C2SeaState], outcomes: &[C2Outcome]) -> Vec<Self> {
+        let mut v: Vec<Self> = seas
+            .iter()
+            .zip(outcomes)
+            .map(|(s, o)| Self {
+                hs_m: s.hs_m,
+                tz_s: s.tz_s,
+                weight: s.weight,
+                max_roll_deg: o.max_roll_deg,
+                c: o.c,
+                weighted_c: s.weight * o.c,
+            })
+            .filter(|x| x.weighted_c > 0.0)
+            .collect();
+        v.sort_by(|a, b| b.weighted_c.total_cmp(&a.weighted_c));
+        v
+    }
 }
 
 fn is_true(b: &bool) -> bool {
@@ -188,4 +230,62 @@ pub struct OnsetRunSettings {
     pub onset_threshold_deg: f64,
     pub encounter_periods: usize,
     pub gz_table_max_heel_deg: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::roll_setup::RollDamping;
+
+    fn sea(hs_m: f64, tz_s: f64, weight: f64) -> C2SeaState {
+        C2SeaState {
+            hs_m,
+            tz_s,
+            weight,
+            effective_height_m: 0.5 * hs_m,
+            gm_mean_m: 1.0,
+            gm_amplitude_m: 0.1,
+            height_clamped: false,
+        }
+    }
+
+    fn outcome(max_roll_deg: Option<f64>, c: f64) -> C2Outcome {
+        C2Outcome {
+            damping: RollDamping {
+                alpha_per_s: 0.01,
+                gamma_s: 0.0,
+            },
+            amplitudes_deg: vec![],
+            max_roll_deg,
+            trivial_unstable: false,
+            c,
+        }
+    }
+
+    /// Kept: exactly the states with C = 1, largest W first, equal W in table order; their
+    /// W·C sum to Σ W·C over all states (the case's C2).
+    #[test]
+    fn contributions_are_the_exceeding_states_largest_first() {
+        let seas = [
+            sea(1.5, 7.5, 0.25),
+            sea(2.5, 8.5, 0.125),
+            sea(3.5, 9.5, 0.5),
+            sea(4.5, 10.5, 0.125),
+        ];
+        let out = [
+            outcome(Some(10.0), 0.0),
+            outcome(Some(30.0), 1.0),
+            outcome(None, 1.0),
+            outcome(Some(26.0), 1.0),
+        ];
+        let v = C2SeaStateContribution::of_case(&seas, &out);
+        let hs: Vec<f64> = v.iter().map(|x| x.hs_m).collect();
+        assert_eq!(hs, [3.5, 2.5, 4.5]);
+        assert_eq!(v[0].max_roll_deg, None);
+        assert_eq!(v[1].tz_s, 8.5);
+        let total: f64 = seas.iter().zip(&out).map(|(s, o)| s.weight * o.c).sum();
+        assert_eq!(v.iter().map(|x| x.weighted_c).sum::<f64>(), total);
+        assert_eq!(total, 0.75);
+        assert!(C2SeaStateContribution::of_case(&seas[..1], &out[..1]).is_empty());
+    }
 }

@@ -6,7 +6,7 @@
 use crate::paramroll::level1::{CrestGm, Level1Method, Level1Result};
 use crate::paramroll::level2::C1Case;
 use crate::paramroll::summary::{
-    Level1Summary, Level2Checks, Level2Summary, ParamRollSummary, TimeDomainSummary,
+    C2CaseSummary, Level1Summary, Level2Checks, Level2Summary, ParamRollSummary, TimeDomainSummary,
 };
 use crate::paramroll::verdict::{CheckVerdict, DecidedBy, Vulnerability};
 use crate::report::charts::paramroll as pr;
@@ -37,6 +37,8 @@ pub struct ParamRollSection {
     pub level1_note: String,
     pub c1: Option<Table>,
     pub c2: Option<Table>,
+    /// Per C2 case with contributions: its sea states that matter.
+    pub c2_sea_states: Vec<Table>,
     pub level2_note: String,
     pub time_domain: Option<Table>,
     pub charts: Vec<ChartView>,
@@ -236,7 +238,10 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
                 f(Some(c.speed_factor), 3),
                 f(Some(c.speed_kn), 1),
                 f(Some(c.froude_number), 3),
-                c.exceeding_sea_states.to_string(),
+                match c.exceeding_sea_states {
+                    0 => "none: no sea state exceeds".into(),
+                    n => n.to_string(),
+                },
                 sig4(c.c2),
             ],
             class: "",
@@ -245,7 +250,7 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
     let mean = l2.c2_cases.iter().map(|c| c.c2).sum::<f64>() / l2.c2_cases.len() as f64;
     Some(Table {
         id: format!("{id}-c2"),
-        caption: "Level 2 check C2 per speed and heading case (MSC.1/Circ.1627 Level 2): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; sea-state detail in the JSON".into(),
+        caption: "Level 2 check C2 per speed and heading case (MSC.1/Circ.1627 Level 2): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; the sea states that count follow, all of them in the JSON".into(),
         head: [
             "heading",
             "speed factor",
@@ -261,6 +266,84 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
             "C2 = mean of the {} cases = {}",
             l2.c2_cases.len(),
             sig4(mean)
+        ),
+        class: "compact",
+        ..Default::default()
+    })
+}
+
+/// Sea-state rows printed per C2 case; the rest are summed in the total line.
+pub const C2_SEA_STATE_ROWS: usize = 8;
+
+fn case_name(c: &C2CaseSummary) -> String {
+    format!(
+        "{}, speed factor {} ({} kn)",
+        c.heading.name(),
+        f(Some(c.speed_factor), 3),
+        f(Some(c.speed_kn), 1)
+    )
+}
+
+/// The sea states of one C2 case with W·C > 0 (at most [`C2_SEA_STATE_ROWS`], largest
+/// first), their share of the case's C2ᵢ and the weighted total; `None` when none counts.
+fn c2_sea_state_table(id: &str, k: usize, c: &C2CaseSummary) -> Option<Table> {
+    if c.sea_states.is_empty() {
+        return None;
+    }
+    // the case's C2ᵢ, which its kept Wᵢ·Cᵢ sum to
+    let total = c.c2;
+    let share = |x: f64| format!("{} %", f(Some(100.0 * x / total), 1));
+    let rows = c
+        .sea_states
+        .iter()
+        .take(C2_SEA_STATE_ROWS)
+        .map(|s| Row {
+            cells: vec![
+                f(Some(s.hs_m), 1),
+                f(Some(s.tz_s), 1),
+                s.max_roll_deg.map_or("unbounded".into(), |a| f(Some(a), 1)),
+                sig4(s.weight),
+                f(Some(s.c), 0),
+                sig4(s.weighted_c),
+                share(s.weighted_c),
+            ],
+            class: "",
+        })
+        .collect();
+    let rest = &c.sea_states[c.sea_states.len().min(C2_SEA_STATE_ROWS)..];
+    let more = if rest.is_empty() {
+        String::new()
+    } else {
+        let x: f64 = rest.iter().map(|s| s.weighted_c).sum();
+        format!(
+            "… and {} more, together {} ({}) of the total; ",
+            rest.len(),
+            sig4(x),
+            share(x)
+        )
+    };
+    Some(Table {
+        id: format!("{id}-c2-case{k}"),
+        caption: format!(
+            "C2 sea states that count, {}: W·C > 0, largest first",
+            case_name(c)
+        ),
+        head: [
+            "Hs [m]",
+            "Tz [s]",
+            "max roll [deg]",
+            "Wᵢ",
+            "Cᵢ",
+            "Wᵢ·Cᵢ",
+            "share",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+        total: format!(
+            "{more}C2ᵢ = Σ Wᵢ·Cᵢ = {} over {} sea states",
+            sig4(total),
+            c.sea_states.len()
         ),
         class: "compact",
         ..Default::default()
@@ -406,6 +489,13 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         level1_note,
         c1: l2.and_then(|l| c1_table(&id, l)),
         c2: l2.and_then(|l| c2_table(&id, l)),
+        c2_sea_states: l2.map_or(vec![], |l| {
+            l.c2_cases
+                .iter()
+                .enumerate()
+                .filter_map(|(k, c)| c2_sea_state_table(&id, k, c))
+                .collect()
+        }),
         id,
         level2_note: if td_note.is_empty() {
             level2_note
