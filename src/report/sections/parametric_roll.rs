@@ -507,3 +507,66 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         unconfirmed: p.unconfirmed.clone(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::waves::Heading;
+    use crate::paramroll::summary::C2SeaStateContribution;
+
+    /// Sea states of weights 10, 9, …, 1 (× 1/64, exact in binary): C2ᵢ = 55/64; the 8
+    /// largest are printed with their share, the last two (2 + 1 = 3/64) are summed.
+    fn case(n: usize) -> C2CaseSummary {
+        let sea_states: Vec<C2SeaStateContribution> = (0..n)
+            .map(|i| {
+                let w = (n - i) as f64 / 64.0;
+                C2SeaStateContribution {
+                    hs_m: 10.5 + i as f64,
+                    tz_s: 9.5,
+                    weight: w,
+                    max_roll_deg: if i == 0 { None } else { Some(30.0) },
+                    c: 1.0,
+                    weighted_c: w,
+                }
+            })
+            .collect();
+        C2CaseSummary {
+            heading: Heading::Head,
+            speed_factor: 0.5,
+            speed_kn: 10.0,
+            froude_number: 0.1,
+            omega_e: 1.0,
+            alpha_per_s: 0.01,
+            gamma_s: 0.0,
+            c2: sea_states.iter().map(|s| s.weighted_c).sum(),
+            exceeding_sea_states: n,
+            sea_states,
+        }
+    }
+
+    #[test]
+    fn c2_sea_states_print_the_largest_and_sum_the_rest() {
+        let t = c2_sea_state_table("pr", 0, &case(10)).unwrap();
+        assert_eq!(t.rows.len(), C2_SEA_STATE_ROWS);
+        assert_eq!(t.rows[0].cells[0], "10.5");
+        assert_eq!(t.rows[0].cells[2], "unbounded");
+        // 10/55 = 18.18 %
+        assert_eq!(t.rows[0].cells[6], "18.2 %");
+        // 3/55 = 5.45 %, C2ᵢ = 55/64 = 0.859375
+        assert!(
+            t.total
+                .starts_with("… and 2 more, together 0.04688 (5.5 %) of the total; "),
+            "{}",
+            t.total
+        );
+        assert!(
+            t.total.ends_with("= 0.8594 over 10 sea states"),
+            "{}",
+            t.total
+        );
+        let t = c2_sea_state_table("pr", 1, &case(3)).unwrap();
+        assert_eq!(t.rows.len(), 3);
+        assert!(t.total.starts_with("C2ᵢ = Σ"), "{}", t.total);
+        assert!(c2_sea_state_table("pr", 2, &case(0)).is_none());
+    }
+}
