@@ -6,7 +6,7 @@
 use crate::paramroll::level1::{CrestGm, Level1Method, Level1Result};
 use crate::paramroll::level2::C1Case;
 use crate::paramroll::summary::{
-    Level1Summary, Level2Checks, Level2Summary, ParamRollSummary, TimeDomainSummary,
+    C2CaseSummary, Level1Summary, Level2Checks, Level2Summary, ParamRollSummary, TimeDomainSummary,
 };
 use crate::paramroll::verdict::{CheckVerdict, DecidedBy, Vulnerability};
 use crate::report::charts::paramroll as pr;
@@ -37,6 +37,8 @@ pub struct ParamRollSection {
     pub level1_note: String,
     pub c1: Option<Table>,
     pub c2: Option<Table>,
+    /// Per C2 case with contributions: its sea states that matter.
+    pub c2_sea_states: Vec<Table>,
     pub level2_note: String,
     pub time_domain: Option<Table>,
     pub charts: Vec<ChartView>,
@@ -236,7 +238,10 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
                 f(Some(c.speed_factor), 3),
                 f(Some(c.speed_kn), 1),
                 f(Some(c.froude_number), 3),
-                c.exceeding_sea_states.to_string(),
+                match c.exceeding_sea_states {
+                    0 => "none: no sea state exceeds".into(),
+                    n => n.to_string(),
+                },
                 sig4(c.c2),
             ],
             class: "",
@@ -245,7 +250,7 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
     let mean = l2.c2_cases.iter().map(|c| c.c2).sum::<f64>() / l2.c2_cases.len() as f64;
     Some(Table {
         id: format!("{id}-c2"),
-        caption: "Level 2 check C2 per speed and heading case (MSC.1/Circ.1627 Level 2): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; sea-state detail in the JSON".into(),
+        caption: "Level 2 check C2 per speed and heading case (MSC.1/Circ.1627 Level 2): C2ᵢ = Σ over the sea states of W·C, C = 1 where the averaged roll exceeds the 25° limit; the sea states that count follow, all of them in the JSON".into(),
         head: [
             "heading",
             "speed factor",
@@ -261,6 +266,84 @@ fn c2_table(id: &str, l2: &Level2Checks) -> Option<Table> {
             "C2 = mean of the {} cases = {}",
             l2.c2_cases.len(),
             sig4(mean)
+        ),
+        class: "compact",
+        ..Default::default()
+    })
+}
+
+/// Sea-state rows printed per C2 case; the rest are summed in the total line.
+pub const C2_SEA_STATE_ROWS: usize = 8;
+
+fn case_name(c: &C2CaseSummary) -> String {
+    format!(
+        "{}, speed factor {} ({} kn)",
+        c.heading.name(),
+        f(Some(c.speed_factor), 3),
+        f(Some(c.speed_kn), 1)
+    )
+}
+
+/// The sea states of one C2 case with W·C > 0 (at most [`C2_SEA_STATE_ROWS`], largest
+/// first), their share of the case's C2ᵢ and the weighted total; `None` when none counts.
+fn c2_sea_state_table(id: &str, k: usize, c: &C2CaseSummary) -> Option<Table> {
+    if c.sea_states.is_empty() {
+        return None;
+    }
+    // the case's C2ᵢ, which its kept Wᵢ·Cᵢ sum to
+    let total = c.c2;
+    let share = |x: f64| format!("{} %", f(Some(100.0 * x / total), 1));
+    let rows = c
+        .sea_states
+        .iter()
+        .take(C2_SEA_STATE_ROWS)
+        .map(|s| Row {
+            cells: vec![
+                f(Some(s.hs_m), 1),
+                f(Some(s.tz_s), 1),
+                s.max_roll_deg.map_or("unbounded".into(), |a| f(Some(a), 1)),
+                sig4(s.weight),
+                f(Some(s.c), 0),
+                sig4(s.weighted_c),
+                share(s.weighted_c),
+            ],
+            class: "",
+        })
+        .collect();
+    let rest = &c.sea_states[c.sea_states.len().min(C2_SEA_STATE_ROWS)..];
+    let more = if rest.is_empty() {
+        String::new()
+    } else {
+        let x: f64 = rest.iter().map(|s| s.weighted_c).sum();
+        format!(
+            "… and {} more, together {} ({}) of the total; ",
+            rest.len(),
+            sig4(x),
+            share(x)
+        )
+    };
+    Some(Table {
+        id: format!("{id}-c2-case{k}"),
+        caption: format!(
+            "C2 sea states that count, {}: W·C > 0, largest first",
+            case_name(c)
+        ),
+        head: [
+            "Hs [m]",
+            "Tz [s]",
+            "max roll [deg]",
+            "Wᵢ",
+            "Cᵢ",
+            "Wᵢ·Cᵢ",
+            "share",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows,
+        total: format!(
+            "{more}C2ᵢ = Σ Wᵢ·Cᵢ = {} over {} sea states",
+            sig4(total),
+            c.sea_states.len()
         ),
         class: "compact",
         ..Default::default()
@@ -406,6 +489,13 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         level1_note,
         c1: l2.and_then(|l| c1_table(&id, l)),
         c2: l2.and_then(|l| c2_table(&id, l)),
+        c2_sea_states: l2.map_or(vec![], |l| {
+            l.c2_cases
+                .iter()
+                .enumerate()
+                .filter_map(|(k, c)| c2_sea_state_table(&id, k, c))
+                .collect()
+        }),
         id,
         level2_note: if td_note.is_empty() {
             level2_note
@@ -415,5 +505,68 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         time_domain,
         charts,
         unconfirmed: p.unconfirmed.clone(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::waves::Heading;
+    use crate::paramroll::summary::C2SeaStateContribution;
+
+    /// Sea states of weights 10, 9, …, 1 (× 1/64, exact in binary): C2ᵢ = 55/64; the 8
+    /// largest are printed with their share, the last two (2 + 1 = 3/64) are summed.
+    fn case(n: usize) -> C2CaseSummary {
+        let sea_states: Vec<C2SeaStateContribution> = (0..n)
+            .map(|i| {
+                let w = (n - i) as f64 / 64.0;
+                C2SeaStateContribution {
+                    hs_m: 10.5 + i as f64,
+                    tz_s: 9.5,
+                    weight: w,
+                    max_roll_deg: if i == 0 { None } else { Some(30.0) },
+                    c: 1.0,
+                    weighted_c: w,
+                }
+            })
+            .collect();
+        C2CaseSummary {
+            heading: Heading::Head,
+            speed_factor: 0.5,
+            speed_kn: 10.0,
+            froude_number: 0.1,
+            omega_e: 1.0,
+            alpha_per_s: 0.01,
+            gamma_s: 0.0,
+            c2: sea_states.iter().map(|s| s.weighted_c).sum(),
+            exceeding_sea_states: n,
+            sea_states,
+        }
+    }
+
+    #[test]
+    fn c2_sea_states_print_the_largest_and_sum_the_rest() {
+        let t = c2_sea_state_table("pr", 0, &case(10)).unwrap();
+        assert_eq!(t.rows.len(), C2_SEA_STATE_ROWS);
+        assert_eq!(t.rows[0].cells[0], "10.5");
+        assert_eq!(t.rows[0].cells[2], "unbounded");
+        // 10/55 = 18.18 %
+        assert_eq!(t.rows[0].cells[6], "18.2 %");
+        // 3/55 = 5.45 %, C2ᵢ = 55/64 = 0.859375
+        assert!(
+            t.total
+                .starts_with("… and 2 more, together 0.04688 (5.5 %) of the total; "),
+            "{}",
+            t.total
+        );
+        assert!(
+            t.total.ends_with("= 0.8594 over 10 sea states"),
+            "{}",
+            t.total
+        );
+        let t = c2_sea_state_table("pr", 1, &case(3)).unwrap();
+        assert_eq!(t.rows.len(), 3);
+        assert!(t.total.starts_with("C2ᵢ = Σ"), "{}", t.total);
+        assert!(c2_sea_state_table("pr", 2, &case(0)).is_none());
     }
 }
