@@ -6,7 +6,9 @@
 
 mod common;
 
-use common::{dtmb_ship_with, root, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED};
+use common::{
+    dtmb_ship_with, exited, intact, json, root, temp_dir, DTMB_NO_BILGE_KEELS, DTMB_WINDAGE_ASSUMED,
+};
 use intact::assessment::evaluate::evaluate_condition;
 use intact::assessment::kg_limit::{kg_limits, KgLimitRow, LimitStatus};
 use intact::assessment::{Case, ShipModel};
@@ -23,14 +25,23 @@ fn rules(policy: OutsideRangePolicy) -> RuleSet {
 /// `assess`'s verdict on the base condition loaded to the row's displacement and LCG with
 /// fluid KG `kg`.
 fn assess_passes(ship: &Ship, rules: &RuleSet, row: &KgLimitRow, kg: f64) -> bool {
+    assess_passes_at(ship, rules, row.displacement_t, row.lcg_m, kg)
+}
+
+/// [`assess_passes`] at displacement `displacement_t` and LCG `lcg_m`.
+fn assess_passes_at(
+    ship: &Ship,
+    rules: &RuleSet,
+    displacement_t: f64,
+    lcg_m: f64,
+    kg: f64,
+) -> bool {
     let hull = hull_model(ship);
     let mut c = ship.conditions[0].clone();
-    c.loading = Loading::Displacement {
-        displacement_t: row.displacement_t,
-    };
-    c.lcg_m = row.lcg_m;
+    c.loading = Loading::Displacement { displacement_t };
+    c.lcg_m = lcg_m;
     c.roll_period_s = None;
-    c.kg_m = kg - c.free_surface_moment_tm / row.displacement_t;
+    c.kg_m = kg - c.free_surface_moment_tm / displacement_t;
     let case = Case::resolve(ship, &std::sync::Arc::new(hull), &c).unwrap();
     let e = evaluate_condition(rules, &case);
     assert!((case.resolved.kg_fluid_m - kg).abs() < 1e-9);
@@ -149,4 +160,154 @@ fn dtmb_rows_agree_with_assess_under_every_policy() {
     for p in POLICIES {
         check(path.to_str().unwrap(), &[5.5, 6.15], p);
     }
+}
+
+/// `kg-limit --json` without its leading keys: the limiting-KG curve itself.
+fn kg_limit_result(args: &[&str]) -> serde_json::Value {
+    let mut v = json(&exited(intact(args), 0));
+    let m = v.as_object_mut().unwrap();
+    for k in [
+        "schema_version",
+        "tool",
+        "command",
+        "inputs",
+        "all_warnings",
+    ] {
+        assert!(m.remove(k).is_some(), "kg-limit --json lacks {k}");
+    }
+    v
+}
+
+/// `assess --kg-drafts` carries the curve `kg-limit` prints for the same drafts, condition
+/// and policy, key for key and bit for bit (one code path), with and without `--html`; at
+/// every row the base condition at KGmax passes `assess` and 1 cm above it fails. Without
+/// the option the key is absent.
+#[test]
+fn assess_with_kg_drafts_carries_the_kg_limit_curve() {
+    let ship_file = "ships/box-barge/ship.toml";
+    let ship = load_ship(&root().join(ship_file)).unwrap();
+    let plain = json(&exited(intact(&["assess", ship_file, "--json"]), 1));
+    assert!(plain.get("kg_limits").is_none());
+    for (policy, name, code) in [
+        (OutsideRangePolicy::Tables, "tables", 0),
+        (OutsideRangePolicy::Fail, "fail", 1),
+    ] {
+        let a = json(&exited(
+            intact(&[
+                "assess",
+                ship_file,
+                "--kg-drafts",
+                "4:6:1",
+                "--outside-range",
+                name,
+                "--json",
+            ]),
+            code,
+        ));
+        let k = kg_limit_result(&[
+            "kg-limit",
+            ship_file,
+            "--drafts",
+            "4:6:1",
+            "--outside-range",
+            name,
+            "--json",
+        ]);
+        assert_eq!(a["kg_limits"], k, "{name}");
+        let dir = temp_dir("assess-kg-html");
+        let html = dir.join("a.html");
+        let h = json(&exited(
+            intact(&[
+                "assess",
+                ship_file,
+                "--kg-drafts",
+                "4:6:1",
+                "--outside-range",
+                name,
+                "--json",
+                "--html",
+                html.to_str().unwrap(),
+            ]),
+            code,
+        ));
+        assert_eq!(h, a, "{name}: --html changes the JSON");
+        assert!(std::fs::read_to_string(&html)
+            .unwrap()
+            .contains("id=\"kg-limit\""));
+        // the assessment beside the curve is the one without it
+        let mut without = a.clone();
+        without.as_object_mut().unwrap().remove("kg_limits");
+        let mut all = json(&intact(&[
+            "assess",
+            ship_file,
+            "--outside-range",
+            name,
+            "--json",
+        ]));
+        // the curve's own warnings are added to all_warnings, after the assessment's
+        let kw: Vec<_> = k["warnings"].as_array().unwrap().clone();
+        all["all_warnings"].as_array_mut().unwrap().extend(kw);
+        assert_eq!(without, all, "{name}");
+        let rules = rules(policy);
+        let rows = a["kg_limits"]["limits"].as_array().unwrap();
+        let drafts: Vec<f64> = rows
+            .iter()
+            .map(|r| r["draft_m"].as_f64().unwrap())
+            .collect();
+        assert_eq!(drafts, [4.0, 5.0, 6.0]);
+        for r in rows {
+            let (d, lcg) = (
+                r["displacement_t"].as_f64().unwrap(),
+                r["lcg_m"].as_f64().unwrap(),
+            );
+            let tag = format!("{name} T {}", r["draft_m"]);
+            match r["status"].as_str().unwrap() {
+                "limited" => {
+                    let kg = r["kg_max_m"].as_f64().unwrap();
+                    assert!(
+                        assess_passes_at(&ship, &rules, d, lcg, kg),
+                        "{tag}: fails at KGmax"
+                    );
+                    assert!(
+                        !assess_passes_at(&ship, &rules, d, lcg, kg + 0.01),
+                        "{tag}: passes at KGmax + 1 cm"
+                    );
+                }
+                "no_passing_kg" => {
+                    assert!(r["kg_max_m"].is_null(), "{tag}");
+                    let (kb, kmt) = (r["kb_m"].as_f64().unwrap(), r["kmt_m"].as_f64().unwrap());
+                    assert!(!assess_passes_at(&ship, &rules, d, lcg, kb), "{tag}");
+                    assert!(!assess_passes_at(&ship, &rules, d, lcg, kmt), "{tag}");
+                }
+                other => panic!("{tag}: status {other} on the box barge"),
+            }
+        }
+        if policy == OutsideRangePolicy::Tables {
+            assert!(rows.iter().all(|r| r["status"] == "limited"));
+        } else {
+            // B/d = 5 at 4 m: outside the tables at every KG, so nothing passes.
+            assert_eq!(rows[0]["status"], "no_passing_kg");
+        }
+    }
+    // on a named condition the curve is based on that condition, as `kg-limit --condition`
+    let a = json(&intact(&[
+        "assess",
+        ship_file,
+        "--condition",
+        "light",
+        "--kg-drafts",
+        "3:4:1",
+        "--json",
+    ]));
+    let k = kg_limit_result(&[
+        "kg-limit",
+        ship_file,
+        "--condition",
+        "light",
+        "--drafts",
+        "3:4:1",
+        "--json",
+    ]);
+    assert_eq!(k["based_on_condition"], "light");
+    assert_eq!(a["kg_limits"], k);
 }

@@ -167,6 +167,11 @@ fn every_samples_output_of_every_command_meets_its_schema() {
         check("hydrostatics", &["hydrostatics", ship, "--draft", &draft]);
         check("hydrostatics", &["hydrostatics", ship, "--drafts", &drafts]);
         check("kg-limit", &["kg-limit", ship, "--drafts", &drafts]);
+        let with_kg = check("assess", &["assess", ship, "--kg-drafts", &drafts]);
+        assert!(!with_kg["kg_limits"]["limits"]
+            .as_array()
+            .unwrap()
+            .is_empty());
         let disp = a["conditions"][0]["hydrostatics"]["displacement_t"]
             .as_f64()
             .unwrap();

@@ -101,10 +101,15 @@ pub enum CommandArgs {
         condition: Option<String>,
         #[arg(long, help = JSON_HELP)]
         json: bool,
-        /// Also write the HTML report (without the limiting-KG curve) to FILE; `-`: to
-        /// standard output, instead of the table.
+        /// Also write the HTML report (with the limiting-KG curve only when --kg-drafts
+        /// is given) to FILE; `-`: to standard output, instead of the table.
         #[arg(long, value_name = "FILE")]
         html: Option<PathBuf>,
+        /// Also compute the limiting-KG curve at drafts FROM:TO:STEP (m, even keel) on the
+        /// first assessed condition, as `report --kg-drafts` does (at most 200 drafts);
+        /// `--json` carries it as `kg_limits`.
+        #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true)]
+        kg_drafts: Option<String>,
         /// Verdict of the weather criterion outside its tables' range (IS Code 2.3.5):
         /// fail (not assessed), tables (clamped tables) or simulated (Circ.1200 roll-back
         /// angle); overrides the rule file's `outside_range`.

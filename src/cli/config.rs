@@ -236,6 +236,8 @@ pub enum Command {
         html: Option<Destination>,
         /// `None`: the rule file's.
         outside_range: Option<OutsideRangePolicy>,
+        /// Drafts of the limiting-KG curve (`None`: no curve).
+        kg_drafts_m: Option<Vec<f64>>,
     },
     Report {
         ship: PathBuf,
@@ -613,6 +615,7 @@ impl Command {
                 json,
                 html,
                 outside_range,
+                kg_drafts,
             } => Command::Assess {
                 ship,
                 rules: criteria_rules(rules)?,
@@ -620,6 +623,9 @@ impl Command {
                 json,
                 html: html.map(|h| destination("html", h, json)).transpose()?,
                 outside_range: policy(outside_range)?,
+                kg_drafts_m: kg_drafts
+                    .map(|r| kg_draft_range("kg-drafts", &r))
+                    .transpose()?,
             },
             CommandArgs::Report {
                 ship,

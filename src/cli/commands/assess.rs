@@ -7,9 +7,10 @@ use crate::cli::json::json_text_of_assessment;
 use crate::cli::{Outcome, Status};
 use intact::assessment::dynamic::StageStatus;
 use intact::assessment::findings::summary_line;
-use intact::assessment::{assess_ship, Assessment};
+use intact::assessment::{add_kg_limits_observed, assess_cases, Assessment, ShipModel};
 use intact::hydrostatics::curve::LollStatus;
 use intact::hydrostatics::tanks::load_ship;
+use intact::progress::Progress;
 use intact::rules::Verdict;
 use std::fmt::Write;
 use std::path::Path;
@@ -18,23 +19,22 @@ pub fn run(
     ship_path: &Path,
     rules_arg: &RulesArg,
     condition: Option<&str>,
+    kg_drafts_m: Option<&[f64]>,
     json: bool,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
-    let ship = load_ship(ship_path)?;
-    let (rules, rule_warnings) = rules_arg.load()?;
-    let names: Vec<String> = match condition {
-        Some(n) => vec![ship.condition(n)?.name.clone()],
-        None => vec![],
-    };
-    let a = assess_ship(&ship, &rules, &names)?;
-    let warnings: Vec<String> = rule_warnings
-        .into_iter()
-        .chain(a.warnings.iter().cloned())
-        .collect();
+    let Assessed {
+        assessment: a,
+        warnings,
+    } = assessed(ship_path, rules_arg, condition, kg_drafts_m, progress)?;
     let stdout = if json {
         json_text_of_assessment("assess", &warnings, &a)? + "\n"
     } else {
-        text(&a)
+        let curve = a.kg_limits.as_ref().map(|k| {
+            let trim_m = k.limits.first().map_or(0.0, |r| r.trim_m);
+            format!("\n{}", super::kg_limit::table(&a.ship.name, trim_m, k))
+        });
+        text(&a) + &curve.unwrap_or_default()
     };
     let status = if a.pass {
         Status::Success
@@ -45,6 +45,46 @@ pub fn run(
         stdout,
         warnings,
         status,
+    })
+}
+
+/// An assessment as `assess` makes it, with every warning it gave.
+pub(crate) struct Assessed {
+    pub assessment: Assessment,
+    /// The rule set's warnings, then the assessment's, then the limiting-KG curve's.
+    pub warnings: Vec<String>,
+}
+
+/// Assesses `condition` (default: every condition) of the ship at `ship_path`; with
+/// `kg_drafts_m`, also the limiting-KG curve on the first assessed condition, through the
+/// call `report` makes ([`add_kg_limits_observed`]).
+pub(crate) fn assessed(
+    ship_path: &Path,
+    rules_arg: &RulesArg,
+    condition: Option<&str>,
+    kg_drafts_m: Option<&[f64]>,
+    progress: &dyn Progress,
+) -> anyhow::Result<Assessed> {
+    let ship = load_ship(ship_path)?;
+    let (rules, rule_warnings) = rules_arg.load()?;
+    let names: Vec<String> = match condition {
+        Some(n) => vec![ship.condition(n)?.name.clone()],
+        None => vec![],
+    };
+    let model = ShipModel::new(&ship);
+    let cases = model.cases(&names)?;
+    let mut a = assess_cases(&model, &rules, &cases);
+    if let Some(drafts) = kg_drafts_m {
+        add_kg_limits_observed(&model, &rules, &cases, drafts, &mut a, progress)?;
+    }
+    let warnings: Vec<String> = rule_warnings
+        .into_iter()
+        .chain(a.warnings.iter().cloned())
+        .chain(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()))
+        .collect();
+    Ok(Assessed {
+        assessment: a,
+        warnings,
     })
 }
 

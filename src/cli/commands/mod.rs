@@ -117,11 +117,14 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             json,
             html: None,
             outside_range,
+            kg_drafts_m,
         } => assess::run(
             &ship,
             &RulesArg::new(&rules, outside_range),
             condition.as_deref(),
+            kg_drafts_m.as_deref(),
             json,
+            progress,
         ),
         Command::Assess {
             ship,
@@ -130,12 +133,15 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             json,
             html: Some(out),
             outside_range,
+            kg_drafts_m,
         } => report::assess_with_html(
             &ship,
             &RulesArg::new(&rules, outside_range),
             condition.as_deref(),
+            kg_drafts_m.as_deref(),
             json,
             &out,
+            progress,
         ),
         Command::Report {
             ship,

@@ -7,9 +7,7 @@ use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
 use intact::assessment::inputs::shown_path;
-use intact::assessment::{
-    add_kg_limits_observed, assess_cases, assess_ship, Assessment, Case, ShipModel,
-};
+use intact::assessment::{add_kg_limits_observed, assess_cases, Assessment, Case, ShipModel};
 use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::report::sections::contents_pages::dest_pages;
@@ -174,26 +172,22 @@ pub fn run(
     })
 }
 
-/// `assess --html FILE`: the assess output, and the report (without the KG curve) written.
+/// `assess --html FILE`: the assess output, and the report written (with the limiting-KG
+/// curve only when `kg_drafts_m` is given).
 pub fn assess_with_html(
     ship_path: &Path,
     rules_arg: &RulesArg,
     condition: Option<&str>,
+    kg_drafts_m: Option<&[f64]>,
     json: bool,
     out: &Destination,
+    progress: &dyn Progress,
 ) -> anyhow::Result<Outcome> {
     out.check("the report")?;
-    let ship = load_ship(ship_path)?;
-    let (rules, rule_warnings) = rules_arg.load()?;
-    let names: Vec<String> = match condition {
-        Some(n) => vec![ship.condition(n)?.name.clone()],
-        None => vec![],
-    };
-    let a = assess_ship(&ship, &rules, &names)?;
-    let warnings: Vec<String> = rule_warnings
-        .into_iter()
-        .chain(a.warnings.clone())
-        .collect();
+    let assess::Assessed {
+        assessment: a,
+        warnings,
+    } = assess::assessed(ship_path, rules_arg, condition, kg_drafts_m, progress)?;
     let stdout = match write_report(&a, out, None, None, None)? {
         Written::Stdout(html) => html,
         // the same JSON as `assess --json`
