@@ -65,7 +65,6 @@ pub struct CondView {
     pub gz: ChartView,
     pub criteria: Vec<CritRow>,
     pub weather: Option<ChartView>,
-    pub weather_rows: Vec<Kv>,
     pub sim: Option<SimView>,
     /// The simulated weather criterion's verdict line for the cover, e.g. "✗ 3 critical".
     pub sim_line: String,
@@ -351,46 +350,6 @@ fn particulars(c: &ConditionResult) -> Vec<Kv> {
     ]
 }
 
-fn weather_rows(c: &ConditionResult) -> Vec<Kv> {
-    let Some(d) = c
-        .criteria
-        .iter()
-        .find(|cr| cr.kind == "weather")
-        .and_then(|cr| cr.details.weather())
-    else {
-        return vec![];
-    };
-    vec![
-        kv(
-            "lw1 / lw2 [m]",
-            format!("{} / {}", f(d.lw1_m, 4), f(d.lw2_m, 4)),
-        ),
-        kv("φ0 (steady heel) [deg]", f(d.phi0_deg, 2)),
-        kv("φ1 (roll amplitude) [deg]", f(d.phi1_deg, 2)),
-        kv(
-            "φ1 from",
-            match d.phi1_source {
-                Some("simulated") => format!(
-                    "the simulated roll-back angle (outside-range policy `simulated`); tables: {}°",
-                    f(d.phi1_tables_deg, 2)
-                ),
-                Some("tables_outside_range") => {
-                    "the tables, outside their range (held at their end rows)".into()
-                }
-                Some("tables") => "the tables (IS Code 2.3.4)".into(),
-                _ => "not reached".into(),
-            },
-        ),
-        kv("φ0 − φ1 (roll-back) [deg]", f(d.phi_rollback_deg, 2)),
-        kv("φ2 [deg]", f(d.phi2_deg, 2)),
-        kv(
-            "area a / b [m·rad]",
-            format!("{} / {}", f(d.area_a_mrad, 4), f(d.area_b_mrad, 4)),
-        ),
-        kv("roll period T [s]", f(d.roll_period_s, 2)),
-    ]
-}
-
 fn condition(c: &ConditionResult) -> CondView {
     let (result, class) = pass_word(c.pass);
     let phi2 = c
@@ -401,9 +360,10 @@ fn condition(c: &ConditionResult) -> CondView {
     let mut particulars = particulars(c);
     let particulars_more = particulars.split_off(particulars.len().div_ceil(2));
     let criteria: Vec<CritRow> = c.criteria.iter().map(crit_row).collect();
+    let gz_table = super::sections::gz_table::build(c);
     CondView {
-        gz_table: super::sections::gz_table::build(c),
-        gz_table_wide: super::sections::gz_table::build(c).transposed(),
+        gz_table_wide: gz_table.transposed(),
+        gz_table,
         weather_inputs: super::sections::weather_inputs::build(c),
         criteria_table: super::sections::criteria::criteria(&c.name, &criteria),
         name: c.name.clone(),
@@ -415,7 +375,6 @@ fn condition(c: &ConditionResult) -> CondView {
         gz: gz::gz_chart(c).into(),
         criteria,
         weather: weather::weather_chart(c).map(Into::into),
-        weather_rows: weather_rows(c),
         sim: c
             .weather_sim
             .as_ref()

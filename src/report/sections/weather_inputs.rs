@@ -133,7 +133,17 @@ pub fn build(c: &ConditionResult) -> Option<Table> {
         "φ1",
         f(d.phi1_deg, 1),
         "deg",
-        format!("from the {}", s(d.phi1_source)),
+        match d.phi1_source {
+            Some("simulated") => format!(
+                "from the simulated roll-back angle (outside-range policy `simulated`); tables: {}°",
+                f(d.phi1_tables_deg, 1)
+            ),
+            Some("tables_outside_range") => {
+                "from the tables, outside their range (held at their end rows)".into()
+            }
+            Some("tables") => "from the tables (IS Code 2008 Part A 2.3.4)".into(),
+            _ => "not reached".into(),
+        },
     );
     row(
         "angle limiting area b",
