@@ -6,6 +6,7 @@ pub mod case;
 pub mod dynamic;
 pub mod evaluate;
 pub mod findings;
+pub mod held_poses;
 pub mod inputs;
 pub mod kg_limit;
 pub mod rollback;
