@@ -142,6 +142,9 @@ const MAPPING: Mapping = Mapping {
             "are M items (sgisc.md §2.2, §2.5)",
             "are recalled, unconfirmed choices (not checked against MSC.1/Circ.1627)",
         ),
+        // The limiting-KG search brackets on held poses and confirms each end re-solved
+        // (its limits stay within the 1 mm bracket, checked through `BRACKETED`).
+        (KG_METHOD_BEFORE, KG_METHOD_NOW),
     ],
     fixed: &[
         ("/beam_sea/response/*/status/heel_deg", LEFT_CURVE_HEEL),
@@ -151,6 +154,9 @@ const MAPPING: Mapping = Mapping {
         ),
     ],
 };
+
+const KG_METHOD_BEFORE: &str = "free trim re-solved at every heel for every trial KG, each judged as `assess` judges it (same outside-range policy); 13 KGs from KB to KMt scanned, the ends of the highest passing interval narrowed by Illinois regula falsi / bisection on the smallest relative criterion margin to a 1 mm bracket; LCG = LCB at the given draft and trim";
+const KG_METHOD_NOW: &str = "each limit confirmed by two trial KGs 0.5 mm apart (the lower passing, the upper failing), each with free trim re-solved at every heel and judged as `assess` judges it (same outside-range policy); the ends found on a re-solved case with its poses held at 13 KGs from KB to KMt and narrowed on it (Illinois regula falsi / bisection on the smallest relative criterion margin), re-solved again until confirmed; rows not confirmed so are searched on re-solved cases only, to a 1 mm bracket; LCG = LCB at the given draft and trim";
 
 /// The last component of a path (the baseline keeps file names only; the project may name
 /// its inputs relative to the ship file or as built-in rule sets).

@@ -60,7 +60,8 @@ fn shifted(curve: &GzCurve, dk: f64) -> GzCurve {
     c.deck_edge_immersion_status = curve.deck_edge_immersion_status;
     c.downflooding_deg = curve.downflooding_deg;
     c.downflooding_status = curve.downflooding_status;
-    c.downflooding_opening.clone_from(&curve.downflooding_opening);
+    c.downflooding_opening
+        .clone_from(&curve.downflooding_opening);
     c
 }
 
@@ -87,7 +88,10 @@ mod tests {
         let solved = model.case(&cond).unwrap();
         assert_eq!(held.resolved.kg_fluid_m, kg);
         assert_eq!(held.condition.kg_m, kg);
-        let (gh, gs) = (held.upright().gmt_m.unwrap(), solved.upright().gmt_m.unwrap());
+        let (gh, gs) = (
+            held.upright().gmt_m.unwrap(),
+            solved.upright().gmt_m.unwrap(),
+        );
         assert!((gh - gs).abs() < 1e-9, "GM {gh} vs {gs}");
         assert!((gh - (2.5 + 400.0 / 60.0 - kg)).abs() < 1e-9, "GM {gh}");
         let (th, ts) = (
@@ -115,6 +119,9 @@ mod tests {
         ] {
             assert!((a.unwrap() - b.unwrap()).abs() < 1e-7, "{a:?} vs {b:?}");
         }
-        assert_eq!(h.deck_edge_immersion_deg, reference.curve().deck_edge_immersion_deg);
+        assert_eq!(
+            h.deck_edge_immersion_deg,
+            reference.curve().deck_edge_immersion_deg
+        );
     }
 }

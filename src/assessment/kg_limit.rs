@@ -3,16 +3,24 @@
 //! `assess` judges it, under the same outside-range policy — and the criterion that fails
 //! first above it.
 //!
-//! Exact method: every trial KG re-solves the free-trim equilibrium at every heel (trim
-//! depends on KG once heeled, so GZ = KN − KG·sin φ from one set of cross curves is not
-//! exact with free trim), and is judged by [`evaluate_condition`], the path `assess` takes.
-//! The passing set need not start at KB (the weather criterion's tables end at
-//! KG/d − 1 = −0.3), so [`SCAN_STEPS`] + 1 KGs from KB to KMt are tried first; the ends of
-//! the highest passing interval are then narrowed by the Illinois variant of regula falsi on
-//! the smallest relative margin (bisection where a margin does not decide) to 1 mm.
+//! Exact method: every trial KG that decides a row re-solves the free-trim equilibrium at
+//! every heel (trim depends on KG once heeled, so GZ = KN − KG·sin φ from one set of cross
+//! curves is not exact with free trim), and is judged by [`evaluate_condition`], the path
+//! `assess` takes. The search is bracketed on one re-solved case per draft moved to each trial
+//! KG with its poses held ([`case_at_held_poses`], exact at those poses): [`SCAN_STEPS`] + 1
+//! KGs from KB to KMt (the passing set need not start at KB: the weather criterion's tables
+//! end at KG/d − 1 = −0.3), then the ends of the highest passing interval narrowed on it by
+//! the Illinois variant of regula falsi on the smallest relative margin (bisection where a
+//! margin does not decide). Each end is then re-solved at two KGs 0.5 mm apart: when the
+//! lower passes and the upper fails the end is confirmed; otherwise the re-solved case
+//! nearer the end becomes the new reference and the end is narrowed again. A row the held
+//! poses cannot bracket in [`CONFIRM_ROUNDS`] (or where no KG passes, or everything passes to
+//! KMt unconfirmed) is searched with re-solved cases only: the scan, then the narrowing to
+//! 1 mm.
 
 use super::case::{Case, ShipModel};
 use super::evaluate::evaluate_condition;
+use super::held_poses::case_at_held_poses;
 use crate::hydrostatics::condition::ConditionError;
 use crate::hydrostatics::pose::FloatingPosition;
 use crate::hydrostatics::upright::hydrostatics_at;
@@ -28,6 +36,12 @@ pub const KG_TOLERANCE_M: f64 = 1e-3;
 pub const SCAN_STEPS: usize = 12;
 /// Most trial KGs per row.
 const MAX_EVALUATIONS: usize = 120;
+/// Rounds of re-solving an end predicted on held poses before the row is searched re-solved.
+pub const CONFIRM_ROUNDS: usize = 4;
+/// The scan KG (of [`SCAN_STEPS`]) re-solved as the held poses' first reference.
+const REFERENCE_STEP: usize = 9;
+/// Width to which an end is narrowed on held poses before it is re-solved, m.
+const HELD_TOLERANCE_M: f64 = 0.1 * KG_TOLERANCE_M;
 
 /// What a row's limit is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
@@ -67,6 +81,7 @@ pub struct KgLimitRow {
     pub outside_range: Option<OutsideRange>,
     /// How that policy bore on the weather criterion at `kg_max_m`.
     pub weather_at_limit: Option<PolicyUse>,
+    /// Trial KGs re-solved (free trim at every heel) for this row.
     pub evaluations: usize,
     pub note: Option<String>,
 }
@@ -81,9 +96,11 @@ pub struct KgLimits {
     pub warnings: Vec<String>,
 }
 
-const METHOD: &str = "free trim re-solved at every heel for every trial KG, each judged as `assess` judges it \
-(same outside-range policy); 13 KGs from KB to KMt scanned, the ends of the highest passing interval narrowed \
-by Illinois regula falsi / bisection on the smallest relative criterion margin to a 1 mm bracket; \
+const METHOD: &str = "each limit confirmed by two trial KGs 0.5 mm apart (the lower passing, the upper failing), \
+each with free trim re-solved at every heel and judged as `assess` judges it (same outside-range policy); \
+the ends found on a re-solved case with its poses held at 13 KGs from KB to KMt and narrowed on it \
+(Illinois regula falsi / bisection on the smallest relative criterion margin), re-solved again until confirmed; \
+rows not confirmed so are searched on re-solved cases only, to a 1 mm bracket; \
 LCG = LCB at the given draft and trim";
 
 /// `margin / |required|`, when both exist and the ratio is a number.
@@ -136,66 +153,136 @@ struct Trial<'a> {
 }
 
 /// One evaluated trial KG.
+#[derive(Clone)]
 struct Point {
     kg: f64,
     a: ConditionAssessment,
     score: f64,
+    /// The re-solved case (`None`: judged on held poses).
+    case: Option<Case>,
 }
+
+type Eval<'e> = &'e (dyn Fn(f64) -> Result<Point, ConditionError> + Sync);
 
 impl Trial<'_> {
     fn at(&self, kg_fluid: f64) -> Result<Point, ConditionError> {
         let mut c = self.base.clone();
         // The rule's KG is the fluid KG: take the solid KG so that KG + FSM/Δ = kg_fluid.
         c.kg_m = kg_fluid - c.free_surface_moment_tm / self.displacement_t;
-        let a = evaluate_condition(self.rules, &self.model.case(&c)?).assessment;
+        let case = self.model.case(&c)?;
+        let a = evaluate_condition(self.rules, &case).assessment;
         Ok(Point {
             kg: kg_fluid,
             score: score(&a),
             a,
+            case: Some(case),
         })
     }
 
-    /// Narrows a bracket with a passing and a failing end to [`KG_TOLERANCE_M`]; returns the
-    /// passing and the failing end.
+    /// Trial KG `kg_fluid` judged on `reference`'s poses held.
+    fn held(&self, kg_fluid: f64, reference: &Case) -> Point {
+        let a = evaluate_condition(self.rules, &case_at_held_poses(reference, kg_fluid)).assessment;
+        Point {
+            kg: kg_fluid,
+            score: score(&a),
+            a,
+            case: None,
+        }
+    }
+
+    /// Narrows a bracket with a passing and a failing end to [`KG_TOLERANCE_M`] on re-solved
+    /// cases; returns the passing and the failing end.
     fn refine(
         &self,
-        mut pass: Point,
-        mut fail: Point,
+        pass: Point,
+        fail: Point,
         evaluations: &mut usize,
     ) -> Result<(Point, Point), ConditionError> {
-        let (mut f_pass, mut f_fail) = (pass.score, fail.score);
-        let mut side = 0i8;
-        while (pass.kg - fail.kg).abs() > KG_TOLERANCE_M && *evaluations < MAX_EVALUATIONS {
-            let (lo, hi) = (pass.kg.min(fail.kg), pass.kg.max(fail.kg));
-            let mut x = 0.5 * (lo + hi);
-            if f_pass.is_finite() && f_fail.is_finite() && f_pass > f_fail {
-                let xr = fail.kg - f_fail * (pass.kg - fail.kg) / (f_pass - f_fail);
-                if xr > lo && xr < hi {
-                    x = xr;
-                }
+        refine_with(pass, fail, KG_TOLERANCE_M, &|x| self.at(x), evaluations)
+    }
+
+    /// Confirms the end of a passing interval between `pass_kg` and `fail_kg` (passing and
+    /// failing on `reference`'s held poses) on re-solved cases 0.5 mm apart: the passing and
+    /// the failing end, or `None` when [`CONFIRM_ROUNDS`] do not confirm it.
+    fn confirm(
+        &self,
+        mut pass_kg: f64,
+        mut fail_kg: f64,
+        reference: &Case,
+        evaluations: &mut usize,
+    ) -> Result<Option<(Point, Point)>, ConditionError> {
+        let mut newer: Option<Case> = None;
+        for _ in 0..CONFIRM_ROUNDS {
+            let r = newer.as_ref().unwrap_or(reference);
+            let (hp, hf) = (self.held(pass_kg, r), self.held(fail_kg, r));
+            if !hp.a.pass || hf.a.pass {
+                return Ok(None);
             }
-            // Keep the step from stalling at one end of the bracket.
-            x = x.clamp(lo + 0.25 * KG_TOLERANCE_M, hi - 0.25 * KG_TOLERANCE_M);
-            let p = self.at(x)?;
-            *evaluations += 1;
-            if p.a.pass {
-                f_pass = p.score;
-                pass = p;
-                if side == -1 {
-                    f_fail *= 0.5;
+            let mut held_trials = 0;
+            let eval = |x: f64| Ok(self.held(x, r));
+            let (p, _) = refine_with(hp, hf, HELD_TOLERANCE_M, &eval, &mut held_trials)?;
+            let up = (fail_kg - pass_kg).signum();
+            let (kp, kf) = (p.kg, p.kg + 0.5 * KG_TOLERANCE_M * up);
+            let (ep, ef) = rayon::join(|| self.at(kp), || self.at(kf));
+            let (ep, ef) = (ep?, ef?);
+            *evaluations += 2;
+            match (ep.a.pass, ef.a.pass) {
+                (true, false) => return Ok(Some((ep, ef))),
+                (false, _) => {
+                    fail_kg = kp;
+                    newer = ep.case;
                 }
-                side = -1;
-            } else {
-                f_fail = p.score;
-                fail = p;
-                if side == 1 {
-                    f_pass *= 0.5;
+                (true, true) => {
+                    pass_kg = kf;
+                    newer = ef.case;
                 }
-                side = 1;
             }
         }
-        Ok((pass, fail))
+        Ok(None)
     }
+}
+
+/// Narrows a bracket with a passing and a failing end to `tol_m`, judging with `eval`;
+/// returns the passing and the failing end.
+fn refine_with(
+    mut pass: Point,
+    mut fail: Point,
+    tol_m: f64,
+    eval: Eval,
+    evaluations: &mut usize,
+) -> Result<(Point, Point), ConditionError> {
+    let (mut f_pass, mut f_fail) = (pass.score, fail.score);
+    let mut side = 0i8;
+    while (pass.kg - fail.kg).abs() > tol_m && *evaluations < MAX_EVALUATIONS {
+        let (lo, hi) = (pass.kg.min(fail.kg), pass.kg.max(fail.kg));
+        let mut x = 0.5 * (lo + hi);
+        if f_pass.is_finite() && f_fail.is_finite() && f_pass > f_fail {
+            let xr = fail.kg - f_fail * (pass.kg - fail.kg) / (f_pass - f_fail);
+            if xr > lo && xr < hi {
+                x = xr;
+            }
+        }
+        // Keep the step from stalling at one end of the bracket.
+        x = x.clamp(lo + 0.25 * tol_m, hi - 0.25 * tol_m);
+        let p = eval(x)?;
+        *evaluations += 1;
+        if p.a.pass {
+            f_pass = p.score;
+            pass = p;
+            if side == -1 {
+                f_fail *= 0.5;
+            }
+            side = -1;
+        } else {
+            f_fail = p.score;
+            fail = p;
+            if side == 1 {
+                f_pass *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    Ok((pass, fail))
 }
 
 /// The limiting KG at each draft (at Lpp/2) with trim `trim_m`, other inputs (density,
@@ -296,45 +383,38 @@ fn limit_at(
         note: None,
     };
     let (kb, kmt) = (h.kb_m, h.kmt_m);
-    let scan: Vec<Point> = (0..=SCAN_STEPS)
-        .into_par_iter()
-        .map(|i| trial.at(kb + (kmt - kb) * i as f64 / SCAN_STEPS as f64))
-        .collect::<Result<_, _>>()?;
-    row.evaluations = scan.len();
-    let Some(top) = scan.iter().rposition(|p| p.a.pass) else {
-        let best = scan
-            .iter()
-            .max_by(|x, y| x.score.total_cmp(&y.score))
-            .expect("the scan has points");
-        row.governing = governing(&best.a);
-        row.note = Some(format!(
-            "no KG passes: every criterion was tried at {} KGs from KB = {kb:.3} m to KMt = {kmt:.3} m",
-            scan.len()
-        ));
-        return Ok(row);
+    let scan_kg = |i: usize| kb + (kmt - kb) * i as f64 / SCAN_STEPS as f64;
+    let reference = trial.at(scan_kg(REFERENCE_STEP))?;
+    row.evaluations = 1;
+    let found = match bracketed(&trial, &reference, &scan_kg, &mut row.evaluations)? {
+        Some(found) => found,
+        None => match resolved(&trial, reference, &scan_kg, &mut row.evaluations)? {
+            Ok(found) => found,
+            Err(best) => {
+                row.governing = governing(&best.a);
+                row.note = Some(format!(
+                    "no KG passes: every criterion was tried at {} KGs from KB = {kb:.3} m to KMt = {kmt:.3} m",
+                    SCAN_STEPS + 1
+                ));
+                return Ok(row);
+            }
+        },
     };
-    let bottom = (0..=top)
-        .rev()
-        .take_while(|&i| scan[i].a.pass)
-        .last()
-        .unwrap_or(top);
-    let mut scan: Vec<Option<Point>> = scan.into_iter().map(Some).collect();
-    let mut take = |i: usize| scan[i].take().expect("each scan point is taken once");
-    let upper_pass = take(top);
-    let lower = (bottom > 0).then(|| (take(bottom), take(bottom - 1)));
-    let at_limit = if top == SCAN_STEPS {
-        row.status = LimitStatus::PassesToKmt;
-        row.note =
-            Some("passes up to GM = 0; the curve is not limited by this rule set below KMt".into());
-        upper_pass
-    } else {
-        let (pass, fail) = trial.refine(upper_pass, take(top + 1), &mut row.evaluations)?;
-        row.status = LimitStatus::Limited;
-        row.governing = governing(&fail.a);
-        pass
+    let at_limit = match found.above {
+        None => {
+            row.status = LimitStatus::PassesToKmt;
+            row.note = Some(
+                "passes up to GM = 0; the curve is not limited by this rule set below KMt".into(),
+            );
+            found.at_limit
+        }
+        Some(fail) => {
+            row.status = LimitStatus::Limited;
+            row.governing = governing(&fail.a);
+            found.at_limit
+        }
     };
-    if let Some((pass, fail)) = lower {
-        let (pass, fail) = trial.refine(pass, fail, &mut row.evaluations)?;
+    if let Some((pass, fail)) = found.below {
         row.kg_min_m = Some(pass.kg);
         row.governing_below = governing(&fail.a);
     }
@@ -348,6 +428,117 @@ fn limit_at(
         });
     }
     Ok(row)
+}
+
+/// The ends of a row's highest passing interval, each a passing and a failing re-solved
+/// trial at most 1 mm apart.
+struct Found {
+    /// Passing at KGmax.
+    at_limit: Point,
+    /// Failing just above KGmax (`None`: passes to KMt).
+    above: Option<Point>,
+    /// Passing at KGmin and failing just below it (`None`: the interval reaches KB).
+    below: Option<(Point, Point)>,
+}
+
+/// Highest passing interval of `scan` (by its points' verdicts): the indices of its top and
+/// bottom, `None` when nothing passes.
+fn highest_interval(scan: &[Point]) -> Option<(usize, usize)> {
+    let top = scan.iter().rposition(|p| p.a.pass)?;
+    let bottom = (0..=top)
+        .rev()
+        .take_while(|&i| scan[i].a.pass)
+        .last()
+        .unwrap_or(top);
+    Some((top, bottom))
+}
+
+/// The row bracketed on `reference`'s held poses and confirmed on re-solved cases; `None`
+/// when they do not confirm it (the row is then searched re-solved).
+fn bracketed(
+    trial: &Trial,
+    reference: &Point,
+    scan_kg: &(dyn Fn(usize) -> f64 + Sync),
+    evaluations: &mut usize,
+) -> Result<Option<Found>, ConditionError> {
+    let r = reference.case.as_ref().expect("the reference is re-solved");
+    let scan: Vec<Point> = (0..=SCAN_STEPS)
+        .into_par_iter()
+        .map(|i| trial.held(scan_kg(i), r))
+        .collect();
+    let Some((top, bottom)) = highest_interval(&scan) else {
+        return Ok(None);
+    };
+    let (at_limit, above) = if top == SCAN_STEPS {
+        let p = trial.at(scan_kg(SCAN_STEPS))?;
+        *evaluations += 1;
+        if !p.a.pass {
+            return Ok(None);
+        }
+        (p, None)
+    } else {
+        match trial.confirm(scan[top].kg, scan[top + 1].kg, r, evaluations)? {
+            Some((pass, fail)) => (pass, Some(fail)),
+            None => return Ok(None),
+        }
+    };
+    let below = if bottom > 0 {
+        match trial.confirm(scan[bottom].kg, scan[bottom - 1].kg, r, evaluations)? {
+            Some(b) => Some(b),
+            None => return Ok(None),
+        }
+    } else {
+        None
+    };
+    Ok(Some(Found {
+        at_limit,
+        above,
+        below,
+    }))
+}
+
+/// The row searched on re-solved cases only: the scan (`reference` is its point
+/// [`REFERENCE_STEP`]), the ends of the highest passing interval narrowed to 1 mm. `Err`
+/// holds the point closest to passing when no scanned KG passes.
+fn resolved(
+    trial: &Trial,
+    reference: Point,
+    scan_kg: &(dyn Fn(usize) -> f64 + Sync),
+    evaluations: &mut usize,
+) -> Result<Result<Found, Point>, ConditionError> {
+    let mut scan: Vec<Point> = (0..=SCAN_STEPS)
+        .into_par_iter()
+        .filter(|&i| i != REFERENCE_STEP)
+        .map(|i| trial.at(scan_kg(i)))
+        .collect::<Result<_, _>>()?;
+    scan.insert(REFERENCE_STEP, reference);
+    *evaluations += SCAN_STEPS;
+    let Some((top, bottom)) = highest_interval(&scan) else {
+        let best = scan
+            .into_iter()
+            .max_by(|x, y| x.score.total_cmp(&y.score))
+            .expect("the scan has points");
+        return Ok(Err(best));
+    };
+    let mut scan: Vec<Option<Point>> = scan.into_iter().map(Some).collect();
+    let mut take = |i: usize| scan[i].take().expect("each scan point is taken once");
+    let upper_pass = take(top);
+    let lower = (bottom > 0).then(|| (take(bottom), take(bottom - 1)));
+    let (at_limit, above) = if top == SCAN_STEPS {
+        (upper_pass, None)
+    } else {
+        let (pass, fail) = trial.refine(upper_pass, take(top + 1), evaluations)?;
+        (pass, Some(fail))
+    };
+    let below = match lower {
+        Some((pass, fail)) => Some(trial.refine(pass, fail, evaluations)?),
+        None => None,
+    };
+    Ok(Ok(Found {
+        at_limit,
+        above,
+        below,
+    }))
 }
 
 #[cfg(test)]
