@@ -207,4 +207,70 @@ mod tests {
             assert!((z[k] - a.elevation(k as f64 * dt)).abs() < 1e-10);
         }
     }
+
+    /// The realised spectrum of a long record matches the target: the record's m0 (mean of
+    /// ζ²) and m2 (mean of ζ̇², ζ̇ sampled exactly as Σ ω_i A_i cos(ω_i t − δ_i + π/2)) lie
+    /// within three standard errors of ∫ S and ∫ ω² S over the realised band. The standard
+    /// error of a Gaussian record of length T, Var(m̂_k) ≈ (2π/T)·∫ ω^{2k} S² dω, bounds the
+    /// scatter of the random-phase sum (whose amplitudes are fixed).
+    #[test]
+    fn a_long_record_carries_the_target_moments() {
+        let s = WaveSpectrum::Ittc {
+            hs_m: 4.0,
+            t1_s: 8.0,
+        };
+        let (lo, hi) = s.energy_band(0.001);
+        use crate::dynamics::waves::simpson;
+        let band = |k: i32| simpson(|w: f64| w.powi(k) * s.density(w), lo, hi, 4000);
+        let (dt, n) = (0.25, 43_200);
+        let t = dt * n as f64;
+        let se = |k: i32| {
+            (2.0 * PI / t * simpson(|w: f64| w.powi(2 * k) * s.density(w).powi(2), lo, hi, 4000))
+                .sqrt()
+        };
+        for stream in 0..4 {
+            let sea = IrregularSea::new(s, 200, 2008, stream).unwrap();
+            let c = &sea.components;
+            let z = c.sample_weighted(&vec![1.0; 200], dt, n, 0.0);
+            let zdot = c.sample_weighted(&c.omega, dt, n, 0.5 * PI);
+            let mean_sq = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64;
+            for (k, got) in [(0, mean_sq(&z)), (2, mean_sq(&zdot))] {
+                let (want, e) = (band(k), se(k));
+                assert!(
+                    (got - want).abs() < 3.0 * e,
+                    "stream {stream}: m{k} {got} against {want} ± {e}"
+                );
+            }
+            // the exact derivative: central difference of ζ at t = 100 s
+            let h = 1e-4;
+            let fd = (sea.elevation(100.0 + h) - sea.elevation(100.0 - h)) / (2.0 * h);
+            assert!((zdot[400] - fd).abs() < 1e-6, "{} vs {fd}", zdot[400]);
+        }
+    }
+
+    /// The rotating phasors, re-seeded every 256 samples, stay on the direct sum at every
+    /// sample of a long record, for the wave slope and for components with θ = ω dt from 1e-4
+    /// to 1.4.
+    #[test]
+    fn sampling_equals_the_direct_sum() {
+        let s = WaveSpectrum::Ittc {
+            hs_m: 4.0,
+            t1_s: 8.0,
+        };
+        let sea = IrregularSea::new(s, 203, 5, 1).unwrap();
+        let (dt, n) = (0.05, 3000);
+        let sl = sea.sample_slope(dt, n);
+        for (k, v) in sl.iter().enumerate() {
+            let d = sea.slope(k as f64 * dt);
+            assert!((v - d).abs() < 1e-11, "sample {k}: {v} vs {d}");
+        }
+        let c = Components::realise_in(|w| 1.0 / (1.0 + w), 0.002, 28.0, 37, 9, 2);
+        let z = c.sample_weighted(&vec![1.0; 37], dt, n, 0.3);
+        for (k, v) in z.iter().enumerate() {
+            let direct: f64 = (0..37)
+                .map(|i| c.amplitude[i] * (c.omega[i] * k as f64 * dt - c.phase[i] + 0.3).cos())
+                .sum();
+            assert!((v - direct).abs() < 1e-11, "sample {k}: {v} vs {direct}");
+        }
+    }
 }
