@@ -238,5 +238,61 @@ fn in_a_wave_of_zero_height_the_shift_gz_is_the_calm_shift_gz() {
         ]),
         0,
     ));
-    assert!(text.contains("free surface: shift"), "{text}");
+    assert!(
+        text.contains(
+            "free surface: GM KG + ΣFSM/Δ (IS Code 2008 Part B 3.3); calm GZ the liquid settled at every heel and trim; GZ in waves the liquid settled at every heel and trim"
+        ),
+        "{text}"
+    );
+    let v = json(&exited(
+        intact(&[
+            "gz-wave",
+            p.to_str().unwrap(),
+            "--condition",
+            "slack",
+            "--wave-length",
+            "100",
+            "--wave-height",
+            "0",
+            "--crest",
+            "50",
+            "--json",
+        ]),
+        0,
+    ));
+    let fs = &v["free_surface"];
+    assert_eq!(fs["gm"], "fsm", "{fs}");
+    assert_eq!(fs["calm_gz"], "shift", "{fs}");
+    assert_eq!(fs["gz_in_waves"], "shift", "{fs}");
+    let rise = RHO_TANK * MU * TL * TB.powi(3) / 12.0 / DISPLACEMENT_T;
+    assert!(
+        (fs["virtual_rise_m"].as_f64().unwrap() - rise).abs() < 1e-9 * rise,
+        "{fs}"
+    );
+}
+
+/// `paramroll` does not move the liquid in its GM and GZ tables in waves: it says so, labelled,
+/// in its text and JSON; the same ship in `fsm` says fsm throughout.
+#[test]
+fn paramroll_states_its_free_surface_policy() {
+    let dir = temp_dir("shift-paramroll");
+    for (mode, calm) in [("shift", "shift"), ("fsm", "fsm")] {
+        let p = barge(&dir, BOX, mode);
+        let s = p.to_str().unwrap();
+        let o = intact(&["paramroll", s, "--condition", "slack", "--json"]);
+        let code = o.status.code().unwrap();
+        assert!(code == 0 || code == 1, "exit {code}: {}", stderr(&o));
+        let v = json(&o);
+        let fs = &v["free_surface"];
+        assert_eq!(fs["gm"], "fsm", "{fs}");
+        assert_eq!(fs["calm_gz"], calm, "{fs}");
+        assert_eq!(fs["gz_in_waves"], "fsm", "{fs}");
+        let t = stdout(&intact(&["paramroll", s, "--condition", "slack"]));
+        let expect = if mode == "shift" {
+            "GZ in waves KG + ΣFSM/Δ (IS Code 2008 Part B 3.3)"
+        } else {
+            "free surface: fsm, every GM and GZ curve with KG + ΣFSM/Δ"
+        };
+        assert!(t.contains(expect), "{t}");
+    }
 }

@@ -4,6 +4,7 @@ mod bvh;
 pub mod condition;
 pub mod curve;
 pub mod equilibrium;
+pub mod free_surface_policy;
 pub mod froude_krylov;
 pub mod gz;
 pub mod in_waves;

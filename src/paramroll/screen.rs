@@ -449,6 +449,9 @@ pub fn screen_observed(
         },
         onset_map: onset_points,
         roll_history: history,
+        // GM and the GZ tables in waves are built on `rc.loading` (KG + ΣFSM/Δ): the liquid
+        // does not move in them; C2's calm-water GZ fit is the condition's curve.
+        free_surface: crate::hydrostatics::free_surface_policy::FreeSurfacePolicy::of(rc, false),
         unconfirmed,
         warnings,
     })

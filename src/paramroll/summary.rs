@@ -60,6 +60,8 @@ pub struct ParamRollSummary {
     pub ince_strutt: InceStruttSummary,
     pub onset_map: Vec<OnsetPoint>,
     pub roll_history: TimeHistory,
+    /// How GM and the GZ curves of the screening treat the slack tanks' liquid.
+    pub free_surface: crate::hydrostatics::free_surface_policy::FreeSurfacePolicy,
     /// Items of the rule data that are this implementation's reading of MSC.1/Circ.1627.
     pub unconfirmed: Vec<String>,
     pub warnings: Vec<String>,

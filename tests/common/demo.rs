@@ -200,6 +200,14 @@ pub fn paramroll(lpp_m: f64, gm_m: f64) -> ParamRollSummary {
                 .map(|i| (i as f64 * 0.02).min(1.0) * 20.0 * (i as f64 * 0.25).sin())
                 .collect(),
         },
+        free_surface: intact::hydrostatics::free_surface_policy::FreeSurfacePolicy {
+            fsm_tm: 0.0,
+            virtual_rise_m: 0.0,
+            gm: intact::hydrostatics::free_surface_policy::LiquidTreatment::None,
+            calm_gz: intact::hydrostatics::free_surface_policy::LiquidTreatment::None,
+            gz_in_waves: intact::hydrostatics::free_surface_policy::LiquidTreatment::None,
+            text: "free surface: none (no free-surface moment)".into(),
+        },
         unconfirmed: vec!["demo: R_PR constant".into()],
         warnings: vec![],
     }

@@ -10,6 +10,7 @@ use crate::cli::Outcome;
 use intact::assessment::inputs::ship_input_files;
 use intact::hydrostatics::condition::{hull_model, resolve};
 use intact::hydrostatics::curve::{ImmersionStatus, LollStatus, MaxGzStatus, VanishingStatus};
+use intact::hydrostatics::free_surface_policy::FreeSurfacePolicy;
 use intact::hydrostatics::froude_krylov::FkPressure;
 use intact::hydrostatics::gz::GzOptions;
 use intact::hydrostatics::in_waves::{BalancedGm, HullInWaves};
@@ -41,6 +42,8 @@ pub(crate) struct CurveJson<'a> {
     downflooding_status: ImmersionStatus,
     angle_of_loll_deg: Option<f64>,
     loll_status: LollStatus,
+    /// How GM and the curve treat the slack tanks' liquid.
+    free_surface: FreeSurfacePolicy,
 }
 
 #[derive(Serialize, schemars::JsonSchema)]
@@ -51,6 +54,8 @@ pub(crate) struct SweepJson {
     crests: Vec<BalancedGm>,
     gm_mean_m: f64,
     gm_half_range_m: f64,
+    /// How GM treats the slack tanks' liquid.
+    free_surface: FreeSurfacePolicy,
 }
 
 /// The wave of `gz-wave` and its pressure model.
@@ -97,11 +102,9 @@ pub fn run(
         calm.draft_m,
         calm.trim_m
     );
-    let head = if rc.liquids.is_some() {
-        head + "  free surface: shift (the GZ curve settles each slack tank's liquid at every heel and trim; every GM uses KG + ΣFSM/Δ, IS Code 2008 Part B 3.3)\n"
-    } else {
-        head
-    };
+    // The curve in the wave moves the liquid as the calm one does (`hw.liquids`).
+    let policy = FreeSurfacePolicy::of(&rc, true);
+    let head = format!("{head}  {}\n", policy.text);
     let stdout = match *crest {
         CrestChoice::At(x) => {
             let w = LongitudinalWave::new(wave_length_m, wave_height_m, x)?;
@@ -142,6 +145,7 @@ pub fn run(
                         downflooding_status: c.downflooding_status,
                         angle_of_loll_deg: c.angle_of_loll_deg,
                         loll_status: c.loll_status,
+                        free_surface: policy,
                     },
                 )?
             } else {
@@ -191,6 +195,7 @@ pub fn run(
                 gm_mean_m: mean,
                 gm_half_range_m: 0.5 * (max - min),
                 crests,
+                free_surface: policy,
             };
             if json {
                 json_text("gz-wave", &ship_input_files(&ship), &warnings, &sweep)?

@@ -71,6 +71,7 @@ pub fn run(
             "{} — parametric-roll screening, condition {condition:?}",
             ship.name
         );
+        let _ = writeln!(t, "{}", s.free_surface.text);
         let l1 = &s.level1;
         let method = |m: Level1Method| match m {
             Level1Method::WaterplaneInertia => "waterplane_inertia",

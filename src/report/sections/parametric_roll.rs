@@ -35,6 +35,8 @@ pub struct ParamRollSection {
     pub damping_assumed: bool,
     pub level1: Table,
     pub level1_note: String,
+    /// How GM and the GZ curves treat the slack tanks' liquid.
+    pub free_surface: String,
     pub c1: Option<Table>,
     pub c2: Option<Table>,
     /// Per C2 case with contributions: its sea states that matter.
@@ -487,6 +489,7 @@ pub fn build(cond: &str, p: &ParamRollSummary) -> ParamRollSection {
         damping_assumed: v.damping.assumed,
         level1,
         level1_note,
+        free_surface: p.free_surface.text.clone(),
         c1: l2.and_then(|l| c1_table(&id, l)),
         c2: l2.and_then(|l| c2_table(&id, l)),
         c2_sea_states: l2.map_or(vec![], |l| {
