@@ -24,7 +24,7 @@ use super::equilibrium::{
 use super::model::HullModel;
 use super::pose::FloatingPosition;
 use super::pose_check::check_floating;
-use super::tanks::{Attitude, LiquidShift, MovingGravity};
+use super::tanks::{Attitude, LiquidShift, MovingGravity, Settling};
 use super::upright::{hydrostatics_at, Hydrostatics};
 use super::water::Water;
 use crate::numeric::brent;
@@ -119,10 +119,11 @@ impl Moving<'_> {
         heel_rad: f64,
         trim_rad: f64,
         near: Option<&MovingGravity>,
+        settling: Settling,
     ) -> Result<MovingGravity, EquilibriumError> {
         let att = Attitude { heel_rad, trim_rad };
         self.liquids
-            .gravity_at(self.solid, displacement_t, &att, near)
+            .gravity_at(self.solid, displacement_t, &att, near, settling)
             .map_err(|e| EquilibriumError::Tank(Box::new(e)))
     }
 }
@@ -179,7 +180,13 @@ impl Solver<'_> {
                 let tol = self.settings.lever_tol_m;
                 let mut target = self.target;
                 let mut trim = self.mode_trim.unwrap_or(guess.trim_rad);
-                let mut settled = m.gravity(self.displacement_t, heel_rad, trim, near)?;
+                // With free trim the first settling only predicts G (one clip per tank):
+                // the G accepted is always one settled exactly at the trim found.
+                let first = match self.mode_trim {
+                    Some(_) => Settling::Exact,
+                    None => Settling::Predicted,
+                };
+                let mut settled = m.gravity(self.displacement_t, heel_rad, trim, near, first)?;
                 target.gravity = settled.gravity;
                 let mut e = solve(&target, guess)?;
                 let mut passes = 1;
@@ -197,8 +204,13 @@ impl Solver<'_> {
                         e = solve(&target, e.position)?;
                     }
                     let pos = e.position;
-                    let g =
-                        m.gravity(self.displacement_t, heel_rad, pos.trim_rad, Some(&settled))?;
+                    let g = m.gravity(
+                        self.displacement_t,
+                        heel_rad,
+                        pos.trim_rad,
+                        Some(&settled),
+                        Settling::Exact,
+                    )?;
                     let moved = (g.gravity - target.gravity).norm();
                     if moved <= tol {
                         break (e, g.gravity, Some(g));

@@ -297,6 +297,31 @@ impl TankModel {
         volume_m3: f64,
         surface_point: Option<[f64; 3]>,
     ) -> Result<SettledCentroid, TankError> {
+        self.settle_near(att, volume_m3, surface_point, SLAB_STEP)
+    }
+
+    /// As [`Self::settled_centroid_near`], the first Newton step that stays inside the
+    /// level's bracket closed by the slab whatever its size: usually one clip. Its error is
+    /// second order in that step (½·dA/dh·step² of volume); a prediction only, to balance the
+    /// hull on before the liquid is settled exactly at the trim found.
+    pub fn predicted_centroid_near(
+        &self,
+        att: &Attitude,
+        volume_m3: f64,
+        surface_point: Option<[f64; 3]>,
+    ) -> Result<SettledCentroid, TankError> {
+        self.settle_near(att, volume_m3, surface_point, f64::INFINITY)
+    }
+
+    /// The settled centroid, a last Newton step of at most `slab_step` of the height closed
+    /// by the slab of the free surface.
+    fn settle_near(
+        &self,
+        att: &Attitude,
+        volume_m3: f64,
+        surface_point: Option<[f64; 3]>,
+        slab_step: f64,
+    ) -> Result<SettledCentroid, TankError> {
         let target = volume_m3 / self.permeability;
         if !(target > 0.0 && target < self.volume_m3) {
             return Err(TankError::BadAmount {
@@ -313,7 +338,7 @@ impl TankModel {
             height,
             target,
             surface_point,
-            SLAB_STEP * height,
+            slab_step * height,
             volume_m3,
         )?;
         let w = &l.w;

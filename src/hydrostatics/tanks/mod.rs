@@ -24,7 +24,7 @@ pub use liquid::{Liquid, SettledCentroid};
 pub use loading_table::{loading_table, LoadingTable, LoadingTotals, TankTrim};
 pub use model::{Attitude, TankModel};
 pub use resolve::{load_ship, parts_table, shift_for, tank_models, LoadError};
-pub use shift::{LiquidShift, MovingGravity, ShiftedGravity};
+pub use shift::{LiquidShift, MovingGravity, Settling, ShiftedGravity};
 pub use sounding_table::{default_soundings, sounding_table, SoundingRow, SoundingTable};
 
 #[cfg(test)]

@@ -51,6 +51,16 @@ impl PartialEq for LiquidShift {
     }
 }
 
+/// How exactly [`LiquidShift::gravity_at`] settles the liquid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Settling {
+    /// To round-off ([`TankModel::settled_centroid_near`]).
+    Exact,
+    /// One clip per tank, its Newton step closed by the slab
+    /// ([`TankModel::predicted_centroid_near`]): a prediction to balance the hull on.
+    Predicted,
+}
+
 /// The centre of gravity at an attitude and its rate of change with the trim.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MovingGravity {
@@ -159,13 +169,17 @@ impl LiquidShift {
         displacement_t: f64,
         att: &Attitude,
         near: Option<&MovingGravity>,
+        settling: Settling,
     ) -> Result<MovingGravity, TankError> {
         let near = near
             .map(|n| &n.surfaces_m)
             .filter(|s| s.len() == self.tanks.len());
         let each = self.each(|(i, t)| {
             let from = near.map_or(t.surface_m, |s| Some(s[i]));
-            t.model.settled_centroid_near(att, t.volume_m3, from)
+            match settling {
+                Settling::Exact => t.model.settled_centroid_near(att, t.volume_m3, from),
+                Settling::Predicted => t.model.predicted_centroid_near(att, t.volume_m3, from),
+            }
         })?;
         let (mut moved, mut per_trim) = (Vector3::zeros(), Vector3::zeros());
         for (s, t) in each.iter().zip(&self.tanks) {
