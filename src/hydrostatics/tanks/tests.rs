@@ -471,3 +471,42 @@ fn the_settled_centroid_and_its_trim_rate_match_the_clipped_liquid() {
         }
     }
 }
+
+/// The predicted centroid (one clip from a surface 1–4° of heel away, its Newton step closed by
+/// the slab whatever its size) equals the settled one to round-off in a wall-sided tank (the
+/// slab is then exact), and in a tank cut by the Wigley hull it is off by less as the hint
+/// comes nearer (second order in the step, so fourth in the heel moved).
+#[test]
+fn the_predicted_centroid_is_exact_for_a_wall_sided_tank_and_close_for_a_curved_one() {
+    let boxed = TankModel::new("B", &box_mesh(20.0, 8.0, 4.0, 4, 3, 2), 0.98, 1.0);
+    let hull = wigley(100.0, 10.0, 6.25, 10.0, 40, 16);
+    let bx = AxisBox {
+        min: [17.3, 0.0, 0.0],
+        max: [41.9, 8.0, 4.4],
+    };
+    let curved = TankModel::new("W", &clip_to_box(&hull, &bx).unwrap(), 0.97, 1.0);
+    let heel = |deg: f64| Attitude {
+        heel_rad: deg.to_radians(),
+        trim_rad: 0.0,
+    };
+    let error = |t: &TankModel, from_deg: f64, to_deg: f64| {
+        let v = 0.5 * t.capacity_m3();
+        let hint = t.settled_centroid_near(&heel(from_deg), v, None).unwrap();
+        let p = t
+            .predicted_centroid_near(&heel(to_deg), v, Some(hint.surface_m))
+            .unwrap();
+        let e = t.settled_centroid_near(&heel(to_deg), v, None).unwrap();
+        (p.centroid_m - e.centroid_m).norm()
+    };
+    for (from, to) in [(0.0, 1.0), (10.0, 12.0), (20.0, 24.0)] {
+        let e = error(&boxed, from, to);
+        assert!(e < 1e-10, "box {from}° → {to}°: {e}");
+    }
+    let (far, near) = (error(&curved, 20.0, 24.0), error(&curved, 22.0, 24.0));
+    // The step is second order in the heel moved, its slab's error second order in the step:
+    // halving the distance divides the error by about 16 (15.5 seen), at least 8 required.
+    assert!(
+        near < 1e-8 && far > 8.0 * near,
+        "{near} (2° away) vs {far} (4° away)"
+    );
+}
