@@ -125,6 +125,9 @@ const MAPPING: Mapping = Mapping {
         // Per C2 case, the sea states that make up its C2 (W·C > 0, largest first).
         "/level2/c2_cases/*/sea_states",
         "/assessment/conditions/*/paramroll/level2/c2_cases/*/sea_states",
+        // Parametric roll states how its GM and GZ curves treat the tanks' liquid.
+        "/free_surface",
+        "/assessment/conditions/*/paramroll/free_surface",
     ],
     // The assessment's layout version, raised for `kg_limits`.
     versioned: &[
