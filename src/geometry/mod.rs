@@ -20,6 +20,7 @@ pub mod ply;
 mod polygon;
 pub mod primitives;
 pub mod refine;
+pub mod silhouette;
 pub mod repair;
 pub mod stl;
 pub mod validate;
