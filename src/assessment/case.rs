@@ -150,9 +150,10 @@ impl Case {
         let windage = ship
             .windage_at(cond, gz.upright.draft_aft_m, gz.upright.draft_fwd_m)
             .map(|w| WindageInput {
-                area_m2: w.area_m2,
-                centroid_above_wl_m: w.centroid_above_wl_m,
+                area_m2: w.windage.area_m2,
+                centroid_above_wl_m: w.windage.centroid_above_wl_m,
                 lever_reference: LeverReference::HalfDraft,
+                source: w.source,
             });
         Ok(Self {
             ship_name: ship.name.clone(),

@@ -121,6 +121,7 @@ mod tests {
             area_m2: 500.0,
             centroid_above_wl_m: 2.5,
             lever_reference: LeverReference::HalfDraft,
+            source: crate::rules::windage::WindageSource::Given,
         });
         let a = assess(&rules, &inp);
         let area =

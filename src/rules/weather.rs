@@ -87,6 +87,8 @@ pub struct WeatherDetails {
     pub windage_centroid_above_wl_m: Option<f64>,
     pub lever_z_m: Option<f64>,
     pub z_reference: Option<&'static str>,
+    /// Where A and its centroid come from (given, assumed, profile, meshes).
+    pub windage_source: Option<&'static str>,
     pub displacement_t: f64,
     pub draft_m: f64,
     pub lw1_m: Option<f64>,
@@ -482,6 +484,7 @@ impl WeatherRule {
         d.windage_centroid_above_wl_m = Some(w.centroid_above_wl_m);
         d.lever_z_m = Some(z);
         d.z_reference = Some(w.reference_name());
+        d.windage_source = Some(w.source.describe());
         d.lw1_m = Some(lw1);
         d.lw2_m = Some(lw2);
         // 2.3.4 roll amplitude

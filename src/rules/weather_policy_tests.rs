@@ -40,6 +40,7 @@ fn box_input(c: &crate::hydrostatics::GzCurve) -> AssessmentInput<'_> {
         area_m2: 500.0,
         centroid_above_wl_m: 2.5,
         lever_reference: LeverReference::HalfDraft,
+        source: crate::rules::windage::WindageSource::Given,
     });
     inp
 }
@@ -181,6 +182,7 @@ fn inside_the_range_every_policy_is_the_code() {
         area_m2: 1500.0,
         centroid_above_wl_m: 6.0,
         lever_reference: LeverReference::HalfDraft,
+        source: crate::rules::windage::WindageSource::Given,
     });
     inp.deck_edge_immersion_deg = Some(20.0);
     let base = rule(OutsideRangePolicy::Fail).evaluate_details(&inp);

@@ -51,6 +51,7 @@ fn ship(curve: &GzCurve) -> AssessmentInput<'_> {
             area_m2: AREA,
             centroid_above_wl_m: ZC,
             lever_reference: LeverReference::HalfDraft,
+            source: crate::rules::windage::WindageSource::Given,
         }),
         roll_period_s: None,
         deck_edge_immersion_deg: Some(20.0),
@@ -234,6 +235,7 @@ fn box_barge_outside_empirical_range_is_flagged() {
         area_m2: 500.0,
         centroid_above_wl_m: 2.5,
         lever_reference: LeverReference::HalfDraft,
+        source: crate::rules::windage::WindageSource::Given,
     });
     let e = rule().evaluate_details(&inp);
     let d = &e.details;

@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+pub use crate::ship::windage::WindageSource;
+
 /// Where the lever Z is measured to (Part A 2.3.2: either is allowed; the report says which).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "to", rename_all = "snake_case")]
@@ -22,6 +24,8 @@ pub struct WindageInput {
     /// Height of the centroid of A above the waterline (m).
     pub centroid_above_wl_m: f64,
     pub lever_reference: LeverReference,
+    /// Where A and the centroid come from.
+    pub source: WindageSource,
 }
 
 impl WindageInput {
@@ -53,6 +57,7 @@ mod tests {
             area_m2: 500.0,
             centroid_above_wl_m: 2.5,
             lever_reference: LeverReference::HalfDraft,
+            source: WindageSource::Given,
         };
         assert_eq!(w.lever_z_m(5.0), 5.0);
         let u = WindageInput {

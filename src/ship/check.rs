@@ -10,9 +10,9 @@ use super::damping::{check_damping, DampingScope};
 use super::derive::{expand_derived, Pending};
 use super::error::ShipError;
 use super::loading::LoadingSpec;
-use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile};
+use super::parse::{HullSource, HullSpec, LengthUnit, ShipFile, SuperstructureSpec};
 use super::particulars::Particulars;
-use super::raw::{RawHull, RawParticulars, RawShip, S};
+use super::raw::{RawHull, RawParticulars, RawShip, RawSuperstructure, S};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 
@@ -115,7 +115,16 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         .as_ref()
         .map(|w| check_profile(&cx, w))
         .transpose()?;
-    if windage_profile.is_some() {
+    let superstructures = check_superstructures(&cx, &raw.superstructure, hull.units)?;
+    if let (Some(_), Some(s)) = (&raw.windage, raw.superstructure.first()) {
+        return Err(cx.err(
+            "superstructure.mesh",
+            None,
+            Some(s.mesh.span()),
+            "give the windage either as [windage] profile or as [[superstructure]] meshes, not both",
+        ));
+    }
+    if windage_profile.is_some() || !superstructures.is_empty() {
         let with_windage = conditions
             .iter()
             .filter(|c| c.windage.is_some())
@@ -128,7 +137,7 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
             );
         for name in with_windage {
             warnings.push(format!(
-                "condition '{name}' gives windage_area_m2 and windage_centroid_above_wl_m; they are used instead of [windage] profile"
+                "condition '{name}' gives windage_area_m2 and windage_centroid_above_wl_m; they are used instead of the ship's windage profile or superstructure meshes"
             ));
         }
     }
@@ -141,6 +150,7 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
         openings,
         deck_edge,
         windage_profile,
+        superstructures,
         warnings,
         loading: LoadingSpec {
             lightship,
@@ -153,20 +163,41 @@ pub(super) fn check(raw: RawShip, text: &str, path: &Path) -> Result<ShipFile, S
     })
 }
 
+fn parse_units(cx: &Ctx, key: &str, u: &S<String>) -> Result<LengthUnit, ShipError> {
+    match u.get_ref().as_str() {
+        "m" => Ok(LengthUnit::Metre),
+        "mm" => Ok(LengthUnit::Millimetre),
+        "ft" => Ok(LengthUnit::Foot),
+        other => Err(cx.err(
+            key,
+            None,
+            Some(u.span()),
+            format!("unit \"{other}\" is not supported; use \"m\", \"mm\" or \"ft\""),
+        )),
+    }
+}
+
+/// `[[superstructure]]` tables: a mesh file each, units defaulting to the hull's.
+fn check_superstructures(
+    cx: &Ctx,
+    raw: &[RawSuperstructure],
+    hull_units: LengthUnit,
+) -> Result<Vec<SuperstructureSpec>, ShipError> {
+    raw.iter()
+        .map(|s| {
+            Ok(SuperstructureSpec {
+                path: non_empty_path(cx, "superstructure.mesh", &s.mesh)?.into(),
+                units: match &s.units {
+                    Some(u) => parse_units(cx, "superstructure.units", u)?,
+                    None => hull_units,
+                },
+            })
+        })
+        .collect()
+}
+
 fn check_hull(cx: &Ctx, h: &RawHull) -> Result<HullSpec, ShipError> {
-    let units = match h.units.get_ref().as_str() {
-        "m" => LengthUnit::Metre,
-        "mm" => LengthUnit::Millimetre,
-        "ft" => LengthUnit::Foot,
-        other => {
-            return Err(cx.err(
-                "hull.units",
-                None,
-                Some(h.units.span()),
-                format!("unit \"{other}\" is not supported; use \"m\", \"mm\" or \"ft\""),
-            ))
-        }
-    };
+    let units = parse_units(cx, "hull.units", &h.units)?;
     if let Some(parts) = &h.part {
         if h.mesh.is_some() || h.offsets.is_some() {
             return Err(cx.err(

@@ -8,7 +8,7 @@ use super::opening::Opening;
 use super::parse::{parse_ship_str, HullSource, ShipFile};
 use super::particulars::Particulars;
 use super::tank_geometry::{build_tanks, check_contents};
-use super::windage::{condition_windage, Windage};
+use super::windage::{condition_windage, windage_from_meshes, SourcedWindage, WindageSource};
 use crate::geometry::mesh_file::read_mesh;
 use crate::geometry::offsets::{read_offsets, OffsetsOptions};
 use crate::geometry::parts::{check_parts_apart, join_parts, HullPart};
@@ -39,6 +39,8 @@ pub struct Ship {
     /// The starboard line is its mirror image (see `opening::deck_edge_both_sides`).
     pub deck_edge: Vec<Point3<f64>>,
     pub windage_profile: Option<Vec<(f64, f64)>>,
+    /// `[[superstructure]]` meshes, each validated, in metres (paths resolved).
+    pub superstructures: Vec<HullPart>,
     pub warnings: Vec<String>,
     /// `[lightship]`, the tanks with their geometry, and the conditions built from them.
     pub loading: ShipLoading,
@@ -53,21 +55,47 @@ impl Ship {
         find_condition(&self.conditions, name, &self.path)
     }
 
-    /// Windage of `condition` floating at these end drafts (see
-    /// [`condition_windage`]); `None` means the weather criterion is not evaluable.
+    /// Windage of `condition` floating at these end drafts, and its source: the condition's
+    /// own A and Z, else the `[windage] profile` (see [`condition_windage`]), else the
+    /// silhouette of the hull and the `[[superstructure]]` meshes; `None` means the weather
+    /// criterion is not evaluable (no windage data; never defaulted).
     pub fn windage_at(
         &self,
         condition: &Condition,
         draft_aft_m: f64,
         draft_fwd_m: f64,
-    ) -> Option<Windage> {
-        condition_windage(
-            condition.windage,
-            self.windage_profile.as_deref(),
-            self.particulars.lpp_m,
-            draft_aft_m,
-            draft_fwd_m,
-        )
+    ) -> Option<SourcedWindage> {
+        let lpp = self.particulars.lpp_m;
+        if condition.windage.is_some() || self.windage_profile.is_some() {
+            let given = condition.windage.is_some();
+            let assumed = given
+                && self.assumed.iter().any(|k| {
+                    k.ends_with("windage_area_m2") || k.ends_with("windage_centroid_above_wl_m")
+                });
+            let source = match (given, assumed) {
+                (true, true) => WindageSource::Assumed,
+                (true, false) => WindageSource::Given,
+                _ => WindageSource::Profile,
+            };
+            return condition_windage(
+                condition.windage,
+                self.windage_profile.as_deref(),
+                lpp,
+                draft_aft_m,
+                draft_fwd_m,
+            )
+            .map(|windage| SourcedWindage { windage, source });
+        }
+        if self.superstructures.is_empty() {
+            return None;
+        }
+        let meshes: Vec<&Mesh> = std::iter::once(&self.hull.mesh)
+            .chain(self.superstructures.iter().map(|p| &p.mesh))
+            .collect();
+        Some(SourcedWindage {
+            windage: windage_from_meshes(&meshes, draft_aft_m, draft_fwd_m, lpp),
+            source: WindageSource::Meshes,
+        })
     }
 }
 
@@ -247,6 +275,7 @@ pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
         source: Box::new(source),
     })?;
     check_against_mesh(&file, &mesh, &mut warnings)?;
+    let superstructures = read_superstructures(path, &file)?;
     let tanks = build_tanks(path, &file.loading, &mesh)?;
     check_contents(path, &file.loading, &tanks)?;
     let loading = ShipLoading {
@@ -268,11 +297,41 @@ pub fn load_ship_with_tanks(path: &Path) -> Result<Ship, ShipError> {
         conditions: file.conditions,
         openings: file.openings,
         windage_profile: file.windage_profile,
+        superstructures,
         warnings,
         loading,
         identity: file.identity,
         assumed: file.assumed,
     })
+}
+
+/// Reads and validates every `[[superstructure]]` mesh (path relative to the ship file).
+fn read_superstructures(path: &Path, file: &ShipFile) -> Result<Vec<HullPart>, ShipError> {
+    let base = path.parent().unwrap_or_else(|| Path::new(""));
+    file.superstructures
+        .iter()
+        .map(|s| {
+            let p = base.join(&s.path);
+            if !p.is_file() {
+                return Err(ShipError::HullNotFound {
+                    path: path.to_path_buf(),
+                    hull_path: p,
+                });
+            }
+            let mesh = read_mesh(&p).map_err(|source| ShipError::Geometry {
+                path: path.to_path_buf(),
+                hull_path: p.clone(),
+                source: Box::new(source),
+            })?;
+            let mesh = s.units.mesh_in_metres(mesh);
+            validate(&mesh, &ValidationHints::default()).map_err(|d| ShipError::Mesh {
+                path: path.to_path_buf(),
+                hull_path: p.clone(),
+                source: Box::new(d),
+            })?;
+            Ok(HullPart { path: p, mesh })
+        })
+        .collect()
 }
 
 /// Checks that need the hull: a displacement the whole hull cannot carry is an error

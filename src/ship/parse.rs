@@ -95,6 +95,13 @@ pub struct HullSpec {
     pub units: LengthUnit,
 }
 
+/// One `[[superstructure]]`: a closed mesh file and its length unit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SuperstructureSpec {
+    pub path: PathBuf,
+    pub units: LengthUnit,
+}
+
 /// A parsed and checked ship file, hull not yet read.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ShipFile {
@@ -110,6 +117,8 @@ pub struct ShipFile {
     pub deck_edge: Option<Vec<Point3<f64>>>,
     /// Lateral windage profile `[windage] profile` (x, z), closed implicitly, if given.
     pub windage_profile: Option<Vec<(f64, f64)>>,
+    /// `[[superstructure]]` meshes (paths as written), for the windage silhouette.
+    pub superstructures: Vec<SuperstructureSpec>,
     /// Things that are allowed but look wrong.
     pub warnings: Vec<String>,
     /// `[lightship]`, `[[tank]]` and the conditions built from them.

@@ -19,6 +19,9 @@ pub(super) struct RawShip {
     pub opening: Vec<RawOpening>,
     pub deck_edge: Option<RawDeckEdge>,
     pub windage: Option<RawWindage>,
+    /// `[[superstructure]]`: closed meshes above the hull, for the windage silhouette.
+    #[serde(default)]
+    pub superstructure: Vec<RawSuperstructure>,
     pub damping: Option<S<RawDamping>>,
     pub lightship: Option<S<RawLightship>>,
     #[serde(default)]
@@ -43,6 +46,14 @@ pub(super) struct RawHull {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawHullPart {
     pub mesh: S<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct RawSuperstructure {
+    pub mesh: S<String>,
+    /// Defaults to the hull's `units`.
+    pub units: Option<S<String>>,
 }
 
 #[derive(Debug, Deserialize)]

@@ -9,11 +9,69 @@
 
 use serde::Serialize;
 
+use crate::geometry::silhouette::{silhouette_above, LateralWaterline};
+use crate::geometry::Mesh;
+
 /// Lateral windage area above the waterline and the height of its centroid above it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Windage {
     pub area_m2: f64,
     pub centroid_above_wl_m: f64,
+}
+
+/// Where a condition's A and Z come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum WindageSource {
+    /// The condition's `windage_area_m2` and `windage_centroid_above_wl_m`.
+    Given,
+    /// As `Given`, with the keys listed in the ship file's `assumed`.
+    Assumed,
+    /// The ship's `[windage] profile` clipped at the waterline.
+    Profile,
+    /// The silhouette of the hull and the `[[superstructure]]` meshes above the waterline.
+    Meshes,
+}
+
+impl WindageSource {
+    /// Short description, for reports.
+    pub fn describe(self) -> &'static str {
+        match self {
+            WindageSource::Given => "given in the condition",
+            WindageSource::Assumed => "given in the condition, marked assumed",
+            WindageSource::Profile => "[windage] profile at the waterline",
+            WindageSource::Meshes => "computed from the hull and superstructure meshes",
+        }
+    }
+}
+
+/// A condition's windage and where it comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SourcedWindage {
+    pub windage: Windage,
+    pub source: WindageSource,
+}
+
+/// Windage of the union of `meshes` (closed, ship frame) above the waterline through
+/// `draft_aft_m` at x = 0 and `draft_fwd_m` at x = `lpp`: the exact lateral silhouette (see
+/// `geometry::silhouette`), overlapping projections counted once.
+pub fn windage_from_meshes(
+    meshes: &[&Mesh],
+    draft_aft_m: f64,
+    draft_fwd_m: f64,
+    lpp: f64,
+) -> Windage {
+    let s = silhouette_above(
+        meshes,
+        LateralWaterline {
+            z_at_x0_m: draft_aft_m,
+            slope: (draft_fwd_m - draft_aft_m) / lpp,
+        },
+    );
+    Windage {
+        area_m2: s.area_m2,
+        centroid_above_wl_m: s.centroid_above_wl_m(),
+    }
 }
 
 /// Clip `profile` (x, z) by the waterline through `draft_aft_m` at x = 0 and `draft_fwd_m` at

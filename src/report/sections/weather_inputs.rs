@@ -60,7 +60,9 @@ pub fn build(c: &ConditionResult) -> Option<Table> {
         "A",
         f(d.windage_area_m2, 1),
         "m²",
-        String::new(),
+        d.windage_source
+            .map(|s| format!("A and its centroid: {s}"))
+            .unwrap_or_default(),
     );
     row(
         "windage lever, centroid to the lateral resistance point",
