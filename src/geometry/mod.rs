@@ -15,6 +15,7 @@ pub mod mesh_file;
 pub mod obj;
 pub mod offsets;
 mod offsets_parse;
+mod offsets_parts;
 pub mod parts;
 pub mod ply;
 mod polygon;
@@ -32,7 +33,8 @@ pub use mesh::Mesh;
 pub use mesh_file::{decode_mesh, mesh_format, read_mesh, MeshFormat};
 pub use obj::{parse_obj_bytes, write_obj};
 pub use offsets::{
-    hull_from_stations, parse_offsets_str, read_offsets, OffsetsHull, OffsetsOptions, Station,
+    hull_from_stations, parse_offsets_str, read_offsets, OffsetsHull, OffsetsOptions, SectionPart,
+    Station,
 };
 pub use parts::{check_parts_apart, join_parts, Contact, HullPart, PART_TOLERANCE_M};
 pub use ply::{parse_ply_bytes, write_ply_ascii, write_ply_binary};

@@ -22,6 +22,10 @@
 //! deck-at-side line is a mesh edge line and the deck is flat. The
 //! port half is mirrored to starboard (centreline vertices shared), and the first and last
 //! stations are closed by planar caps (ear clipping), unless they have zero width (pointed end).
+//!
+//! Sections in several parts (a last column `part` naming each row's part) follow
+//! `offsets_parts`: the main part is built as above, every other part is lofted into a closed
+//! body of its own, and the parts of a section must lie apart.
 
 use std::path::Path;
 
@@ -32,6 +36,7 @@ use super::earcut::triangulate;
 use super::error::GeometryError;
 use super::mesh::Mesh;
 use super::offsets_parse::parse_offsets;
+use super::offsets_parts::{check_apart, loft_parts, split_parts};
 use super::validate::{validate, ValidationHints};
 
 /// How to read and close an offsets table.
@@ -43,8 +48,18 @@ pub struct OffsetsOptions {
     pub unit_scale: f64,
 }
 
+/// One part of a section as given (port side, metres), in file order.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct SectionPart {
+    pub name: String,
+    /// (y ≥ 0, z) points; a closed loop repeats its first point as its last.
+    pub points: Vec<(f64, f64)>,
+    /// Line of the part's first row in the file (0 when built in code).
+    pub line: usize,
+}
+
 /// One transverse section, port side.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Station {
     /// Position from the AP, metres.
     pub x_m: f64,
@@ -55,6 +70,10 @@ pub struct Station {
     /// height on the centreline (camber; equal to the last point's z for a flat deck). `None`:
     /// the side is carried vertically to the moulded depth and the deck is flat there.
     pub deck_centre_z_m: Option<f64>,
+    /// The section in named parts (then `points` is empty): see `offsets_parts`.
+    pub parts: Vec<SectionPart>,
+    /// Line of the station's first row in the file (0 when built in code).
+    pub line: usize,
 }
 
 /// A closed hull built from stations.
@@ -101,6 +120,11 @@ pub fn parse_offsets_str(
             path: path.to_path_buf(),
             message,
         },
+        BuildError::AtLine(line, message) => GeometryError::OffsetsParse {
+            path: path.to_path_buf(),
+            line,
+            message,
+        },
         BuildError::Mesh(defect) => GeometryError::MeshInFile {
             path: path.to_path_buf(),
             defect: Box::new(defect),
@@ -114,13 +138,17 @@ pub fn hull_from_stations(
     opts: &OffsetsOptions,
 ) -> Result<OffsetsHull, GeometryError> {
     build(stations, opts).map_err(|e| match e {
-        BuildError::Message(message) => GeometryError::Sections { message },
+        BuildError::Message(message) | BuildError::AtLine(_, message) => {
+            GeometryError::Sections { message }
+        }
         BuildError::Mesh(defect) => GeometryError::Mesh(defect),
     })
 }
 
-enum BuildError {
+pub(super) enum BuildError {
     Message(String),
+    /// A problem of the rows starting at this line of the file.
+    AtLine(usize, String),
     Mesh(super::error::MeshDefect),
 }
 
@@ -250,7 +278,7 @@ fn complete(
         if let Some(k) = (1..pts.len()).find(|&k| pts[k].0 == 0.0) {
             return Err(format!(
                 "{name}: the section touches the centreline at z = {:.3} m above the keel point; \
-                 a section in several parts is not supported",
+                 give a section in several parts with a `part` column",
                 pts[k].1
             ));
         }
@@ -292,7 +320,7 @@ fn complete(
 
 /// Triangulates the band between two station chains (aft `a`, forward `b`, both running
 /// keel → deck) by advancing along whichever has the smaller next normalised arc length.
-fn zipper(m: &mut MeshBuilder, pa: &[(f64, f64)], a: &[u32], pb: &[(f64, f64)], b: &[u32]) {
+pub(super) fn zipper(m: &mut MeshBuilder, pa: &[(f64, f64)], a: &[u32], pb: &[(f64, f64)], b: &[u32]) {
     let (sa, sb) = (arc_fractions(pa), arc_fractions(pb));
     let (mut i, mut j) = (0, 0);
     while i + 1 < a.len() || j + 1 < b.len() {
@@ -351,12 +379,36 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
     }
     let mut warnings = Vec::new();
     let last = stations.len() - 1;
-    let completed: Vec<Completed> = stations
+    // The main part of every station, and the other parts of those given in parts.
+    let mut mains = Vec::with_capacity(stations.len());
+    let mut others = Vec::with_capacity(stations.len());
+    for st in &stations {
+        if st.parts.is_empty() {
+            mains.push(st.clone());
+            others.push(Vec::new());
+        } else {
+            let (points, rest) = split_parts(st)?;
+            mains.push(Station {
+                points,
+                parts: Vec::new(),
+                ..st.clone()
+            });
+            others.push(rest);
+        }
+    }
+    let completed: Vec<Completed> = mains
         .iter()
         .enumerate()
         .map(|(i, st)| complete(st, depth, i == 0 || i == last, &mut warnings))
         .collect::<Result<_, _>>()?;
-    let warnings = summarise_extensions(warnings, &stations, depth);
+    let warnings = summarise_extensions(warnings, &mains, depth);
+    for ((st, c), rest) in stations.iter().zip(&completed).zip(&others) {
+        if !st.parts.is_empty() {
+            check_apart(st, (!c.zero_width).then_some(&c.pts[..]), rest)?;
+        }
+    }
+    let xs: Vec<f64> = stations.iter().map(|s| s.x_m).collect();
+    let bodies = loft_parts(&xs, &others)?;
 
     let mut b = MeshBuilder::default();
     let ids: Vec<Vec<u32>> = completed
@@ -422,8 +474,15 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
             }
         }
     }
-    let mesh = b.finish();
+    let mut mesh = b.finish();
     validate(&mesh, &ValidationHints::default()).map_err(BuildError::Mesh)?;
+    // The other parts' bodies beside the main one, no vertex shared (each its own shell).
+    for body in bodies {
+        let base = mesh.vertices.len() as u32;
+        mesh.vertices.extend_from_slice(&body.vertices);
+        mesh.triangles
+            .extend(body.triangles.iter().map(|t| t.map(|i| i + base)));
+    }
     let deck_edge = completed
         .iter()
         .map(|c| Point3::new(c.x, c.deck_y, c.deck_z))
@@ -465,6 +524,7 @@ mod tests {
             x_m: x,
             points: vec![(half_b, 0.0), (half_b, top * 0.5), (half_b, top)],
             deck_centre_z_m: None,
+            ..Default::default()
         }
     }
 
@@ -503,16 +563,19 @@ mod tests {
                 x_m: 0.0,
                 points: vec![(0.0, 0.0), (0.0, 2.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
             Station {
                 x_m: 10.0,
                 points: vec![(2.0, 0.0), (2.0, 2.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
             Station {
                 x_m: 20.0,
                 points: vec![(0.0, 0.0), (0.0, 1.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
         ];
         let hull = hull_from_stations(stations, &opts(2.0)).unwrap();
@@ -545,11 +608,13 @@ mod tests {
                 x_m: 0.0,
                 points: vec![(0.0, 2.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
             Station {
                 x_m: 10.0,
                 points: vec![(2.0, 0.0), (2.0, 2.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
         ];
         let hull = hull_from_stations(stations, &opts(2.0)).unwrap();
@@ -566,6 +631,7 @@ mod tests {
             x_m: x,
             points: vec![(0.0, 0.0), (1.5, 1.5), (b / 2.0, d)],
             deck_centre_z_m: None,
+            ..Default::default()
         };
         let hull = hull_from_stations(vec![st(0.0), st(10.0), st(l)], &opts(d)).unwrap();
         assert!(hull.warnings.is_empty(), "{:?}", hull.warnings);
@@ -599,6 +665,7 @@ mod tests {
                 x_m: 2.0,
                 points: vec![(0.0, 0.0), (0.0, 2.0)],
                 deck_centre_z_m: None,
+                ..Default::default()
             },
         );
         assert!(hull_from_stations(s, &opts(2.0))

@@ -2,11 +2,13 @@
 //! `x,y,z,deck`), one point per row, stations grouped by equal consecutive x in increasing x,
 //! points keel to deck. The `deck` column gives a station's deck height at the centreline, on
 //! one or more of its rows (the same value) and empty on the others; every station needs it.
+//! A last column `part` (`x,y,z,part` or `x,y,z,deck,part`) names the part of the section each
+//! row belongs to (see [`super::offsets`]): a part's rows are consecutive within its station.
 
 use std::path::Path;
 
 use super::error::GeometryError;
-use super::offsets::Station;
+use super::offsets::{SectionPart, Station};
 use crate::snippet::quote_token;
 
 /// Parses the `x,y,z` table into stations (values scaled to metres).
@@ -32,14 +34,16 @@ pub(crate) fn parse_offsets(
         ));
     };
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
-    let with_deck = cols == ["x", "y", "z", "deck"];
-    if cols != ["x", "y", "z"] && !with_deck {
+    let with_parts = cols.last() == Some(&"part");
+    let base_cols = &cols[..cols.len() - usize::from(with_parts)];
+    let with_deck = base_cols == ["x", "y", "z", "deck"];
+    if base_cols != ["x", "y", "z"] && !with_deck {
         // Not yet known to be an offsets table: its content is not quoted (see `snippet`).
         return Err(err(
             hline,
             format!(
-                "the first line is not the header \"x,y,z\" or \"x,y,z,deck\" (it has {} \
-                 comma-separated field(s)): not an offsets table",
+                "the first line is not the header \"x,y,z\" or \"x,y,z,deck\" (optionally with a \
+                 last column \"part\"; it has {} comma-separated field(s)): not an offsets table",
                 cols.len()
             ),
         ));
@@ -93,7 +97,7 @@ pub(crate) fn parse_offsets(
             ));
         }
         if x == last_x_raw {
-            if z < last_z_raw {
+            if z < last_z_raw && !with_parts {
                 return Err(err(
                     lineno,
                     format!(
@@ -120,16 +124,42 @@ pub(crate) fn parse_offsets(
             }
             stations.push(Station {
                 x_m: x * scale,
-                points: Vec::new(),
-                deck_centre_z_m: None,
+                line: lineno,
+                ..Station::default()
             });
             station_line = lineno;
         }
         last_x_raw = x;
         last_z_raw = z;
         let st = stations.last_mut().expect("a station was pushed");
-        st.points.push((y * scale, z * scale));
-        if let Some(field) = fields.get(3).filter(|f| !f.is_empty()) {
+        if with_parts {
+            let name = fields[ncols - 1];
+            if name.is_empty() {
+                return Err(err(lineno, "the part name is empty".into()));
+            }
+            if st.parts.last().is_none_or(|p| p.name != name) {
+                if st.parts.iter().any(|p| p.name == name) {
+                    return Err(err(
+                        lineno,
+                        format!(
+                            "part {} of station x = {x} is given again after another part: \
+                             keep each part's rows together",
+                            quote_token(name)
+                        ),
+                    ));
+                }
+                st.parts.push(SectionPart {
+                    name: name.to_string(),
+                    points: Vec::new(),
+                    line: lineno,
+                });
+            }
+            let part = st.parts.last_mut().expect("a part was pushed");
+            part.points.push((y * scale, z * scale));
+        } else {
+            st.points.push((y * scale, z * scale));
+        }
+        if let Some(field) = fields.get(3).filter(|f| with_deck && !f.is_empty()) {
             let deck = field
                 .parse::<f64>()
                 .ok()
