@@ -125,6 +125,12 @@ const MAPPING: Mapping = Mapping {
         // Per C2 case, the sea states that make up its C2 (W·C > 0, largest first).
         "/level2/c2_cases/*/sea_states",
         "/assessment/conditions/*/paramroll/level2/c2_cases/*/sea_states",
+        // Where the windage A and Z come from (given, assumed, profile, meshes).
+        "/conditions/*/windage/source",
+        "/assessment/conditions/*/windage/source",
+        "/conditions/*/criteria/*/details/windage_source",
+        "/assessment/conditions/*/criteria/*/details/windage_source",
+        "/classical/windage_source",
     ],
     // The assessment's layout version, raised for `kg_limits`.
     versioned: &[
