@@ -22,7 +22,10 @@ fn cuboid_stl(lo: [f64; 3], hi: [f64; 3]) -> String {
     for f in faces {
         for t in [[f[0], f[1], f[2]], [f[0], f[2], f[3]]] {
             let [a, mut p, mut q] = t.map(c);
-            let (u, v) = ([0, 1, 2].map(|k| p[k] - a[k]), [0, 1, 2].map(|k| q[k] - a[k]));
+            let (u, v) = (
+                [0, 1, 2].map(|k| p[k] - a[k]),
+                [0, 1, 2].map(|k| q[k] - a[k]),
+            );
             let n = [
                 u[1] * v[2] - u[2] * v[1],
                 u[2] * v[0] - u[0] * v[2],
@@ -71,14 +74,20 @@ fn assess_and_report_use_the_silhouette_of_hull_and_deckhouse() {
         let w = &c["windage"];
         assert_eq!(w["source"], "meshes", "{w}");
         assert!((num(w, "area_m2") - a).abs() < 1e-9, "{name}: {w}");
-        assert!((num(w, "centroid_above_wl_m") - h).abs() < 1e-9, "{name}: {w}");
+        assert!(
+            (num(w, "centroid_above_wl_m") - h).abs() < 1e-9,
+            "{name}: {w}"
+        );
         let d = &c["criteria"]
             .as_array()
             .unwrap()
             .iter()
             .find(|k| k["kind"] == "weather")
             .unwrap()["details"];
-        assert!((num(d, "lever_z_m") - (h + t / 2.0)).abs() < 1e-9, "{name}: {d}");
+        assert!(
+            (num(d, "lever_z_m") - (h + t / 2.0)).abs() < 1e-9,
+            "{name}: {d}"
+        );
         assert_eq!(
             d["windage_source"], "computed from the hull and superstructure meshes",
             "{d}"

@@ -21,8 +21,8 @@ pub mod ply;
 mod polygon;
 pub mod primitives;
 pub mod refine;
-pub mod silhouette;
 pub mod repair;
+pub mod silhouette;
 pub mod stl;
 pub mod validate;
 

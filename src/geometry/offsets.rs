@@ -320,7 +320,13 @@ fn complete(
 
 /// Triangulates the band between two station chains (aft `a`, forward `b`, both running
 /// keel → deck) by advancing along whichever has the smaller next normalised arc length.
-pub(super) fn zipper(m: &mut MeshBuilder, pa: &[(f64, f64)], a: &[u32], pb: &[(f64, f64)], b: &[u32]) {
+pub(super) fn zipper(
+    m: &mut MeshBuilder,
+    pa: &[(f64, f64)],
+    a: &[u32],
+    pb: &[(f64, f64)],
+    b: &[u32],
+) {
     let (sa, sb) = (arc_fractions(pa), arc_fractions(pb));
     let (mut i, mut j) = (0, 0);
     while i + 1 < a.len() || j + 1 < b.len() {
@@ -387,13 +393,13 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
             mains.push(st.clone());
             others.push(Vec::new());
         } else {
-            let (points, rest) = split_parts(st)?;
+            let split = split_parts(st)?;
             mains.push(Station {
-                points,
+                points: split.main,
                 parts: Vec::new(),
                 ..st.clone()
             });
-            others.push(rest);
+            others.push(split.others);
         }
     }
     let completed: Vec<Completed> = mains

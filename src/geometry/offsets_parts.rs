@@ -34,6 +34,19 @@ pub(super) struct PartSection {
     pub pts: Vec<(f64, f64)>,
 }
 
+/// A station given in parts: its main part's points as given, and the other parts.
+pub(super) struct SplitSection {
+    pub main: Vec<(f64, f64)>,
+    pub others: Vec<PartSection>,
+}
+
+/// One closed polygon of a section, with the part it belongs to.
+struct Outline<'a> {
+    name: &'a str,
+    line: usize,
+    pts: Vec<(f64, f64)>,
+}
+
 fn at_line(line: usize, message: String) -> BuildError {
     BuildError::AtLine(line, message)
 }
@@ -41,7 +54,7 @@ fn at_line(line: usize, message: String) -> BuildError {
 /// Splits a station given in parts into its main part's points and the other parts. The main
 /// part is the open part (not a loop) whose last point is highest; every other open part must
 /// end on the centreline.
-pub(super) fn split_parts(st: &Station) -> Result<(Vec<(f64, f64)>, Vec<PartSection>), BuildError> {
+pub(super) fn split_parts(st: &Station) -> Result<SplitSection, BuildError> {
     let name = |p: &SectionPart| format!("part '{}' of station x = {:.3} m", p.name, st.x_m);
     let is_loop = |p: &SectionPart| p.points.len() > 1 && p.points.first() == p.points.last();
     let main = st
@@ -119,14 +132,20 @@ pub(super) fn split_parts(st: &Station) -> Result<(Vec<(f64, f64)>, Vec<PartSect
             pts,
         });
     }
-    Ok((st.parts[main].points.clone(), others))
+    Ok(SplitSection {
+        main: st.parts[main].points.clone(),
+        others,
+    })
 }
 
 fn normalise_loop(p: &SectionPart, name: &str) -> Result<PartSection, BuildError> {
     let mut pts = p.points[..p.points.len() - 1].to_vec();
     pts.dedup();
     if pts.len() < 3 {
-        return Err(at_line(p.line, format!("{name}: a loop needs at least 3 points")));
+        return Err(at_line(
+            p.line,
+            format!("{name}: a loop needs at least 3 points"),
+        ));
     }
     if pts.iter().any(|q| q.0 <= 0.0) {
         return Err(at_line(
@@ -140,14 +159,20 @@ fn normalise_loop(p: &SectionPart, name: &str) -> Result<PartSection, BuildError
     if let Some(at) = self_crossing(&pts) {
         return Err(at_line(
             p.line,
-            format!("{name}: the loop crosses itself near (y, z) = ({:.3}, {:.3}) m", at.0, at.1),
+            format!(
+                "{name}: the loop crosses itself near (y, z) = ({:.3}, {:.3}) m",
+                at.0, at.1
+            ),
         ));
     }
     if signed_area2(&pts) < 0.0 {
         pts.reverse();
     }
     if signed_area2(&pts) <= 0.0 {
-        return Err(at_line(p.line, format!("{name}: the loop encloses no area")));
+        return Err(at_line(
+            p.line,
+            format!("{name}: the loop encloses no area"),
+        ));
     }
     let start = (0..pts.len())
         .min_by(|&a, &b| {
@@ -250,20 +275,28 @@ pub(super) fn check_apart(
         .iter()
         .find(|p| parts.iter().all(|q| q.name != p.name))
         .map_or("main", |p| p.name.as_str());
-    let mut polys: Vec<(&str, usize, Vec<(f64, f64)>)> = Vec::new();
+    let mut polys: Vec<Outline> = Vec::new();
     if let Some(m) = main {
         for poly in full_polygons(PartKind::Centreline, m) {
-            polys.push((main_name, st.line, poly));
+            polys.push(Outline {
+                name: main_name,
+                line: st.line,
+                pts: poly,
+            });
         }
     }
     for p in parts {
         for poly in full_polygons(p.kind, &p.pts) {
-            polys.push((&p.name, p.line, poly));
+            polys.push(Outline {
+                name: &p.name,
+                line: p.line,
+                pts: poly,
+            });
         }
     }
     for i in 0..polys.len() {
         for j in i + 1..polys.len() {
-            let (a, b) = (&polys[i].2, &polys[j].2);
+            let (a, b) = (&polys[i].pts, &polys[j].pts);
             let meet = (0..a.len()).find_map(|k| {
                 let (p, q) = (a[k], a[(k + 1) % a.len()]);
                 (0..b.len())
@@ -276,14 +309,14 @@ pub(super) fn check_apart(
                 None if inside(b, a[0]) => ("overlap (one lies inside the other)", a[0]),
                 None => continue,
             };
-            let (na, nb) = (polys[i].0, polys[j].0);
+            let (na, nb) = (polys[i].name, polys[j].name);
             let names = if na == nb {
                 format!("the two sides of part '{na}'")
             } else {
                 format!("parts '{na}' and '{nb}'")
             };
             return Err(at_line(
-                polys[j].1,
+                polys[j].line,
                 format!(
                     "station x = {:.3} m: {names} {what} near (y, z) = ({:.3}, {:.3}) m; the \
                      parts of a section must lie apart",
@@ -364,7 +397,13 @@ fn loft(xs: &[f64], run: &[&PartSection]) -> Result<Mesh, BuildError> {
         c
     };
     for w in 0..run.len() - 1 {
-        zipper(&mut b, &chain(run[w]), &ids[w], &chain(run[w + 1]), &ids[w + 1]);
+        zipper(
+            &mut b,
+            &chain(run[w]),
+            &ids[w],
+            &chain(run[w + 1]),
+            &ids[w + 1],
+        );
     }
     let last = run.len() - 1;
     let cap = |b: &mut MeshBuilder, loop_ids: &[u32], forward: bool| -> Result<(), BuildError> {
@@ -376,7 +415,10 @@ fn loft(xs: &[f64], run: &[&PartSection]) -> Result<Mesh, BuildError> {
             })
             .collect();
         let tris = triangulate(&pts2).ok_or_else(|| {
-            BuildError::Message(format!("part '{}': an end section cannot be closed", run[0].name))
+            BuildError::Message(format!(
+                "part '{}': an end section cannot be closed",
+                run[0].name
+            ))
         })?;
         for t in tris {
             let [p, q, r] = t.map(|k| loop_ids[k]);
@@ -402,7 +444,12 @@ fn loft(xs: &[f64], run: &[&PartSection]) -> Result<Mesh, BuildError> {
             for (end, forward) in [(0, false), (last, true)] {
                 let port = &ids[end];
                 let mut loop_ids = port.clone();
-                loop_ids.extend(port[1..port.len() - 1].iter().rev().map(|&i| star[i as usize]));
+                loop_ids.extend(
+                    port[1..port.len() - 1]
+                        .iter()
+                        .rev()
+                        .map(|&i| star[i as usize]),
+                );
                 cap(&mut b, &loop_ids, forward)?;
             }
         }
@@ -444,7 +491,10 @@ mod tests {
     /// Rows of one part at each station x.
     fn rows(xs: &[f64], part: &str, pts: &[(f64, f64)]) -> Vec<(f64, String)> {
         xs.iter()
-            .flat_map(|&x| pts.iter().map(move |&(y, z)| (x, format!("{x},{y},{z},{part}"))))
+            .flat_map(|&x| {
+                pts.iter()
+                    .map(move |&(y, z)| (x, format!("{x},{y},{z},{part}")))
+            })
             .collect()
     }
 
@@ -472,7 +522,11 @@ mod tests {
         // Section: hull 10 × 6 (centroid z 5) + bulb 2 · 1.25 (centroid z 0.5) = 62.5 m²,
         // moment 300 + 1.25 = 301.25 m³; prismatic over 10 m.
         let xs = [0.0, 10.0];
-        let h = read(&table(vec![rows(&xs, "bulb", &BULB), rows(&xs, "hull", &HULL)])).unwrap();
+        let h = read(&table(vec![
+            rows(&xs, "bulb", &BULB),
+            rows(&xs, "hull", &HULL),
+        ]))
+        .unwrap();
         validate(&h.mesh, &ValidationHints::default()).unwrap();
         let (v, c) = volume_centroid(&h);
         assert!((v - 625.0).abs() < 1e-9, "{v}");
@@ -494,8 +548,14 @@ mod tests {
         let (v, c) = volume_centroid(&h);
         let (vh, vs) = (60.0 * 25.0, 3.0 * 10.0);
         assert!((v - (vh + vs)).abs() < 1e-9, "{v}");
-        assert!((c.z - (vh * 5.0 + vs * 0.75) / (vh + vs)).abs() < 1e-12, "{c}");
-        assert!((c.x - (vh * 12.5 + vs * 5.0) / (vh + vs)).abs() < 1e-12, "{c}");
+        assert!(
+            (c.z - (vh * 5.0 + vs * 0.75) / (vh + vs)).abs() < 1e-12,
+            "{c}"
+        );
+        assert!(
+            (c.x - (vh * 12.5 + vs * 5.0) / (vh + vs)).abs() < 1e-12,
+            "{c}"
+        );
         assert!(c.y.abs() < 1e-12, "{c}");
     }
 
@@ -514,7 +574,11 @@ mod tests {
             // the bulb reaches through the hull's bottom
             (
                 table(vec![
-                    rows(&xs, "bulb", &[(0.0, 0.0), (1.0, 0.0), (1.0, 3.0), (0.0, 3.0)]),
+                    rows(
+                        &xs,
+                        "bulb",
+                        &[(0.0, 0.0), (1.0, 0.0), (1.0, 3.0), (0.0, 3.0)],
+                    ),
                     rows(&xs, "hull", &HULL),
                 ]),
                 "bulb",
@@ -524,14 +588,21 @@ mod tests {
             (
                 table(vec![
                     rows(&xs, "hull", &HULL),
-                    rows(&xs, "skeg", &[(2.0, 4.0), (3.0, 4.0), (3.0, 5.0), (2.0, 4.0)]),
+                    rows(
+                        &xs,
+                        "skeg",
+                        &[(2.0, 4.0), (3.0, 4.0), (3.0, 5.0), (2.0, 4.0)],
+                    ),
                 ]),
                 "skeg",
                 "overlap",
             ),
             // a loop not closed
             (
-                table(vec![rows(&xs, "hull", &HULL), rows(&xs, "skeg", &SKEG[..4])]),
+                table(vec![
+                    rows(&xs, "hull", &HULL),
+                    rows(&xs, "skeg", &SKEG[..4]),
+                ]),
                 "skeg",
                 "is not closed",
             ),
@@ -552,14 +623,21 @@ mod tests {
             (
                 table(vec![
                     rows(&xs, "hull", &HULL),
-                    rows(&xs, "skeg", &[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 0.0)]),
+                    rows(
+                        &xs,
+                        "skeg",
+                        &[(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 0.0)],
+                    ),
                 ]),
                 "skeg",
                 "off the centreline",
             ),
             // a part at one station only
             (
-                table(vec![rows(&xs, "hull", &HULL), rows(&xs[..1], "skeg", &SKEG)]),
+                table(vec![
+                    rows(&xs, "hull", &HULL),
+                    rows(&xs[..1], "skeg", &SKEG),
+                ]),
                 "skeg",
                 "appears at station x = 0.000 m only",
             ),
@@ -567,7 +645,10 @@ mod tests {
         for (k, (text, part, what)) in cases.iter().enumerate() {
             match read(text) {
                 Err(GeometryError::OffsetsParse {
-                    line, message, path, ..
+                    line,
+                    message,
+                    path,
+                    ..
                 }) => {
                     assert_eq!(line, first_line(text, part), "case {k}: {message}");
                     assert!(message.contains(what), "case {k}: {message}");

@@ -51,7 +51,9 @@ pub fn silhouette_above(meshes: &[&Mesh], wl: LateralWaterline) -> Silhouette {
             if m.area_vector(t).y <= 0.0 {
                 continue;
             }
-            let c = m.corners(t).map(|p| (p.x, p.z - wl.z_at_x0_m - wl.slope * p.x));
+            let c = m
+                .corners(t)
+                .map(|p| (p.x, p.z - wl.z_at_x0_m - wl.slope * p.x));
             if c.iter().any(|p| p.1 > 0.0) {
                 tris.push(c);
             }
@@ -246,7 +248,8 @@ mod tests {
         // A box rotated 45° about y overlapping the side: its faces cross the side's edges
         // inside slabs; the union is the side plus the square's part outside it.
         let mut diamond = cuboid([-5.0, -1.0, -5.0], [5.0, 1.0, 5.0]);
-        let r = nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), 0.25 * std::f64::consts::PI);
+        let r =
+            nalgebra::Rotation3::from_axis_angle(&Vector3::y_axis(), 0.25 * std::f64::consts::PI);
         for v in &mut diamond.vertices {
             *v = Point3::new(50.0, 0.0, 10.0) + r * v.coords;
         }

@@ -44,8 +44,9 @@ impl LengthUnit {
 
 /// Where the hull geometry comes from. In a [`ShipFile`] the path is as written; in a loaded
 /// `Ship` it is resolved against the ship file's folder.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
-#[serde(tag = "kind", rename_all = "snake_case")]
+/// Serialised with `kind` = `stl`, `obj` or `ply` (the mesh file's format), `offsets` or
+/// `parts`, beside its `path` or `paths`.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum HullSource {
     /// Closed triangle mesh: STL (ASCII or binary), OBJ or PLY, by the file's extension,
     /// optionally gzip-compressed.
@@ -54,6 +55,34 @@ pub enum HullSource {
     Offsets { path: PathBuf },
     /// Closed meshes (`[[hull.part]]`) that touch but do not overlap; their volumes add.
     Parts { paths: Vec<PathBuf> },
+}
+
+impl Serialize for HullSource {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use crate::geometry::mesh_file::{mesh_format, MeshFormat};
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("HullSource", 2)?;
+        match self {
+            HullSource::Stl { path } => {
+                let kind = match mesh_format(path).map(|f| f.0) {
+                    Ok(MeshFormat::Obj) => "obj",
+                    Ok(MeshFormat::Ply) => "ply",
+                    _ => "stl",
+                };
+                st.serialize_field("kind", kind)?;
+                st.serialize_field("path", path)?;
+            }
+            HullSource::Offsets { path } => {
+                st.serialize_field("kind", "offsets")?;
+                st.serialize_field("path", path)?;
+            }
+            HullSource::Parts { paths } => {
+                st.serialize_field("kind", "parts")?;
+                st.serialize_field("paths", paths)?;
+            }
+        }
+        st.end()
+    }
 }
 
 impl HullSource {

@@ -191,12 +191,17 @@ fn windage_from_a_box_superstructure_at_two_drafts() {
         let a = side + 200.0;
         let z = (side * (10.0 - t) / 2.0 + 200.0 * (15.0 - t)) / a;
         assert!((w.windage.area_m2 - a).abs() < 1e-9, "{t}: {w:?}");
-        assert!((w.windage.centroid_above_wl_m - z).abs() < 1e-12, "{t}: {w:?}");
+        assert!(
+            (w.windage.centroid_above_wl_m - z).abs() < 1e-12,
+            "{t}: {w:?}"
+        );
         assert_eq!(w.source, super::windage::WindageSource::Meshes);
     }
     // T = 3 m: A = 900 m², Z = (700 · 3.5 + 200 · 12)/900 = 4850/900 m.
     let w = ship.windage_at(light, 3.0, 3.0).unwrap().windage;
-    assert!((w.area_m2 - 900.0).abs() < 1e-9 && (w.centroid_above_wl_m - 4850.0 / 900.0).abs() < 1e-12);
+    assert!(
+        (w.area_m2 - 900.0).abs() < 1e-9 && (w.centroid_above_wl_m - 4850.0 / 900.0).abs() < 1e-12
+    );
 }
 
 #[test]
@@ -208,7 +213,10 @@ fn superstructure_errors_name_the_file() {
     let both = text.clone() + "\n[windage]\nprofile = [[0.0, 0.0], [100.0, 0.0], [100.0, 20.0]]\n";
     std::fs::write(&path, both).unwrap();
     let e = load_ship(&path).unwrap_err().to_string();
-    assert!(e.contains("not both") && e.contains("superstructure.mesh"), "{e}");
+    assert!(
+        e.contains("not both") && e.contains("superstructure.mesh"),
+        "{e}"
+    );
     // a missing file, an open mesh, a bad unit
     std::fs::write(&path, text.replace("house.stl", "none.stl")).unwrap();
     let e = load_ship(&path).unwrap_err().to_string();
