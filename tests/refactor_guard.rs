@@ -128,6 +128,12 @@ const MAPPING: Mapping = Mapping {
         // Parametric roll states how its GM and GZ curves treat the tanks' liquid.
         "/free_surface",
         "/assessment/conditions/*/paramroll/free_surface",
+        // Where the windage A and Z come from (given, assumed, profile, meshes).
+        "/conditions/*/windage/source",
+        "/assessment/conditions/*/windage/source",
+        "/conditions/*/criteria/*/details/windage_source",
+        "/assessment/conditions/*/criteria/*/details/windage_source",
+        "/classical/windage_source",
     ],
     // The assessment's layout version, raised for `kg_limits`.
     versioned: &[
