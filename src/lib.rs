@@ -78,6 +78,7 @@ pub mod progress;
 pub mod read_limit;
 pub mod report;
 pub mod rules;
+pub mod service;
 pub mod ship;
 pub mod snippet;
 

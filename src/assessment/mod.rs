@@ -2,6 +2,7 @@
 //! HTML report and `compare` all read it. Nothing here computes physics;
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
+pub mod assessed;
 pub mod case;
 pub mod dynamic;
 pub mod evaluate;

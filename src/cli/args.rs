@@ -427,6 +427,42 @@ pub enum CommandArgs {
         #[arg(required = true)]
         command: Vec<String>,
     },
+    /// Run the assessment service: an HTTP API, a job queue and a store of every run.
+    #[command(
+        after_help = "Example:\n  intact serve --addr 127.0.0.1:8080 --data ./intact-data --token-file token.txt"
+    )]
+    Serve {
+        /// Address to listen on (port 0: any free port, printed on start).
+        #[arg(long, default_value = "127.0.0.1:8080")]
+        addr: std::net::SocketAddr,
+        /// Folder of the store (SQLite) and the uploaded files; created if missing.
+        #[arg(long, default_value = "intact-data")]
+        data: PathBuf,
+        /// File whose first line is the bearer token every POST and DELETE must carry.
+        #[arg(long)]
+        token_file: PathBuf,
+        /// Reads need the token too (always so when listening beyond loopback).
+        #[arg(long)]
+        protect_reads: bool,
+        /// Threads that run the jobs.
+        #[arg(long, default_value_t = 1)]
+        workers: usize,
+        /// Largest upload, MiB.
+        #[arg(long, default_value_t = 200)]
+        max_upload_mib: u64,
+        /// Most files in a bundle.
+        #[arg(long, default_value_t = 1000)]
+        max_bundle_files: usize,
+        /// Largest unpacked bundle, MiB.
+        #[arg(long, default_value_t = 1024)]
+        max_unpacked_mib: u64,
+        /// Jobs queued or running at once (more are refused with 429).
+        #[arg(long, default_value_t = 16)]
+        queue: usize,
+        /// Time limit of one job, s.
+        #[arg(long, default_value_t = 3600)]
+        job_time_limit: u64,
+    },
 }
 
 #[derive(Debug, Subcommand)]

@@ -49,6 +49,12 @@ pub enum ConfigError {
     HydrostaticsMode,
     #[error("--realisations must be a whole number from 1 to {max} (got {value})")]
     BadRealisations { value: i64, max: i64 },
+    #[error("--{flag} {value}: expected a whole number from 1 to {max}")]
+    OutOfRange {
+        flag: &'static str,
+        value: u64,
+        max: u64,
+    },
     #[error("--unit {0:?}: expected rad or deg")]
     BadUnit(String),
     #[error("--crests {0}: expected 1 to 360 crest positions per wave length")]
@@ -300,6 +306,40 @@ pub enum Command {
     Man(Vec<String>),
     /// The JSON Schema of the `--json` output of the command at this path.
     Schema(Vec<String>),
+    Serve(Serve),
+}
+
+/// `intact serve`'s checked settings.
+#[derive(Debug, Clone)]
+pub struct Serve(pub intact::service::ServeConfig);
+
+impl PartialEq for Serve {
+    fn eq(&self, other: &Self) -> bool {
+        let (a, b) = (&self.0, &other.0);
+        (
+            a.addr,
+            &a.data_dir,
+            &a.token_file,
+            a.protect_reads,
+            a.workers,
+        ) == (
+            b.addr,
+            &b.data_dir,
+            &b.token_file,
+            b.protect_reads,
+            b.workers,
+        ) && (
+            a.max_upload_bytes,
+            a.limits,
+            a.queue_capacity,
+            a.job_time_limit,
+        ) == (
+            b.max_upload_bytes,
+            b.limits,
+            b.queue_capacity,
+            b.job_time_limit,
+        )
+    }
 }
 
 impl Command {
@@ -335,13 +375,7 @@ const MAX_MODEL_SCALE: f64 = 1_000.0;
 /// Most drafts of a limiting-KG curve (`kg-limit --drafts`, `report --kg-drafts`).
 const MAX_KG_DRAFTS: usize = 200;
 /// Drafts of the report's limiting-KG curve.
-#[derive(Debug, Clone, PartialEq)]
-pub enum KgDrafts {
-    /// 0.6·d to min(1.1·d, D − 0.5) of the first reported condition.
-    Auto,
-    Given(Vec<f64>),
-    Off,
-}
+pub use intact::report::booklet::KgDrafts;
 
 fn criteria_rules(value: Option<PathBuf>) -> Result<RuleSource, ConfigError> {
     RuleSource::from_arg(value, BuiltinKind::Criteria, builtin::DEFAULT)
@@ -819,6 +853,52 @@ impl Command {
             CommandArgs::Completions { shell } => Command::Completions(shell),
             CommandArgs::Man { command } => Command::Man(command),
             CommandArgs::Schema { command } => Command::Schema(command),
+            CommandArgs::Serve {
+                addr,
+                data,
+                token_file,
+                protect_reads,
+                workers,
+                max_upload_mib,
+                max_bundle_files,
+                max_unpacked_mib,
+                queue,
+                job_time_limit,
+            } => {
+                let whole = |flag: &'static str, v: u64, max: u64| {
+                    if (1..=max).contains(&v) {
+                        Ok(v)
+                    } else {
+                        Err(ConfigError::OutOfRange {
+                            flag,
+                            value: v,
+                            max,
+                        })
+                    }
+                };
+                const MIB: u64 = 1 << 20;
+                Command::Serve(Serve(intact::service::ServeConfig {
+                    addr,
+                    data_dir: data,
+                    token_file,
+                    protect_reads,
+                    workers: whole("workers", workers as u64, 256)? as usize,
+                    max_upload_bytes: (whole("max-upload-mib", max_upload_mib, 4096)? * MIB)
+                        as usize,
+                    limits: intact::service::bundle::BundleLimits {
+                        max_entries: whole("max-bundle-files", max_bundle_files as u64, 1_000_000)?
+                            as usize,
+                        max_unpacked_bytes: whole("max-unpacked-mib", max_unpacked_mib, 65_536)?
+                            * MIB,
+                    },
+                    queue_capacity: whole("queue", queue as u64, 100_000)? as usize,
+                    job_time_limit: std::time::Duration::from_secs(whole(
+                        "job-time-limit",
+                        job_time_limit,
+                        7 * 86_400,
+                    )?),
+                }))
+            }
         })
     }
 }

@@ -5,13 +5,14 @@
 pub mod args;
 pub mod commands;
 pub mod config;
-pub mod json;
 pub mod pdf;
 pub mod progress;
-pub mod text;
 pub mod write;
 
 pub use args::Cli;
+/// The JSON envelope and the negative-zero cleaning are the library's, shared with the service.
+pub use intact::report::json;
+pub use intact::report::negative_zero as text;
 
 /// Exit status of a command: 0 success / all criteria pass, 1 a criterion fails,
 /// 2 bad input or error.

@@ -2,11 +2,14 @@
 //! fetched) drawn from an [`Assessment`]. `view` rounds every number and draws the charts;
 //! `templates/report.html` lays them out.
 
+pub mod booklet;
 pub mod charts;
 pub mod compare;
 pub mod csv;
 pub mod date;
 mod dynamic_view;
+pub mod json;
+pub mod negative_zero;
 pub mod sections;
 pub mod table;
 pub mod view;

@@ -3,13 +3,12 @@
 use super::opt;
 use super::weather_sim::findings_text;
 use super::RulesArg;
-use crate::cli::json::json_text_of_assessment;
+use crate::cli::json::assess_json_text;
 use crate::cli::{Outcome, Status};
 use intact::assessment::dynamic::StageStatus;
 use intact::assessment::findings::summary_line;
-use intact::assessment::{add_kg_limits_observed, assess_cases, Assessment, ShipModel};
+use intact::assessment::Assessment;
 use intact::hydrostatics::curve::LollStatus;
-use intact::hydrostatics::tanks::load_ship;
 use intact::progress::Progress;
 use intact::rules::Verdict;
 use std::fmt::Write;
@@ -28,7 +27,7 @@ pub fn run(
         warnings,
     } = assessed(ship_path, rules_arg, condition, kg_drafts_m, progress)?;
     let stdout = if json {
-        json_text_of_assessment("assess", &warnings, &a)? + "\n"
+        assess_json_text(&warnings, &a)?
     } else {
         let curve = a.kg_limits.as_ref().map(|k| {
             let trim_m = k.limits.first().map_or(0.0, |r| r.trim_m);
@@ -48,16 +47,9 @@ pub fn run(
     })
 }
 
-/// An assessment as `assess` makes it, with every warning it gave.
-pub(crate) struct Assessed {
-    pub assessment: Assessment,
-    /// The rule set's warnings, then the assessment's, then the limiting-KG curve's.
-    pub warnings: Vec<String>,
-}
+pub(crate) use intact::assessment::assessed::Assessed;
 
-/// Assesses `condition` (default: every condition) of the ship at `ship_path`; with
-/// `kg_drafts_m`, also the limiting-KG curve on the first assessed condition, through the
-/// call `report` makes ([`add_kg_limits_observed`]).
+/// [`intact::assessment::assessed::assessed`] with the rule set of `rules_arg`.
 pub(crate) fn assessed(
     ship_path: &Path,
     rules_arg: &RulesArg,
@@ -65,27 +57,15 @@ pub(crate) fn assessed(
     kg_drafts_m: Option<&[f64]>,
     progress: &dyn Progress,
 ) -> anyhow::Result<Assessed> {
-    let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
-    let names: Vec<String> = match condition {
-        Some(n) => vec![ship.condition(n)?.name.clone()],
-        None => vec![],
-    };
-    let model = ShipModel::new(&ship);
-    let cases = model.cases(&names)?;
-    let mut a = assess_cases(&model, &rules, &cases);
-    if let Some(drafts) = kg_drafts_m {
-        add_kg_limits_observed(&model, &rules, &cases, drafts, &mut a, progress)?;
-    }
-    let warnings: Vec<String> = rule_warnings
-        .into_iter()
-        .chain(a.warnings.iter().cloned())
-        .chain(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()))
-        .collect();
-    Ok(Assessed {
-        assessment: a,
-        warnings,
-    })
+    Ok(intact::assessment::assessed::assessed(
+        ship_path,
+        &rules,
+        rule_warnings,
+        condition,
+        kg_drafts_m,
+        progress,
+    )?)
 }
 
 /// Result word and symbol, readable without colour.

@@ -18,6 +18,7 @@ mod report;
 mod roll3dof;
 mod rules;
 pub(crate) mod schema;
+mod serve;
 mod tanks;
 mod weather_sim;
 
@@ -232,6 +233,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
         Command::Completions(shell) => Ok(completions::run(shell)),
         Command::Man(path) => man::run(&path),
         Command::Schema(path) => schema::run(&path),
+        Command::Serve(config) => serve::run(&config.0),
     }
 }
 

@@ -3,57 +3,17 @@
 
 use super::assess;
 use super::RulesArg;
-use crate::cli::config::KgDrafts;
 use crate::cli::write::{write_atomically, Destination};
 use crate::cli::{Outcome, Status};
 use intact::assessment::inputs::shown_path;
-use intact::assessment::{add_kg_limits_observed, assess_cases, Assessment, Case, ShipModel};
-use intact::hydrostatics::tanks::load_ship;
+use intact::assessment::Assessment;
 use intact::progress::Progress;
+use intact::report::booklet::{booklet, KgDrafts};
 use intact::report::sections::contents_pages::dest_pages;
 use intact::report::sections::ship_tables;
 use intact::report::{date::report_date, render_booklet, render_paged, tables, Extras};
-use intact::rules::RuleSet;
 use std::path::Path;
 use std::time::Instant;
-
-/// Drafts of the default limiting-KG curve: 11 from 0.6·d to min(1.1·d, D − 0.5).
-pub fn auto_kg_drafts(draft_m: f64, depth_m: f64) -> Option<Vec<f64>> {
-    let (lo, hi) = (0.6 * draft_m, (1.1 * draft_m).min(depth_m - 0.5));
-    (hi > lo && lo > 0.0).then(|| (0..11).map(|i| lo + (hi - lo) * i as f64 / 10.0).collect())
-}
-
-/// Adds the limiting-KG curve `k` asks for to `a`; a warning when the default drafts have no
-/// range.
-fn kg_curve(
-    model: &ShipModel,
-    cases: &[Case],
-    rules: &RuleSet,
-    a: &mut Assessment,
-    k: &KgDrafts,
-    progress: &dyn Progress,
-) -> anyhow::Result<Vec<String>> {
-    let Some(first) = a.conditions.first() else {
-        return Ok(vec![]);
-    };
-    let drafts = match k {
-        KgDrafts::Off => return Ok(vec![]),
-        KgDrafts::Given(d) => d.clone(),
-        KgDrafts::Auto => {
-            match auto_kg_drafts(first.hydrostatics.draft_m, model.ship.particulars.depth_m) {
-                Some(d) => d,
-                None => {
-                    return Ok(vec![format!(
-                "no limiting-KG curve: no draft range between 0.6·d and D − 0.5 for condition {:?}",
-                first.name
-            )])
-                }
-            }
-        }
-    };
-    add_kg_limits_observed(model, rules, cases, &drafts, a, progress)?;
-    Ok(vec![])
-}
 
 /// Writes the report (and its CSV tables into `csv`); the note for the table, or the report
 /// itself for standard output.
@@ -146,21 +106,10 @@ pub fn run(
     if pdf.is_some() && crate::cli::pdf::find_chromium().is_none() {
         return Err(crate::cli::pdf::PdfError::NoChromium.into());
     }
-    let ship = load_ship(ship_path)?;
     let (rules, rule_warnings) = rules_arg.load()?;
-    for n in names {
-        ship.condition(n)?;
-    }
-    let model = ShipModel::new(&ship);
-    let cases = model.cases(names)?;
-    let mut a = assess_cases(&model, &rules, &cases);
-    intact::assessment::add_dynamics_observed(&model, &rules, &cases, &mut a, progress);
-    let kg_warnings = kg_curve(&model, &cases, &rules, &mut a, k, progress)?;
-    let mut warnings = rule_warnings;
-    warnings.extend(kg_warnings);
-    warnings.extend(a.warnings.iter().cloned());
-    warnings.extend(a.kg_limits.iter().flat_map(|k| k.warnings.iter().cloned()));
-    let booklet_tables = ship_tables::compute(&model, &cases);
+    let b = booklet(ship_path, &rules, rule_warnings, names, k, progress)?;
+    let (a, warnings) = (b.assessed.assessment, b.assessed.warnings);
+    let booklet_tables = b.tables;
     let stdout = match write_report(&a, out, pdf, csv, Some(booklet_tables))? {
         Written::Note(note) => assess::text(&a) + &note,
         Written::Stdout(html) => html,
@@ -191,9 +140,7 @@ pub fn assess_with_html(
     let stdout = match write_report(&a, out, None, None, None)? {
         Written::Stdout(html) => html,
         // the same JSON as `assess --json`
-        Written::Note(_) if json => {
-            crate::cli::json::json_text_of_assessment("assess", &warnings, &a)? + "\n"
-        }
+        Written::Note(_) if json => crate::cli::json::assess_json_text(&warnings, &a)?,
         Written::Note(note) => assess::text(&a) + &note,
     };
     Ok(Outcome {
@@ -224,20 +171,4 @@ fn check_csv_dir(dir: &Path) -> anyhow::Result<()> {
         );
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::auto_kg_drafts;
-
-    #[test]
-    fn default_drafts_span_the_stated_range() {
-        let d = auto_kg_drafts(9.5, 15.4).unwrap();
-        assert_eq!(d.len(), 11);
-        assert!((d[0] - 5.7).abs() < 1e-12 && (d[10] - 10.45).abs() < 1e-12);
-        // Deep draft: capped at D − 0.5.
-        let d = auto_kg_drafts(9.0, 10.0).unwrap();
-        assert!((d[10] - 9.5).abs() < 1e-12);
-        assert!(auto_kg_drafts(9.0, 5.0).is_none());
-    }
 }

@@ -4,15 +4,15 @@
 //! error unless `--quiet`) — then the result's own keys. An assessment carries the
 //! schema version, the tool and the inputs itself, a comparison its own schema version.
 
-use intact::assessment::inputs::{sha256_hex, shown_path, InputFile};
-use intact::assessment::{ToolInfo, SCHEMA_VERSION};
+use crate::assessment::inputs::{sha256_hex, shown_path, InputFile};
+use crate::assessment::{Assessment, ToolInfo, SCHEMA_VERSION};
 use schemars::JsonSchema;
 use serde::Serialize;
 use std::path::Path;
 
 /// The leading keys of a command whose result carries none of its own.
 #[derive(Serialize, JsonSchema)]
-pub(crate) struct Envelope<'a, T: ?Sized> {
+pub struct Envelope<'a, T: ?Sized> {
     pub schema_version: u32,
     pub tool: ToolInfo,
     pub command: &'a str,
@@ -24,7 +24,7 @@ pub(crate) struct Envelope<'a, T: ?Sized> {
 
 /// The leading keys of a result that carries its own `schema_version` (a comparison).
 #[derive(Serialize, JsonSchema)]
-pub(crate) struct EnvelopeOwnVersion<'a, T: ?Sized> {
+pub struct EnvelopeOwnVersion<'a, T: ?Sized> {
     pub tool: ToolInfo,
     pub command: &'a str,
     pub inputs: &'a [InputFile],
@@ -36,7 +36,7 @@ pub(crate) struct EnvelopeOwnVersion<'a, T: ?Sized> {
 /// The leading keys of a result that carries the schema version, the tool and the inputs
 /// itself (an assessment).
 #[derive(Serialize, JsonSchema)]
-pub(crate) struct EnvelopeOfAssessment<'a, T: ?Sized> {
+pub struct EnvelopeOfAssessment<'a, T: ?Sized> {
     pub command: &'a str,
     pub all_warnings: &'a [String],
     #[serde(flatten)]
@@ -95,6 +95,14 @@ pub fn json_text_of_assessment<T: Serialize + ?Sized>(
         all_warnings: warnings,
         result,
     })
+}
+
+/// The standard output of `intact assess --json`: [`json_text_of_assessment`] with a final
+/// newline and no number printed as a negative zero ([`super::negative_zero`]). The command
+/// line and the service print this one text.
+pub fn assess_json_text(warnings: &[String], a: &Assessment) -> serde_json::Result<String> {
+    let text = json_text_of_assessment("assess", warnings, a)? + "\n";
+    Ok(super::negative_zero::without_negative_zeros(&text))
 }
 
 /// A file read by a command, named as given (its file name when absolute).
