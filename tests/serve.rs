@@ -370,7 +370,7 @@ fn cancel_and_a_restart_leave_no_job_running() {
     let data = fresh_data("serve-cancel");
     let files = sample_files("s175", |t| t);
     let (job_a, job_b) = {
-        let s = Server::start(&data, &["--workers", "1"]);
+        let s = Server::start(&data, &["--workers", "1", "--queue", "2"]);
         let (code, text) = post(&s, "/api/v1/ships", &tar_gz(&files), Some(TOKEN));
         assert_eq!(code, 201, "{text}");
         let id = parsed(&text)["ship_id"].as_str().unwrap().to_string();
@@ -381,6 +381,14 @@ fn cancel_and_a_restart_leave_no_job_running() {
         let (code, text) = post(&s, &jobs, br#"{"kind": "kg-limit"}"#, Some(TOKEN));
         assert_eq!(code, 202, "{text}");
         let b = parsed(&text)["job_id"].as_str().unwrap().to_string();
+        // two jobs queued or running fill the queue of 2
+        let (code, text) = post(
+            &s,
+            &jobs,
+            br#"{"kind": "report", "options": {"conditions": ["design"]}}"#,
+            Some(TOKEN),
+        );
+        assert_eq!(code, 429, "{text}");
         // b waits behind a on the one worker: cancelled, it stays cancelled
         let (code, text) = delete(&s, &format!("/api/v1/jobs/{b}"));
         assert_eq!(code, 200, "{text}");
@@ -448,7 +456,7 @@ fn fifty_concurrent_requests_are_all_answered_correctly() {
             ),
             1 => {
                 assert_eq!(code, 200, "request {i}");
-                assert!(parsed(&text)["ships"].as_array().unwrap().len() >= 1);
+                assert!(!parsed(&text)["ships"].as_array().unwrap().is_empty());
             }
             _ => {
                 assert!(code == 201 || code == 200, "request {i}: {code} {text}");
@@ -456,4 +464,29 @@ fn fifty_concurrent_requests_are_all_answered_correctly() {
             }
         }
     }
+}
+
+#[test]
+fn a_job_past_its_time_limit_fails() {
+    let data = fresh_data("serve-time-limit");
+    let s = Server::start(&data, &["--job-time-limit", "1"]);
+    let (_, text) = post(
+        &s,
+        "/api/v1/ships",
+        &tar_gz(&sample_files("s175", |t| t)),
+        Some(TOKEN),
+    );
+    let id = parsed(&text)["ship_id"].as_str().unwrap().to_string();
+    let (code, text) = post(
+        &s,
+        &format!("/api/v1/ships/{id}/jobs"),
+        br#"{"kind": "report"}"#,
+        Some(TOKEN),
+    );
+    assert_eq!(code, 202, "{text}");
+    let job_id = parsed(&text)["job_id"].as_str().unwrap().to_string();
+    let v = finished(&s, &job_id);
+    assert_eq!(v["status"], "failed", "{v}");
+    assert_eq!(v["error"], "the job ran past its time limit of 1 s");
+    assert!(v["result"].is_null());
 }
