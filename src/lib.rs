@@ -5,7 +5,8 @@
 //! GZ in waves) → [`rules`] (criterion kinds, rule sets, the weather criterion) → [`dynamics`]
 //! (waves, roll models, damping, integrators, roll in waves, the 3-DOF heave–roll–pitch model)
 //! → [`paramroll`] (the SGISC parametric-roll levels, Mathieu, averaging) → [`assessment`] (one
-//! assessment of every condition) → [`report`] and [`cli`].
+//! assessment of every condition) → [`report`], [`sweep`] (many cases planned, sharded, run and
+//! merged) and [`cli`].
 //!
 //! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
 //! (what an error message may quote of a file); the long computations tell a [`progress`]
@@ -80,6 +81,7 @@ pub mod report;
 pub mod rules;
 pub mod ship;
 pub mod snippet;
+pub mod sweep;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).
 pub const G_M_S2: f64 = 9.81;

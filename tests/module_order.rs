@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 /// The pipeline, first stage first: a module may use the ones before it.
-const PIPELINE: [&str; 9] = [
+const PIPELINE: [&str; 10] = [
     "geometry",
     "ship",
     "hydrostatics",
@@ -16,6 +16,7 @@ const PIPELINE: [&str; 9] = [
     "paramroll",
     "assessment",
     "report",
+    "sweep",
     "cli",
 ];
 

@@ -418,6 +418,14 @@ pub enum CommandArgs {
         /// itself, which lists every command).
         command: Vec<String>,
     },
+    /// Sweeps: plan many cases of one command, run them here or on a Slurm cluster, merge.
+    #[command(
+        after_help = "Example:\n  intact sweep plan SWEEP.toml --out plan.json --shards 4\n  intact sweep run plan.json --out results\n  intact sweep merge results --out result.json --csv result.csv"
+    )]
+    Sweep {
+        #[command(subcommand)]
+        command: SweepArgs,
+    },
     /// Print the JSON Schema of a command's `--json` output (also in docs/schema/).
     #[command(
         after_help = "Examples:\n  intact schema assess > assess.schema.json\n  intact schema damping fit"
@@ -426,6 +434,74 @@ pub enum CommandArgs {
         /// The command, e.g. `assess`, `kg-limit` or `damping fit`.
         #[arg(required = true)]
         command: Vec<String>,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq, Subcommand)]
+pub enum SweepArgs {
+    /// The cases of a sweep file, each with its id and estimated cost, in balanced shards.
+    #[command(after_help = "Example:\n  intact sweep plan SWEEP.toml --out plan.json --shards 4")]
+    Plan {
+        /// The sweep file (TOML); its paths are read relative to it.
+        sweep: PathBuf,
+        /// The plan file to write (JSON).
+        #[arg(long)]
+        out: PathBuf,
+        /// Number of shards (job-array tasks) of balanced estimated cost.
+        #[arg(long, default_value_t = 1)]
+        shards: usize,
+    },
+    /// Run the cases of a plan (one shard, or all) into a results folder; cases whose result
+    /// is there already are skipped.
+    #[command(after_help = "Example:\n  intact sweep run plan.json --shard 0/4 --out results")]
+    Run {
+        /// The plan file written by `intact sweep plan`.
+        plan: PathBuf,
+        /// Shard I/N (I from 0); without it, SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX,
+        /// else every case.
+        #[arg(long)]
+        shard: Option<String>,
+        /// The results folder (made if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Merge a results folder into one result (every case exactly once, in plan order).
+    #[command(
+        after_help = "Example:\n  intact sweep merge results --out result.json --csv result.csv"
+    )]
+    Merge {
+        /// The results folder written by `intact sweep run`.
+        dir: PathBuf,
+        /// The merged result to write (JSON).
+        #[arg(long)]
+        out: PathBuf,
+        /// Also write one row per case as CSV.
+        #[arg(long)]
+        csv: Option<PathBuf>,
+    },
+    /// Write the Slurm job-array script of a plan and its dependent merge job; --submit
+    /// submits both.
+    #[command(
+        after_help = "Example:\n  intact sweep slurm plan.json --out results --time 01:00:00 --submit"
+    )]
+    Slurm {
+        /// The plan file written by `intact sweep plan` (one array task per shard).
+        plan: PathBuf,
+        /// The results folder (also holds the scripts and the jobs' logs).
+        #[arg(long)]
+        out: PathBuf,
+        /// Slurm partition.
+        #[arg(long)]
+        partition: Option<String>,
+        /// Time limit of each task, HH:MM:SS.
+        #[arg(long)]
+        time: Option<String>,
+        /// CPUs per task (the threads of each shard's run).
+        #[arg(long)]
+        cpus_per_task: Option<u32>,
+        /// Submit with sbatch and print the job ids.
+        #[arg(long)]
+        submit: bool,
     },
 }
 

@@ -295,6 +295,7 @@ pub enum Command {
         json: bool,
     },
     Rules(RulesCommand),
+    Sweep(super::args::SweepArgs),
     Completions(clap_complete::Shell),
     /// The manual page of the command at this path below `intact` (empty: `intact`).
     Man(Vec<String>),
@@ -816,6 +817,7 @@ impl Command {
                     builtin::find(&name).map_err(|e| ConfigError::NoSuchBuiltin(e.to_string()))?,
                 ),
             }),
+            CommandArgs::Sweep { command } => Command::Sweep(command),
             CommandArgs::Completions { shell } => Command::Completions(shell),
             CommandArgs::Man { command } => Command::Man(command),
             CommandArgs::Schema { command } => Command::Schema(command),

@@ -18,6 +18,7 @@ mod report;
 mod roll3dof;
 mod rules;
 pub(crate) mod schema;
+mod sweep;
 mod tanks;
 mod weather_sim;
 
@@ -229,6 +230,7 @@ pub fn run(cmd: Command, progress: &dyn Progress) -> anyhow::Result<Outcome> {
             json,
         } => tanks::run(&ship, tank.as_deref(), soundings_m.as_deref(), trim_m, json),
         Command::Rules(r) => rules::run(&r),
+        Command::Sweep(s) => sweep::run(s),
         Command::Completions(shell) => Ok(completions::run(shell)),
         Command::Man(path) => man::run(&path),
         Command::Schema(path) => schema::run(&path),
