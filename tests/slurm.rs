@@ -80,7 +80,7 @@ impl Drop for Cluster {
 
 fn munge_works() -> bool {
     Command::new("sh")
-        .args(["-c", "munge -n | unmunge >/dev/null 2>&1"])
+        .args(["-c", "munge -n 2>/dev/null | unmunge >/dev/null 2>&1"])
         .status()
         .is_ok_and(|s| s.success())
 }
