@@ -233,8 +233,8 @@ fn each_case_holds_the_commands_own_json() {
     std::fs::write(
         dir.join("SWEEP.toml"),
         format!(
-            "command = \"kg-limit\"\nships = [{:?}]\ndrafts_m = [4.0, 5.0]\ntrims_m = [0.0, -0.5]\n",
-            root().join("ships/box-barge/ship.toml").display().to_string()
+            "command = \"kg-limit\"\nships = [{:?}]\ndrafts_m = [8.0, 9.0]\ntrims_m = [0.0, -0.5]\n",
+            root().join("ships/s175/ship.toml").display().to_string()
         ),
     )
     .unwrap();
@@ -243,11 +243,11 @@ fn each_case_holds_the_commands_own_json() {
     let m: Value = serde_json::from_slice(&merged(dir, "r")).unwrap();
     let cases = m["cases"].as_array().unwrap();
     assert_eq!(cases.len(), 4);
-    let ship = root().join("ships/box-barge/ship.toml");
+    let ship = root().join("ships/s175/ship.toml");
     for (c, (draft, trim)) in
         cases
             .iter()
-            .zip([("4", "0"), ("4", "-0.5"), ("5", "0"), ("5", "-0.5")])
+            .zip([("8", "0"), ("8", "-0.5"), ("9", "0"), ("9", "-0.5")])
     {
         let direct = ok(
             &[
@@ -265,7 +265,22 @@ fn each_case_holds_the_commands_own_json() {
     }
     let csv = std::fs::read_to_string(dir.join("r.csv")).unwrap();
     assert_eq!(csv.lines().count(), 5);
-    assert!(csv.lines().nth(2).unwrap().contains(",kg-limit,"));
+    // each row: the case's axis values and the limiting KG its JSON gives
+    let mut rows = csv::Reader::from_reader(csv.as_bytes());
+    let head = rows.headers().unwrap().clone();
+    let col = |name: &str| head.iter().position(|h| h == name).unwrap();
+    for (row, c) in rows.records().zip(cases) {
+        let row = row.unwrap();
+        assert_eq!(&row[col("command")], "kg-limit");
+        assert_eq!(
+            row[col("draft_m")].parse::<f64>().unwrap(),
+            c["inputs"]["draft_m"].as_f64().unwrap()
+        );
+        assert_eq!(&row[col("key_result")], "kg_max_m");
+        // the S175 has a limiting KG at these drafts (a number, not "not found")
+        let kg: f64 = row[col("key_value")].parse().unwrap();
+        assert_eq!(kg, c["output"]["limits"][0]["kg_max_m"].as_f64().unwrap());
+    }
 }
 
 #[test]

@@ -180,7 +180,7 @@ fn key_result(command: &str, output: &serde_json::Value) -> (&'static str, Optio
     match command {
         "assess" => ("gm_m", at("/conditions/0/gz/gm_m")),
         "gz" => ("gm_m", at("/gm_m")),
-        "kg-limit" => ("kg_limit_m", at("/limits/0/kg_limit_m")),
+        "kg-limit" => ("kg_max_m", at("/limits/0/kg_max_m")),
         _ => ("", None),
     }
 }
