@@ -361,3 +361,43 @@ fn the_merge_and_the_run_refuse_what_does_not_belong() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("the plan has 1 shards"));
 }
+
+#[test]
+fn an_edited_include_of_a_rule_file_changes_the_case_id() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path();
+    let general = ok(&["rules", "show", "is2008-general"], dir);
+    std::fs::write(dir.join("general.toml"), &general).unwrap();
+    std::fs::write(
+        dir.join("top.toml"),
+        "name = \"mine\"\ninstrument = \"test\"\ninclude = [\"general.toml\"]\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("SWEEP.toml"),
+        format!(
+            "command = \"assess\"\nships = [{:?}]\nconditions = [\"design\"]\nrules = [\"top.toml\"]\n",
+            root().join("ships/box-barge/ship.toml").display().to_string()
+        ),
+    )
+    .unwrap();
+    let id = |dir: &Path| {
+        ok(&["sweep", "plan", "SWEEP.toml", "--out", "p.json"], dir);
+        let p: Value = serde_json::from_slice(&std::fs::read(dir.join("p.json")).unwrap()).unwrap();
+        let roles: Vec<&str> = p["cases"][0]["files"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| f["role"].as_str().unwrap())
+            .collect();
+        assert_eq!(
+            roles,
+            ["ship file", "hull geometry", "rule file", "rule file"]
+        );
+        p["cases"][0]["id"].as_str().unwrap().to_string()
+    };
+    let before = id(dir);
+    assert_eq!(id(dir), before, "the same inputs give the same id");
+    std::fs::write(dir.join("general.toml"), general + "\n# edited\n").unwrap();
+    assert_ne!(id(dir), before);
+}

@@ -8,7 +8,7 @@ use super::file::{RulesChoice, SweepCommand, SweepFile};
 use super::shard::{balance, Shard};
 use crate::assessment::inputs::sha256_hex;
 use crate::hydrostatics::tanks::load_ship;
-use crate::rules::builtin;
+use crate::rules::{builtin, load_rule_set};
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -85,11 +85,11 @@ pub fn plan_sweep(sweep: &SweepFile, shard_count: usize) -> Result<Plan, SweepEr
             message: "--shards is at least 1".into(),
         });
     }
-    let rules: Vec<(Option<RulesChoice>, Option<FileDigest>)> = match &sweep.rules {
-        None => vec![(None, None)],
+    let rules: Vec<(Option<RulesChoice>, Vec<FileDigest>)> = match &sweep.rules {
+        None => vec![(None, vec![])],
         Some(list) => list
             .iter()
-            .map(|r| Ok((Some(r.clone()), Some(rules_digest(sweep, r)?))))
+            .map(|r| Ok((Some(r.clone()), rules_digests(sweep, r)?)))
             .collect::<Result<_, SweepError>>()?,
     };
     let mut cases = Vec::new();
@@ -100,6 +100,14 @@ pub fn plan_sweep(sweep: &SweepFile, shard_count: usize) -> Result<Plan, SweepEr
         let mut files = vec![digest("ship file", &ship_file).map_err(ship_err)?];
         for hull in ship.hull.source.paths() {
             files.push(digest("hull geometry", hull).map_err(ship_err)?);
+        }
+        for tank in ship
+            .loading
+            .tanks
+            .iter()
+            .filter_map(|t| t.mesh_path.as_ref())
+        {
+            files.push(digest("tank geometry", tank).map_err(ship_err)?);
         }
         let names: Vec<String> = ship.conditions.iter().map(|c| c.name.clone()).collect();
         let conditions: Vec<Option<String>> = match &sweep.conditions {
@@ -149,7 +157,7 @@ pub fn plan_sweep(sweep: &SweepFile, shard_count: usize) -> Result<Plan, SweepEr
                                 id: case_id(&inputs, &case_files),
                                 inputs,
                                 ship_file: ship_file.clone(),
-                                rules_arg: choice.as_ref().map(|r| match &digest {
+                                rules_arg: choice.as_ref().map(|r| match digest.first() {
                                     Some(d) if !r.is_builtin => d.path.clone(),
                                     _ => r.arg.clone(),
                                 }),
@@ -194,17 +202,32 @@ fn axis<T: Copy>(values: &Option<Vec<T>>) -> Vec<Option<T>> {
     }
 }
 
-fn rules_digest(sweep: &SweepFile, r: &RulesChoice) -> Result<FileDigest, SweepError> {
+/// The digests of a rule set's files: the file itself first, then (a criteria set) every
+/// file it includes, so that an edited include changes the case ids.
+fn rules_digests(sweep: &SweepFile, r: &RulesChoice) -> Result<Vec<FileDigest>, SweepError> {
     let err = |m: String| sweep.error_at("rules", format!("{}: {m}", r.label));
+    let of_builtin = |b: &builtin::BuiltinRuleFile| FileDigest {
+        role: "rule file".into(),
+        path: b.label(),
+        sha256: b.sha256(),
+    };
     if r.is_builtin {
         let b = builtin::find(&r.label).map_err(|e| err(e.to_string()))?;
-        return Ok(FileDigest {
-            role: "rule file".into(),
-            path: b.label(),
-            sha256: b.sha256(),
-        });
+        return Ok(vec![of_builtin(b)]);
     }
-    digest("rule file", Path::new(&r.arg)).map_err(err)
+    let first = digest("rule file", Path::new(&r.arg)).map_err(err)?;
+    let mut all = vec![first.clone()];
+    if sweep.command != SweepCommand::Paramroll {
+        // the parametric-roll rule file includes nothing; a criteria set may
+        let set = load_rule_set(Path::new(&first.path)).map_err(|e| err(e.to_string()))?;
+        for f in set.source_files.iter().skip(1) {
+            all.push(match builtin::of_path(f) {
+                Some(b) => of_builtin(b),
+                None => digest("rule file", f).map_err(err)?,
+            });
+        }
+    }
+    Ok(all)
 }
 
 /// Reads a plan written by `intact sweep plan`, refusing one of another format or tool
