@@ -28,6 +28,13 @@ pub enum SweepError {
     },
     #[error("{path}: {message}")]
     Plan { path: PathBuf, message: String },
+    /// A command-line option's value refused.
+    #[error("--{flag} {value:?}: {message}")]
+    Option {
+        flag: &'static str,
+        value: String,
+        message: String,
+    },
     #[error("--shard {value:?}: {message}")]
     Shard { value: String, message: String },
     #[error("{path}: {message}")]

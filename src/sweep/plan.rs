@@ -80,9 +80,10 @@ pub fn case_cost(inputs: &CaseInputs, triangles: usize) -> f64 {
 /// hull for the cost) and digests every file a case reads.
 pub fn plan_sweep(sweep: &SweepFile, shard_count: usize) -> Result<Plan, SweepError> {
     if shard_count == 0 {
-        return Err(SweepError::Shard {
+        return Err(SweepError::Option {
+            flag: "shards",
             value: "0".into(),
-            message: "--shards is at least 1".into(),
+            message: "at least 1 shard".into(),
         });
     }
     let rules: Vec<(Option<RulesChoice>, Vec<FileDigest>)> = match &sweep.rules {

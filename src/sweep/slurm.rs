@@ -36,9 +36,10 @@ pub fn check_time(value: &str) -> Result<(), SweepError> {
     if ok {
         Ok(())
     } else {
-        Err(SweepError::Shard {
+        Err(SweepError::Option {
+            flag: "time",
             value: value.to_string(),
-            message: "--time: expected HH:MM:SS (minutes and seconds below 60)".into(),
+            message: "expected HH:MM:SS (minutes and seconds below 60)".into(),
         })
     }
 }
@@ -52,9 +53,10 @@ pub fn check_partition(value: &str) -> Result<(), SweepError> {
     if ok {
         Ok(())
     } else {
-        Err(SweepError::Shard {
+        Err(SweepError::Option {
+            flag: "partition",
             value: value.to_string(),
-            message: "--partition: a partition name is letters, digits, - _ . and ,".into(),
+            message: "a partition name is letters, digits, - _ . and ,".into(),
         })
     }
 }
