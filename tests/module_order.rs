@@ -16,6 +16,7 @@ const PIPELINE: [&str; 10] = [
     "paramroll",
     "assessment",
     "report",
+    "sweep",
     "service",
     "cli",
 ];
