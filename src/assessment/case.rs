@@ -113,9 +113,12 @@ pub struct Case {
     /// Windage at the case's own waterline (`None`: none given, the weather criterion is not
     /// evaluable).
     pub windage: Option<WindageInput>,
-    /// The natural roll period every roll model of the case uses (weather simulation,
-    /// simulated roll-back, parametric roll, direct 3-DOF): see [`case_roll_period`].
-    pub roll_period: Result<RollPeriod, RollSetupError>,
+    /// The one roll setup every roll model of the case reads (weather simulation, simulated
+    /// roll-back, parametric roll, direct 3-DOF, and through them the report): the natural
+    /// period with its source ([`case_roll_period`]), the damping with its provenance resolved
+    /// at ω0 = 2π/T_φ, and the inertia Δ·g·GM·(T_φ/2π)² on the upright equilibrium's
+    /// displacement and free-surface-corrected GM (the GM of the case's GZ curve).
+    pub roll: Result<RollSetup, RollSetupError>,
     /// The resolution's warnings (deck edge, draft-given trim).
     pub warnings: Vec<String>,
 }
@@ -136,6 +139,29 @@ pub fn case_roll_period(
         upright.lwl_m,
         upright.gmt_m.unwrap_or(f64::NAN),
     )
+}
+
+/// The case's roll setup: [`case_roll_period`], then the damping by the one policy at
+/// ω0 = 2π/T_φ (Ikeda's roll axis at the solid KG) and the inertia on the upright
+/// equilibrium's displacement and GM.
+fn case_roll_setup(
+    particulars: &Particulars,
+    condition: &Condition,
+    resolved: &ResolvedCondition,
+    upright: &Hydrostatics,
+) -> Result<RollSetup, RollSetupError> {
+    let period = case_roll_period(particulars, condition, upright)?;
+    Ok(RollSetup::resolve(&RollSetupInputs {
+        particulars,
+        condition,
+        displacement_t: upright.displacement_t,
+        draft_m: upright.draft_m,
+        cb: upright.cb,
+        cm: upright.cm,
+        kg_solid_m: resolved.kg_solid_m,
+        gm_m: upright.gmt_m.unwrap_or(f64::NAN),
+        period,
+    }))
 }
 
 impl Case {
@@ -159,7 +185,7 @@ impl Case {
             particulars: ship.particulars.clone(),
             hull: Arc::clone(hull),
             condition: cond.clone(),
-            roll_period: case_roll_period(&ship.particulars, cond, &gz.upright),
+            roll: case_roll_setup(&ship.particulars, cond, &resolved, &gz.upright),
             resolved,
             gz,
             windage,
@@ -207,24 +233,6 @@ impl Case {
             simulated_rollback: None,
         }
     }
-
-    /// The roll setup of the case at natural period `period`, its inertia scaled on
-    /// `displacement_t` and `gm_m` (those of the restoring the model uses): the damping by the
-    /// one policy at ω0 = 2π/T, with Ikeda's roll axis at the solid KG.
-    pub fn roll_setup(&self, displacement_t: f64, gm_m: f64, period: RollPeriod) -> RollSetup {
-        let up = self.upright();
-        RollSetup::resolve(&RollSetupInputs {
-            particulars: &self.particulars,
-            condition: &self.condition,
-            displacement_t,
-            draft_m: up.draft_m,
-            cb: up.cb,
-            cm: up.cm,
-            kg_solid_m: self.resolved.kg_solid_m,
-            gm_m,
-            period,
-        })
-    }
 }
 
 #[cfg(test)]
@@ -242,7 +250,7 @@ mod tests {
         let (b, d, l): (f64, f64, f64) = (20.0, 5.0, 100.0);
         let gm = 2.5 + b * b / (12.0 * d) - 6.0;
         let c = 0.373 + 0.023 * b / d - 0.043 * l / 100.0;
-        let t = case.roll_period.clone().unwrap();
+        let t = case.roll.clone().unwrap().period;
         assert_eq!(t.source, crate::dynamics::roll_setup::PeriodSource::Formula);
         assert!((t.period_s - 2.0 * c * b / gm.sqrt()).abs() < 1e-9, "{t:?}");
         // a given period wins

@@ -36,9 +36,8 @@ pub(crate) struct ConditionRollModel {
 /// The 1-DOF roll model of `case` on its GZ curve at the case's natural period: inertia on
 /// the displacement and GM of the upright equilibrium the curve starts from.
 pub(crate) fn condition_roll_model(case: &Case) -> Result<ConditionRollModel, RollModelError> {
-    let period = case.roll_period.clone()?;
+    let setup = case.roll.clone()?;
     let restoring = Restoring::from_curve(case.curve())?;
-    let setup = case.roll_setup(case.upright().displacement_t, restoring.gm_m, period);
     let model = setup.roll_model(restoring)?;
     Ok(ConditionRollModel { model, setup })
 }

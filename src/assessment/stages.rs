@@ -40,7 +40,7 @@ pub fn screen_case_observed(
             calm_gz: case.curve(),
             full_load_draft_m: full.draft_m,
             full_load_condition: &full.condition,
-            roll_period: &case.roll_period,
+            roll: &case.roll,
             warnings: &case.warnings,
         },
         rules,
@@ -71,8 +71,7 @@ pub fn direct_input(case: &Case) -> DirectInput<'_> {
         particulars: &case.particulars,
         condition: &case.condition,
         resolved: &case.resolved,
-        upright: case.upright(),
-        roll_period: &case.roll_period,
+        roll: &case.roll,
         warnings: &case.warnings,
     }
 }

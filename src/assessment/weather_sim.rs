@@ -310,13 +310,13 @@ pub fn weather_sim_observed(
     let phi2 = need(d.phi2_deg, name, "angle φ2", &c.verdict)?;
     // the case's period, which every roll model of the case uses
     let period = case
-        .roll_period
-        .clone()
+        .roll
+        .as_ref()
         .map_err(|e| WeatherSimError::RollModel {
             condition: name.into(),
-            source: e.into(),
+            source: e.clone().into(),
         })?
-        .period_s;
+        .period_s();
     let r_coef = need(d.r, name, "effective wave slope coefficient r", &c.verdict)?;
     let centroid = need(
         d.windage_centroid_above_wl_m,

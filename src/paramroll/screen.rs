@@ -39,9 +39,7 @@ use crate::dynamics::in_waves::onset::{
     simulate_onset, simulate_onset_observed, GzWaveTable, OnsetError, OnsetRun, OnsetSettings,
     RollParameters,
 };
-use crate::dynamics::roll_setup::{
-    RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
-};
+use crate::dynamics::roll_setup::{RollDamping, RollSetup, RollSetupError};
 use crate::dynamics::waves::{encounter_frequency, Heading};
 use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
@@ -116,9 +114,8 @@ pub struct ScreenInput<'a> {
     /// The Level 1 full-load draft d_full at Lpp/2, and the condition it comes from.
     pub full_load_draft_m: f64,
     pub full_load_condition: &'a str,
-    /// The case's natural roll period (IS Code 2008 Part A 2.3.4 at the upright equilibrium,
-    /// or the condition's).
-    pub roll_period: &'a Result<RollPeriod, RollSetupError>,
+    /// The case's roll setup (period, damping, inertia), resolved once for every roll model.
+    pub roll: &'a Result<RollSetup, RollSetupError>,
     /// The resolution's warnings.
     pub warnings: &'a [String],
 }
@@ -227,17 +224,7 @@ pub fn screen_observed(
 
     // Roll period, speed and damping.
     let speed_kn = cond.service_speed_or(p.service_speed_kn);
-    let roll = RollSetup::resolve(&RollSetupInputs {
-        particulars: p,
-        condition: cond,
-        displacement_t: rc.loading.displacement_t,
-        draft_m: hydro.draft_m,
-        cb: hydro.cb,
-        cm: hydro.cm,
-        kg_solid_m: rc.kg_solid_m,
-        gm_m: gm,
-        period: input.roll_period.clone()?,
-    });
+    let roll = input.roll.clone()?;
     let period_s = roll.period_s();
     if roll.damping.assumed {
         warnings.push(format!(

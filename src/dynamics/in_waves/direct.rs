@@ -24,9 +24,7 @@ use crate::dynamics::heave_roll_pitch::{
 };
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
-use crate::dynamics::roll_setup::{
-    RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
-};
+use crate::dynamics::roll_setup::{RollDamping, RollSetup, RollSetupError};
 use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::froude_krylov::FkPressure;
@@ -34,7 +32,6 @@ use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
-use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::progress::{Progress, Silent};
 use crate::ship::{Condition, Particulars, ShipError};
@@ -229,11 +226,8 @@ pub struct DirectInput<'a> {
     pub particulars: &'a Particulars,
     pub condition: &'a Condition,
     pub resolved: &'a ResolvedCondition,
-    /// The upright free-trim equilibrium.
-    pub upright: &'a Hydrostatics,
-    /// The case's natural roll period (IS Code 2008 Part A 2.3.4 at the upright equilibrium,
-    /// or the condition's).
-    pub roll_period: &'a Result<RollPeriod, RollSetupError>,
+    /// The case's roll setup (period, damping, inertia), resolved once for every roll model.
+    pub roll: &'a Result<RollSetup, RollSetupError>,
     /// The resolution's warnings.
     pub warnings: &'a [String],
 }
@@ -243,9 +237,7 @@ impl DirectSetup {
     pub fn new(input: &DirectInput, case: &DirectCase) -> Result<Self, DirectError> {
         check_case(case)?;
         let hull = input.hull.clone();
-        let cond = input.condition;
         let rc = input.resolved;
-        let hydro = input.upright;
         let mut warnings = input.warnings.to_vec();
         let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
         hw.pressure = case.pressure;
@@ -260,21 +252,10 @@ impl DirectSetup {
             )));
         }
         let p = input.particulars;
-        let period = input
-            .roll_period
+        let roll = input
+            .roll
             .clone()
             .map_err(|e| not_evaluable(format!("roll period: {e}")))?;
-        let roll = RollSetup::resolve(&RollSetupInputs {
-            particulars: p,
-            condition: cond,
-            displacement_t: rc.loading.displacement_t,
-            draft_m: hydro.draft_m,
-            cb: hydro.cb,
-            cm: hydro.cm,
-            kg_solid_m: rc.kg_solid_m,
-            gm_m: gm,
-            period,
-        });
         let speed_m_s = case.speed_kn * KNOT_M_S;
         let damping = roll
             .alpha_gamma(speed_m_s)
