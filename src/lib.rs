@@ -72,14 +72,14 @@ pub mod assessment;
 pub mod dynamics;
 pub mod geometry;
 pub mod hydrostatics;
-pub mod numeric;
+pub(crate) mod numeric;
 pub mod paramroll;
 pub mod progress;
-pub mod read_limit;
+pub(crate) mod read_limit;
 pub mod report;
 pub mod rules;
 pub mod ship;
-pub mod snippet;
+pub(crate) mod snippet;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).
 pub const G_M_S2: f64 = 9.81;

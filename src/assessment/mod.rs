@@ -2,13 +2,13 @@
 //! HTML report and `compare` all read it. Nothing here computes physics;
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
-pub mod case;
+pub(crate) mod case;
 pub mod dynamic;
 pub mod evaluate;
 pub mod findings;
 pub mod inputs;
 pub mod kg_limit;
-pub mod rollback;
+pub(crate) mod rollback;
 pub mod stages;
 pub mod weather_sim;
 

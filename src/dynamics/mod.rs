@@ -20,20 +20,20 @@
 //! * [`in_waves`] — roll in a longitudinal regular wave: the 1-DOF model on a GZ-in-waves
 //!   table, its onset map, and the 3-DOF model beside it.
 
-pub mod damping;
+pub(crate) mod damping;
 pub mod damping_policy;
 pub mod decay;
 pub mod heave_roll_pitch;
 pub mod history;
-pub mod ikeda;
+pub(crate) mod ikeda;
 pub mod in_waves;
-pub mod integrate;
-pub mod march;
-pub mod radiation;
-pub mod restoring;
-pub mod roll;
+pub(crate) mod integrate;
+pub(crate) mod march;
+pub(crate) mod radiation;
+pub(crate) mod restoring;
+pub(crate) mod roll;
 pub mod roll_setup;
-pub mod scenarios;
-pub mod sway_roll;
+pub(crate) mod scenarios;
+pub(crate) mod sway_roll;
 pub mod waves;
-pub mod wind;
+pub(crate) mod wind;

@@ -13,7 +13,7 @@
 //! give A33 = ∫a, A35 = A53 = −∫a·ξ, A55 = ∫a·ξ², and the same for B with b. Integration by
 //! the midpoint rule over `strips` equal strips between the extreme immersed x of the hull.
 
-pub mod lewis;
+pub(crate) mod lewis;
 
 use crate::hydrostatics::model::{HullModel, SectionCut};
 use crate::hydrostatics::FloatingPosition;

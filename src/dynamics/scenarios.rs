@@ -2,21 +2,15 @@
 //! roll-back with a heeling lever and with sway–roll, regular beam-sea response and the
 //! Circ.1200 roll-back angle, and irregular beam seas with gusts.
 
-pub mod beam_sea;
-pub mod gust;
-pub mod irregular;
+pub(crate) mod beam_sea;
+pub(crate) mod gust;
+pub(crate) mod irregular;
 
 pub use beam_sea::{
-    beam_sea_response, circ1200_steepness, three_step_rollback, BeamSeaPeak, BeamSeaResult,
-    ResponsePoint, ThreeStepResult,
+    beam_sea_response, circ1200_steepness, three_step_rollback, BeamSeaResult, ResponsePoint,
 };
-pub use gust::{
-    dynamic_lever_angle, gust_from_rollback, gust_sway_roll, DynamicLeverError, GustResult,
-};
-pub use irregular::{
-    irregular_beam_sea, irregular_beam_sea_observed, GustSpec, IrregularInput, IrregularResult,
-    Realisations,
-};
+pub use gust::{dynamic_lever_angle, gust_from_rollback, gust_sway_roll, GustResult};
+pub use irregular::{irregular_beam_sea_observed, GustSpec, IrregularInput, Realisations};
 
 use thiserror::Error;
 

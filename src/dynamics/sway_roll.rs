@@ -82,6 +82,7 @@ impl SwayRollModel {
         self.roll.displacement_t * 1000.0
     }
 
+    #[cfg(test)]
     /// Steady heeling lever (m) of a wind force at height `z_wind_m`: F (z_w − z_r)/(Δ g).
     pub fn steady_lever_m(&self, force_n: f64, z_wind_m: f64) -> f64 {
         force_n * (z_wind_m - self.reaction_height_m) / self.roll.weight_n()

@@ -73,6 +73,7 @@ impl Gust {
         })
     }
 
+    #[cfg(test)]
     /// Wind speed U + u(t).
     pub fn speed(&self, t: f64) -> f64 {
         self.mean_m_s + self.components.value(t)
@@ -89,6 +90,7 @@ impl Gust {
     }
 }
 
+#[cfg(test)]
 /// Heeling moment for wind speed `u`, given the moment `mean_moment_nm` at the mean speed:
 /// M = M_mean (u/U)² (forces ½ρ C A u², Matusiak, Dynamics of a Rigid Ship, eqs. (5.70)–(5.73)).
 #[inline]

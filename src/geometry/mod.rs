@@ -1,22 +1,22 @@
 //! Geometry: the closed triangle mesh every calculation stands on, its readers
 //! (STL, OBJ, PLY, offsets tables) and its validation.
 
-pub mod box_clip;
+pub(crate) mod box_clip;
 pub mod builder;
 mod cap;
-pub mod clip;
-pub mod containment;
+pub(crate) mod clip;
+pub(crate) mod containment;
 mod earcut;
 mod edges;
-pub mod error;
+pub(crate) mod error;
 mod fasthash;
-pub mod mesh;
-pub mod mesh_file;
-pub mod obj;
-pub mod offsets;
+pub(crate) mod mesh;
+pub(crate) mod mesh_file;
+pub(crate) mod obj;
+pub(crate) mod offsets;
 mod offsets_parse;
-pub mod parts;
-pub mod ply;
+pub(crate) mod parts;
+pub(crate) mod ply;
 mod polygon;
 pub mod primitives;
 pub mod refine;

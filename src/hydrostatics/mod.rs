@@ -12,7 +12,7 @@ pub mod model;
 pub mod pose;
 pub mod pose_check;
 pub mod reach;
-pub mod sinkage;
+pub(crate) mod sinkage;
 pub mod table;
 pub mod tanks;
 #[cfg(test)]

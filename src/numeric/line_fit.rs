@@ -8,6 +8,7 @@ pub struct Line {
 }
 
 impl Line {
+    #[cfg(test)]
     pub fn at(&self, x: f64) -> f64 {
         self.intercept + self.slope * x
     }

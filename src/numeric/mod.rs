@@ -2,15 +2,15 @@
 //! clamped table look-up, bracketed root finding, a least-squares line and the round-off
 //! tolerance of derived coefficients.
 
-pub mod derived;
-pub mod line_fit;
-pub mod pchip;
-pub mod roots;
-pub mod table;
-pub mod trig;
+pub(crate) mod derived;
+pub(crate) mod line_fit;
+pub(crate) mod pchip;
+pub(crate) mod roots;
+pub(crate) mod table;
+pub(crate) mod trig;
 
 pub use derived::within_round_off;
-pub use line_fit::{least_squares_line, Line};
+pub use line_fit::least_squares_line;
 pub use pchip::ShapePreservingCubic;
-pub use roots::{brent, RootError};
+pub use roots::brent;
 pub use table::{LinearTable, TableError};

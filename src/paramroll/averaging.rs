@@ -115,6 +115,7 @@ impl AveragingInput {
         Ok(())
     }
 
+    #[cfg(test)]
     /// F(A²), the residual of the amplitude equation.
     pub fn residual(&self, amplitude_rad: f64) -> f64 {
         AmplitudeEquation::new(self).residual(amplitude_rad)

@@ -59,11 +59,13 @@ pub struct DampingQuery {
     pub omega_e: f64,
 }
 
-/// Damping model for C2: a linear ratio ζ (α = ζω_φ, γ = 0), fixed (α, γ), or a closure
+/// Damping model for C2: a linear ratio ζ (α = ζω_φ, γ = 0; tests only) or a closure
 /// (e.g. Ikeda per speed, converted to α, γ by the caller).
 pub enum RollDampingInput<'a> {
-    LinearRatio { zeta: f64 },
-    Coefficients(RollDamping),
+    #[cfg(test)]
+    LinearRatio {
+        zeta: f64,
+    },
     Closure(&'a dyn Fn(&DampingQuery) -> Result<RollDamping, String>),
 }
 
@@ -347,11 +349,11 @@ pub fn assess_level2(
         let v = k * input.service_speed_m_s;
         let omega_e = encounter_frequency(lambda, v, heading);
         let damping = match &input.damping {
+            #[cfg(test)]
             RollDampingInput::LinearRatio { zeta } => RollDamping {
                 alpha_per_s: zeta * omega_phi,
                 gamma_s: 0.0,
             },
-            RollDampingInput::Coefficients(d) => *d,
             RollDampingInput::Closure(f) => f(&DampingQuery {
                 heading,
                 speed_m_s: v,

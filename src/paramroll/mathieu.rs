@@ -7,7 +7,9 @@
 //! Time is scaled so that ω_φ = 1: stability depends only on (ζ, ω_e/ω_φ, h).
 
 use crate::dynamics::integrate::rk4_step;
-use nalgebra::{SVector, Vector2, Vector4};
+use nalgebra::Vector4;
+#[cfg(test)]
+use nalgebra::{SVector, Vector2};
 use serde::Serialize;
 use std::f64::consts::PI;
 use thiserror::Error;
@@ -42,6 +44,7 @@ fn check(
     }
 }
 
+#[cfg(test)]
 /// Standard-form coordinates (τ = ω_e t): δ = (ω_φ/ω_e)², ε = h·δ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StandardCoordinates {
@@ -49,6 +52,7 @@ pub struct StandardCoordinates {
     pub epsilon: f64,
 }
 
+#[cfg(test)]
 /// Converts a chart point (ω_e/ω_φ, h) to (δ, ε).
 pub fn standard_coordinates(frequency_ratio: f64, h: f64) -> StandardCoordinates {
     let delta = 1.0 / (frequency_ratio * frequency_ratio);
@@ -136,6 +140,7 @@ pub fn floquet(
     })
 }
 
+#[cfg(test)]
 /// Roll history of the linear Mathieu equation in physical time.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct MathieuHistory {
@@ -143,6 +148,7 @@ pub struct MathieuHistory {
     pub roll_rad: Vec<f64>,
 }
 
+#[cfg(test)]
 /// Time-domain RK4 run of φ̈ + 2ζω_φφ̇ + ω_φ²(1 + h cos ω_e t)φ = 0 from (φ0, 0).
 pub fn simulate(
     zeta: f64,
@@ -223,6 +229,7 @@ pub fn instability_threshold_h(
     Ok(None)
 }
 
+#[cfg(test)]
 /// Edges of the principal instability region at fixed h, in ω_e/ω_φ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TongueEdges {
@@ -231,6 +238,7 @@ pub struct TongueEdges {
     pub upper_ratio: f64,
 }
 
+#[cfg(test)]
 /// Principal-region edges at fixed h by bisection in ω_e/ω_φ on each side of 2; `None` if the
 /// point ω_e = 2ω_φ itself is stable (h below the damping threshold).
 pub fn first_region_edges(

@@ -9,13 +9,13 @@
 //! onset map and the 3-DOF route are dynamics ([`crate::dynamics::in_waves`]). The outcome is
 //! typed ([`verdict`]): not vulnerable, vulnerable, or not assessed with the reason.
 
-pub mod averaging;
+pub(crate) mod averaging;
 #[cfg(test)]
 mod engine_tests;
-pub mod gzfit;
+pub(crate) mod gzfit;
 pub mod level1;
-pub mod level2;
-pub mod mathieu;
+pub(crate) mod level2;
+pub(crate) mod mathieu;
 pub mod rules;
 pub mod screen;
 pub mod summary;

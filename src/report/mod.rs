@@ -8,8 +8,8 @@ pub mod csv;
 pub mod date;
 mod dynamic_view;
 pub mod sections;
-pub mod table;
-pub mod view;
+pub(crate) mod table;
+pub(crate) mod view;
 mod warnings;
 
 use crate::assessment::Assessment;

@@ -140,11 +140,6 @@ pub fn deg1(v: f64) -> String {
     f(Some(v), 1)
 }
 
-/// An area under a lever curve to 0.0001 m·rad.
-pub fn mrad4(v: f64) -> String {
-    f(Some(v), 4)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

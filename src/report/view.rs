@@ -576,10 +576,6 @@ fn dynamic_cover(a: &Assessment) -> (Option<String>, &'static str, Vec<CoverFind
     (Some(summary_line(&all)), findings_class(&all), rows)
 }
 
-pub fn build(a: &Assessment, x: &Extras) -> ReportView {
-    build_with(a, x, None)
-}
-
 /// The view with the ship-level tables `st` (see [`super::ShipTablesArg`]).
 pub fn build_with(a: &Assessment, x: &Extras, st: super::ShipTablesArg) -> ReportView {
     let (result, class) = pass_word(a.pass);

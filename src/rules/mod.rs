@@ -2,21 +2,21 @@
 //! 2.3, 3.1). Kinds are code (`kinds/`, `weather.rs`); numbers, angle
 //! limits and tables live in TOML rule files (`rules/*.toml`).
 
-pub mod angle;
+pub(crate) mod angle;
 pub mod builtin;
 mod crossing;
-pub mod error;
-pub mod evaluate;
-pub mod input;
-pub mod kinds;
-pub mod outside_range;
-pub mod result;
-pub mod roll_period;
-pub mod ruleset;
+pub(crate) mod error;
+pub(crate) mod evaluate;
+pub(crate) mod input;
+pub(crate) mod kinds;
+pub(crate) mod outside_range;
+pub(crate) mod result;
+pub(crate) mod roll_period;
+pub(crate) mod ruleset;
 mod source;
-pub mod tables;
-pub mod weather;
-pub mod windage;
+pub(crate) mod tables;
+pub(crate) mod weather;
+pub(crate) mod windage;
 
 pub use angle::{AngleContext, AngleExpr};
 pub use error::RuleError;

@@ -129,6 +129,7 @@ impl LewisSection {
         }
     }
 
+    #[cfg(test)]
     /// Scale factor M of the mapping: B/2 = M(1 + a1 + a3).
     pub fn scale_m(&self) -> f64 {
         0.5 * self.breadth_m / (1.0 + self.a1 + self.a3)
@@ -149,11 +150,13 @@ impl LewisSection {
     }
 }
 
+#[cfg(test)]
 /// Area coefficient of the Lewis form (a1, a3): (π/4)(1 − a1² − 3a3²)/((1 + a3)² − a1²).
 pub fn lewis_area_coefficient(a1: f64, a3: f64) -> f64 {
     PI / 4.0 * (1.0 - a1 * a1 - 3.0 * a3 * a3) / ((1.0 + a3).powi(2) - a1 * a1)
 }
 
+#[cfg(test)]
 /// Half-breadth to draft ratio of the Lewis form (a1, a3): (1 + a1 + a3)/(1 − a1 + a3).
 pub fn lewis_h0(a1: f64, a3: f64) -> f64 {
     (1.0 + a1 + a3) / (1.0 - a1 + a3)

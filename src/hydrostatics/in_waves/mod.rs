@@ -2,8 +2,8 @@
 //! trim at constant displacement under the wave profile ([`hull::HullInWaves`]), and the
 //! interfaces through which the parametric-roll checks read them ([`sources`]).
 
-pub mod hull;
-pub mod sources;
+pub(crate) mod hull;
+pub(crate) mod sources;
 
 pub use hull::{BalancedGm, HullInWaves, HullWaveError};
 pub use sources::{

@@ -11,12 +11,12 @@
 //! * [`resolve`]: a ship's conditions built from parts handed to the engine in the direct form;
 //! * [`shift`]: the liquid re-settled at every heel and trim of the GZ curve.
 
-pub mod error;
-pub mod liquid;
+pub(crate) mod error;
+pub(crate) mod liquid;
 pub mod loading_table;
-pub mod model;
-pub mod resolve;
-pub mod shift;
+pub(crate) mod model;
+pub(crate) mod resolve;
+pub(crate) mod shift;
 pub mod sounding_table;
 
 pub use error::TankError;

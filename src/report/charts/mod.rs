@@ -3,10 +3,10 @@
 
 pub mod frame;
 pub mod gz;
-pub mod kg;
-pub mod paramroll;
-pub mod plot;
-pub mod weather;
-pub mod weather_sim;
+pub(crate) mod kg;
+pub(crate) mod paramroll;
+pub(crate) mod plot;
+pub(crate) mod weather;
+pub(crate) mod weather_sim;
 
 pub use plot::Chart;

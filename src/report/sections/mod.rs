@@ -2,17 +2,17 @@
 //! (`templates/sections/`), and the booklet's ship-level sections built from
 //! [`ship_tables::ShipTables`].
 
-pub mod assumptions;
+pub(crate) mod assumptions;
 pub mod contents_pages;
-pub mod criteria;
-pub mod cross_curves;
-pub mod gz_table;
-pub mod hydrostatic_table;
-pub mod openings;
-pub mod parametric_roll;
+pub(crate) mod criteria;
+pub(crate) mod cross_curves;
+pub(crate) mod gz_table;
+pub(crate) mod hydrostatic_table;
+pub(crate) mod openings;
+pub(crate) mod parametric_roll;
 pub mod ship_tables;
-pub mod tanks;
-pub mod weather_inputs;
+pub(crate) mod tanks;
+pub(crate) mod weather_inputs;
 
 use crate::assessment::Assessment;
 use crate::report::table::Table;

@@ -1,12 +1,12 @@
 //! The criterion kinds the code implements; a rule file chooses one per criterion with
 //! `kind = "..."` and gives its numbers. One file per kind.
 
-pub mod angle_of_max_gz;
-pub mod area;
-pub mod gz_at_or_beyond;
-pub mod heel_under_moment;
-pub mod initial_gm;
-pub mod steady_heel;
+pub(crate) mod angle_of_max_gz;
+pub(crate) mod area;
+pub(crate) mod gz_at_or_beyond;
+pub(crate) mod heel_under_moment;
+pub(crate) mod initial_gm;
+pub(crate) mod steady_heel;
 
 use super::angle::AngleExpr;
 use super::error::RuleError;
