@@ -20,7 +20,7 @@ pub enum RunEnd {
 }
 
 impl RunEnd {
-    pub fn from_stop(stop: Option<Stop>) -> Self {
+    pub(crate) fn from_stop(stop: Option<Stop>) -> Self {
         match stop {
             None => Self::Completed,
             Some(Stop::Capsize { time_s, heel_deg }) => Self::Capsized { time_s, heel_deg },

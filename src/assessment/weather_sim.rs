@@ -49,19 +49,19 @@ use thiserror::Error;
 /// Seed of the irregular realisations when none is given (the IS Code's year).
 pub const DEFAULT_SEED: u64 = 2008;
 /// Frequencies of Circ.1200 §4.5 (ω/ω0).
-pub const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
+pub(crate) const OMEGA_RATIOS: [f64; 7] = [0.8, 0.9, 0.95, 0.975, 1.0, 1.05, 1.2];
 /// Irregular sea: significant height (m) and mean wind (m/s), see the module doc.
-pub const IRREGULAR_HS_M: f64 = 9.0;
-pub const MEAN_WIND_M_S: f64 = 26.0;
+pub(crate) const IRREGULAR_HS_M: f64 = 9.0;
+pub(crate) const MEAN_WIND_M_S: f64 = 26.0;
 /// Ramp of the irregular waves and gusts, s (Matusiak, Dynamics of a Rigid Ship, eq. (10.7): T_f ≈
 /// 50 s full scale).
-pub const IRREGULAR_RAMP_S: f64 = 50.0;
+pub(crate) const IRREGULAR_RAMP_S: f64 = 50.0;
 /// Roll cycles an irregular realisation must hold after its ramp: its largest heel is an
 /// extreme over its cycles, and a record of fewer cycles (or one still in the ramp, where
 /// the sea has not built up) would report "no exceedance" of a sea it never met.
-pub const MIN_IRREGULAR_ROLL_CYCLES: f64 = 10.0;
+pub(crate) const MIN_IRREGULAR_ROLL_CYCLES: f64 = 10.0;
 /// Cross-flow drag coefficient of the sway–roll model (on L·T).
-pub const SWAY_DRAG_COEFFICIENT: f64 = 1.0;
+pub(crate) const SWAY_DRAG_COEFFICIENT: f64 = 1.0;
 
 #[derive(Debug, Error)]
 pub enum WeatherSimError {

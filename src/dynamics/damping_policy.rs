@@ -29,15 +29,15 @@ use std::f64::consts::PI;
 
 /// Linear damping ratio used when nothing is given, measured or computable (common practice,
 /// not an IMO value).
-pub const ASSUMED_ZETA: f64 = 0.05;
+pub(crate) const ASSUMED_ZETA: f64 = 0.05;
 /// Amplitudes of the zero-speed Ikeda fit b1 + b2 (deg).
-pub const IKEDA_FIT_AMPLITUDES_DEG: [f64; 6] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
+pub(crate) const IKEDA_FIT_AMPLITUDES_DEG: [f64; 6] = [5.0, 10.0, 15.0, 20.0, 25.0, 30.0];
 /// Kinematic viscosity of sea water at 15 °C (ITTC 7.5-02-01-03), m²/s, for Ikeda friction.
-pub const SEA_WATER_NU_M2_S: f64 = 1.188_31e-6;
+pub(crate) const SEA_WATER_NU_M2_S: f64 = 1.188_31e-6;
 
 /// What the policy needs of the ship and the condition.
 #[derive(Debug, Clone, Copy)]
-pub struct DampingInputs<'a> {
+pub(crate) struct DampingInputs<'a> {
     pub particulars: &'a Particulars,
     pub condition: &'a Condition,
     /// Upright draft at Lpp/2, block and midship coefficients.
@@ -84,7 +84,7 @@ pub struct ResolvedDamping {
 }
 
 /// Resolves the damping of `inp.condition` by the precedence of the module doc.
-pub fn resolve_roll_damping(inp: &DampingInputs) -> ResolvedDamping {
+pub(crate) fn resolve_roll_damping(inp: &DampingInputs) -> ResolvedDamping {
     let cond = inp.condition;
     let (source, text) = if let Some(z) = cond.roll_damping_ratio {
         let text = if z == 0.0 {
@@ -240,7 +240,11 @@ impl ResolvedDamping {
     /// speed `speed_m_s`: for b1, b2 per unit inertia B_eq/I = b1/I + (8/(3π))·ω0·φa·b2/I
     /// (damping.rs), so ζ_eq = (b1/I)/(2ω0) + (4/(3π))·(b2/I)·φa; Ikeda's own ζ at that
     /// amplitude and speed.
-    pub fn equivalent_zeta(&self, amplitude_deg: f64, speed_m_s: f64) -> Result<f64, IkedaError> {
+    pub(crate) fn equivalent_zeta(
+        &self,
+        amplitude_deg: f64,
+        speed_m_s: f64,
+    ) -> Result<f64, IkedaError> {
         let phi = amplitude_deg.to_radians();
         let k = 4.0 / (3.0 * PI);
         Ok(match &self.source {

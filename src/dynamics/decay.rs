@@ -102,7 +102,7 @@ pub enum DecayError {
 }
 
 /// Fewer decrements than this make a fit weak (warned).
-pub const FEW_DECREMENTS: usize = 5;
+pub(crate) const FEW_DECREMENTS: usize = 5;
 
 /// Angle unit of the heel column.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -245,7 +245,7 @@ pub struct DecayOptions {
 /// Default half-period tolerance: 10 % of the median. The roll period of a ship hardly
 /// changes with amplitude (a few per cent at 20°–30° on a hardening or softening GZ), while
 /// a disturbed half-cycle is typically off by tens of per cent.
-pub const DEFAULT_HALF_PERIOD_TOLERANCE: f64 = 0.10;
+pub(crate) const DEFAULT_HALF_PERIOD_TOLERANCE: f64 = 0.10;
 
 impl Default for DecayOptions {
     fn default() -> Self {

@@ -31,7 +31,7 @@ use serde::Serialize;
 use thiserror::Error;
 
 /// State (z_G m, φ rad, θ rad, ż, φ̇, θ̇).
-pub type State3 = SVector<f64, 6>;
+pub(crate) type State3 = SVector<f64, 6>;
 
 #[derive(Debug, Clone, Error, PartialEq)]
 pub enum ThreeDofError {
@@ -231,7 +231,7 @@ impl<'a> HeaveRollPitch<'a> {
     }
 
     /// Time derivative of the state.
-    pub fn rhs(&self, t: f64, y: &State3) -> State3 {
+    pub(crate) fn rhs(&self, t: f64, y: &State3) -> State3 {
         let l = self.loads(y, t);
         let rg = self.rho_kg_m3 * G_M_S2;
         let m = &self.mass;

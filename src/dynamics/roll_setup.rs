@@ -19,7 +19,7 @@ use std::f64::consts::PI;
 use thiserror::Error;
 
 /// Amplitudes at which the equivalent linear ζ is matched to (α, γ), deg.
-pub const MATCH_AMPLITUDES_DEG: [f64; 2] = [10.0, 25.0];
+pub(crate) const MATCH_AMPLITUDES_DEG: [f64; 2] = [10.0, 25.0];
 
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum RollSetupError {
@@ -172,7 +172,7 @@ impl RollSetup {
     }
 
     /// (α, γ) at `speed_m_s` (see [`alpha_gamma`]).
-    pub fn alpha_gamma(&self, speed_m_s: f64) -> Result<RollDamping, String> {
+    pub(crate) fn alpha_gamma(&self, speed_m_s: f64) -> Result<RollDamping, String> {
         alpha_gamma(&self.damping, speed_m_s)
     }
 }
@@ -180,7 +180,7 @@ impl RollSetup {
 /// (α, γ) of φ̈ + 2αφ̇ + γφ̇³ + … matched to the equivalent linear ζ at φa = 10° and 25°
 /// (MSC.1/Circ.1627 Level 2): with B_eq/(I + A44) = 2ζ_eq·ω = 2α + ¾γω²φa², two amplitudes
 /// give α and γ. A constant ζ gives α = ζω, γ = 0.
-pub fn alpha_gamma(d: &ResolvedDamping, speed_m_s: f64) -> Result<RollDamping, String> {
+pub(crate) fn alpha_gamma(d: &ResolvedDamping, speed_m_s: f64) -> Result<RollDamping, String> {
     let w = d.omega0_rad_s;
     let [a1, a2] = MATCH_AMPLITUDES_DEG;
     let z = |a: f64| d.equivalent_zeta(a, speed_m_s).map_err(|e| e.to_string());

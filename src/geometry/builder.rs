@@ -84,7 +84,7 @@ impl MeshBuilder {
     /// lying wholly in the centreplane are dropped on both sides (a port triangle and its mirror
     /// would be a zero-thickness double sheet; dropping the pair keeps every edge balanced).
     /// Returns the starboard index of every port vertex.
-    pub fn mirror_port_to_starboard(&mut self) -> Vec<u32> {
+    pub(crate) fn mirror_port_to_starboard(&mut self) -> Vec<u32> {
         let n = self.vertices.len();
         let mut star = Vec::with_capacity(n);
         for i in 0..n {

@@ -36,7 +36,7 @@ pub use offsets::{
 pub use parts::{check_parts_apart, join_parts, Contact, HullPart, PART_TOLERANCE_M};
 pub use ply::{parse_ply_bytes, write_ply_ascii, write_ply_binary};
 pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
-pub use validate::{inspect, validate, BelowBaseline, MeshReport, ValidationHints};
+pub use validate::{inspect, validate, MeshReport, ValidationHints};
 
 /// The shared reference data folder for unit tests: `INTACT_SHARED_DATA`, else
 /// `../shared/data` beside the project (it may be missing; the tests then skip).

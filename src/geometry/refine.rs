@@ -11,7 +11,7 @@ use super::mesh::Mesh;
 use super::validate::{validate, ValidationHints};
 
 /// Most triangles a refinement may produce.
-pub const MAX_REFINED_TRIANGLES: usize = 5_000_000;
+pub(crate) const MAX_REFINED_TRIANGLES: usize = 5_000_000;
 
 /// A refined mesh and what was done.
 #[derive(Debug, Clone)]

@@ -19,9 +19,9 @@ use crate::snippet::quote_token;
 /// Largest STL content read, in bytes (after decompression): 256 MiB, about a million
 /// triangles in ASCII or five million in binary. A `.gz` that expands beyond it is refused
 /// while it is being decompressed, so a small file cannot fill the memory.
-pub const MAX_STL_BYTES: u64 = 256 << 20;
+pub(crate) const MAX_STL_BYTES: u64 = 256 << 20;
 /// Most triangles read from one STL file.
-pub const MAX_STL_TRIANGLES: usize = 5_000_000;
+pub(crate) const MAX_STL_TRIANGLES: usize = 5_000_000;
 
 /// Reads an STL file (ASCII or binary; gunzipped first when the name ends in `.gz`).
 pub fn read_stl(path: &Path) -> Result<Mesh, GeometryError> {

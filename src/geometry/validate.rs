@@ -28,23 +28,23 @@ const MIN_PLAUSIBLE_SIZE_M: f64 = 0.002;
 /// It may not fall short of them.
 pub mod tolerance {
     /// The hull must reach both perpendiculars, x = 0 and x = Lpp, to within this × Lpp.
-    pub const PERPENDICULARS: f64 = 0.02;
+    pub(crate) const PERPENDICULARS: f64 = 0.02;
     /// Overhang accepted beyond each perpendicular, × Lpp (the DTMB 5415 has 7 % forward).
-    pub const OVERHANG: f64 = 0.25;
+    pub(crate) const OVERHANG: f64 = 0.25;
     /// Greatest breadth of the mesh (its y extent), × B: at least this …
-    pub const BREADTH_MIN: f64 = 0.97;
+    pub(crate) const BREADTH_MIN: f64 = 0.97;
     /// … and at most this (flare above the waterline: the DTMB 5415 has 8 % over B_WL).
-    pub const BREADTH_MAX: f64 = 1.15;
+    pub(crate) const BREADTH_MAX: f64 = 1.15;
     /// The centreplane must lie at y = 0: |y_max + y_min|/2 at most this × B.
-    pub const CENTRELINE: f64 = 0.01;
+    pub(crate) const CENTRELINE: f64 = 0.01;
     /// The keel at the baseline: lowest z at most this × D above z = 0 …
-    pub const KEEL_ABOVE: f64 = 0.03;
+    pub(crate) const KEEL_ABOVE: f64 = 0.03;
     /// … and at most this × D below it (domes and bulbs; the DTMB 5415's is at −0.24 D).
-    pub const KEEL_BELOW: f64 = 0.5;
+    pub(crate) const KEEL_BELOW: f64 = 0.5;
     /// Highest z at least this × D (the hull reaches its moulded depth) …
-    pub const TOP_MIN: f64 = 0.97;
+    pub(crate) const TOP_MIN: f64 = 0.97;
     /// … and at most this × D (sheer, forecastle, bulwarks: the DTMB 5415 reaches 1.3 D).
-    pub const TOP_MAX: f64 = 2.5;
+    pub(crate) const TOP_MAX: f64 = 2.5;
 }
 
 /// Particulars from the ship file, used only for the unit-mistake check.
@@ -335,7 +335,7 @@ fn size_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
 /// The hull against its particulars (tolerances in [`tolerance`]): it must span 0 … Lpp in x,
 /// B in y about the centreplane and the baseline to D in z, and may exceed them only as a
 /// real hull does. `None` when they match or no particulars are given.
-pub fn extent_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
+pub(crate) fn extent_check(bounds: &Bounds, hints: &ValidationHints) -> Option<String> {
     use tolerance::*;
     let (lo, hi) = (bounds.min, bounds.max);
     let valid = |v: Option<f64>| v.filter(|e| e.is_finite() && *e > 0.0);

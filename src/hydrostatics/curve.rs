@@ -5,7 +5,7 @@ use crate::numeric::ShapePreservingCubic;
 use serde::Serialize;
 
 /// Rule used for areas and for GZ between computed heels.
-pub const INTERPOLATION_RULE: &str =
+pub(crate) const INTERPOLATION_RULE: &str =
     "shape-preserving piecewise cubic Hermite through the computed points \
 (three-point slopes, Fritsch-Carlson limited); areas are its exact integrals";
 
@@ -216,7 +216,7 @@ impl GzCurve {
     }
 
     /// Recomputes the maximum, vanishing angle and standard areas from the points.
-    pub fn refresh_derived(&mut self) {
+    pub(crate) fn refresh_derived(&mut self) {
         let (imax, _) = self
             .gz_m
             .iter()
@@ -257,12 +257,12 @@ impl GzCurve {
     }
 
     /// Whether the curve has a heel > 0.
-    pub fn has_positive_heels(&self) -> bool {
+    pub(crate) fn has_positive_heels(&self) -> bool {
         self.heel_deg.iter().any(|h| *h > 0.0)
     }
 
     /// Whether any computed GZ at a heel > 0 is positive.
-    pub fn has_positive_gz(&self) -> bool {
+    pub(crate) fn has_positive_gz(&self) -> bool {
         self.heel_deg
             .iter()
             .zip(&self.gz_m)
@@ -270,7 +270,7 @@ impl GzCurve {
     }
 
     /// Sets the vanishing status from `angle_vanishing_deg` and the sign of GZ.
-    pub fn set_vanishing_status(&mut self) {
+    pub(crate) fn set_vanishing_status(&mut self) {
         self.angle_vanishing_status = if !self.has_positive_heels() {
             self.angle_vanishing_deg = None;
             VanishingStatus::NoPositiveHeels
@@ -287,7 +287,7 @@ impl GzCurve {
     /// When the upright is not stable (GM ≤ 0, or not a number), the computed heels that
     /// bracket the first turn of GZ from ≤ 0 to > 0 at positive heels; `None` when GM > 0,
     /// when GZ is positive from the first heel (stable after all) or nowhere positive.
-    pub fn loll_bracket(&self) -> Option<(f64, f64)> {
+    pub(crate) fn loll_bracket(&self) -> Option<(f64, f64)> {
         if self.gm_m > 0.0 {
             return None;
         }
@@ -307,7 +307,7 @@ impl GzCurve {
 
     /// Sets the loll angle and status: `angle` is the refined turn of GZ found in
     /// [`Self::loll_bracket`], if any.
-    pub fn set_loll(&mut self, angle: Option<f64>) {
+    pub(crate) fn set_loll(&mut self, angle: Option<f64>) {
         let unstable = self.gm_m.is_nan() || self.gm_m <= 0.0;
         (self.loll_status, self.angle_of_loll_deg) = if unstable && !self.has_positive_heels() {
             (LollStatus::NoPositiveHeels, None)
@@ -324,7 +324,7 @@ impl GzCurve {
     /// from `from_deg` (GZ(ψ) = GZ(ψ + from_deg)); areas between the shifted limits. Angles
     /// that lie below `from_deg` (deck edge or opening already in the water at the loll angle)
     /// become 0 with status `immersed_upright`.
-    pub fn measured_from(&self, from_deg: f64) -> GzCurve {
+    pub(crate) fn measured_from(&self, from_deg: f64) -> GzCurve {
         let heels: Vec<f64> = self.heel_deg.iter().map(|h| h - from_deg).collect();
         let mut c = GzCurve::from_samples(
             heels,
@@ -391,7 +391,7 @@ impl GzCurve {
     }
 
     /// dGZ/dφ per radian at `heel_deg`.
-    pub fn slope_per_rad(&self, heel_deg: f64) -> Option<f64> {
+    pub(crate) fn slope_per_rad(&self, heel_deg: f64) -> Option<f64> {
         self.interp.derivative(heel_deg).map(|d| d.to_degrees())
     }
 
@@ -404,14 +404,19 @@ impl GzCurve {
 
     /// First heel ≥ `from_deg` (or ≤ when `downward`) where GZ − `lever_m` changes sign,
     /// refined on the interpolant; `None` when it does not within the range.
-    pub fn first_crossing(&self, from_deg: f64, lever_m: f64, downward: bool) -> Option<f64> {
+    pub(crate) fn first_crossing(
+        &self,
+        from_deg: f64,
+        lever_m: f64,
+        downward: bool,
+    ) -> Option<f64> {
         self.first_crossing_with(from_deg, |_| lever_m, downward)
     }
 
     /// As [`Self::first_crossing`] against a lever that varies with heel. Each interval
     /// between computed heels is scanned in four parts, so two crossings close together are
     /// still seen; the crossing is refined by Brent's method.
-    pub fn first_crossing_with(
+    pub(crate) fn first_crossing_with(
         &self,
         from_deg: f64,
         lever: impl Fn(f64) -> f64,
@@ -451,7 +456,7 @@ impl GzCurve {
     }
 
     /// The underlying interpolant.
-    pub fn interpolant(&self) -> &ShapePreservingCubic {
+    pub(crate) fn interpolant(&self) -> &ShapePreservingCubic {
         &self.interp
     }
 }

@@ -12,7 +12,7 @@
 use super::integrals::{PreparedHull, WettedIntegrals};
 use super::pose::FloatingPosition;
 use super::pose_check::PoseDefect;
-pub use super::reach::OutOfReach;
+pub(crate) use super::reach::OutOfReach;
 use super::sinkage::{solve_sinkage, solve_trim_nested};
 use super::water::Water;
 use nalgebra::Point3;
@@ -28,7 +28,7 @@ pub struct Target {
 
 /// Whether the trim is solved for or held.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum TrimMode {
+pub(crate) enum TrimMode {
     Free,
     Fixed { trim_rad: f64 },
 }
@@ -79,7 +79,7 @@ pub enum EquilibriumError {
 
 /// Tolerances and limits of the Newton solution.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SolverSettings {
+pub(crate) struct SolverSettings {
     pub max_iterations: usize,
     /// Converged when |V − V_t| ≤ this × V_t.
     pub volume_rel_tol: f64,
@@ -90,7 +90,7 @@ pub struct SolverSettings {
 }
 
 impl SolverSettings {
-    pub fn for_length(length_m: f64) -> Self {
+    pub(crate) fn for_length(length_m: f64) -> Self {
         Self {
             max_iterations: 60,
             volume_rel_tol: 1e-11,
@@ -123,7 +123,7 @@ fn residual(
 
 /// What is being floated, in what water, to what tolerance.
 #[derive(Debug, Clone, Copy)]
-pub struct Problem<'a> {
+pub(crate) struct Problem<'a> {
     pub hull: &'a PreparedHull,
     pub target: &'a Target,
     pub settings: &'a SolverSettings,
@@ -133,7 +133,7 @@ pub struct Problem<'a> {
 }
 
 /// Solves sinkage (and trim, when free) at `heel_rad`, starting from `guess`.
-pub fn solve_at_heel(
+pub(crate) fn solve_at_heel(
     p: &Problem,
     heel_rad: f64,
     mode: TrimMode,
@@ -257,7 +257,7 @@ fn newton_free(
 /// Upright (zero heel) equilibrium from rest: first the sinkage at the start trim (even keel
 /// for free trim) by the bracketed solve, from the middle of `z_range` (the hull's lowest and
 /// highest z), then sinkage and trim.
-pub fn solve_upright(
+pub(crate) fn solve_upright(
     p: &Problem,
     mode: TrimMode,
     z_range: (f64, f64),

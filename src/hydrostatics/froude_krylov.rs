@@ -46,7 +46,7 @@ pub struct PressureLoads {
 
 impl PressureLoads {
     /// Moment M/ρg about the earth point `o`.
-    pub fn moment_about(&self, o: &[f64; 3]) -> [f64; 3] {
+    pub(crate) fn moment_about(&self, o: &[f64; 3]) -> [f64; 3] {
         let f = &self.force_m3;
         let m = &self.moment_m4;
         [
@@ -72,7 +72,7 @@ const PARALLEL_MIN_TRIANGLES: usize = 3000;
 
 impl PreparedHull {
     /// Loads of the pressure `model` of `wave` on the hull at `pos`.
-    pub fn pressure_loads(
+    pub(crate) fn pressure_loads(
         &self,
         pos: &FloatingPosition,
         wave: &LongitudinalWave,

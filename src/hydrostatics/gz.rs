@@ -312,7 +312,7 @@ pub fn upright_equilibrium(
 /// hull ([`super::pose_check`]): in calm water the waterline must stay inside the hull at
 /// both perpendiculars ([`super::reach`] says how far an LCG outside reach lies); in a wave
 /// the ship must still float lengthwise on a waterplane.
-pub fn upright_equilibrium_in(
+pub(crate) fn upright_equilibrium_in(
     hull: &HullModel,
     loading: &Loading,
     water: &Water,
@@ -366,7 +366,7 @@ pub fn gz_curve(
 /// (`free_surface = "shift"`): `loading.gravity` is the free-surface-corrected G of the
 /// loading table, whose virtual rise ΣFSM/Δ the liquids' own shift replaces. The upright GM
 /// is KMt − KG − ΣFSM/Δ with ΣFSM at the upright attitude: the curve's slope at 0.
-pub fn gz_curve_with(
+pub(crate) fn gz_curve_with(
     hull: &HullModel,
     loading: &Loading,
     opts: &GzOptions,

@@ -65,19 +65,19 @@ impl WettedIntegrals {
     }
 
     /// Centre of flotation (earth X, Y).
-    pub fn flotation(&self) -> [f64; 2] {
+    pub(crate) fn flotation(&self) -> [f64; 2] {
         let a = self.waterplane_area_m2;
         [self.waterplane_moment[0] / a, self.waterplane_moment[1] / a]
     }
 
     /// Second moment of the waterplane about the earth-longitudinal axis through F (m⁴).
-    pub fn transverse_inertia_m4(&self) -> f64 {
+    pub(crate) fn transverse_inertia_m4(&self) -> f64 {
         let f = self.flotation();
         self.waterplane_second[1] - self.waterplane_area_m2 * f[1] * f[1]
     }
 
     /// Second moment of the waterplane about the earth-transverse axis through F (m⁴).
-    pub fn longitudinal_inertia_m4(&self) -> f64 {
+    pub(crate) fn longitudinal_inertia_m4(&self) -> f64 {
         let f = self.flotation();
         self.waterplane_second[0] - self.waterplane_area_m2 * f[0] * f[0]
     }

@@ -24,4 +24,4 @@ mod wave_cut;
 
 pub use curve::GzCurve;
 pub use integrals::{PreparedHull, WettedIntegrals};
-pub use pose::{FloatingPosition, Placement};
+pub use pose::FloatingPosition;

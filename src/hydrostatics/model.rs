@@ -28,11 +28,11 @@ pub struct HullModel {
 
 /// Stations of [`HullModel::deck_profile_m`] over the hull's length (besides the
 /// perpendiculars): enough to find a dip of the sheer, few enough to cost little.
-pub const DECK_PROFILE_STATIONS: usize = 64;
+pub(crate) const DECK_PROFILE_STATIONS: usize = 64;
 
 /// The immersed part of a transverse section at body `x_m` (calm water plane).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SectionCut {
+pub(crate) struct SectionCut {
     pub x_m: f64,
     /// Immersed area, as [`HullModel::section_area_m2`].
     pub area_m2: f64,
@@ -161,13 +161,13 @@ impl HullModel {
 
     /// Area of the immersed part of the transverse section at body `x_m` (Green's theorem on
     /// the section contour, clipped exactly at the water plane).
-    pub fn section_area_m2(&self, x_m: f64, pos: &FloatingPosition) -> f64 {
+    pub(crate) fn section_area_m2(&self, x_m: f64, pos: &FloatingPosition) -> f64 {
         self.section_cut(x_m, pos).area_m2
     }
 
     /// Immersed area, waterline breadth and draft of the transverse section at body `x_m`
     /// in calm water (the section of the strip theory, `dynamics::radiation`).
-    pub fn section_cut(&self, x_m: f64, pos: &FloatingPosition) -> SectionCut {
+    pub(crate) fn section_cut(&self, x_m: f64, pos: &FloatingPosition) -> SectionCut {
         let n = pos.placement(self.reference()).earth_axis_in_body(2);
         // Unit direction of the waterline within the section plane, ⟂ (n_y, n_z).
         let norm = n.y.hypot(n.z);

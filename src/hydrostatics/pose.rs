@@ -49,7 +49,7 @@ impl FloatingPosition {
 
     /// Position for a draft at the reference station and a trim in metres over `lpp_m`
     /// (upright): θ = atan(trim/Lpp), depth = T·cos θ.
-    pub fn from_draft(draft_m: f64, trim_m: f64, lpp_m: f64) -> Self {
+    pub(crate) fn from_draft(draft_m: f64, trim_m: f64, lpp_m: f64) -> Self {
         let trim_rad = (trim_m / lpp_m).atan();
         Self {
             heel_rad: 0.0,
@@ -71,13 +71,13 @@ impl Placement {
     }
 
     /// Earth axis `k` (0 = X, 1 = Y, 2 = Z) expressed in the body frame.
-    pub fn earth_axis_in_body(&self, k: usize) -> Vector3<f64> {
+    pub(crate) fn earth_axis_in_body(&self, k: usize) -> Vector3<f64> {
         self.rotation.row(k).transpose()
     }
 
     /// Height above the water of the waterplane's crossing with the centreline vertical at
     /// body `x`: returns the body z of the waterline there (the draft at `x`).
-    pub fn draft_at(&self, x_m: f64) -> f64 {
+    pub(crate) fn draft_at(&self, x_m: f64) -> f64 {
         let n = self.earth_axis_in_body(2);
         (self.depth_m - n.x * (x_m - self.reference.x)) / n.z
     }

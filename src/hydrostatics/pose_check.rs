@@ -112,7 +112,7 @@ pub fn end_drafts(hull: &HullModel, pos: &FloatingPosition) -> (f64, f64) {
 }
 
 /// The checks every pose must pass (first bullet of the module docs).
-pub fn check_floating(
+pub(crate) fn check_floating(
     hull: &HullModel,
     pos: &FloatingPosition,
     ints: &WettedIntegrals,
@@ -182,7 +182,7 @@ pub fn deck_margin(hull: &HullModel, pos: &FloatingPosition) -> (f64, Station, f
 
 /// The waterline above the baseline at both perpendiculars and below the top of the hull
 /// along the whole length.
-pub fn check_end_drafts(
+pub(crate) fn check_end_drafts(
     hull: &HullModel,
     pos: &FloatingPosition,
     deck_immersion_allowed: bool,

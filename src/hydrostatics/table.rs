@@ -102,10 +102,10 @@ pub struct KnTable {
 }
 
 /// The booklet convention used when no LCG is given.
-pub const LCG_DEFAULT_POLICY: &str =
+pub(crate) const LCG_DEFAULT_POLICY: &str =
     "LCG = the even-keel LCB at each displacement (the ship floats level upright)";
 /// The policy stated when an LCG is given.
-pub const LCG_GIVEN_POLICY: &str = "LCG given, the same at every displacement";
+pub(crate) const LCG_GIVEN_POLICY: &str = "LCG given, the same at every displacement";
 
 #[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct KnRow {

@@ -24,7 +24,7 @@ pub enum Water {
 
 impl Water {
     /// Highest elevation of the surface above Z = 0, m.
-    pub fn max_elevation_m(&self) -> f64 {
+    pub(crate) fn max_elevation_m(&self) -> f64 {
         match self {
             Water::Calm => 0.0,
             Water::Wave(w) | Water::WaveSmith(w) => 0.5 * w.height_m,
@@ -34,7 +34,7 @@ impl Water {
 
 impl PreparedHull {
     /// Integrals of the hull below the free surface `water`.
-    pub fn integrate_in(&self, pos: &FloatingPosition, water: &Water) -> WettedIntegrals {
+    pub(crate) fn integrate_in(&self, pos: &FloatingPosition, water: &Water) -> WettedIntegrals {
         match water {
             Water::Calm => self.integrate(pos),
             Water::Wave(w) => self.integrate_wave(pos, w),

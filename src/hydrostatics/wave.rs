@@ -111,7 +111,7 @@ impl WaveTerms {
 
 impl PreparedHull {
     /// Integrals of the part of the hull below the wave surface `wave`.
-    pub fn integrate_wave(
+    pub(crate) fn integrate_wave(
         &self,
         pos: &FloatingPosition,
         wave: &LongitudinalWave,

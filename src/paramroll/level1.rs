@@ -12,7 +12,7 @@ use thiserror::Error;
 
 /// A regular wave, length and height.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct RegularWave {
+pub(crate) struct RegularWave {
     pub wave_length_m: f64,
     pub wave_height_m: f64,
 }
@@ -206,7 +206,7 @@ fn waterplane(
 }
 
 /// The method (a) precondition.
-pub fn waterplane_precondition(
+pub(crate) fn waterplane_precondition(
     c: &Level1Condition,
     rules: &Level1Rules,
     src: &dyn WaterplaneSource,
@@ -228,7 +228,7 @@ pub fn waterplane_precondition(
 /// Method (a): ΔGM1 = (I_H − I_L)/(2V), d_H = d + min(D − d, L·S_W/2),
 /// d_L = d − min(d − f·d_full, L·S_W/2) (method (a)). Evaluated whatever the
 /// precondition says; the precondition is recorded in the result.
-pub fn level1_waterplane(
+pub(crate) fn level1_waterplane(
     c: &Level1Condition,
     rules: &Level1Rules,
     src: &dyn WaterplaneSource,
@@ -277,7 +277,7 @@ pub fn level1_waterplane(
 
 /// Crest positions amidships and then every `step_fraction·λ` over one wave length
 /// (method (b)). Positions are not wrapped: the wave is periodic.
-pub fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) -> Vec<f64> {
+pub(crate) fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) -> Vec<f64> {
     let n = (1.0 / step_fraction).round().max(1.0) as usize;
     (0..n)
         .map(|k| 0.5 * length_m + k as f64 * step_fraction * wave_length_m)
@@ -285,7 +285,7 @@ pub fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) 
 }
 
 /// GM at each crest position of a wave.
-pub fn gm_over_crests(
+pub(crate) fn gm_over_crests(
     ws: &dyn WaveStability,
     length_m: f64,
     wave_length_m: f64,
@@ -303,7 +303,7 @@ pub fn gm_over_crests(
 /// GM at each crest position ([`crest_positions_m`]) of each of `waves`: row i is wave i.
 /// Evaluated as one chain per crest phase running through the waves in the given order, so
 /// neighbouring waves should be close (e.g. rising heights; Level 2 C1 and C2).
-pub fn gm_over_crests_grid(
+pub(crate) fn gm_over_crests_grid(
     ws: &dyn WaveStability,
     length_m: f64,
     waves: &[RegularWave],
@@ -349,7 +349,7 @@ pub fn gm_over_crests_grid(
 }
 
 /// Method (b): ΔGM1 = (GM_max − GM_min)/2 in a wave λ = L, H = S_W·L.
-pub fn level1_direct_wave(
+pub(crate) fn level1_direct_wave(
     c: &Level1Condition,
     rules: &Level1Rules,
     ws: &dyn WaveStability,

@@ -8,9 +8,9 @@ use std::path::Path;
 use thiserror::Error;
 
 /// The rule file shipped with the crate.
-pub const BUILTIN_RULES_TOML: &str = crate::rules::builtin::PARAMETRIC_ROLL_TOML;
+pub(crate) const BUILTIN_RULES_TOML: &str = crate::rules::builtin::PARAMETRIC_ROLL_TOML;
 /// Name used in errors for the built-in file.
-pub const BUILTIN_RULES_NAME: &str = "builtin:sgisc-parametric-roll";
+pub(crate) const BUILTIN_RULES_NAME: &str = "builtin:sgisc-parametric-roll";
 
 #[derive(Debug, Error)]
 pub enum RulesError {
@@ -155,7 +155,7 @@ impl ParamRollRules {
     }
 
     /// Parses and validates; `file` names the source in errors.
-    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, RulesError> {
+    pub(crate) fn from_toml_str(text: &str, file: &str) -> Result<Self, RulesError> {
         let rules: Self = toml::from_str(text).map_err(|e: toml::de::Error| {
             let line = e
                 .span()

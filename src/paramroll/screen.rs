@@ -132,7 +132,7 @@ pub fn screen(
 /// [`screen`], telling `progress` how far it is: one stage, a step for Level 1, one for
 /// Level 2 and one for each time-domain onset run (head and following seas × wave heights ×
 /// speeds).
-pub fn screen_observed(
+pub(crate) fn screen_observed(
     input: &ScreenInput,
     rules: &ParamRollRules,
     td: &TimeDomainSettings,

@@ -130,7 +130,7 @@ impl C2SeaStateContribution {
     /// The sea states of one case with Wᵢ·Cᵢ > 0, largest first; a stable sort keeps the
     /// scatter-table order among equal contributions (reproducible output). `outcomes` is
     /// parallel to `seas`.
-    pub fn of_case(seas: &[C2SeaState], outcomes: &[C2Outcome]) -> Vec<Self> {
+    pub(crate) fn of_case(seas: &[C2SeaState], outcomes: &[C2Outcome]) -> Vec<Self> {
         let mut v: Vec<Self> = seas
             .iter()
             .zip(outcomes)

@@ -33,7 +33,7 @@ impl Vulnerability {
         }
     }
 
-    pub fn is_not_vulnerable(&self) -> bool {
+    pub(crate) fn is_not_vulnerable(&self) -> bool {
         matches!(self, Vulnerability::NotVulnerable)
     }
 

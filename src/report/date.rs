@@ -19,7 +19,7 @@ pub fn report_date() -> Result<String, String> {
 }
 
 /// Civil date and time of a Unix time (days-from-civil inverse, proleptic Gregorian).
-pub fn format_utc(secs: i64) -> String {
+pub(crate) fn format_utc(secs: i64) -> String {
     let days = secs.div_euclid(86_400);
     let rem = secs.rem_euclid(86_400);
     let z = days + 719_468;

@@ -24,7 +24,7 @@ pub struct Extras {
 
 /// The ship-level tables of the booklet ([`sections::ship_tables::compute`]); `None`: the
 /// hydrostatic, cross-curve, openings and tank sections are left out (e.g. `assess --html`).
-pub type ShipTablesArg<'a> = Option<&'a sections::ship_tables::ShipTables>;
+pub(crate) type ShipTablesArg<'a> = Option<&'a sections::ship_tables::ShipTables>;
 
 #[derive(Template)]
 #[template(path = "report.html")]

@@ -50,7 +50,7 @@ impl BuiltinRuleFile {
 }
 
 /// The prefix of a built-in file's name.
-pub const PREFIX: &str = "builtin:";
+pub(crate) const PREFIX: &str = "builtin:";
 
 /// The criteria rule set used when none is named.
 pub const DEFAULT: &str = "default";
@@ -59,7 +59,8 @@ pub const DEFAULT: &str = "default";
 pub const PARAMETRIC_ROLL: &str = "sgisc-parametric-roll";
 
 /// The text of `rules/sgisc-parametric-roll.toml`.
-pub const PARAMETRIC_ROLL_TOML: &str = include_str!("../../rules/sgisc-parametric-roll.toml");
+pub(crate) const PARAMETRIC_ROLL_TOML: &str =
+    include_str!("../../rules/sgisc-parametric-roll.toml");
 
 /// Every file of `rules/`, in the order `intact rules list` prints them.
 pub const BUILTIN: &[BuiltinRuleFile] = &[
@@ -120,7 +121,7 @@ pub fn is_builtin_path(path: &Path) -> bool {
 }
 
 /// The path an `include = ["X.toml"]` of a built-in file stands for: `builtin:X`.
-pub fn include_path(included: &str) -> PathBuf {
+pub(crate) fn include_path(included: &str) -> PathBuf {
     let bare = included.strip_suffix(".toml").unwrap_or(included);
     PathBuf::from(format!("{PREFIX}{bare}"))
 }

@@ -167,7 +167,7 @@ fn mean_and_half_range(v: &[f64]) -> (Option<f64>, Option<f64>) {
 /// Most time steps of one direct run (under a minute of pressure integration on the S175):
 /// the step follows the shorter of T_e and T_φ, so a run of N periods takes
 /// N·steps_per_period·max(1, T_e/T_φ) steps, unbounded as the encounter frequency falls to 0.
-pub const MAX_DIRECT_STEPS: usize = 100_000;
+pub(crate) const MAX_DIRECT_STEPS: usize = 100_000;
 
 /// Largest heel of the 1-DOF GZ table and the 3-DOF run's stop angle, degrees.
 const MAX_HEEL_DEG: f64 = 70.0;
@@ -352,7 +352,7 @@ impl DirectSetup {
 }
 
 /// Runs `case` on a resolved condition with both models.
-pub fn direct_comparison(
+pub(crate) fn direct_comparison(
     input: &DirectInput,
     case: &DirectCase,
 ) -> Result<DirectComparison, DirectError> {
@@ -523,7 +523,7 @@ pub fn direct_sweep(
 }
 
 /// [`direct_sweep`], telling `progress` of each case done (one stage, a step per case).
-pub fn direct_sweep_observed(
+pub(crate) fn direct_sweep_observed(
     input: &DirectInput,
     cases: &[DirectCase],
     progress: &dyn Progress,

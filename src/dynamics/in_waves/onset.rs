@@ -97,7 +97,7 @@ impl GzWaveTable {
     }
 
     /// Samples `ws` at `crest_count` crest positions and the given heels.
-    pub fn from_wave_stability(
+    pub(crate) fn from_wave_stability(
         ws: &dyn WaveStability,
         length_m: f64,
         wave_length_m: f64,
@@ -189,7 +189,7 @@ pub struct OnsetRun {
 }
 
 /// Simulates one speed and heading in the wave of `table`.
-pub fn simulate_onset(
+pub(crate) fn simulate_onset(
     table: &GzWaveTable,
     ship: &RollParameters,
     speed_m_s: f64,
@@ -200,7 +200,7 @@ pub fn simulate_onset(
 }
 
 /// [`simulate_onset`], calling `observe(t_s, roll_rad)` at the start and after every step.
-pub fn simulate_onset_observed(
+pub(crate) fn simulate_onset_observed(
     table: &GzWaveTable,
     ship: &RollParameters,
     speed_m_s: f64,

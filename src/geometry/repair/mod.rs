@@ -28,7 +28,7 @@ use super::validate::{validate, MeshReport, ValidationHints};
 
 /// Default weld tolerance as a fraction of the bounding-box diagonal (1 mm on a 1 km
 /// diagonal): far below any hull detail, far above the f32 rounding of a binary STL.
-pub const DEFAULT_WELD_REL: f64 = 1e-6;
+pub(crate) const DEFAULT_WELD_REL: f64 = 1e-6;
 /// Default largest hole filled, in boundary edges.
 pub const DEFAULT_MAX_HOLE_EDGES: usize = 8;
 
@@ -82,7 +82,7 @@ impl Work {
     }
 
     /// Signed volume of the cone from the reference point over triangle `t`, m³.
-    pub fn cone(&self, t: &[u32; 3]) -> f64 {
+    pub(crate) fn cone(&self, t: &[u32; 3]) -> f64 {
         let [a, b, c] = self.corners(t);
         let o = self.centre;
         (a - o).dot(&(b - o).cross(&(c - o))) / 6.0
@@ -94,7 +94,7 @@ impl Work {
     }
 
     /// The triangle's number in the input, or `None` for one the repair made.
-    pub fn input_index(&self, k: usize) -> Option<usize> {
+    pub(crate) fn input_index(&self, k: usize) -> Option<usize> {
         self.origin[k]
     }
 
@@ -112,7 +112,7 @@ impl Work {
         });
     }
 
-    pub fn xyz(&self, i: u32) -> Xyz {
+    pub(crate) fn xyz(&self, i: u32) -> Xyz {
         self.point(i).into()
     }
 

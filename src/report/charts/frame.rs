@@ -4,18 +4,18 @@
 
 /// Text width of the printed A4 page (210 mm less 12 mm margins each side), mm: every chart
 /// is printed at this width.
-pub const PRINT_WIDTH_MM: f64 = 186.0;
+pub(crate) const PRINT_WIDTH_MM: f64 = 186.0;
 /// Millimetres of print per SVG px.
 pub const PRINT_MM_PER_PX: f64 = PRINT_WIDTH_MM / WIDTH as f64;
 
 /// SVG size, px (the plot; a legend strip is added below it).
-pub const WIDTH: u32 = 680;
-pub const HEIGHT: u32 = 340;
+pub(crate) const WIDTH: u32 = 680;
+pub(crate) const HEIGHT: u32 = 340;
 /// Space around the plot rectangle: title above, tick labels and axis titles left and below.
-pub const MARGIN_TOP: i32 = 34;
-pub const MARGIN_RIGHT: i32 = 16;
-pub const LABEL_LEFT: i32 = 64;
-pub const LABEL_BOTTOM: i32 = 46;
+pub(crate) const MARGIN_TOP: i32 = 34;
+pub(crate) const MARGIN_RIGHT: i32 = 16;
+pub(crate) const LABEL_LEFT: i32 = 64;
+pub(crate) const LABEL_BOTTOM: i32 = 46;
 
 /// The data ranges of a chart and the pixel rectangle they map to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,7 +56,7 @@ impl Axes {
 }
 
 /// A range padded and widened to round numbers, from the data's extremes.
-pub fn nice_range(lo: f64, hi: f64, include_zero: bool) -> [f64; 2] {
+pub(crate) fn nice_range(lo: f64, hi: f64, include_zero: bool) -> [f64; 2] {
     let (mut lo, mut hi) = if lo.is_finite() && hi.is_finite() {
         (lo.min(hi), lo.max(hi))
     } else {
@@ -74,7 +74,7 @@ pub fn nice_range(lo: f64, hi: f64, include_zero: bool) -> [f64; 2] {
 }
 
 /// 1, 2 or 5 × 10ⁿ at or above `raw`.
-pub fn nice_step(raw: f64) -> f64 {
+pub(crate) fn nice_step(raw: f64) -> f64 {
     let p = 10f64.powf(raw.log10().floor());
     let m = raw / p;
     let k = if m <= 1.0 {

@@ -8,7 +8,7 @@ use crate::assessment::ConditionResult;
 use crate::hydrostatics::GzCurve;
 
 /// Curve samples (φ, GZ) from `from_deg` to `to_deg`, both ends included (interpolated).
-pub fn samples_between(gz: &GzCurve, from_deg: f64, to_deg: f64) -> Vec<(f64, f64)> {
+pub(crate) fn samples_between(gz: &GzCurve, from_deg: f64, to_deg: f64) -> Vec<(f64, f64)> {
     let mut v = vec![];
     if let Some(g) = gz.gz_at_deg(from_deg) {
         v.push((from_deg, g));
@@ -41,7 +41,7 @@ pub fn gz_axes(gz: &GzCurve) -> Axes {
     Axes::new([0.0, end.max(10.0)], nice_range(lo, hi, true))
 }
 
-pub fn gz_chart(c: &ConditionResult) -> Chart {
+pub(crate) fn gz_chart(c: &ConditionResult) -> Chart {
     let gz = &c.gz;
     let axes = gz_axes(gz);
     let mut p = Plot::new(

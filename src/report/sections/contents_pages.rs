@@ -10,7 +10,7 @@
 use std::collections::BTreeMap;
 
 /// Section id → page number (1-based).
-pub type ContentsPages = BTreeMap<String, usize>;
+pub(crate) type ContentsPages = BTreeMap<String, usize>;
 
 /// Byte offsets of the objects, from the classic cross-reference table at `startxref`.
 fn xref(pdf: &[u8]) -> Option<BTreeMap<usize, usize>> {

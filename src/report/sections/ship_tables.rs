@@ -15,17 +15,17 @@ use crate::hydrostatics::upright::Hydrostatics;
 use rayon::prelude::*;
 
 /// Draft step of the booklet's hydrostatic table, m.
-pub const DRAFT_STEP_M: f64 = 0.5;
+pub(crate) const DRAFT_STEP_M: f64 = 0.5;
 /// Heels of the KN table, deg (0 is KN = 0 by definition and not printed).
-pub const KN_HEELS_DEG: [f64; 9] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0];
+pub(crate) const KN_HEELS_DEG: [f64; 9] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0];
 /// Heels at which the immersion of each opening is searched, deg (refined between samples).
 const OPENING_HEELS_DEG: [f64; 10] = [0.0, 10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0];
 /// Sea water of the ship-level tables, t/m³ (the conditions' own density is used for theirs).
-pub const TABLE_DENSITY_T_M3: f64 = 1.025;
+pub(crate) const TABLE_DENSITY_T_M3: f64 = 1.025;
 
 /// The drafts of the hydrostatic table: every [`DRAFT_STEP_M`] from half the shallowest
 /// condition draft to 1.2 × the deepest, within the hull (above the keel, at most the depth).
-pub fn table_drafts_m(condition_drafts_m: &[f64], keel_m: f64, depth_m: f64) -> Vec<f64> {
+pub(crate) fn table_drafts_m(condition_drafts_m: &[f64], keel_m: f64, depth_m: f64) -> Vec<f64> {
     let lo = condition_drafts_m
         .iter()
         .copied()
