@@ -77,28 +77,37 @@ pub enum StageStatus {
 pub struct GustSummary {
     /// Largest heel until the run ended (see `end`).
     pub max_heel_deg: f64,
+    /// Time of that heel, s.
     pub time_of_max_s: f64,
     /// The classical dynamic-lever angle (where the energy balance closes); see
     /// `classical_status` when absent.
     pub classical_max_heel_deg: Option<f64>,
+    /// Whether the classical angle was computed, and why not.
     pub classical_status: ValueStatus,
+    /// φ2 of the weather criterion (IS Code 2008 Part A 2.3), deg.
     pub phi2_deg: f64,
     /// Completed without capsize and below φ2.
     pub pass: bool,
     /// Time of capsize, when it capsized.
     pub capsize_time_s: Option<f64>,
+    /// How the run ended.
     pub end: RunEnd,
+    /// Heel the gust starts from (windward, the roll-back angle), deg.
     pub start_heel_deg: f64,
+    /// The damping and where it came from.
     pub damping: String,
+    /// The heel time history.
     pub history: TimeHistory,
 }
 
 /// One frequency of the regular beam-sea response.
 #[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct ResponsePoint {
+    /// Wave frequency over the natural roll frequency, ω/ω0.
     pub omega_ratio: f64,
     /// Steady roll amplitude; `None` when the run stopped (see `status`).
     pub amplitude_deg: Option<f64>,
+    /// Steady, or why not.
     pub status: ResponseStatus,
 }
 
@@ -148,17 +157,24 @@ pub struct BeamSeaSummary {
     pub simulated_rollback: SimulatedRollBack,
     /// The rule's 109·k·X1·X2·√(r·s).
     pub rule_rollback_deg: f64,
+    /// The roll-back angle by Circ.1200 §4.6's three-step method with Bertin's N, deg.
     pub three_step_rollback_deg: Option<f64>,
+    /// Whether the three-step angle was computed, and why not.
     pub three_step_status: ValueStatus,
+    /// Wave steepness s of Circ.1200 Table 4.5.1 at T_φ.
     pub steepness: f64,
+    /// The steady response at each frequency.
     pub response: Vec<ResponsePoint>,
 }
 
 /// Irregular beam seas with gusty wind, N seeded realisations.
 #[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct IrregularSummary {
+    /// Number of seeded realisations.
     pub realisations: usize,
+    /// Length of each, s.
     pub duration_s: f64,
+    /// Seed of the realisations.
     pub seed: u64,
     /// Largest leeward heel of each realisation until it ended (see `runs`).
     pub max_heel_deg: Vec<f64>,
@@ -166,22 +182,32 @@ pub struct IrregularSummary {
     pub runs: Vec<RunEnd>,
     /// Realisations whose maximum heel exceeded φ2.
     pub exceedances: usize,
+    /// φ2 of the weather criterion, deg.
     pub phi2_deg: f64,
+    /// Realisations that capsized.
     pub capsizes: usize,
     /// Realisations that left the computed GZ curve.
     pub left_gz_curve: usize,
+    /// Significant wave height H_s, m.
     pub hs_m: f64,
+    /// Mean period T1 of the JONSWAP spectrum, s.
     pub t1_s: f64,
+    /// Mean wind speed, m/s.
     pub wind_speed_m_s: f64,
 }
 
 /// The weather criterion simulated.
 #[derive(Debug, Clone, Serialize, PartialEq, schemars::JsonSchema)]
 pub struct WeatherSimSummary {
+    /// Scenario 1: the 1-DOF gust from the roll-back angle.
     pub gust: Option<GustSummary>,
+    /// Scenario 2: the gust on the sway–roll model.
     pub sway_roll: Option<GustSummary>,
+    /// Scenario 3: resonant regular beam seas.
     pub beam_sea: Option<BeamSeaSummary>,
+    /// Whether the beam-sea scenario ran, and why not.
     pub beam_sea_status: ValueStatus,
+    /// Scenario 4: irregular beam seas with gusty wind.
     pub irregular: Option<IrregularSummary>,
     /// Verdicts of the simulation, beside the rule's (see `findings.rs`).
     pub findings: Vec<super::findings::DynamicFinding>,
@@ -189,5 +215,6 @@ pub struct WeatherSimSummary {
     pub comparison: String,
     /// The roll damping the simulation used and where it came from (`assumed` flag).
     pub damping: crate::dynamics::damping_policy::ResolvedDamping,
+    /// What the simulation assumed or could not do.
     pub warnings: Vec<String>,
 }

@@ -33,6 +33,7 @@ use crate::dynamics::damping::{bertin_n_per_deg, BertinPoint};
 use crate::dynamics::damping_policy::{DampingSource, ResolvedDamping};
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::march::Stop;
+use crate::dynamics::roll_setup::PeriodSource;
 use crate::dynamics::scenarios::{
     dynamic_lever_angle, gust_from_rollback, gust_sway_roll, irregular_beam_sea_observed,
     three_step_rollback, GustResult, GustSpec, IrregularInput, Realisations, ScenarioError,
@@ -110,8 +111,11 @@ pub enum WeatherSimError {
 /// Run options (checked by the caller).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WeatherSimOptions {
+    /// Number of irregular-sea realisations.
     pub realisations: usize,
+    /// Length of each irregular realisation, s.
     pub duration_s: f64,
+    /// Seed of the realisations (the same seed gives bit-identical output).
     pub seed: u64,
 }
 
@@ -128,44 +132,65 @@ impl Default for WeatherSimOptions {
 /// The roll model as built for this condition.
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct RollModelInfo {
+    /// Displacement the model is built on (the upright equilibrium), t.
     pub displacement_t: f64,
+    /// GM of the restoring (the GZ curve), m.
     pub gm_m: f64,
+    /// Free-surface-corrected KG, m.
     pub kg_fluid_m: f64,
+    /// Mean moulded draught of the weather criterion, m.
     pub draft_m: f64,
+    /// Natural roll period T_φ of the case's roll setup, s.
     pub natural_period_s: f64,
     /// `measured` (the condition's roll_period_s) or `formula` (IS Code 2.3.4).
     pub period_source: String,
+    /// Roll inertia I + a44 = Δ·g·GM·(T_φ/2π)², kg·m².
     pub inertia_kgm2: f64,
     /// The damping policy's choice and where it came from (`assumed` when assumed).
     pub damping: ResolvedDamping,
     /// The damping as the model uses it: the policy's sentence and the reduced b1, b2.
     pub damping_text: String,
+    /// Linear damping b1 of b1·φ̇ + b2·φ̇|φ̇|, N·m·s.
     pub b1_nms: f64,
+    /// Quadratic damping b2, N·m·s².
     pub b2_nms2: f64,
     /// Equivalent linear ratio at 10° amplitude (b1 and b2 together).
     pub zeta_at_10_deg: f64,
     /// The engine's GZ curve the model uses (both sides computed).
     pub heel_deg: Vec<f64>,
+    /// GZ at `heel_deg`, m.
     pub gz_m: Vec<f64>,
 }
 
 /// Extra numbers of the scenarios beyond the summary's keys.
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct ScenarioDetails {
+    /// Time step of the gust runs, T_φ/400, s.
     pub time_step_s: f64,
+    /// Gust duration, 3·T_φ, s.
     pub gust_duration_s: f64,
+    /// Gust wind force giving the lever lw2 about the reaction height, N.
     pub sway_force_n: f64,
+    /// Height of the windage centroid above the keel, m.
     pub windage_centroid_above_keel_m: f64,
+    /// Height of the lateral water reaction above the keel, 0.65·d, m.
     pub reaction_height_m: f64,
+    /// Steady drift under the steady wind the sway–roll gust starts from, m/s.
     pub initial_drift_m_s: f64,
+    /// Effective wave slope coefficient r of the beam-sea runs.
     pub beam_sea_r: Option<f64>,
+    /// ω/ω0 of the resonant peak in regular beam seas.
     pub beam_sea_peak_omega_ratio: Option<f64>,
     /// ω/ω0 at which the ship capsized (or left the GZ curve) in regular beam seas: then
     /// φ1r has no steady value and the reported peak is over the other frequencies only.
     pub beam_sea_capsized_at_omega_ratios: Vec<f64>,
+    /// Bertin's N at the three-step method's φ1r (Circ.1200 §4.6), 1/deg.
     pub three_step_n_per_deg: Option<f64>,
+    /// The irregular sea and wind.
     pub irregular_spectrum: String,
+    /// Heel the irregular realisations start from, deg.
     pub irregular_start_heel_deg: Option<f64>,
+    /// Times of the capsizes in the irregular realisations, s.
     pub irregular_capsize_times_s: Vec<f64>,
 }
 
@@ -174,15 +199,22 @@ pub struct ScenarioDetails {
 /// outside-range policy, and the summary.
 #[derive(Debug, Clone, Serialize, schemars::JsonSchema)]
 pub struct WeatherSimOutput {
+    /// The ship's name.
     pub ship: String,
+    /// The condition's name.
     pub condition: String,
+    /// The weather criterion by the Code's tables (the scenarios start from them).
     pub classical: WeatherDetails,
     /// The verdict `assess` gives the weather criterion (same policy, same simulated φ1).
     pub classical_verdict: Verdict,
+    /// How the outside-range policy was applied.
     pub classical_outside_range: PolicyUse,
+    /// The 1-DOF roll model the scenarios use.
     pub model: RollModelInfo,
+    /// The scenarios' results.
     #[serde(flatten)]
     pub summary: WeatherSimSummary,
+    /// Extra numbers of the scenarios.
     pub details: ScenarioDetails,
 }
 
@@ -581,7 +613,11 @@ pub fn weather_sim_observed(
         kg_fluid_m: case.resolved.kg_fluid_m,
         draft_m: draft,
         natural_period_s: period,
-        period_source: d.roll_period_source.unwrap_or("formula").to_string(),
+        period_source: match crm.setup.period.source {
+            PeriodSource::Given => "measured",
+            PeriodSource::Formula => "formula",
+        }
+        .to_string(),
         inertia_kgm2: model.inertia_kgm2,
         damping: damping.clone(),
         damping_text,

@@ -15,6 +15,7 @@ use serde::Serialize;
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "status", rename_all = "snake_case")]
 pub enum Verdict {
+    /// Met.
     Pass,
     /// Failed; `reason` when the failure is not just `value` against `required`.
     Fail {
@@ -23,26 +24,25 @@ pub enum Verdict {
     },
     /// The criterion is met by the prescriptive formula but the ship lies outside the range
     /// the formula was fitted to (e.g. IS Code 2.3.5): the alternative assessment is required.
-    NeedsAlternativeAssessment {
-        reason: String,
-    },
+    NeedsAlternativeAssessment { reason: String },
     /// Could not be evaluated (missing input, curve too short, …).
-    NotEvaluable {
-        reason: String,
-    },
+    NotEvaluable { reason: String },
 }
 
 impl Verdict {
+    /// True only for [`Verdict::Pass`].
     pub fn passed(&self) -> bool {
         matches!(self, Verdict::Pass)
     }
 
+    /// A fail with `reason`.
     pub fn fail(reason: impl Into<String>) -> Self {
         Verdict::Fail {
             reason: Some(reason.into()),
         }
     }
 
+    /// Not evaluable, because of `reason`.
     pub fn not_evaluable(reason: impl Into<String>) -> Self {
         Verdict::NotEvaluable {
             reason: reason.into(),
@@ -75,12 +75,19 @@ impl Verdict {
 pub enum CriterionDetails {
     /// Nothing computed (the criterion could not be evaluated).
     None,
+    /// Area under the GZ curve (Part A 2.2.1).
     Area(AreaDetails),
+    /// GZ at or beyond an angle (Part A 2.2.2).
     GzAtOrBeyond(GzAtOrBeyondDetails),
+    /// Angle of maximum GZ (Part A 2.2.3).
     AngleOfMaxGz(AngleOfMaxGzDetails),
+    /// Initial GM (Part A 2.2.4).
     InitialGm(InitialGmDetails),
+    /// Severe wind and rolling (Part A 2.3).
     Weather(Box<WeatherDetails>),
+    /// Heel under a heeling moment (Part A 3.1: passenger crowding, turning).
     HeelUnderMoment(HeelUnderMomentDetails),
+    /// The condition's static heel at most a limit.
     SteadyHeel(SteadyHeelDetails),
 }
 
@@ -105,16 +112,22 @@ impl CriterionDetails {
 /// What a criterion kind computes, before the rule's id and title are attached.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Outcome {
+    /// The criterion's computed value (`None` when not evaluable).
     pub value: Option<f64>,
+    /// The required minimum or the allowed maximum.
     pub required: Option<f64>,
+    /// Unit of `value` and `required` (e.g. "m", "m·rad", "deg").
     pub unit: &'static str,
+    /// The verdict.
     pub pass: Verdict,
     /// `value − required` for minimum limits, `required − value` for maximum limits: positive
     /// means met with room to spare.
     pub margin: Option<f64>,
+    /// The kind's own quantities.
     pub details: CriterionDetails,
     /// How the outside-range policy bore on the verdict (kinds without a range: not applicable).
     pub outside_range: PolicyUse,
+    /// What the evaluation assumed or could not do.
     pub warnings: Vec<String>,
 }
 
@@ -170,29 +183,43 @@ impl Outcome {
 /// One criterion of the rule set, evaluated.
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CriterionResult {
+    /// The criterion's id in the rule set (e.g. "IS2008-A2.2.4").
     pub id: String,
+    /// The criterion's title in the rule set.
     pub title: String,
+    /// The criterion kind (e.g. "area", "initial_gm", "weather").
     pub kind: &'static str,
+    /// The instrument and paragraph it implements.
     pub reference: String,
+    /// The computed value (`None` when not evaluable).
     pub value: Option<f64>,
+    /// The required minimum or the allowed maximum.
     pub required: Option<f64>,
+    /// Unit of `value` and `required`.
     pub unit: &'static str,
     /// True only for [`Verdict::Pass`]; the full verdict and its reason are in `verdict`.
     pub pass: bool,
+    /// Pass, fail, needs an alternative assessment, or not evaluable, with the reason.
     pub verdict: Verdict,
+    /// `value − required` for minimum limits, `required − value` for maximum limits: positive means met with room to spare.
     pub margin: Option<f64>,
+    /// The kind's own quantities (`null` when none were computed).
     pub details: CriterionDetails,
     /// Which outside-range policy set the verdict, and whether it decided it.
     pub outside_range: PolicyUse,
+    /// What the evaluation assumed or could not do.
     pub warnings: Vec<String>,
 }
 
 /// A loading condition assessed against a rule set.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ConditionAssessment {
+    /// The condition's name.
     pub name: String,
+    /// The rule set's name.
     pub rule_set: String,
     /// True only when every criterion passed.
     pub pass: bool,
+    /// Every criterion of the rule set, in its order.
     pub criteria: Vec<CriterionResult>,
 }
