@@ -7,7 +7,7 @@
 //! → [`paramroll`] (the SGISC parametric-roll levels, Mathieu, averaging) → [`assessment`] (one
 //! assessment of every condition) → [`report`] and [`cli`].
 //!
-//! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
+//! Every reader shares `read_limit` (input files read within a size limit) and `snippet`
 //! (what an error message may quote of a file); the long computations tell a [`progress`]
 //! observer how far they are. The command line (`src/cli`, parsing and printing only)
 //! belongs to the `intact` binary, not to the library.

@@ -156,8 +156,14 @@ impl RollSetup {
 
     /// Total roll inertia I + a44 = Δ·g·GM/ω0², kg·m².
     pub fn inertia_kgm2(&self) -> f64 {
+        self.inertia_for_kgm2(self.displacement_t)
+    }
+
+    /// [`Self::inertia_kgm2`] for a model of displacement `displacement_t` (its own mass, so
+    /// that its natural period is T_φ exactly), kg·m².
+    pub fn inertia_for_kgm2(&self, displacement_t: f64) -> f64 {
         let w = self.omega0_rad_s();
-        1000.0 * self.displacement_t * G_M_S2 * self.gm_m / (w * w)
+        1000.0 * displacement_t * G_M_S2 * self.gm_m / (w * w)
     }
 
     /// The 1-DOF roll model on `restoring` (whose GM sets the inertia), damping

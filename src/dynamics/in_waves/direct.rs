@@ -293,7 +293,7 @@ impl DirectSetup {
         let mass = MassProperties {
             mass_kg,
             gravity_m: [g.x, g.y, g.z],
-            roll_inertia_kg_m2: roll.inertia_kgm2(),
+            roll_inertia_kg_m2: roll.inertia_for_kgm2(rc.loading.displacement_t),
             pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
             yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
         };
