@@ -81,37 +81,63 @@ pub struct WeatherRule {
 /// Quantities not reached (evaluation stopped earlier) are `None`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WeatherDetails {
+    /// Wind pressure P (2.3.2), Pa.
     pub wind_pressure_pa: f64,
+    /// lw2/lw1 (1.5 in 2.3.2).
     pub gust_factor: f64,
+    /// Projected lateral windage area A above the waterline, m².
     pub windage_area_m2: Option<f64>,
+    /// Height of its centroid above the waterline, m.
     pub windage_centroid_above_wl_m: Option<f64>,
+    /// Lever Z from the windage centroid to the reference point, m.
     pub lever_z_m: Option<f64>,
+    /// The reference point of Z (e.g. half the draught).
     pub z_reference: Option<&'static str>,
+    /// Displacement Δ, t.
     pub displacement_t: f64,
+    /// Mean moulded draught d, m.
     pub draft_m: f64,
+    /// Steady wind heeling lever lw1 = P·A·Z/(1000·g·Δ), m.
     pub lw1_m: Option<f64>,
+    /// Gust wind heeling lever lw2 = gust_factor·lw1, m.
     pub lw2_m: Option<f64>,
+    /// B/d, the argument of X1 (Table 2.3.4-1).
     pub b_over_d: Option<f64>,
+    /// Block coefficient C_B, the argument of X2 (Table 2.3.4-2).
     pub cb: Option<f64>,
+    /// KG the OG of r is measured from, m.
     pub kg_for_og_m: Option<f64>,
+    /// OG = KG − d, m.
     pub og_m: Option<f64>,
+    /// r = 0.73 + 0.6·OG/d (the rule file's constants).
     pub r: Option<f64>,
+    /// X1 of Table 2.3.4-1.
     pub x1: Option<f64>,
+    /// B/d lay outside the table (its end row used).
     pub x1_clamped: bool,
+    /// X2 of Table 2.3.4-2.
     pub x2: Option<f64>,
+    /// C_B lay outside the table (its end row used).
     pub x2_clamped: bool,
+    /// Total area of bilge keels and bar keel A_k, m².
     pub ak_total_m2: Option<f64>,
     /// Ak·100/(Lwl·B).
     pub ak_ratio: Option<f64>,
+    /// k of Table 2.3.4-3.
     pub k: Option<f64>,
     /// `sharp_bilge`, `round_bilge_no_keels` or `table`.
     pub k_source: Option<&'static str>,
+    /// The area ratio lay outside the table (its end row used).
     pub k_clamped: bool,
+    /// C of the roll period formula T = 2·C·B/√GM.
     pub c_coefficient: Option<f64>,
+    /// Natural roll period T, s.
     pub roll_period_s: Option<f64>,
     /// `measured` or `formula`.
     pub roll_period_source: Option<&'static str>,
+    /// s of Table 2.3.4-4 at T.
     pub s: Option<f64>,
+    /// T lay outside the table (its end row used).
     pub s_clamped: bool,
     /// φ1 used by the criterion (the tables', or the simulated one under policy `simulated`).
     pub phi1_deg: Option<f64>,
@@ -121,21 +147,35 @@ pub struct WeatherDetails {
     pub phi1_source: Option<&'static str>,
     /// The simulated roll-back angle handed in, when the policy used it.
     pub simulated_rollback: Option<SimulatedRollBack>,
+    /// Static heel of the condition (GZ = 0 nearest upright), deg.
     pub phi_static_deg: Option<f64>,
+    /// φ0, heel under the steady wind (lw1 on GZ), deg.
     pub phi0_deg: Option<f64>,
+    /// The largest φ0 the rule allows, deg.
     pub phi0_limit_deg: Option<f64>,
+    /// Roll-back angle φ0 − φ1, deg.
     pub phi_rollback_deg: Option<f64>,
+    /// First intercept of lw2 with GZ, deg.
     pub phi_lw2_deg: Option<f64>,
     /// φc, the second lw2 intercept; `phic_status` says why it is absent.
     pub phic_deg: Option<f64>,
+    /// Whether φc was found.
     pub phic_status: InterceptStatus,
+    /// Downflooding angle φf, deg.
     pub phif_deg: Option<f64>,
+    /// The rule's φ2 limit (the IS Code's: the least of 50° and φf), deg.
     pub phi2_limit_deg: Option<f64>,
+    /// φ2, the end of area b: the lesser of the rule's φ2 limit and φc, deg.
     pub phi2_deg: Option<f64>,
+    /// Area a, m·rad.
     pub area_a_mrad: Option<f64>,
+    /// Area b, m·rad.
     pub area_b_mrad: Option<f64>,
+    /// b/a, at least 1 to pass.
     pub b_over_a: Option<f64>,
+    /// True when the ship lies outside the range the tables were fitted to (2.3.5).
     pub outside_empirical_range: bool,
+    /// Which parameters lie outside that range.
     pub empirical_range_notes: Vec<String>,
 }
 
