@@ -54,9 +54,11 @@ pub struct HullForm {
 /// R_PR and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Rpr {
+    /// R_PR, the standard ΔGM/GM is compared with.
     pub value: f64,
     /// 100·Ak/(L·B) before the cap.
     pub bilge_keel_ratio: f64,
+    /// True when the ratio was capped.
     pub bilge_keel_ratio_capped: bool,
 }
 
@@ -115,46 +117,65 @@ pub struct Level1Condition {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Level1Method {
+    /// Method (a): waterplane inertias at two draughts.
     WaterplaneInertia,
+    /// Method (b): GM in a wave λ = L at crest positions along it.
     DirectWave,
 }
 
 /// Method (a) precondition (V_D − V)/(A_W (D − d)) ≥ required.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WaterplanePrecondition {
+    /// (V_D − V)/(A_W (D − d)).
     pub value: f64,
+    /// The least value for method (a).
     pub required: f64,
+    /// Whether the value reaches it.
     pub met: bool,
+    /// Displacement volume V_D at the depth D, m³.
     pub volume_at_depth_m3: f64,
 }
 
 /// GM at one crest position (method b).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CrestGm {
+    /// Crest position from the AP, m.
     pub crest_from_ap_m: f64,
+    /// GM with the crest there, m.
     pub gm_m: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Level1Result {
+    /// The method of this result.
     pub method: Level1Method,
+    /// ΔGM1: (I_H − I_L)/(2V) for (a), (GM_max − GM_min)/2 for (b), m.
     pub delta_gm_m: f64,
+    /// Calm-water upright GM, free-surface corrected, m.
     pub gm_m: f64,
     /// ΔGM1/GM.
     pub ratio: f64,
+    /// R_PR and how it was obtained.
     pub r_pr: Rpr,
+    /// True when ΔGM1/GM > R_PR.
     pub vulnerable: bool,
     /// Method (a) drafts and inertias; `None` for method (b).
     pub d_h_m: Option<f64>,
+    /// Method (a): d_L = d − min(d − f·d_full, L·S_W/2), m.
     pub d_l_m: Option<f64>,
+    /// Method (a): waterplane inertia I_H at d_H, m⁴.
     pub inertia_h_m4: Option<f64>,
+    /// Method (a): waterplane inertia I_L at d_L, m⁴.
     pub inertia_l_m4: Option<f64>,
+    /// Method (a): displacement volume V at the draught, m³.
     pub volume_m3: Option<f64>,
     /// Always evaluated when a waterplane source is given.
     pub precondition: Option<WaterplanePrecondition>,
     /// Method (b): wave and GM per crest position.
     pub wave_length_m: Option<f64>,
+    /// Method (b): wave height H = S_W·L, m.
     pub wave_height_m: Option<f64>,
+    /// Method (b): GM at each crest position.
     pub crest_gm: Vec<CrestGm>,
 }
 
