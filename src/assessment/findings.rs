@@ -52,55 +52,89 @@ impl GustScenario {
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "finding", rename_all = "snake_case")]
 pub enum Finding {
+    /// A gust scenario capsized.
     GustCapsize {
+        /// Which gust scenario.
         scenario: GustScenario,
+        /// Time of the event, s.
         time_s: f64,
+        /// Heel then, deg.
         heel_deg: f64,
     },
+    /// A gust scenario left the computed GZ curve.
     GustLeftGzCurve {
+        /// Which gust scenario.
         scenario: GustScenario,
+        /// Time of the event, s.
         time_s: f64,
+        /// Heel then, deg.
         heel_deg: f64,
     },
+    /// A gust scenario heeled beyond φ2.
     GustAbovePhi2 {
+        /// Which gust scenario.
         scenario: GustScenario,
+        /// Largest heel, deg.
         max_heel_deg: f64,
+        /// φ2 of the weather criterion, deg.
         phi2_deg: f64,
     },
     /// Regular beam seas (Circ.1200 §4): runs that capsized or left the GZ curve.
     BeamSeaCapsize {
+        /// The frequencies, ω/ω0.
         omega_ratios: Vec<f64>,
+        /// Times of the events, s.
         times_s: Vec<f64>,
     },
+    /// Regular beam seas: frequencies without a steady state.
     BeamSeaNotSteady {
+        /// The frequencies, ω/ω0.
         omega_ratios: Vec<f64>,
     },
+    /// The beam-sea roll-back angle was not evaluated.
     BeamSeaNotEvaluated {
+        /// Why.
         reason: String,
     },
     /// The simulated roll-back angle 0.7·φ1r exceeds the rule's φ1.
     RollBackAboveRule {
+        /// The simulated roll-back angle 0.7·φ1r, deg.
         simulated_deg: f64,
+        /// The rule's φ1, deg.
         rule_deg: f64,
+        /// Simulated minus rule, deg.
         excess_deg: f64,
         /// Some frequencies capsized: the simulated angle is only a lower bound.
         lower_bound: bool,
     },
+    /// Irregular seas: realisations that capsized.
     IrregularCapsizes {
+        /// Realisations that capsized.
         capsizes: usize,
+        /// Realisations run.
         realisations: usize,
+        /// Times of the events, s.
         times_s: Vec<f64>,
     },
+    /// Irregular seas: realisations that left the computed GZ curve.
     IrregularLeftGzCurve {
+        /// Realisations that left the curve.
         count: usize,
+        /// Realisations run.
         realisations: usize,
     },
+    /// Irregular seas: realisations whose largest heel exceeded φ2.
     IrregularAbovePhi2 {
+        /// Realisations above φ2.
         exceedances: usize,
+        /// Realisations run.
         realisations: usize,
+        /// φ2 of the weather criterion, deg.
         phi2_deg: f64,
+        /// The largest heel over the realisations, deg.
         largest_deg: f64,
     },
+    /// The roll damping was assumed.
     DampingAssumed {
         /// What was assumed and why (the damping policy's sentence).
         description: String,
@@ -110,9 +144,12 @@ pub enum Finding {
 /// One finding: its severity, what and the numbers, and a sentence.
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct DynamicFinding {
+    /// How serious it is.
     pub severity: Severity,
+    /// What was found, with its numbers.
     #[serde(flatten)]
     pub finding: Finding,
+    /// One sentence saying it.
     pub message: String,
 }
 
