@@ -8,7 +8,7 @@
 //! assessment of every condition) → [`report`], [`sweep`] (many cases planned, sharded, run and
 //! merged) and [`cli`].
 //!
-//! Every reader shares [`read_limit`] (input files read within a size limit) and [`snippet`]
+//! Every reader shares `read_limit` (input files read within a size limit) and `snippet`
 //! (what an error message may quote of a file); the long computations tell a [`progress`]
 //! observer how far they are. The command line (`src/cli`, parsing and printing only)
 //! belongs to the `intact` binary, not to the library.
@@ -73,15 +73,15 @@ pub mod assessment;
 pub mod dynamics;
 pub mod geometry;
 pub mod hydrostatics;
-pub mod numeric;
+pub(crate) mod numeric;
 pub mod paramroll;
 pub mod progress;
-pub mod read_limit;
+pub(crate) mod read_limit;
 pub mod report;
 pub mod rules;
 pub mod service;
 pub mod ship;
-pub mod snippet;
+pub(crate) mod snippet;
 pub mod sweep;
 
 /// Acceleration of gravity used everywhere, m/s² (IS Code 2.3.2 uses 9.81).

@@ -3,14 +3,14 @@
 //! it resolves each condition, runs the engine once per condition and the rule engine on it.
 
 pub mod assessed;
-pub mod case;
+pub(crate) mod case;
 pub mod dynamic;
 pub mod evaluate;
 pub mod findings;
 pub mod held_poses;
 pub mod inputs;
 pub mod kg_limit;
-pub mod rollback;
+pub(crate) mod rollback;
 pub mod stages;
 pub mod weather_sim;
 

@@ -1,23 +1,23 @@
 //! Geometry: the closed triangle mesh every calculation stands on, its readers
 //! (STL, OBJ, PLY, offsets tables) and its validation.
 
-pub mod box_clip;
+pub(crate) mod box_clip;
 pub mod builder;
 mod cap;
-pub mod clip;
-pub mod containment;
+pub(crate) mod clip;
+pub(crate) mod containment;
 mod earcut;
 mod edges;
-pub mod error;
+pub(crate) mod error;
 mod fasthash;
-pub mod mesh;
-pub mod mesh_file;
-pub mod obj;
-pub mod offsets;
+pub(crate) mod mesh;
+pub(crate) mod mesh_file;
+pub(crate) mod obj;
+pub(crate) mod offsets;
 mod offsets_parse;
 mod offsets_parts;
-pub mod parts;
-pub mod ply;
+pub(crate) mod parts;
+pub(crate) mod ply;
 mod polygon;
 pub mod primitives;
 pub mod refine;
@@ -39,7 +39,7 @@ pub use offsets::{
 pub use parts::{check_parts_apart, join_parts, Contact, HullPart, PART_TOLERANCE_M};
 pub use ply::{parse_ply_bytes, write_ply_ascii, write_ply_binary};
 pub use stl::{decode_stl, parse_stl_bytes, read_stl, write_stl_ascii, write_stl_binary};
-pub use validate::{inspect, validate, BelowBaseline, MeshReport, ValidationHints};
+pub use validate::{inspect, validate, MeshReport, ValidationHints};
 
 /// The shared reference data folder for unit tests: `INTACT_SHARED_DATA`, else
 /// `../shared/data` beside the project (it may be missing; the tests then skip).

@@ -13,7 +13,7 @@ pub mod model;
 pub mod pose;
 pub mod pose_check;
 pub mod reach;
-pub mod sinkage;
+pub(crate) mod sinkage;
 pub mod table;
 pub mod tanks;
 #[cfg(test)]
@@ -25,4 +25,4 @@ mod wave_cut;
 
 pub use curve::GzCurve;
 pub use integrals::{PreparedHull, WettedIntegrals};
-pub use pose::{FloatingPosition, Placement};
+pub use pose::FloatingPosition;

@@ -12,7 +12,7 @@ use thiserror::Error;
 
 /// A regular wave, length and height.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct RegularWave {
+pub(crate) struct RegularWave {
     pub wave_length_m: f64,
     pub wave_height_m: f64,
 }
@@ -54,9 +54,11 @@ pub struct HullForm {
 /// R_PR and how it was obtained.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Rpr {
+    /// R_PR, the standard ΔGM/GM is compared with.
     pub value: f64,
     /// 100·Ak/(L·B) before the cap.
     pub bilge_keel_ratio: f64,
+    /// True when the ratio was capped.
     pub bilge_keel_ratio_capped: bool,
 }
 
@@ -115,46 +117,65 @@ pub struct Level1Condition {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Level1Method {
+    /// Method (a): waterplane inertias at two draughts.
     WaterplaneInertia,
+    /// Method (b): GM in a wave λ = L at crest positions along it.
     DirectWave,
 }
 
 /// Method (a) precondition (V_D − V)/(A_W (D − d)) ≥ required.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct WaterplanePrecondition {
+    /// (V_D − V)/(A_W (D − d)).
     pub value: f64,
+    /// The least value for method (a).
     pub required: f64,
+    /// Whether the value reaches it.
     pub met: bool,
+    /// Displacement volume V_D at the depth D, m³.
     pub volume_at_depth_m3: f64,
 }
 
 /// GM at one crest position (method b).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct CrestGm {
+    /// Crest position from the AP, m.
     pub crest_from_ap_m: f64,
+    /// GM with the crest there, m.
     pub gm_m: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 pub struct Level1Result {
+    /// The method of this result.
     pub method: Level1Method,
+    /// ΔGM1: (I_H − I_L)/(2V) for (a), (GM_max − GM_min)/2 for (b), m.
     pub delta_gm_m: f64,
+    /// Calm-water upright GM, free-surface corrected, m.
     pub gm_m: f64,
     /// ΔGM1/GM.
     pub ratio: f64,
+    /// R_PR and how it was obtained.
     pub r_pr: Rpr,
+    /// True when ΔGM1/GM > R_PR.
     pub vulnerable: bool,
     /// Method (a) drafts and inertias; `None` for method (b).
     pub d_h_m: Option<f64>,
+    /// Method (a): d_L = d − min(d − f·d_full, L·S_W/2), m.
     pub d_l_m: Option<f64>,
+    /// Method (a): waterplane inertia I_H at d_H, m⁴.
     pub inertia_h_m4: Option<f64>,
+    /// Method (a): waterplane inertia I_L at d_L, m⁴.
     pub inertia_l_m4: Option<f64>,
+    /// Method (a): displacement volume V at the draught, m³.
     pub volume_m3: Option<f64>,
     /// Always evaluated when a waterplane source is given.
     pub precondition: Option<WaterplanePrecondition>,
     /// Method (b): wave and GM per crest position.
     pub wave_length_m: Option<f64>,
+    /// Method (b): wave height H = S_W·L, m.
     pub wave_height_m: Option<f64>,
+    /// Method (b): GM at each crest position.
     pub crest_gm: Vec<CrestGm>,
 }
 
@@ -206,7 +227,7 @@ fn waterplane(
 }
 
 /// The method (a) precondition.
-pub fn waterplane_precondition(
+pub(crate) fn waterplane_precondition(
     c: &Level1Condition,
     rules: &Level1Rules,
     src: &dyn WaterplaneSource,
@@ -228,7 +249,7 @@ pub fn waterplane_precondition(
 /// Method (a): ΔGM1 = (I_H − I_L)/(2V), d_H = d + min(D − d, L·S_W/2),
 /// d_L = d − min(d − f·d_full, L·S_W/2) (method (a)). Evaluated whatever the
 /// precondition says; the precondition is recorded in the result.
-pub fn level1_waterplane(
+pub(crate) fn level1_waterplane(
     c: &Level1Condition,
     rules: &Level1Rules,
     src: &dyn WaterplaneSource,
@@ -277,7 +298,7 @@ pub fn level1_waterplane(
 
 /// Crest positions amidships and then every `step_fraction·λ` over one wave length
 /// (method (b)). Positions are not wrapped: the wave is periodic.
-pub fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) -> Vec<f64> {
+pub(crate) fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) -> Vec<f64> {
     let n = (1.0 / step_fraction).round().max(1.0) as usize;
     (0..n)
         .map(|k| 0.5 * length_m + k as f64 * step_fraction * wave_length_m)
@@ -285,7 +306,7 @@ pub fn crest_positions_m(length_m: f64, wave_length_m: f64, step_fraction: f64) 
 }
 
 /// GM at each crest position of a wave.
-pub fn gm_over_crests(
+pub(crate) fn gm_over_crests(
     ws: &dyn WaveStability,
     length_m: f64,
     wave_length_m: f64,
@@ -303,7 +324,7 @@ pub fn gm_over_crests(
 /// GM at each crest position ([`crest_positions_m`]) of each of `waves`: row i is wave i.
 /// Evaluated as one chain per crest phase running through the waves in the given order, so
 /// neighbouring waves should be close (e.g. rising heights; Level 2 C1 and C2).
-pub fn gm_over_crests_grid(
+pub(crate) fn gm_over_crests_grid(
     ws: &dyn WaveStability,
     length_m: f64,
     waves: &[RegularWave],
@@ -349,7 +370,7 @@ pub fn gm_over_crests_grid(
 }
 
 /// Method (b): ΔGM1 = (GM_max − GM_min)/2 in a wave λ = L, H = S_W·L.
-pub fn level1_direct_wave(
+pub(crate) fn level1_direct_wave(
     c: &Level1Condition,
     rules: &Level1Rules,
     ws: &dyn WaveStability,

@@ -11,8 +11,8 @@ mod dynamic_view;
 pub mod json;
 pub mod negative_zero;
 pub mod sections;
-pub mod table;
-pub mod view;
+pub(crate) mod table;
+pub(crate) mod view;
 mod warnings;
 
 use crate::assessment::Assessment;
@@ -27,7 +27,7 @@ pub struct Extras {
 
 /// The ship-level tables of the booklet ([`sections::ship_tables::compute`]); `None`: the
 /// hydrostatic, cross-curve, openings and tank sections are left out (e.g. `assess --html`).
-pub type ShipTablesArg<'a> = Option<&'a sections::ship_tables::ShipTables>;
+pub(crate) type ShipTablesArg<'a> = Option<&'a sections::ship_tables::ShipTables>;
 
 #[derive(Template)]
 #[template(path = "report.html")]

@@ -24,9 +24,7 @@ use crate::dynamics::heave_roll_pitch::{
 };
 use crate::dynamics::history::TimeHistory;
 use crate::dynamics::radiation::{strip_theory, RadiationError};
-use crate::dynamics::roll_setup::{
-    RollDamping, RollPeriod, RollSetup, RollSetupError, RollSetupInputs,
-};
+use crate::dynamics::roll_setup::{RollDamping, RollSetup, RollSetupError};
 use crate::dynamics::waves::{crest_velocity, Heading};
 use crate::hydrostatics::condition::{ConditionError, ResolvedCondition};
 use crate::hydrostatics::froude_krylov::FkPressure;
@@ -34,7 +32,6 @@ use crate::hydrostatics::gz::Loading;
 use crate::hydrostatics::in_waves::{HullInWaves, HullWaveError};
 use crate::hydrostatics::model::HullModel;
 use crate::hydrostatics::pose::FloatingPosition;
-use crate::hydrostatics::upright::Hydrostatics;
 use crate::hydrostatics::wave::LongitudinalWave;
 use crate::progress::{Progress, Silent};
 use crate::ship::{Condition, Particulars, ShipError};
@@ -170,7 +167,7 @@ fn mean_and_half_range(v: &[f64]) -> (Option<f64>, Option<f64>) {
 /// Most time steps of one direct run (under a minute of pressure integration on the S175):
 /// the step follows the shorter of T_e and T_φ, so a run of N periods takes
 /// N·steps_per_period·max(1, T_e/T_φ) steps, unbounded as the encounter frequency falls to 0.
-pub const MAX_DIRECT_STEPS: usize = 100_000;
+pub(crate) const MAX_DIRECT_STEPS: usize = 100_000;
 
 /// Largest heel of the 1-DOF GZ table and the 3-DOF run's stop angle, degrees.
 const MAX_HEEL_DEG: f64 = 70.0;
@@ -229,11 +226,8 @@ pub struct DirectInput<'a> {
     pub particulars: &'a Particulars,
     pub condition: &'a Condition,
     pub resolved: &'a ResolvedCondition,
-    /// The upright free-trim equilibrium.
-    pub upright: &'a Hydrostatics,
-    /// The case's natural roll period (IS Code 2008 Part A 2.3.4 at the upright equilibrium,
-    /// or the condition's).
-    pub roll_period: &'a Result<RollPeriod, RollSetupError>,
+    /// The case's roll setup (period, damping, inertia), resolved once for every roll model.
+    pub roll: &'a Result<RollSetup, RollSetupError>,
     /// The resolution's warnings.
     pub warnings: &'a [String],
 }
@@ -243,9 +237,7 @@ impl DirectSetup {
     pub fn new(input: &DirectInput, case: &DirectCase) -> Result<Self, DirectError> {
         check_case(case)?;
         let hull = input.hull.clone();
-        let cond = input.condition;
         let rc = input.resolved;
-        let hydro = input.upright;
         let mut warnings = input.warnings.to_vec();
         let mut hw = HullInWaves::new(&hull, rc.loading.clone())?;
         hw.pressure = case.pressure;
@@ -260,21 +252,10 @@ impl DirectSetup {
             )));
         }
         let p = input.particulars;
-        let period = input
-            .roll_period
+        let roll = input
+            .roll
             .clone()
             .map_err(|e| not_evaluable(format!("roll period: {e}")))?;
-        let roll = RollSetup::resolve(&RollSetupInputs {
-            particulars: p,
-            condition: cond,
-            displacement_t: rc.loading.displacement_t,
-            draft_m: hydro.draft_m,
-            cb: hydro.cb,
-            cm: hydro.cm,
-            kg_solid_m: rc.kg_solid_m,
-            gm_m: gm,
-            period,
-        });
         let speed_m_s = case.speed_kn * KNOT_M_S;
         let damping = roll
             .alpha_gamma(speed_m_s)
@@ -312,7 +293,7 @@ impl DirectSetup {
         let mass = MassProperties {
             mass_kg,
             gravity_m: [g.x, g.y, g.z],
-            roll_inertia_kg_m2: roll.inertia_kgm2(),
+            roll_inertia_kg_m2: roll.inertia_for_kgm2(rc.loading.displacement_t),
             pitch_inertia_kg_m2: mass_kg * k_yy * k_yy,
             yaw_inertia_kg_m2: mass_kg * k_yy * k_yy,
         };
@@ -371,7 +352,7 @@ impl DirectSetup {
 }
 
 /// Runs `case` on a resolved condition with both models.
-pub fn direct_comparison(
+pub(crate) fn direct_comparison(
     input: &DirectInput,
     case: &DirectCase,
 ) -> Result<DirectComparison, DirectError> {
@@ -542,7 +523,7 @@ pub fn direct_sweep(
 }
 
 /// [`direct_sweep`], telling `progress` of each case done (one stage, a step per case).
-pub fn direct_sweep_observed(
+pub(crate) fn direct_sweep_observed(
     input: &DirectInput,
     cases: &[DirectCase],
     progress: &dyn Progress,
