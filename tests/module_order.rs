@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 /// The pipeline, first stage first: a module may use the ones before it.
-const PIPELINE: [&str; 10] = [
+const PIPELINE: [&str; 11] = [
     "geometry",
     "ship",
     "hydrostatics",

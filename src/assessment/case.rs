@@ -144,7 +144,7 @@ pub fn case_roll_period(
 /// The case's roll setup: [`case_roll_period`], then the damping by the one policy at
 /// ω0 = 2π/T_φ (Ikeda's roll axis at the solid KG) and the inertia on the upright
 /// equilibrium's displacement and GM.
-fn case_roll_setup(
+pub(crate) fn case_roll_setup(
     particulars: &Particulars,
     condition: &Condition,
     resolved: &ResolvedCondition,

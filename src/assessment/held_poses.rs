@@ -4,11 +4,11 @@
 //! At a held pose (heel φ, trim θ, sinkage) B does not move, and the transverse earth
 //! coordinate of G is `cos φ·TCG − sin φ·KG` for `R = R_y(θ)·R_x(φ)` (the trim rotation leaves
 //! it alone), so GZ(KG) = GZ(KG_ref) − (KG − KG_ref)·sin φ exactly at those poses: the KN
-//! values stay, GM and the roll period follow KG. With free trim the poses themselves move
+//! values stay, GM and the roll setup (period, damping, inertia) follow KG. With free trim the poses themselves move
 //! with KG (G's height enters the pitch balance once heeled), so this is a predictor only:
 //! every limit it brackets is confirmed on cases re-solved at their own KG.
 
-use super::case::{case_roll_period, Case};
+use super::case::{case_roll_setup, Case};
 use crate::hydrostatics::GzCurve;
 
 /// `reference` with fluid KG `kg_fluid_m` (solid KG from the free-surface moment), its poses,
@@ -29,7 +29,7 @@ pub fn case_at_held_poses(reference: &Case, kg_fluid_m: f64) -> Case {
         p.gz_m -= dk * sin(p.heel_deg);
     }
     c.gz.curve = shifted(&reference.gz.curve, dk);
-    c.roll_period = case_roll_period(&c.particulars, &c.condition, &c.gz.upright);
+    c.roll = case_roll_setup(&c.particulars, &c.condition, &c.resolved, &c.gz.upright);
     c
 }
 
@@ -95,8 +95,8 @@ mod tests {
         assert!((gh - gs).abs() < 1e-9, "GM {gh} vs {gs}");
         assert!((gh - (2.5 + 400.0 / 60.0 - kg)).abs() < 1e-9, "GM {gh}");
         let (th, ts) = (
-            held.roll_period.as_ref().unwrap().period_s,
-            solved.roll_period.as_ref().unwrap().period_s,
+            held.roll.as_ref().unwrap().period.period_s,
+            solved.roll.as_ref().unwrap().period.period_s,
         );
         assert!((th - ts).abs() < 1e-9, "T {th} vs {ts}");
         let (h, s) = (held.curve(), solved.curve());

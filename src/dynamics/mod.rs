@@ -20,7 +20,7 @@
 //! * [`in_waves`] — roll in a longitudinal regular wave: the 1-DOF model on a GZ-in-waves
 //!   table, its onset map, and the 3-DOF model beside it.
 
-pub(crate) mod damping;
+pub mod damping;
 pub mod damping_policy;
 pub mod decay;
 pub mod heave_roll_pitch;
@@ -30,10 +30,10 @@ pub mod in_waves;
 pub(crate) mod integrate;
 pub(crate) mod march;
 pub(crate) mod radiation;
-pub(crate) mod restoring;
-pub(crate) mod roll;
+pub mod restoring;
+pub mod roll;
 pub mod roll_setup;
-pub(crate) mod scenarios;
+pub mod scenarios;
 pub(crate) mod sway_roll;
 pub mod waves;
-pub(crate) mod wind;
+pub mod wind;

@@ -10,7 +10,9 @@ pub use beam_sea::{
     beam_sea_response, circ1200_steepness, three_step_rollback, BeamSeaResult, ResponsePoint,
 };
 pub use gust::{dynamic_lever_angle, gust_from_rollback, gust_sway_roll, GustResult};
-pub use irregular::{irregular_beam_sea_observed, GustSpec, IrregularInput, Realisations};
+pub use irregular::{
+    irregular_beam_sea, irregular_beam_sea_observed, GustSpec, IrregularInput, Realisations,
+};
 
 use thiserror::Error;
 

@@ -18,8 +18,8 @@ mod report;
 mod roll3dof;
 mod rules;
 pub(crate) mod schema;
-mod sweep;
 mod serve;
+mod sweep;
 mod tanks;
 mod weather_sim;
 

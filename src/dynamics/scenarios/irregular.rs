@@ -62,7 +62,6 @@ pub struct IrregularResult {
     pub out_of_range: Vec<StopEvent>,
 }
 
-#[cfg(test)]
 /// Runs `n_realisations` seeded realisations of `duration_s`.
 pub fn irregular_beam_sea(
     model: &RollModel,
