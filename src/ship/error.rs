@@ -47,6 +47,25 @@ pub enum ShipError {
         #[source]
         source: Box<GeometryError>,
     },
+    /// A `[[superstructure]]` mesh file does not exist.
+    #[error("{}: superstructure mesh {} not found (resolved relative to the ship file)", .path.display(), .mesh_path.display())]
+    SuperstructureNotFound { path: PathBuf, mesh_path: PathBuf },
+    /// A `[[superstructure]]` file exists but could not be read as geometry.
+    #[error("{}: superstructure mesh {}: {source}", .path.display(), .mesh_path.display())]
+    SuperstructureGeometry {
+        path: PathBuf,
+        mesh_path: PathBuf,
+        #[source]
+        source: Box<GeometryError>,
+    },
+    /// A `[[superstructure]]` mesh was read but is not a closed, outward, usable solid.
+    #[error("{}: superstructure mesh {} is not valid: {source}", .path.display(), .mesh_path.display())]
+    SuperstructureMesh {
+        path: PathBuf,
+        mesh_path: PathBuf,
+        #[source]
+        source: Box<MeshDefect>,
+    },
     /// The hull mesh was read but is not usable (open, inverted, wrong size, ...).
     #[error("{}: hull mesh from {} is not valid: {source}", .path.display(), .hull_path.display())]
     Mesh {

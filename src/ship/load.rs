@@ -313,21 +313,23 @@ fn read_superstructures(path: &Path, file: &ShipFile) -> Result<Vec<HullPart>, S
         .map(|s| {
             let p = base.join(&s.path);
             if !p.is_file() {
-                return Err(ShipError::HullNotFound {
+                return Err(ShipError::SuperstructureNotFound {
                     path: path.to_path_buf(),
-                    hull_path: p,
+                    mesh_path: p,
                 });
             }
-            let mesh = read_mesh(&p).map_err(|source| ShipError::Geometry {
+            let mesh = read_mesh(&p).map_err(|source| ShipError::SuperstructureGeometry {
                 path: path.to_path_buf(),
-                hull_path: p.clone(),
+                mesh_path: p.clone(),
                 source: Box::new(source),
             })?;
             let mesh = s.units.mesh_in_metres(mesh);
-            validate(&mesh, &ValidationHints::default()).map_err(|d| ShipError::Mesh {
-                path: path.to_path_buf(),
-                hull_path: p.clone(),
-                source: Box::new(d),
+            validate(&mesh, &ValidationHints::default()).map_err(|d| {
+                ShipError::SuperstructureMesh {
+                    path: path.to_path_buf(),
+                    mesh_path: p.clone(),
+                    source: Box::new(d),
+                }
             })?;
             Ok(HullPart { path: p, mesh })
         })
