@@ -3,10 +3,10 @@
 //! `cargo bench --bench engine`. One free-trim GZ curve 0–90° in 1° steps on: Wigley hulls of
 //! growing resolution (the growth with triangles), the S175 sample, and the DTMB 5415 and DTC meshes,
 //! which are read from the shared data folder (`INTACT_SHARED_DATA`, else `../shared/data`;
-//! checking data, not part of the project) and skipped when absent. Also `assess` (default IS Code set) and `kg-limit` (13 drafts) on the S175.
+//! checking data, not part of the project) and skipped when absent. Also `assess` (default IS Code set) on the S175;
+//! the limiting-KG curve is in `benches/speed.rs`.
 
 use intact::assessment::assess_ship;
-use intact::assessment::kg_limit::kg_limits;
 use intact::geometry::primitives::wigley;
 use intact::geometry::stl::read_stl;
 use intact::geometry::Mesh;
@@ -117,21 +117,6 @@ fn assess_s175(bencher: divan::Bencher) {
     let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
     let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
     bencher.bench(|| assess_ship(&ship, &rules, &[]).unwrap().pass);
-}
-
-#[divan::bench(sample_count = 3)]
-fn kg_limit_s175_13_drafts(bencher: divan::Bencher) {
-    let ship = load_ship(Path::new("ships/s175/ship.toml")).unwrap();
-    let rules = load_rule_set(Path::new("rules/default.toml")).unwrap();
-    let drafts: Vec<f64> = (0..13).map(|i| 7.0 + 0.25 * i as f64).collect();
-    let model = intact::assessment::ShipModel::new(&ship);
-    let base = model.case(&ship.conditions[0]).unwrap();
-    bencher.bench(|| {
-        kg_limits(&model, &rules, &drafts, 0.0, &base)
-            .unwrap()
-            .limits
-            .len()
-    });
 }
 
 /// The 3-DOF heave–roll–pitch model on a Wigley hull of 5 394 triangles in a head wave

@@ -290,6 +290,16 @@ fn bad_bundles_are_refused_with_the_cli_message_and_nothing_is_stored() {
     let (code, text) = post(&s, "/api/v1/ships", &tar_gz(&outside), Some(TOKEN));
     assert_eq!(code, 400, "{text}");
     assert!(text.contains("outside the bundle"), "{text}");
+    // a superstructure mesh outside the bundle: refused before anything is read
+    let outside = sample_files("box-barge", |t| {
+        format!("{t}\n[[superstructure]]\nmesh = \"../house.stl\"\n")
+    });
+    let (code, text) = post(&s, "/api/v1/ships", &tar_gz(&outside), Some(TOKEN));
+    assert_eq!(code, 400, "{text}");
+    assert!(
+        text.contains("superstructure geometry file ../house.stl lies outside the bundle"),
+        "{text}"
+    );
 
     // a bad ship file: the command line's message
     let bad = sample_files("box-barge", |t| t.replace("kg = 6.0", "kg = \"six\""));

@@ -59,6 +59,24 @@ fn assess_and_report_use_the_silhouette_of_hull_and_deckhouse() {
     std::fs::write(ship.with_file_name("house.stl"), house).unwrap();
     let o = intact(&["assess", ship.to_str().unwrap(), "--json"]);
     let v = json(&o);
+    // The deckhouse is an input file like the hull: named relative to the ship file, with
+    // the SHA-256 of its bytes.
+    let house_sha256: String = {
+        use sha2::Digest;
+        let bytes = std::fs::read(ship.with_file_name("house.stl")).unwrap();
+        sha2::Sha256::digest(&bytes)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    };
+    let input = v["inputs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|f| f["role"] == "superstructure geometry")
+        .unwrap_or_else(|| panic!("no superstructure in the inputs: {}", v["inputs"]));
+    assert_eq!(input["path"], "house.stl", "{input}");
+    assert_eq!(input["sha256"], house_sha256.as_str(), "{input}");
     // design floats at 5 m, light at 3 m, even keel: A = 100 (10 − T) + 20 · 10, centroid
     // ((10 − T)² · 50 + 200 (15 − T)) / A above the waterline, lever Z to half the draft.
     for (name, t) in [("design", 5.0), ("light", 3.0)] {

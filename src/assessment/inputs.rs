@@ -85,7 +85,7 @@ fn relative_path(from: &Path, to: &Path) -> Option<PathBuf> {
     Some(r)
 }
 
-/// The ship file, its hull geometry and its rule files.
+/// The ship file, its geometry files and its rule files.
 pub fn input_files(ship: &Ship, rules: &RuleSet) -> Vec<InputFile> {
     let mut v = ship_input_files(ship);
     for f in &rules.source_files {
@@ -105,18 +105,18 @@ pub fn input_files(ship: &Ship, rules: &RuleSet) -> Vec<InputFile> {
     v
 }
 
-/// The ship file and its hull geometry.
+/// The ship file and every geometry file it names (hull, tank meshes, superstructures).
 pub fn ship_input_files(ship: &Ship) -> Vec<InputFile> {
     let mut v = vec![InputFile {
         role: "ship file",
         path: shown_path(&ship.path),
         sha256: sha256_hex(&ship.path),
     }];
-    for hull in ship.hull.source.paths() {
+    for file in ship.geometry_files() {
         v.push(InputFile {
-            role: "hull geometry",
-            path: relative_to_ship(&ship.path, hull),
-            sha256: sha256_hex(hull),
+            role: file.role,
+            path: relative_to_ship(&ship.path, file.path),
+            sha256: sha256_hex(file.path),
         });
     }
     v

@@ -456,28 +456,13 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
                 .rev()
                 .map(|&i| star[i as usize]),
         );
-        let pts2: Vec<[f64; 2]> = loop_ids
-            .iter()
-            .map(|&i| {
-                let p = b.point(i);
-                [p.y, p.z]
-            })
-            .collect();
-        let tris = triangulate(&pts2).ok_or_else(|| {
-            format!(
+        if !cap_end(&mut b, &loop_ids, forward) {
+            return Err(format!(
                 "station x = {:.3} m: the end section is degenerate or self-intersecting and \
                  cannot be closed",
                 c.x
             )
-        })?;
-        for t in tris {
-            // Counter-clockwise in (y, z) faces +x: right for the forward end, flipped aft.
-            let [p, q, r] = t.map(|k| loop_ids[k]);
-            if forward {
-                b.triangle(p, q, r);
-            } else {
-                b.triangle(p, r, q);
-            }
+            .into());
         }
     }
     let mut mesh = b.finish();
@@ -499,6 +484,32 @@ fn build(stations: Vec<Station>, opts: &OffsetsOptions) -> Result<OffsetsHull, B
         deck_edge,
         warnings,
     })
+}
+
+/// Closes an end of a lofted body: the loop `loop_ids` (a section outline in the builder)
+/// triangulated in its (y, z) projection. Counter-clockwise in (y, z) faces +x, right for the
+/// forward end (`forward`), flipped for the aft one. `false` when the outline is degenerate or
+/// crosses itself (nothing is added then).
+pub(crate) fn cap_end(b: &mut MeshBuilder, loop_ids: &[u32], forward: bool) -> bool {
+    let pts2: Vec<[f64; 2]> = loop_ids
+        .iter()
+        .map(|&i| {
+            let p = b.point(i);
+            [p.y, p.z]
+        })
+        .collect();
+    let Some(tris) = triangulate(&pts2) else {
+        return false;
+    };
+    for t in tris {
+        let [p, q, r] = t.map(|k| loop_ids[k]);
+        if forward {
+            b.triangle(p, q, r);
+        } else {
+            b.triangle(p, r, q);
+        }
+    }
+    true
 }
 
 #[cfg(test)]

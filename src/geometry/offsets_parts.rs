@@ -10,9 +10,8 @@
 use nalgebra::Point3;
 
 use super::builder::MeshBuilder;
-use super::earcut::triangulate;
 use super::mesh::Mesh;
-use super::offsets::{zipper, BuildError, SectionPart, Station};
+use super::offsets::{cap_end, zipper, BuildError, SectionPart, Station};
 use super::validate::{validate, ValidationHints};
 
 /// How a part other than the main one is closed.
@@ -407,28 +406,14 @@ fn loft(xs: &[f64], run: &[&PartSection]) -> Result<Mesh, BuildError> {
     }
     let last = run.len() - 1;
     let cap = |b: &mut MeshBuilder, loop_ids: &[u32], forward: bool| -> Result<(), BuildError> {
-        let pts2: Vec<[f64; 2]> = loop_ids
-            .iter()
-            .map(|&i| {
-                let p = b.point(i);
-                [p.y, p.z]
-            })
-            .collect();
-        let tris = triangulate(&pts2).ok_or_else(|| {
-            BuildError::Message(format!(
+        if cap_end(b, loop_ids, forward) {
+            Ok(())
+        } else {
+            Err(BuildError::Message(format!(
                 "part '{}': an end section cannot be closed",
                 run[0].name
-            ))
-        })?;
-        for t in tris {
-            let [p, q, r] = t.map(|k| loop_ids[k]);
-            if forward {
-                b.triangle(p, q, r);
-            } else {
-                b.triangle(p, r, q);
-            }
+            )))
         }
-        Ok(())
     };
     match kind {
         PartKind::Loop => {

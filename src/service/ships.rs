@@ -7,7 +7,7 @@ use super::bundle::{normalised, Bundle, BundleLimits, SHIP_FILE};
 use super::error::{chain_text, ApiError};
 use super::store::{ShipRow, Store};
 use crate::hydrostatics::tanks::load_ship;
-use crate::ship::{parse_ship_str, TankShape};
+use crate::ship::parse_ship_str;
 use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -61,24 +61,14 @@ fn check_ship(dir: &Path) -> Result<(String, Option<String>), ApiError> {
         .map_err(|e| ApiError::bad(format!("{SHIP_FILE}: cannot read it as text: {e}")))?;
     let file =
         parse_ship_str(&text, Path::new(SHIP_FILE)).map_err(|e| ApiError::bad(chain_text(&e)))?;
-    let mut paths: Vec<(&str, &Path)> = file
-        .hull
-        .source
-        .paths()
-        .into_iter()
-        .map(|p| ("hull", p))
-        .collect();
-    for t in &file.loading.tanks {
-        if let TankShape::Mesh { path, .. } = &t.shape {
-            paths.push(("tank", path.as_path()));
-        }
-    }
-    for (what, p) in paths {
+    for geometry in file.geometry_files() {
+        let p = geometry.path;
         let inside = p.to_str().map(normalised);
         if !matches!(inside, Some(Ok(_))) {
             return Err(ApiError::bad(format!(
-                "{SHIP_FILE}: the {what} file {} lies outside the bundle; a bundle's ship file \
+                "{SHIP_FILE}: the {} file {} lies outside the bundle; a bundle's ship file \
                  names its files relative to itself, inside the bundle",
+                geometry.role,
                 p.display()
             )));
         }

@@ -49,7 +49,40 @@ pub struct Ship {
     pub assumed: Vec<String>,
 }
 
+/// A geometry file a ship file names: its role ("hull geometry", "tank geometry",
+/// "superstructure geometry") and its path.
+#[derive(Debug, Clone, Copy)]
+pub struct GeometryFile<'a> {
+    pub role: &'static str,
+    pub path: &'a Path,
+}
+
 impl Ship {
+    /// Every geometry file the ship reads, resolved against the ship file: the hull's, the
+    /// tanks' meshes, the superstructures'.
+    pub fn geometry_files(&self) -> Vec<GeometryFile<'_>> {
+        let hull = self
+            .hull
+            .source
+            .paths()
+            .into_iter()
+            .map(|path| GeometryFile {
+                role: "hull geometry",
+                path,
+            });
+        let tanks = self.loading.tanks.iter().filter_map(|t| {
+            t.mesh_path.as_deref().map(|path| GeometryFile {
+                role: "tank geometry",
+                path,
+            })
+        });
+        let superstructures = self.superstructures.iter().map(|s| GeometryFile {
+            role: "superstructure geometry",
+            path: &s.path,
+        });
+        hull.chain(tanks).chain(superstructures).collect()
+    }
+
     /// The condition called `name`; the error lists the names that exist.
     pub fn condition(&self, name: &str) -> Result<&Condition, ShipError> {
         find_condition(&self.conditions, name, &self.path)
@@ -100,6 +133,32 @@ impl Ship {
 }
 
 impl ShipFile {
+    /// Every geometry file the ship file names, as written (relative to the ship file): the
+    /// hull's, the tanks' meshes, the superstructures'.
+    pub fn geometry_files(&self) -> Vec<GeometryFile<'_>> {
+        let hull = self
+            .hull
+            .source
+            .paths()
+            .into_iter()
+            .map(|path| GeometryFile {
+                role: "hull geometry",
+                path,
+            });
+        let tanks = self.loading.tanks.iter().filter_map(|t| match &t.shape {
+            super::tank_spec::TankShape::Mesh { path, .. } => Some(GeometryFile {
+                role: "tank geometry",
+                path,
+            }),
+            _ => None,
+        });
+        let superstructures = self.superstructures.iter().map(|s| GeometryFile {
+            role: "superstructure geometry",
+            path: &s.path,
+        });
+        hull.chain(tanks).chain(superstructures).collect()
+    }
+
     /// The condition called `name`; the error lists the names that exist.
     pub fn condition(&self, name: &str) -> Result<&Condition, ShipError> {
         find_condition(&self.conditions, name, &self.path)

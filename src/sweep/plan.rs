@@ -99,16 +99,8 @@ pub fn plan_sweep(sweep: &SweepFile, shard_count: usize) -> Result<Plan, SweepEr
         let ship_file = std::fs::canonicalize(path).map_err(|e| ship_err(e.to_string()))?;
         let ship = load_ship(&ship_file).map_err(|e| ship_err(e.to_string()))?;
         let mut files = vec![digest("ship file", &ship_file).map_err(ship_err)?];
-        for hull in ship.hull.source.paths() {
-            files.push(digest("hull geometry", hull).map_err(ship_err)?);
-        }
-        for tank in ship
-            .loading
-            .tanks
-            .iter()
-            .filter_map(|t| t.mesh_path.as_ref())
-        {
-            files.push(digest("tank geometry", tank).map_err(ship_err)?);
+        for file in ship.geometry_files() {
+            files.push(digest(file.role, file.path).map_err(ship_err)?);
         }
         let names: Vec<String> = ship.conditions.iter().map(|c| c.name.clone()).collect();
         let conditions: Vec<Option<String>> = match &sweep.conditions {
