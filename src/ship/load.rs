@@ -61,26 +61,12 @@ impl Ship {
     /// Every geometry file the ship reads, resolved against the ship file: the hull's, the
     /// tanks' meshes, the superstructures'.
     pub fn geometry_files(&self) -> Vec<GeometryFile<'_>> {
-        let hull = self
-            .hull
-            .source
-            .paths()
-            .into_iter()
-            .map(|path| GeometryFile {
-                role: "hull geometry",
-                path,
-            });
-        let tanks = self.loading.tanks.iter().filter_map(|t| {
-            t.mesh_path.as_deref().map(|path| GeometryFile {
-                role: "tank geometry",
-                path,
-            })
-        });
-        let superstructures = self.superstructures.iter().map(|s| GeometryFile {
-            role: "superstructure geometry",
-            path: &s.path,
-        });
-        hull.chain(tanks).chain(superstructures).collect()
+        let tanks = self.loading.tanks.iter();
+        geometry_files(
+            self.hull.source.paths(),
+            tanks.filter_map(|t| t.mesh_path.as_deref()),
+            self.superstructures.iter().map(|s| s.path.as_path()),
+        )
     }
 
     /// The condition called `name`; the error lists the names that exist.
@@ -136,33 +122,35 @@ impl ShipFile {
     /// Every geometry file the ship file names, as written (relative to the ship file): the
     /// hull's, the tanks' meshes, the superstructures'.
     pub fn geometry_files(&self) -> Vec<GeometryFile<'_>> {
-        let hull = self
-            .hull
-            .source
-            .paths()
-            .into_iter()
-            .map(|path| GeometryFile {
-                role: "hull geometry",
-                path,
-            });
         let tanks = self.loading.tanks.iter().filter_map(|t| match &t.shape {
-            super::tank_spec::TankShape::Mesh { path, .. } => Some(GeometryFile {
-                role: "tank geometry",
-                path,
-            }),
+            super::tank_spec::TankShape::Mesh { path, .. } => Some(path.as_path()),
             _ => None,
         });
-        let superstructures = self.superstructures.iter().map(|s| GeometryFile {
-            role: "superstructure geometry",
-            path: &s.path,
-        });
-        hull.chain(tanks).chain(superstructures).collect()
+        geometry_files(
+            self.hull.source.paths(),
+            tanks,
+            self.superstructures.iter().map(|s| s.path.as_path()),
+        )
     }
 
     /// The condition called `name`; the error lists the names that exist.
     pub fn condition(&self, name: &str) -> Result<&Condition, ShipError> {
         find_condition(&self.conditions, name, &self.path)
     }
+}
+
+/// The hull's, the tanks' and the superstructures' files with their roles, in that order.
+fn geometry_files<'a>(
+    hull: Vec<&'a Path>,
+    tanks: impl Iterator<Item = &'a Path>,
+    superstructures: impl Iterator<Item = &'a Path>,
+) -> Vec<GeometryFile<'a>> {
+    let with = |role| move |path| GeometryFile { role, path };
+    hull.into_iter()
+        .map(with("hull geometry"))
+        .chain(tanks.map(with("tank geometry")))
+        .chain(superstructures.map(with("superstructure geometry")))
+        .collect()
 }
 
 fn find_condition<'a>(
